@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs gaitforge's build dependencies from Debian 12 packages.
+# Idempotent: apt-get runs only when a package is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libsimbody-dev          # physics: MobilizedBody trees, Motion, compliant contact
+  libeigen3-dev           # linear algebra (CMA-ES)
+  libnlopt-cxx-dev        # NLopt's derivative-free optimizers
+  libsundials-dev         # CVODE integrator
+  libtomlplusplus-dev     # study files (TOML) with line/column in errors
+  libcli11-dev            # command line
+  libfmt-dev              # formatting
+  nlohmann-json3-dev      # best.json
+  libgtest-dev googletest # tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo_cmd apt-get update -qq
+  $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all dependencies present" >&2
+fi

@@ -1,0 +1,25 @@
+# Tests mirror lib/: tests/opt/ga_test.cpp tests lib/gaitforge/opt/ga.cpp.
+# Base tests link only the Simbody-free library; the rest link gaitforge_sim.
+include(GoogleTest)
+file(GLOB_RECURSE base_tests CONFIGURE_DEPENDS
+  core/*_test.cpp functions/*_test.cpp opt/*_test.cpp study/*_test.cpp)
+file(GLOB_RECURSE sim_tests CONFIGURE_DEPENDS
+  model/*_test.cpp sim/*_test.cpp phase/*_test.cpp cost/*_test.cpp run/*_test.cpp report/*_test.cpp)
+
+add_executable(base_tests ${base_tests})
+target_link_libraries(base_tests PRIVATE gaitforge_base GTest::gtest_main)
+gtest_discover_tests(base_tests DISCOVERY_TIMEOUT 60)
+
+if(sim_tests)
+  add_executable(sim_tests ${sim_tests})
+  target_link_libraries(sim_tests PRIVATE gaitforge_sim GTest::gtest_main)
+  gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# End-to-end: the command line on the two-link study at the quick budget.
+file(GLOB app_tests CONFIGURE_DEPENDS app/*.sh)
+foreach(script ${app_tests})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME app.${name}
+    COMMAND bash ${script} $<TARGET_FILE:gaitforge> ${PROJECT_SOURCE_DIR})
+endforeach()
