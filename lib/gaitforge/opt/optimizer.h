@@ -1,0 +1,57 @@
+#pragma once
+// The one face every optimizer shows: run a Problem within an evaluation budget from a seed,
+// return the best genes and a per-generation history. Fitness is maximized (see problem.h).
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gaitforge/opt/problem.h"
+
+namespace gaitforge {
+
+// One row of history.csv: statistics of one generation (one evaluated batch).
+struct GenerationRecord {
+  int generation = 0;           // 0 = the initial population
+  long evaluations = 0;         // evaluations so far, this generation included
+  long failed = 0;              // failed evaluations so far
+  double best = 0.0;            // over this generation's individuals
+  double mean = 0.0;
+  double median = 0.0;
+  double worst = 0.0;
+  double best_so_far = 0.0;     // over the whole run
+  double wall_seconds = 0.0;    // since the run started
+};
+
+struct RunOptions {
+  long budget = 0;              // maximum number of evaluations (failed ones count)
+  std::uint64_t seed = 1;
+  // Called after every generation, in the calling thread (progress lines, checkpoints).
+  std::function<void(const GenerationRecord&)> on_generation;
+  // When set and true, the run stops after the current generation and returns what it has.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct OptimizationResult {
+  std::vector<double> best_genes;   // decoded values, in the genes' units
+  std::vector<double> best_encoded; // the same individual in the [-1, 1] encoding
+  double best_fitness = 0.0;
+  long evaluations = 0;
+  long failed_evaluations = 0;
+  bool stopped = false;             // true when RunOptions::stop ended the run early
+  std::vector<GenerationRecord> history;
+};
+
+class Optimizer {
+ public:
+  virtual ~Optimizer() = default;
+  virtual std::string name() const = 0;
+  virtual OptimizationResult run(Problem& problem, const RunOptions& options) = 0;
+};
+
+// Statistics of one generation's fitness values (best/mean/median/worst; maximization).
+GenerationRecord summarizeGeneration(int generation, const std::vector<double>& fitness);
+
+}  // namespace gaitforge
