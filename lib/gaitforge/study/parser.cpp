@@ -1,0 +1,576 @@
+#include "gaitforge/study/parser.h"
+
+#include <toml++/toml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <locale>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "gaitforge/core/error.h"
+
+namespace gaitforge::study {
+namespace {
+
+// Shortest text that reads back as the same double, so messages say "min (2)" and "0.1" rather
+// than "2.000000" or "0.10000000000000001".
+std::string formatNumber(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  // Whole numbers as written in a study (100000, not 1e+05), up to where doubles stay exact.
+  if (std::floor(x) == x && std::fabs(x) < 1e15) {
+    return std::to_string(static_cast<long long>(x));
+  }
+  std::string text;
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::ostringstream out;
+    out.imbue(std::locale::classic());
+    out.precision(precision);
+    out << x;
+    text = out.str();
+    std::istringstream in(text);
+    in.imbue(std::locale::classic());
+    double back = 0.0;
+    in >> back;
+    if (back == x) break;
+  }
+  return text;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  if (names.empty()) return "(none)";
+  std::string out;
+  for (const auto& name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+bool isNameChar(char c) {
+  // Explicit ASCII ranges: std::isalnum depends on the locale, and phase names become folders.
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+bool isBareKey(const std::string& key) {
+  if (key.empty()) return false;
+  for (char c : key) {
+    if (!isNameChar(c)) return false;
+  }
+  return true;
+}
+
+// Keys in paths are written as in TOML, so that a quoted key such as "a.b" stays one key.
+std::string child(const std::string& path, const std::string& key) {
+  std::string written = key;
+  if (!isBareKey(key)) {
+    written = "\"";
+    for (char c : key) {
+      if (c == '"' || c == '\\') written += '\\';
+      written += c;
+    }
+    written += '"';
+  }
+  return path.empty() ? written : path + "." + written;
+}
+
+std::string item(const std::string& path, std::size_t index) {
+  return path + "[" + std::to_string(index) + "]";
+}
+
+std::string typeName(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+template <typename Info>
+std::vector<std::string> namesOf(const std::vector<Info>& infos) {
+  std::vector<std::string> names;
+  for (const auto& info : infos) names.push_back(info.name);
+  return names;
+}
+
+// Reads one parsed TOML document into a StudySpec. Each method reads one table and throws the
+// first problem it finds, at the position of the node that has it.
+class StudyReader {
+ public:
+  StudyReader(std::string file, const Catalog& catalog)
+      : file_(std::move(file)), catalog_(catalog) {}
+
+  StudySpec read(const toml::table& root) {
+    StudySpec spec;
+    checkKeys(root, "", "at the top level", {"study", "budget", "phase", "optimizer"});
+    readStudy(root, spec);
+    readBudget(root, spec);
+    readPhases(root, spec);
+    readOptimizers(root, spec);
+    return spec;
+  }
+
+ private:
+  [[noreturn]] void fail(const toml::source_region& where, const std::string& message) const {
+    throw InputError(file_, static_cast<int>(where.begin.line),
+                     static_cast<int>(where.begin.column), message);
+  }
+  [[noreturn]] void fail(const toml::node& node, const std::string& message) const {
+    fail(node.source(), message);
+  }
+
+  SourceLocation locate(const toml::node& node) const {
+    return {file_, static_cast<int>(node.source().begin.line),
+            static_cast<int>(node.source().begin.column)};
+  }
+
+  // A misspelt key would otherwise be silently ignored and its default used: refuse it. The
+  // first unknown key in the file is reported (the table itself is ordered by name).
+  void checkKeys(const toml::table& table, const std::string& path, const std::string& where,
+                 const std::vector<std::string>& valid) const {
+    const toml::key* first = nullptr;
+    for (auto&& [key, value] : table) {
+      (void)value;
+      bool known = false;
+      for (const auto& name : valid) known = known || key.str() == name;
+      if (known) continue;
+      const auto& at = key.source().begin;
+      if (first == nullptr || at.line < first->source().begin.line ||
+          (at.line == first->source().begin.line && at.column < first->source().begin.column)) {
+        first = &key;
+      }
+    }
+    if (first != nullptr) {
+      fail(first->source(), "unknown key " + child(path, std::string(first->str())) + " " +
+                                where + "; valid keys: " + joinNames(valid));
+    }
+  }
+
+  const toml::node& required(const toml::table& table, const std::string& path,
+                             const std::string& key, const std::string& where,
+                             const std::string& hint = "") const {
+    const toml::node* node = table.get(key);
+    if (node == nullptr) {
+      fail(table, "missing required key " + child(path, key) + " " + where + hint);
+    }
+    return *node;
+  }
+
+  std::string asString(const toml::node& node, const std::string& path) const {
+    if (!node.is_string()) fail(node, path + " must be a string, got " + typeName(node));
+    return node.as_string()->get();
+  }
+
+  // Integers are numbers too: "duration = 6" means 6 seconds.
+  double asNumber(const toml::node& node, const std::string& path) const {
+    if (node.is_integer()) return static_cast<double>(node.as_integer()->get());
+    if (!node.is_floating_point()) {
+      fail(node, path + " must be a number, got " + typeName(node));
+    }
+    const double value = node.as_floating_point()->get();
+    if (!std::isfinite(value)) {
+      fail(node, path + " must be a finite number, got " + formatNumber(value));
+    }
+    return value;
+  }
+
+  // A float without a fraction (500.0) is accepted as the integer it names; 2.5 is refused.
+  std::int64_t asInteger(const toml::node& node, const std::string& path) const {
+    if (node.is_integer()) return node.as_integer()->get();
+    if (!node.is_floating_point()) {
+      fail(node, path + " must be an integer, got " + typeName(node));
+    }
+    const double value = node.as_floating_point()->get();
+    // 2^63 is exact in a double; everything in [-2^63, 2^63) converts without overflow.
+    constexpr double kLimit = 9223372036854775808.0;
+    if (!std::isfinite(value) || std::floor(value) != value || value < -kLimit ||
+        value >= kLimit) {
+      fail(node, path + " must be an integer, got " + formatNumber(value));
+    }
+    return static_cast<std::int64_t>(value);
+  }
+
+  const toml::table& asTable(const toml::node& node, const std::string& path) const {
+    if (!node.is_table()) fail(node, path + " must be a table, got " + typeName(node));
+    return *node.as_table();
+  }
+
+  const toml::array& asArray(const toml::node& node, const std::string& path) const {
+    if (!node.is_array()) fail(node, path + " must be an array, got " + typeName(node));
+    return *node.as_array();
+  }
+
+  // [[header]] sections, or an array of inline tables, which TOML treats alike.
+  std::vector<const toml::table*> asTables(const toml::node& node, const std::string& path,
+                                           const std::string& header) const {
+    if (!node.is_array()) {
+      fail(node, path + " must be an array of tables (written " + header + "), got " +
+                     typeName(node));
+    }
+    std::vector<const toml::table*> tables;
+    const toml::array& array = *node.as_array();
+    for (std::size_t i = 0; i < array.size(); ++i) {
+      const toml::node& element = *array.get(i);
+      if (!element.is_table()) {
+        fail(element, item(path, i) + " must be a table, got " + typeName(element));
+      }
+      tables.push_back(element.as_table());
+    }
+    return tables;
+  }
+
+  void readStudy(const toml::table& root, StudySpec& spec) const {
+    const std::vector<std::string> keys = {"name", "description", "seeds", "target_fitness"};
+    const toml::node* node = root.get("study");
+    if (node == nullptr) {
+      fail(root, "missing required table [study] (keys: " + joinNames(keys) + ")");
+    }
+    const toml::table& table = asTable(*node, "study");
+    const std::string where = "in [study]";
+    checkKeys(table, "study", where, keys);
+
+    const toml::node& name = required(table, "study", "name", where);
+    spec.name = asString(name, "study.name");
+    if (spec.name.empty()) fail(name, "study.name must not be empty");
+
+    if (const toml::node* description = table.get("description")) {
+      spec.description = asString(*description, "study.description");
+    }
+
+    const toml::node& seeds_node = required(table, "study", "seeds", where);
+    const toml::array& seeds = asArray(seeds_node, "study.seeds");
+    if (seeds.empty()) fail(seeds_node, "study.seeds must hold at least one seed");
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      const toml::node& element = *seeds.get(i);
+      const std::string path = item("study.seeds", i);
+      const std::int64_t seed = asInteger(element, path);
+      if (seed < 0) fail(element, path + " must be >= 0, got " + std::to_string(seed));
+      // Two runs with one seed are the same run: a repeated seed is a typo.
+      for (std::size_t j = 0; j < spec.seeds.size(); ++j) {
+        if (spec.seeds[j] == static_cast<std::uint64_t>(seed)) {
+          fail(element, path + ": seed " + std::to_string(seed) + " is already given as " +
+                            item("study.seeds", j) + "; seeds must be distinct");
+        }
+      }
+      spec.seeds.push_back(static_cast<std::uint64_t>(seed));
+    }
+
+    if (const toml::node* target = table.get("target_fitness")) {
+      spec.target_fitness = asNumber(*target, "study.target_fitness");
+    }
+  }
+
+  void readBudget(const toml::table& root, StudySpec& spec) const {
+    const std::vector<std::string> keys = {"quick", "full"};
+    const toml::node* node = root.get("budget");
+    if (node == nullptr) {
+      fail(root, "missing required table [budget] (keys: " + joinNames(keys) + ")");
+    }
+    const toml::table& table = asTable(*node, "budget");
+    const std::string where = "in [budget]";
+    checkKeys(table, "budget", where, keys);
+    for (const auto& key : keys) {
+      const std::string path = child("budget", key);
+      const toml::node& value = required(table, "budget", key, where, " (evaluations per run)");
+      const std::int64_t evaluations = asInteger(value, path);
+      if (evaluations < 1) {
+        fail(value, path + " must be >= 1, got " + std::to_string(evaluations));
+      }
+      spec.budgets[key] = static_cast<long>(evaluations);
+    }
+  }
+
+  void readPhases(const toml::table& root, StudySpec& spec) const {
+    const toml::node* node = root.get("phase");
+    if (node == nullptr) {
+      fail(root, "missing required key phase: a study needs at least one [[phase]] table");
+    }
+    const auto tables = asTables(*node, "phase", "[[phase]]");
+    if (tables.empty()) fail(*node, "phase must hold at least one [[phase]] table");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      spec.phases.push_back(readPhase(*tables[i], item("phase", i), spec.phases));
+    }
+  }
+
+  PhaseSpec readPhase(const toml::table& table, const std::string& path,
+                      const std::vector<PhaseSpec>& earlier) const {
+    const std::string where = "in [[phase]]";
+    checkKeys(table, path, where, {"name", "model", "cost", "duration", "simulation", "gene"});
+    PhaseSpec phase;
+    phase.where = locate(table);
+
+    const std::string name_path = child(path, "name");
+    const toml::node& name = required(table, path, "name", where);
+    phase.name = asString(name, name_path);
+    if (phase.name.empty()) fail(name, name_path + " must not be empty");
+    for (char c : phase.name) {
+      if (!isNameChar(c)) {
+        fail(name, name_path + " '" + phase.name +
+                       "' may use only letters, digits, '_' and '-' (it names a folder)");
+      }
+    }
+    for (const auto& other : earlier) {
+      if (other.name == phase.name) {
+        fail(name, name_path + ": phase '" + phase.name + "' is already defined at line " +
+                       std::to_string(other.where.line) + "; phase names must be unique");
+      }
+    }
+
+    const std::vector<std::string> models = namesOf(catalog_.models);
+    const std::string model_path = child(path, "model");
+    const toml::node& model_node =
+        required(table, path, "model", where, "; valid models: " + joinNames(models));
+    phase.model = asString(model_node, model_path);
+    const ModelInfo* model = nullptr;
+    for (const auto& info : catalog_.models) {
+      if (info.name == phase.model) model = &info;
+    }
+    if (model == nullptr) {
+      fail(model_node, model_path + ": unknown model '" + phase.model +
+                           "'; valid models: " + joinNames(models));
+    }
+
+    const std::string cost_path = child(path, "cost");
+    const std::string costs = "; valid costs for model '" + model->name +
+                              "': " + joinNames(model->costs);
+    const toml::node& cost_node = required(table, path, "cost", where, costs);
+    phase.cost = asString(cost_node, cost_path);
+    bool known_cost = false;
+    for (const auto& cost : model->costs) known_cost = known_cost || cost == phase.cost;
+    if (!known_cost) fail(cost_node, cost_path + ": unknown cost '" + phase.cost + "'" + costs);
+
+    const std::string duration_path = child(path, "duration");
+    const toml::node& duration = required(table, path, "duration", where, " (seconds)");
+    phase.duration = asNumber(duration, duration_path);
+    if (!(phase.duration > 0.0)) {
+      fail(duration, duration_path + " must be > 0 (seconds), got " +
+                         formatNumber(phase.duration));
+    }
+
+    if (const toml::node* simulation = table.get("simulation")) {
+      phase.simulation = readSimulation(*simulation, child(path, "simulation"));
+    }
+
+    const std::string genes_path = child(path, "gene");
+    if (const toml::node* genes = table.get("gene")) {
+      const auto tables = asTables(*genes, genes_path, "[[phase.gene]]");
+      for (std::size_t i = 0; i < tables.size(); ++i) {
+        const std::string gene_path = item(genes_path, i);
+        Gene gene = readGene(*tables[i], gene_path, *model);
+        for (const auto& other : phase.genes) {
+          if (other.name == gene.name) {
+            fail(*tables[i]->get("name"),
+                 child(gene_path, "name") + ": gene '" + gene.name +
+                     "' is declared twice in phase '" + phase.name + "'");
+          }
+        }
+        phase.genes.push_back(std::move(gene));
+      }
+    }
+    // Every model parameter must come from the study: a silent default would be an
+    // unrecorded choice in the results.
+    std::vector<std::string> missing;
+    for (const auto& gene : model->genes) {
+      bool declared = false;
+      for (const auto& have : phase.genes) declared = declared || have.name == gene;
+      if (!declared) missing.push_back(gene);
+    }
+    if (!missing.empty()) {
+      fail(table, genes_path + ": phase '" + phase.name + "' lacks genes for model '" +
+                      model->name + "': " + joinNames(missing));
+    }
+    return phase;
+  }
+
+  SimulationSettings readSimulation(const toml::node& node, const std::string& path) const {
+    const toml::table& table = asTable(node, path);
+    checkKeys(table, path, "in [phase.simulation]", {"integrator", "accuracy", "output_rate"});
+    SimulationSettings settings;
+
+    if (const toml::node* integrator = table.get("integrator")) {
+      const std::string key = child(path, "integrator");
+      settings.integrator = asString(*integrator, key);
+      bool known = false;
+      for (const auto& name : catalog_.integrators) known = known || name == settings.integrator;
+      if (!known) {
+        fail(*integrator, key + ": unknown integrator '" + settings.integrator +
+                              "'; valid integrators: " + joinNames(catalog_.integrators));
+      }
+    }
+    if (const toml::node* accuracy = table.get("accuracy")) {
+      const std::string key = child(path, "accuracy");
+      settings.accuracy = asNumber(*accuracy, key);
+      if (!(settings.accuracy > 0.0 && settings.accuracy < 1.0)) {
+        fail(*accuracy, key + " must be > 0 and < 1, got " + formatNumber(settings.accuracy));
+      }
+    }
+    if (const toml::node* rate = table.get("output_rate")) {
+      const std::string key = child(path, "output_rate");
+      settings.output_rate_hz = asNumber(*rate, key);
+      if (!(settings.output_rate_hz > 0.0)) {
+        fail(*rate, key + " must be > 0 (Hz), got " + formatNumber(settings.output_rate_hz));
+      }
+    }
+    return settings;
+  }
+
+  Gene readGene(const toml::table& table, const std::string& path,
+                const ModelInfo& model) const {
+    const std::string where = "in [[phase.gene]]";
+    checkKeys(table, path, where, {"name", "min", "max", "unit", "resolution"});
+    Gene gene;
+
+    const std::string name_path = child(path, "name");
+    const std::string genes = "; valid genes for model '" + model.name +
+                              "': " + joinNames(model.genes);
+    const toml::node& name = required(table, path, "name", where, genes);
+    gene.name = asString(name, name_path);
+    bool known = false;
+    for (const auto& have : model.genes) known = known || have == gene.name;
+    if (!known) fail(name, name_path + ": unknown gene '" + gene.name + "'" + genes);
+
+    gene.min = asNumber(required(table, path, "min", where), child(path, "min"));
+    const toml::node& max = required(table, path, "max", where);
+    gene.max = asNumber(max, child(path, "max"));
+    if (!(gene.min < gene.max)) {
+      fail(max, child(path, "max") + ": gene '" + gene.name + "': min (" +
+                    formatNumber(gene.min) + ") must be below max (" + formatNumber(gene.max) +
+                    ")");
+    }
+
+    if (const toml::node* unit = table.get("unit")) {
+      gene.unit = asString(*unit, child(path, "unit"));
+    }
+
+    if (const toml::node* resolution = table.get("resolution")) {
+      const std::string key = child(path, "resolution");
+      gene.resolution = asNumber(*resolution, key);
+      const double span = gene.max - gene.min;
+      if (!(gene.resolution >= 0.0 && gene.resolution <= span)) {
+        fail(*resolution, key + " must be >= 0 and <= max - min (" + formatNumber(span) +
+                              "), got " + formatNumber(gene.resolution));
+      }
+    }
+    return gene;
+  }
+
+  void readOptimizers(const toml::table& root, StudySpec& spec) const {
+    const std::string valid = "; valid optimizers: " + joinNames(namesOf(catalog_.optimizers));
+    const toml::node* node = root.get("optimizer");
+    if (node == nullptr) {
+      fail(root, "missing required key optimizer: a study needs at least one [[optimizer]] "
+                 "table" + valid);
+    }
+    const auto tables = asTables(*node, "optimizer", "[[optimizer]]");
+    if (tables.empty()) fail(*node, "optimizer must hold at least one [[optimizer]] table");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      spec.optimizers.push_back(readOptimizer(*tables[i], item("optimizer", i), spec.optimizers));
+    }
+  }
+
+  OptimizerSpec readOptimizer(const toml::table& table, const std::string& path,
+                              const std::vector<OptimizerSpec>& earlier) const {
+    const std::string where = "in [[optimizer]]";
+    const std::string valid = "; valid optimizers: " + joinNames(namesOf(catalog_.optimizers));
+    OptimizerSpec optimizer;
+    optimizer.where = locate(table);
+
+    // The name comes first: it decides which other keys the table may have.
+    const std::string name_path = child(path, "name");
+    const toml::node& name = required(table, path, "name", where, valid);
+    optimizer.name = asString(name, name_path);
+    const OptimizerInfo* info = nullptr;
+    for (const auto& candidate : catalog_.optimizers) {
+      if (candidate.name == optimizer.name) info = &candidate;
+    }
+    if (info == nullptr) {
+      fail(name, name_path + ": unknown optimizer '" + optimizer.name + "'" + valid);
+    }
+    for (const auto& other : earlier) {
+      if (other.name == optimizer.name) {
+        fail(name, name_path + ": optimizer '" + optimizer.name + "' is already defined at line " +
+                       std::to_string(other.where.line) + "; optimizer names must be unique");
+      }
+    }
+
+    std::vector<std::string> keys = {"name"};
+    for (const auto& setting : info->settings) keys.push_back(setting.name);
+    checkKeys(table, path, "in [[optimizer]] '" + info->name + "'", keys);
+
+    for (const auto& setting : info->settings) {
+      const toml::node* value = table.get(setting.name);
+      if (value == nullptr) {
+        optimizer.settings[setting.name] = setting.default_value;
+        continue;
+      }
+      const std::string key = child(path, setting.name);
+      const double number = setting.integer ? static_cast<double>(asInteger(*value, key))
+                                            : asNumber(*value, key);
+      if (!(number >= setting.min && number <= setting.max)) {
+        fail(*value, key + " must be between " + formatNumber(setting.min) + " and " +
+                         formatNumber(setting.max) + ", got " + formatNumber(number));
+      }
+      optimizer.settings[setting.name] = number;
+    }
+    return optimizer;
+  }
+
+  std::string file_;
+  const Catalog& catalog_;
+};
+
+}  // namespace
+
+StudySpec parseStudyText(const std::string& text, const std::string& file_name,
+                         const Catalog& catalog) {
+  toml::table root;
+  try {
+    root = toml::parse(std::string_view(text), std::string_view(file_name));
+  } catch (const toml::parse_error& error) {
+    const auto& begin = error.source().begin;
+    throw InputError(file_name, static_cast<int>(begin.line), static_cast<int>(begin.column),
+                     std::string(error.description()));
+  }
+  StudySpec spec = StudyReader(file_name, catalog).read(root);
+  spec.source = text;
+  return spec;
+}
+
+StudySpec parseStudyFile(const std::string& path, const Catalog& catalog) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    throw InputError(path, 0, 0, std::string("cannot read study file: ") + std::strerror(errno));
+  }
+  std::string text;
+  char buffer[65536];
+  std::size_t count = 0;
+  while ((count = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, count);
+  // A directory opens fine on Linux and only fails on read (EISDIR).
+  const bool failed = std::ferror(file) != 0;
+  const int read_errno = errno;
+  std::fclose(file);
+  if (failed) {
+    throw InputError(path, 0, 0,
+                     std::string("cannot read study file: ") + std::strerror(read_errno));
+  }
+  StudySpec spec = parseStudyText(text, path, catalog);
+  spec.path = path;
+  return spec;
+}
+
+}  // namespace gaitforge::study

@@ -1,0 +1,55 @@
+#pragma once
+// A study, as read from a study file (TOML): what to optimize, with which optimizers, seeds and
+// budgets. Everything here has been validated by the parser (parser.h): code behind it trusts
+// its inputs. doc/study-files.md documents every key.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gaitforge/opt/problem.h"
+
+namespace gaitforge::study {
+
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+struct SimulationSettings {
+  std::string integrator = "RungeKuttaMerson";  // one of Catalog::integrators
+  double accuracy = 1e-4;                       // integrator accuracy (relative)
+  double output_rate_hz = 100.0;                // rate of timeseries.csv rows
+};
+
+struct PhaseSpec {
+  std::string name;         // results go under DIR/<name>/
+  std::string model;        // one of Catalog::models
+  std::string cost;         // one of the model's costs
+  double duration = 0.0;    // simulated seconds
+  SimulationSettings simulation;
+  std::vector<Gene> genes;  // in the order of the file; names are the model's parameters
+  SourceLocation where;
+};
+
+struct OptimizerSpec {
+  std::string name;                         // one of Catalog::optimizers, e.g. "ga"
+  std::map<std::string, double> settings;   // every setting of that optimizer, defaults filled
+  SourceLocation where;
+};
+
+struct StudySpec {
+  std::string path;         // the file it was read from ("" for a string)
+  std::string source;       // the file's text, copied into every results folder
+  std::string name;
+  std::string description;
+  std::vector<std::uint64_t> seeds;
+  std::map<std::string, long> budgets;      // "quick" and "full" -> evaluations
+  std::optional<double> target_fitness;     // a run "succeeds" when it reaches this
+  std::vector<PhaseSpec> phases;
+  std::vector<OptimizerSpec> optimizers;
+};
+
+}  // namespace gaitforge::study

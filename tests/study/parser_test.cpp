@@ -1,0 +1,600 @@
+#include "gaitforge/study/parser.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "gaitforge/core/error.h"
+
+namespace gaitforge::study {
+namespace {
+
+// The catalog the thesis's two-link chapter needs; built here so the parser is tested without
+// the registry (and Simbody).
+Catalog testCatalog() {
+  Catalog catalog;
+  catalog.models.push_back({"two_link",
+                            {"top_amplitude", "top_frequency", "top_phase", "bottom_amplitude",
+                             "bottom_frequency", "bottom_phase"},
+                            {"min_spring_length"}});
+  OptimizerInfo ga;
+  ga.name = "ga";
+  ga.settings = {
+      {"population", true, 2, 100000, 100, "individuals per generation"},
+      {"generations", true, 0, 1e6, 50, "generations including the initial one"},
+      {"elites", true, 0, 1000, 5, "kept unchanged"},
+      {"crossover_rate", false, 0, 1, 0.85, "probability that a pair is crossed"},
+      {"swap_probability", false, 0, 1, 0.5, "per gene in a crossing pair"},
+      {"mutation_rate", false, 0, 1, 0.05, "per gene"},
+      {"mutation_step", false, 1e-9, 2, 0.25, "divided by generation + 1"},
+  };
+  catalog.optimizers.push_back(ga);
+  catalog.integrators = {"RungeKuttaMerson", "RungeKuttaFeldberg", "RungeKutta3",
+                         "SemiExplicitEuler2", "Verlet",           "CPodes"};
+  return catalog;
+}
+
+// Genes written in an order that differs from the model's, so that keeping the file's order is
+// observable. Each gene has its own range, so a test can edit one gene by replacing its lines.
+const char* const kGenes = R"([[phase.gene]]
+name = "top_amplitude"
+min = -2.0
+max = 2.0
+unit = "rad/s"
+resolution = 0.5
+
+[[phase.gene]]
+name = "top_frequency"
+min = 0.5
+max = 3
+unit = "Hz"
+
+[[phase.gene]]
+name = "bottom_amplitude"
+min = -1.5
+max = 1.5
+
+[[phase.gene]]
+name = "bottom_frequency"
+min = 0.25
+max = 4
+
+[[phase.gene]]
+name = "top_phase"
+min = -3.25
+max = 3.25
+
+[[phase.gene]]
+name = "bottom_phase"
+min = -1
+max = 1
+)";
+
+std::string validStudy() {
+  return std::string(R"([study]
+name = "ch2_two_link"
+description = "Two-link hopper of chapter 2"
+seeds = [1, 2, 3]
+target_fitness = 0.99
+
+[budget]
+quick = 500
+full = 5000
+
+[[phase]]
+name = "spring"
+model = "two_link"
+cost = "min_spring_length"
+duration = 6.0
+
+[phase.simulation]
+integrator = "RungeKuttaFeldberg"
+accuracy = 1e-5
+output_rate = 50
+
+)") + kGenes + R"(
+[[optimizer]]
+name = "ga"
+population = 20
+generations = 10
+crossover_rate = 0.9
+)";
+}
+
+// The text with the one occurrence of from replaced by to.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test text lacks: " << from;
+  EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "test text repeats: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// 1-based line and column of the first occurrence of needle, as the parser should report.
+int lineOf(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << "text lacks: " << needle;
+  int line = 1;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) line += text[i] == '\n' ? 1 : 0;
+  return line;
+}
+
+int columnOf(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  const auto line_start = text.rfind('\n', at);
+  return static_cast<int>(line_start == std::string::npos ? at + 1 : at - line_start);
+}
+
+InputError parseError(const std::string& text) {
+  try {
+    parseStudyText(text, "test.toml", testCatalog());
+  } catch (const InputError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "no InputError for:\n" << text;
+  return InputError("no error");
+}
+
+// Checks the reported position and that the message holds every expected fragment.
+void expectError(const InputError& error, int line, int column,
+                 std::initializer_list<const char*> fragments) {
+  EXPECT_EQ(error.file(), "test.toml");
+  EXPECT_EQ(error.line(), line) << error.what();
+  if (column > 0) EXPECT_EQ(error.column(), column) << error.what();
+  for (const char* fragment : fragments) {
+    EXPECT_NE(error.message().find(fragment), std::string::npos)
+        << "message lacks '" << fragment << "': " << error.message();
+  }
+}
+
+TEST(StudyParser, ParsesEveryFieldOfAValidStudy) {
+  const std::string text = validStudy();
+  const StudySpec spec = parseStudyText(text, "ch2.toml", testCatalog());
+
+  EXPECT_EQ(spec.path, "");
+  EXPECT_EQ(spec.source, text);
+  EXPECT_EQ(spec.name, "ch2_two_link");
+  EXPECT_EQ(spec.description, "Two-link hopper of chapter 2");
+  EXPECT_EQ(spec.seeds, (std::vector<std::uint64_t>{1, 2, 3}));
+  ASSERT_TRUE(spec.target_fitness.has_value());
+  EXPECT_DOUBLE_EQ(*spec.target_fitness, 0.99);
+  EXPECT_EQ(spec.budgets, (std::map<std::string, long>{{"quick", 500}, {"full", 5000}}));
+
+  ASSERT_EQ(spec.phases.size(), 1u);
+  const PhaseSpec& phase = spec.phases[0];
+  EXPECT_EQ(phase.name, "spring");
+  EXPECT_EQ(phase.model, "two_link");
+  EXPECT_EQ(phase.cost, "min_spring_length");
+  EXPECT_DOUBLE_EQ(phase.duration, 6.0);
+  EXPECT_EQ(phase.simulation.integrator, "RungeKuttaFeldberg");
+  EXPECT_DOUBLE_EQ(phase.simulation.accuracy, 1e-5);
+  EXPECT_DOUBLE_EQ(phase.simulation.output_rate_hz, 50.0);
+  EXPECT_EQ(phase.where.file, "ch2.toml");
+  EXPECT_EQ(phase.where.line, lineOf(text, "[[phase]]"));
+  EXPECT_EQ(phase.where.column, 1);
+
+  const std::vector<std::string> order = {"top_amplitude",    "top_frequency", "bottom_amplitude",
+                                          "bottom_frequency", "top_phase",     "bottom_phase"};
+  ASSERT_EQ(phase.genes.size(), order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(phase.genes[i].name, order[i]);
+  EXPECT_DOUBLE_EQ(phase.genes[0].min, -2.0);
+  EXPECT_DOUBLE_EQ(phase.genes[0].max, 2.0);
+  EXPECT_EQ(phase.genes[0].unit, "rad/s");
+  EXPECT_DOUBLE_EQ(phase.genes[0].resolution, 0.5);
+  EXPECT_DOUBLE_EQ(phase.genes[1].min, 0.5);
+  EXPECT_DOUBLE_EQ(phase.genes[1].max, 3.0);  // written as the integer 3
+  EXPECT_EQ(phase.genes[1].unit, "Hz");
+  EXPECT_DOUBLE_EQ(phase.genes[1].resolution, 0.0);  // default: continuous
+  EXPECT_EQ(phase.genes[2].unit, "");
+  EXPECT_DOUBLE_EQ(phase.genes[4].min, -3.25);
+  EXPECT_DOUBLE_EQ(phase.genes[5].max, 1.0);
+
+  ASSERT_EQ(spec.optimizers.size(), 1u);
+  const OptimizerSpec& ga = spec.optimizers[0];
+  EXPECT_EQ(ga.name, "ga");
+  EXPECT_EQ(ga.where.line, lineOf(text, "[[optimizer]]"));
+  const std::map<std::string, double> settings = {
+      {"population", 20},          {"generations", 10},    {"elites", 5},
+      {"crossover_rate", 0.9},     {"swap_probability", 0.5}, {"mutation_rate", 0.05},
+      {"mutation_step", 0.25}};
+  EXPECT_EQ(ga.settings, settings);
+}
+
+TEST(StudyParser, FillsDefaultsOfOptionalKeys) {
+  const std::string text = std::string(R"([study]
+name = "minimal"
+seeds = [0]
+
+[budget]
+quick = 1
+full = 2
+
+[[phase]]
+name = "hop"
+model = "two_link"
+cost = "min_spring_length"
+duration = 1
+
+)") + kGenes + R"(
+[[optimizer]]
+name = "ga"
+)";
+  const StudySpec spec = parseStudyText(text, "minimal.toml", testCatalog());
+  EXPECT_EQ(spec.description, "");
+  EXPECT_FALSE(spec.target_fitness.has_value());
+  EXPECT_EQ(spec.seeds, (std::vector<std::uint64_t>{0}));
+  ASSERT_EQ(spec.phases.size(), 1u);
+  const SimulationSettings defaults;
+  EXPECT_EQ(spec.phases[0].simulation.integrator, defaults.integrator);
+  EXPECT_EQ(spec.phases[0].simulation.integrator, "RungeKuttaMerson");
+  EXPECT_DOUBLE_EQ(spec.phases[0].simulation.accuracy, 1e-4);
+  EXPECT_DOUBLE_EQ(spec.phases[0].simulation.output_rate_hz, 100.0);
+  EXPECT_DOUBLE_EQ(spec.phases[0].duration, 1.0);
+  ASSERT_EQ(spec.optimizers.size(), 1u);
+  const Catalog catalog = testCatalog();
+  for (const auto& setting : catalog.optimizers[0].settings) {
+    ASSERT_EQ(spec.optimizers[0].settings.count(setting.name), 1u) << setting.name;
+    EXPECT_DOUBLE_EQ(spec.optimizers[0].settings.at(setting.name), setting.default_value);
+  }
+}
+
+TEST(StudyParser, KeepsPhasesAndOptimizersInOrder) {
+  std::string text = validStudy();
+  text = replaced(text, "\n[[optimizer]]\n",
+                  "\n[[phase]]\nname = \"hop-2\"\nmodel = \"two_link\"\n"
+                  "cost = \"min_spring_length\"\nduration = 2\n\n" +
+                      std::string(kGenes) + "\n[[optimizer]]\n");
+  const StudySpec spec = parseStudyText(text, "two.toml", testCatalog());
+  ASSERT_EQ(spec.phases.size(), 2u);
+  EXPECT_EQ(spec.phases[0].name, "spring");
+  EXPECT_EQ(spec.phases[1].name, "hop-2");
+  // [phase.simulation] belongs to the phase above it only.
+  EXPECT_EQ(spec.phases[0].simulation.integrator, "RungeKuttaFeldberg");
+  EXPECT_EQ(spec.phases[1].simulation.integrator, "RungeKuttaMerson");
+  EXPECT_EQ(spec.phases[1].genes.size(), 6u);
+}
+
+TEST(StudyParser, AcceptsIntegralFloatsWhereIntegersAreExpected) {
+  std::string text = replaced(validStudy(), "population = 20", "population = 30.0");
+  text = replaced(text, "quick = 500", "quick = 500.0");
+  const StudySpec spec = parseStudyText(text, "test.toml", testCatalog());
+  EXPECT_DOUBLE_EQ(spec.optimizers[0].settings.at("population"), 30.0);
+  EXPECT_EQ(spec.budgets.at("quick"), 500);
+}
+
+TEST(StudyParser, AcceptsInlineTables) {
+  // TOML lets a table be written inline; the parser must not care how it was spelt.
+  // (Before [study]: a key after a [table] header would belong to that table.)
+  const std::string text = "budget = { quick = 7, full = 8 }\n" +
+                           replaced(validStudy(), "[budget]\nquick = 500\nfull = 5000\n", "");
+  const StudySpec spec = parseStudyText(text, "test.toml", testCatalog());
+  EXPECT_EQ(spec.budgets.at("quick"), 7);
+  EXPECT_EQ(spec.budgets.at("full"), 8);
+}
+
+TEST(StudyParser, RefusesAMissingFile) {
+  const std::string path = "/nonexistent-dir/no-such-study.toml";
+  try {
+    parseStudyFile(path, testCatalog());
+    FAIL() << "no error for a missing file";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), path);
+    EXPECT_EQ(error.line(), 0);
+    EXPECT_NE(error.message().find("cannot read study file"), std::string::npos)
+        << error.message();
+    EXPECT_NE(std::string(error.what()).find(path), std::string::npos);
+  }
+}
+
+TEST(StudyParser, RefusesADirectoryAsStudyFile) {
+  const std::string path = std::filesystem::temp_directory_path().string();
+  try {
+    parseStudyFile(path, testCatalog());
+    FAIL() << "no error for a directory";
+  } catch (const InputError& error) {
+    EXPECT_NE(error.message().find("cannot read study file"), std::string::npos)
+        << error.message();
+  }
+}
+
+TEST(StudyParser, ReportsTomlSyntaxErrorsWithTheirPosition) {
+  const std::string text = replaced(validStudy(), "duration = 6.0", "duration = ");
+  const InputError error = parseError(text);
+  expectError(error, lineOf(text, "duration = "), 0, {});
+  EXPECT_FALSE(error.message().empty());
+
+  // A key given twice is a TOML error too, reported at the second one.
+  const std::string twice = replaced(validStudy(), "quick = 500", "quick = 500\nquick = 600");
+  expectError(parseError(twice), lineOf(twice, "quick = 600"), 0, {"quick"});
+}
+
+TEST(StudyParser, RefusesAnUnknownKeyInStudyListingTheValidOnes) {
+  const std::string text = replaced(validStudy(), "seeds = [1, 2, 3]", "seed = [1, 2, 3]");
+  expectError(parseError(text), lineOf(text, "seed = "), 1,
+              {"study.seed", "[study]", "seeds", "name", "description", "target_fitness"});
+}
+
+TEST(StudyParser, RefusesAnUnknownKeyInEveryTable) {
+  // Each case adds the line `added` after the line `after`.
+  struct Case {
+    std::string after, added, key, valid;
+  };
+  const std::vector<Case> cases = {
+      {"", "colour = 1", "colour", "study, budget, phase, optimizer"},
+      {"full = 5000", "slow = 9", "budget.slow", "quick, full"},
+      {"duration = 6.0", "duraton = 6.0", "phase[0].duraton",
+       "name, model, cost, duration, simulation, gene"},
+      {"output_rate = 50", "step = 0.1", "phase[0].simulation.step",
+       "integrator, accuracy, output_rate"},
+      {"resolution = 0.5", "units = \"m\"", "phase[0].gene[0].units",
+       "name, min, max, unit, resolution"},
+      {"generations = 10", "popsize = 10", "optimizer[0].popsize", "name, population"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.key);
+    const std::string text = c.after.empty()
+                                 ? c.added + "\n" + validStudy()
+                                 : replaced(validStudy(), c.after, c.after + "\n" + c.added);
+    expectError(parseError(text), lineOf(text, c.added), 1,
+                {("unknown key " + c.key).c_str(), c.valid.c_str(), "valid keys"});
+  }
+}
+
+TEST(StudyParser, RefusesWrongTypes) {
+  const std::string text = replaced(validStudy(), "duration = 6.0", "duration = \"6\"");
+  const InputError error = parseError(text);
+  expectError(error, lineOf(text, "duration = "), columnOf(text, "\"6\""), {});
+  EXPECT_EQ(error.message(), "phase[0].duration must be a number, got a string");
+
+  const std::string name = replaced(validStudy(), "name = \"ch2_two_link\"", "name = 2");
+  expectError(parseError(name), 2, 8, {"study.name must be a string, got an integer"});
+
+  const std::string seeds = replaced(validStudy(), "seeds = [1, 2, 3]", "seeds = 1");
+  expectError(parseError(seeds), lineOf(seeds, "seeds"), 0,
+              {"study.seeds must be an array, got an integer"});
+
+  const std::string sim =
+      replaced(validStudy(),
+               "[phase.simulation]\nintegrator = \"RungeKuttaFeldberg\"\naccuracy = 1e-5\n"
+               "output_rate = 50\n",
+               "simulation = true\n");
+  expectError(parseError(sim), lineOf(sim, "simulation = "), 0,
+              {"phase[0].simulation must be a table, got a boolean"});
+
+  const std::string unit = replaced(validStudy(), "unit = \"Hz\"", "unit = 1.5");
+  expectError(parseError(unit), lineOf(unit, "unit = 1.5"), 0,
+              {"phase[0].gene[1].unit must be a string, got a float"});
+
+  const std::string setting = replaced(validStudy(), "crossover_rate = 0.9",
+                                       "crossover_rate = \"high\"");
+  expectError(parseError(setting), lineOf(setting, "crossover_rate"), 0,
+              {"optimizer[0].crossover_rate must be a number, got a string"});
+
+  // [phase] instead of [[phase]]: a table, where an array of tables is needed.
+  const std::string single = replaced(validStudy(), "[[phase]]", "[phase]");
+  const InputError phase_table = parseError(single);
+  expectError(phase_table, lineOf(single, "[phase]"), 0,
+              {"phase must be an array of tables", "[[phase]]", "got a table"});
+}
+
+TEST(StudyParser, RefusesFractionsWhereIntegersAreExpected) {
+  const std::string population = replaced(validStudy(), "population = 20", "population = 2.5");
+  expectError(parseError(population), lineOf(population, "population"),
+              columnOf(population, "2.5"), {"optimizer[0].population must be an integer, got 2.5"});
+
+  const std::string seeds = replaced(validStudy(), "seeds = [1, 2, 3]", "seeds = [1, 2.5, 3]");
+  expectError(parseError(seeds), lineOf(seeds, "seeds"), columnOf(seeds, "2.5"),
+              {"study.seeds[1] must be an integer, got 2.5"});
+
+  const std::string budget = replaced(validStudy(), "full = 5000", "full = 5000.5");
+  expectError(parseError(budget), lineOf(budget, "full"), 0,
+              {"budget.full must be an integer, got 5000.5"});
+}
+
+TEST(StudyParser, RefusesMissingRequiredKeysAtTheTableThatLacksThem) {
+  const std::string duration = replaced(validStudy(), "duration = 6.0\n", "");
+  expectError(parseError(duration), lineOf(duration, "[[phase]]"), 1,
+              {"missing required key phase[0].duration"});
+
+  const std::string seeds = replaced(validStudy(), "seeds = [1, 2, 3]\n", "");
+  expectError(parseError(seeds), 1, 1, {"missing required key study.seeds", "[study]"});
+
+  const std::string max = replaced(validStudy(), "min = 0.25\nmax = 4\n", "min = 0.25\n");
+  expectError(parseError(max), lineOf(max, "[[phase.gene]]\nname = \"bottom_frequency\""), 1,
+              {"missing required key phase[0].gene[3].max"});
+
+  const std::string model = replaced(validStudy(), "model = \"two_link\"\n", "");
+  expectError(parseError(model), lineOf(model, "[[phase]]"), 1,
+              {"missing required key phase[0].model", "two_link"});
+
+  const std::string ga = replaced(validStudy(), "name = \"ga\"\n", "");
+  expectError(parseError(ga), lineOf(ga, "[[optimizer]]"), 1,
+              {"missing required key optimizer[0].name", "ga"});
+
+  const std::string budget =
+      replaced(validStudy(), "[budget]\nquick = 500\nfull = 5000\n", "");
+  expectError(parseError(budget), 1, 1, {"[budget]", "quick", "full"});
+
+  const std::string no_optimizer =
+      replaced(validStudy(), "[[optimizer]]\nname = \"ga\"\npopulation = 20\ngenerations = 10\n"
+                             "crossover_rate = 0.9\n", "");
+  expectError(parseError(no_optimizer), 1, 1, {"optimizer", "at least one", "ga"});
+
+  expectError(parseError("[study]\nname = \"x\"\nseeds = [1]\n[budget]\nquick = 1\nfull = 1\n"),
+              1, 1, {"phase", "at least one"});
+}
+
+TEST(StudyParser, RefusesValuesOutOfRange) {
+  // `at` is the text the error must point at; "" means the value written in `to`.
+  struct Case {
+    std::string from, to, fragment, at;
+  };
+  const std::vector<Case> cases = {
+      {"duration = 6.0", "duration = 0", "phase[0].duration must be > 0 (seconds), got 0"},
+      {"accuracy = 1e-5", "accuracy = 1", "phase[0].simulation.accuracy must be > 0 and < 1"},
+      {"accuracy = 1e-5", "accuracy = -0.1", "got -0.1"},
+      {"output_rate = 50", "output_rate = 0", "phase[0].simulation.output_rate must be > 0"},
+      {"seeds = [1, 2, 3]", "seeds = [1, -2, 3]", "study.seeds[1] must be >= 0, got -2", "-2"},
+      {"seeds = [1, 2, 3]", "seeds = []", "study.seeds must hold at least one seed"},
+      {"quick = 500", "quick = 0", "budget.quick must be >= 1, got 0"},
+      {"population = 20", "population = 1",
+       "optimizer[0].population must be between 2 and 100000, got 1"},
+      {"crossover_rate = 0.9", "crossover_rate = 1.5",
+       "optimizer[0].crossover_rate must be between 0 and 1, got 1.5"},
+      {"generations = 10", "mutation_step = 0", "optimizer[0].mutation_step must be between 1e-09"},
+      {"resolution = 0.5", "resolution = 5",
+       "phase[0].gene[0].resolution must be >= 0 and <= max - min (4), got 5"},
+      {"resolution = 0.5", "resolution = -0.5", "phase[0].gene[0].resolution must be >= 0"},
+      {"target_fitness = 0.99", "target_fitness = nan",
+       "study.target_fitness must be a finite number, got nan"},
+      {"name = \"ch2_two_link\"", "name = \"\"", "study.name must not be empty"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.to);
+    const std::string text = replaced(validStudy(), c.from, c.to);
+    const std::string at = c.at.empty() ? c.to.substr(c.to.find(" = ") + 3) : c.at;
+    const int column = columnOf(text, c.to) + static_cast<int>(c.to.find(at));
+    expectError(parseError(text), lineOf(text, c.to), column, {c.fragment.c_str()});
+  }
+}
+
+TEST(StudyParser, RefusesGeneMinNotBelowMax) {
+  const std::string text =
+      replaced(validStudy(), "min = -1.5\nmax = 1.5", "min = 2\nmax = 1");
+  const InputError error = parseError(text);
+  expectError(error, lineOf(text, "max = 1\n"), 7,
+              {"phase[0].gene[2].max", "gene 'bottom_amplitude': min (2) must be below max (1)"});
+
+  const std::string equal = replaced(validStudy(), "min = -1\nmax = 1", "min = 1\nmax = 1");
+  expectError(parseError(equal), lineOf(equal, "min = 1\nmax = 1") + 1, 7,
+              {"gene 'bottom_phase': min (1) must be below max (1)"});
+}
+
+TEST(StudyParser, RefusesDuplicateNames) {
+  // A second phase named like the first.
+  const std::string phases =
+      replaced(validStudy(), "\n[[optimizer]]\n",
+               "\n[[phase]]\nname = \"spring\"\nmodel = \"two_link\"\n"
+               "cost = \"min_spring_length\"\nduration = 2\n\n" +
+                   std::string(kGenes) + "\n[[optimizer]]\n");
+  const int second = lineOf(phases, "[[phase]]\nname = \"spring\"\nmodel = \"two_link\"\n"
+                                    "cost = \"min_spring_length\"\nduration = 2") + 1;
+  const InputError phase = parseError(phases);
+  expectError(phase, second, 8, {"phase[1].name", "'spring'", "already defined at line 11"});
+
+  const std::string optimizers = validStudy() + "\n[[optimizer]]\nname = \"ga\"\n";
+  const int last_line = static_cast<int>(std::count(optimizers.begin(), optimizers.end(), '\n'));
+  const std::string first_line =
+      "already defined at line " + std::to_string(lineOf(optimizers, "[[optimizer]]"));
+  expectError(parseError(optimizers), last_line, 8,
+              {"optimizer[1].name", "'ga'", first_line.c_str()});
+
+  const std::string genes = replaced(validStudy(), "name = \"bottom_phase\"",
+                                     "name = \"top_phase\"");
+  expectError(parseError(genes), lineOf(genes, "min = -1\n") - 1, 8,
+              {"phase[0].gene[5].name", "'top_phase'", "twice"});
+
+  const std::string seeds = replaced(validStudy(), "seeds = [1, 2, 3]", "seeds = [1, 2, 1]");
+  expectError(parseError(seeds), lineOf(seeds, "seeds"), 16,
+              {"study.seeds[2]", "seed 1", "study.seeds[0]", "distinct"});
+}
+
+TEST(StudyParser, RefusesPhaseNamesThatCannotNameAFolder) {
+  const std::string text = replaced(validStudy(), "name = \"spring\"", "name = \"my/phase\"");
+  expectError(parseError(text), lineOf(text, "my/phase"), 8,
+              {"phase[0].name", "letters, digits, '_' and '-'"});
+}
+
+TEST(StudyParser, RefusesAnUnknownModelListingTheModels) {
+  const std::string text = replaced(validStudy(), "model = \"two_link\"", "model = \"biped\"");
+  expectError(parseError(text), lineOf(text, "biped"), 9,
+              {"phase[0].model", "unknown model 'biped'", "valid models: two_link"});
+}
+
+TEST(StudyParser, RefusesAnUnknownCostListingTheModelsCosts) {
+  const std::string text = replaced(validStudy(), "cost = \"min_spring_length\"",
+                                    "cost = \"speed\"");
+  expectError(parseError(text), lineOf(text, "speed"), 8,
+              {"phase[0].cost", "unknown cost 'speed'", "two_link", "min_spring_length"});
+}
+
+TEST(StudyParser, RefusesAnUnknownGeneListingTheModelsGenes) {
+  const std::string text = replaced(validStudy(), "name = \"top_phase\"", "name = \"knee\"");
+  expectError(parseError(text), lineOf(text, "knee"), 8,
+              {"phase[0].gene[4].name", "unknown gene 'knee'", "top_amplitude", "top_frequency",
+               "top_phase", "bottom_amplitude", "bottom_frequency", "bottom_phase"});
+}
+
+TEST(StudyParser, RefusesAnUnknownIntegratorListingTheIntegrators) {
+  const std::string text = replaced(validStudy(), "integrator = \"RungeKuttaFeldberg\"",
+                                    "integrator = \"Euler\"");
+  expectError(parseError(text), lineOf(text, "Euler"), 14,
+              {"phase[0].simulation.integrator", "unknown integrator 'Euler'", "RungeKuttaMerson",
+               "RungeKuttaFeldberg", "RungeKutta3", "SemiExplicitEuler2", "Verlet", "CPodes"});
+}
+
+TEST(StudyParser, RefusesAnUnknownOptimizerListingTheOptimizers) {
+  const std::string text = replaced(validStudy(), "name = \"ga\"", "name = \"cmaes\"");
+  expectError(parseError(text), lineOf(text, "cmaes"), 8,
+              {"optimizer[0].name", "unknown optimizer 'cmaes'", "valid optimizers: ga"});
+}
+
+TEST(StudyParser, RefusesAnUnknownOptimizerSettingListingTheSettings) {
+  const std::string text = replaced(validStudy(), "generations = 10", "mutation = 0.1");
+  expectError(parseError(text), lineOf(text, "mutation = "), 1,
+              {"optimizer[0].mutation", "'ga'", "population", "generations", "elites",
+               "crossover_rate", "swap_probability", "mutation_rate", "mutation_step"});
+}
+
+TEST(StudyParser, RefusesAPhaseThatLacksModelGenes) {
+  const std::string text = replaced(validStudy(), "[[phase.gene]]\nname = \"bottom_phase\"\n"
+                                                  "min = -1\nmax = 1\n", "");
+  const InputError error = parseError(text);
+  expectError(error, lineOf(text, "[[phase]]"), 1,
+              {"phase[0].gene", "phase 'spring' lacks genes for model 'two_link': bottom_phase"});
+
+  const std::string none = replaced(validStudy(), kGenes, "");
+  expectError(parseError(none), lineOf(none, "[[phase]]"), 1,
+              {"lacks genes for model 'two_link': top_amplitude, top_frequency, top_phase, "
+               "bottom_amplitude, bottom_frequency, bottom_phase"});
+}
+
+TEST(StudyParser, ParseStudyFileReadsATemporaryFile) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "gaitforge_parser_test_study.toml";
+  const std::string text = validStudy();
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+  }
+  const StudySpec spec = parseStudyFile(path.string(), testCatalog());
+  EXPECT_EQ(spec.path, path.string());
+  EXPECT_EQ(spec.source, text);
+  EXPECT_EQ(spec.name, "ch2_two_link");
+  ASSERT_EQ(spec.phases.size(), 1u);
+  EXPECT_EQ(spec.phases[0].where.file, path.string());
+
+  // Errors in a file name the file.
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << replaced(text, "duration = 6.0", "duration = -1");
+  }
+  try {
+    parseStudyFile(path.string(), testCatalog());
+    ADD_FAILURE() << "no error for a negative duration";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), path.string());
+    EXPECT_EQ(error.line(), lineOf(text, "duration"));
+    EXPECT_EQ(std::string(error.what()).rfind(path.string() + ":", 0), 0u) << error.what();
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace gaitforge::study
