@@ -1,0 +1,107 @@
+#include "gaitforge/model/two_link.h"
+
+#include <cmath>
+
+#include "gaitforge/core/error.h"
+
+namespace gaitforge {
+
+using namespace SimTK;
+
+namespace {
+const double kDegree = Pi / 180.0;
+// The bump stops are much stiffer than the spring, so reaching one is unmistakable in the
+// spring length, and dissipative, so it does not bounce.
+constexpr double kStopStiffnessFactor = 100.0;
+constexpr double kStopDissipation = 1.0;  // s/m
+constexpr double kMaxExtensionFraction = 0.5;
+
+// A slender link along -Y of its body frame, from the inboard pin at the origin.
+Body::Rigid linkBody(double mass, double length, double width) {
+  const Vec3 com(0, -length / 2, 0);
+  const UnitInertia central = UnitInertia::brick(width / 2, length / 2, width / 2);
+  return Body::Rigid(MassProperties(mass, com, central.shiftFromCentroid(-com)));
+}
+}  // namespace
+
+void TwoLinkSpec::validate() const {
+  GF_CHECK(upper_length > 0, "two_link: upper_length must be positive, got " << upper_length);
+  GF_CHECK(lower_length > 0, "two_link: lower_length must be positive, got " << lower_length);
+  GF_CHECK(link_mass > 0, "two_link: link_mass must be positive, got " << link_mass);
+  GF_CHECK(link_width > 0, "two_link: link_width must be positive, got " << link_width);
+  GF_CHECK(spring_rest_length > 0, "two_link: spring_rest_length must be positive");
+  GF_CHECK(spring_stiffness > 0, "two_link: spring_stiffness must be positive");
+  GF_CHECK(spring_damping >= 0, "two_link: spring_damping must not be negative");
+  GF_CHECK(spring_min_fraction > 0 && spring_min_fraction < 1,
+           "two_link: spring_min_fraction must be in (0, 1), got " << spring_min_fraction);
+  GF_CHECK(foot_mass > 0, "two_link: foot_mass must be positive");
+  GF_CHECK(foot_radius > 0, "two_link: foot_radius must be positive");
+  GF_CHECK(contact_stiffness > 0, "two_link: contact_stiffness must be positive");
+  GF_CHECK(contact_dissipation >= 0, "two_link: contact_dissipation must not be negative");
+  GF_CHECK(friction_static >= friction_dynamic && friction_dynamic >= 0,
+           "two_link: need friction_static >= friction_dynamic >= 0");
+  GF_CHECK(supportHeight() > 0, "two_link: the initial posture puts the support below ground");
+}
+
+double TwoLinkSpec::supportHeight() const {
+  const double a1 = upper_angle_deg * kDegree;
+  const double a2 = (upper_angle_deg + knee_angle_deg) * kDegree;  // lower link, absolute
+  return upper_length * std::cos(a1) + (lower_length + spring_rest_length) * std::cos(a2) +
+         foot_radius;
+}
+
+std::unique_ptr<Mechanism> buildTwoLink(const TwoLinkSpec& spec) {
+  spec.validate();
+  auto m = std::make_unique<Mechanism>();
+
+  // Y is up; the chain swings in the X-Y plane about Z.
+  const Vec3 p_GS(0, spec.supportHeight(), 0);  // support pin in Ground
+  MobilizedBody::Pin upper(m->matter.Ground(), Transform(p_GS),
+                           linkBody(spec.link_mass, spec.upper_length, spec.link_width),
+                           Transform());
+  MobilizedBody::Pin lower(upper, Transform(Vec3(0, -spec.upper_length, 0)),
+                           linkBody(spec.link_mass, spec.lower_length, spec.link_width),
+                           Transform());
+
+  // The slider's X axis points along the lower link (-Y of its frame); q = 0 is the spring at
+  // rest length, so spring length = rest length + q, measured from the link's end to the
+  // foot's centre.
+  const Transform X_LF(Rotation(-Pi / 2, ZAxis),
+                       Vec3(0, -spec.lower_length - spec.spring_rest_length, 0));
+  Body::Rigid foot_body(MassProperties(spec.foot_mass, Vec3(0),
+                                       UnitInertia::sphere(spec.foot_radius)));
+  const ContactMaterial material(spec.contact_stiffness, spec.contact_dissipation,
+                                 spec.friction_static, spec.friction_dynamic,
+                                 spec.friction_viscous);
+  foot_body.addContactSurface(Transform(),
+                              ContactSurface(ContactGeometry::Sphere(spec.foot_radius), material));
+  MobilizedBody::Slider foot(lower, X_LF, foot_body, Transform());
+
+  // The ground: a half-space whose outward normal (-X of its frame) is turned to +Y.
+  m->matter.Ground().updBody().addContactSurface(
+      Transform(Rotation(-Pi / 2, ZAxis)), ContactSurface(ContactGeometry::HalfSpace(), material));
+
+  const double l0 = spec.spring_rest_length;
+  Force::MobilityLinearSpring spring(m->forces, foot, MobilizerQIndex(0), spec.spring_stiffness,
+                                     0.0);
+  Force::MobilityLinearDamper(m->forces, foot, MobilizerUIndex(0), spec.spring_damping);
+  Force::MobilityLinearStop stop(m->forces, foot, MobilizerQIndex(0),
+                                 kStopStiffnessFactor * spec.spring_stiffness, kStopDissipation,
+                                 -(1.0 - spec.spring_min_fraction) * l0,
+                                 kMaxExtensionFraction * l0);
+
+  m->joints.push_back({"top", upper, addPrescribedSpeed(upper, 1), {"pitch"}});
+  m->joints.push_back({"bottom", lower, addPrescribedSpeed(lower, 1), {"pitch"}});
+  m->springs.push_back({"spring", foot, l0, spec.spring_damping, spring, stop});
+  m->feet.push_back({"foot", foot, Vec3(0), spec.foot_radius});
+
+  const double q_upper = spec.upper_angle_deg * kDegree;
+  const double q_lower = spec.knee_angle_deg * kDegree;
+  m->finalize([&](State& s) {
+    upper.setOneQ(s, MobilizerQIndex(0), q_upper);
+    lower.setOneQ(s, MobilizerQIndex(0), q_lower);
+  });
+  return m;
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,44 @@
+#pragma once
+// The two-link spring case study (thesis section 2.4.3, Figs. 2.7-2.8): a support fixed above
+// the ground holds a chain of two speed-driven pitch links; a passive prismatic suspension
+// with a spring runs along the lower link to a sphere foot that touches the ground. Every
+// dimension the thesis leaves open is a field of TwoLinkSpec, with its reason in
+// doc/models.md; defaults() is the one place the values live.
+#include <memory>
+
+#include "gaitforge/sim/mechanism.h"
+
+namespace gaitforge {
+
+struct TwoLinkSpec {
+  double upper_length = 0.1;        // m, support pin to knee pin
+  double lower_length = 0.1;        // m, knee pin to the suspension's top
+  double link_mass = 0.1;           // kg, each link
+  double link_width = 0.01;         // m, square cross-section of each link
+  double spring_rest_length = 0.05; // m, the thesis's "unity" length
+  double spring_stiffness = 100.0;  // N/m
+  double spring_damping = 0.5;      // N·s/m
+  double spring_min_fraction = 0.1; // bump stop when compressed to 10 % of rest length
+  double foot_mass = 0.01;          // kg
+  double foot_radius = 0.01;        // m
+  double upper_angle_deg = 40.0;    // initial pitch of the upper link from hanging straight down
+  double knee_angle_deg = -80.0;    // initial pitch of the lower link relative to the upper
+  // Ground contact (compliant, Hunt-Crossley with Stribeck friction).
+  double contact_stiffness = 1e6;   // Pa, Young's modulus of the foot/ground pair
+  double contact_dissipation = 1.0; // s/m
+  double friction_static = 0.8;
+  double friction_dynamic = 0.6;
+  double friction_viscous = 0.0;
+
+  // Throws gaitforge::Error naming the first invalid field.
+  void validate() const;
+  // Height of the support pin above the ground: the foot touches the ground at the initial
+  // posture with the spring at its rest length.
+  double supportHeight() const;
+};
+
+// Builds the model: joints "top" (support) and "bottom" (knee), suspension "spring", foot
+// "foot". The initial posture is TwoLinkSpec's angles with both joints at rest.
+std::unique_ptr<Mechanism> buildTwoLink(const TwoLinkSpec& spec);
+
+}  // namespace gaitforge

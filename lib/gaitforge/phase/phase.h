@@ -1,0 +1,32 @@
+#pragma once
+// A phase: one model, the mapping from genes to its joint functions, a cost and a duration,
+// built once per worker thread and run for one gene vector at a time.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gaitforge/opt/problem.h"
+#include "gaitforge/sim/recorder.h"
+#include "gaitforge/sim/simulation.h"
+
+namespace gaitforge {
+
+struct PhaseOutcome {
+  Evaluation evaluation;                               // fitness (maximized) or failed
+  SimulationStatus status;
+  std::vector<std::pair<std::string, double>> metrics; // physical results, in units named
+};
+
+class Phase {
+ public:
+  virtual ~Phase() = default;
+  // Simulates `genes` (decoded values, in the order of the phase's gene list). Never throws:
+  // any failure is reported as a failed evaluation with failureFitness(). When `recorder`
+  // is given it records the run (it must have been made for mechanism()).
+  virtual PhaseOutcome run(const std::vector<double>& genes, Recorder* recorder) = 0;
+  virtual double failureFitness() const = 0;
+  virtual const Mechanism& mechanism() const = 0;
+};
+
+}  // namespace gaitforge

@@ -1,0 +1,70 @@
+#pragma once
+// A built Simbody model and the handles the simulation, recorder and costs need: its driven
+// joints, its suspension springs and its feet. Model builders (model/) make one; each worker
+// thread owns its own, and nothing in it changes during a simulation except through the State.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "gaitforge/sim/prescribed_speed.h"
+
+namespace gaitforge {
+
+// A speed-controlled joint: every mobility of `mobod` follows a function of time.
+struct DrivenJoint {
+  std::string name;                      // e.g. "top"; channel names derive from it
+  SimTK::MobilizedBody mobod;
+  PrescribedSpeed* motion = nullptr;     // owned by the System
+  std::vector<std::string> axes;         // one name per mobility, e.g. {"pitch"}
+};
+
+// A passive prismatic suspension: spring length = rest_length + q of `slider`.
+struct Suspension {
+  std::string name;
+  SimTK::MobilizedBody slider;
+  double rest_length = 0.0;              // m
+  double damping = 0.0;                  // N·s/m of the linear damper in parallel
+  SimTK::Force::MobilityLinearSpring spring;
+  SimTK::Force::MobilityLinearStop stop; // bump stops at the compressed / extended limits
+};
+
+struct Foot {
+  std::string name;
+  SimTK::MobilizedBody body;
+  SimTK::Vec3 p_BC;                      // sphere centre in the body frame
+  double radius = 0.0;
+};
+
+class Mechanism {
+ public:
+  Mechanism();
+  Mechanism(const Mechanism&) = delete;
+  Mechanism& operator=(const Mechanism&) = delete;
+
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter;
+  SimTK::GeneralForceSubsystem forces;
+  SimTK::Force::Gravity gravity;
+  SimTK::ContactTrackerSubsystem tracker;
+  SimTK::CompliantContactSubsystem contact;
+
+  std::vector<DrivenJoint> joints;
+  std::vector<Suspension> springs;
+  std::vector<Foot> feet;
+
+  // Call once after the builder added everything: realizes the topology and stores the
+  // model's initial posture (set by the builder through `setInitialPosture`).
+  void finalize(const std::function<void(SimTK::State&)>& setInitialPosture);
+  // The state every simulation starts from (time 0, posture set, realized to Position).
+  const SimTK::State& initialState() const { return initial_state_; }
+
+  double springLength(const SimTK::State& s, const Suspension& spring) const;
+
+ private:
+  SimTK::State initial_state_;
+};
+
+}  // namespace gaitforge

@@ -1,0 +1,130 @@
+#include "gaitforge/sim/recorder.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include "gaitforge/core/error.h"
+
+namespace gaitforge {
+
+Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
+  header_.push_back("time_s");
+  for (const auto& joint : mechanism.joints) {
+    for (const auto& axis : joint.axes) {
+      const std::string base = joint.name + "_" + axis;
+      for (const char* suffix : {"_angle_rad", "_speed_rad_s", "_torque_Nm", "_power_W"})
+        header_.push_back(base + suffix);
+    }
+  }
+  for (const auto& spring : mechanism.springs) header_.push_back(spring.name + "_length_m");
+  for (const auto& foot : mechanism.feet) {
+    header_.push_back(foot.name + "_height_m");
+    header_.push_back(foot.name + "_contact");
+  }
+  for (const char* name : {"com_x_m", "com_y_m", "com_z_m", "kinetic_J", "gravity_J", "spring_J",
+                           "contact_elastic_J", "dissipated_J", "work_J"})
+    header_.push_back(name);
+}
+
+double Recorder::actuatorPower(const SimTK::State& s) const {
+  double power = 0.0;
+  for (const auto& joint : mechanism_.joints)
+    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i)
+      power += appliedJointTorque(s, joint.mobod, i) *
+               joint.mobod.getOneU(s, SimTK::MobilizerUIndex(i));
+  return power;
+}
+
+double Recorder::damperPower(const SimTK::State& s) const {
+  double power = 0.0;
+  for (const auto& spring : mechanism_.springs) {
+    const double v = spring.slider.getOneU(s, SimTK::MobilizerUIndex(0));
+    power += spring.damping * v * v;
+  }
+  return power;
+}
+
+void Recorder::onStep(const SimTK::State& s) {
+  mechanism_.system.realize(s, SimTK::Stage::Acceleration);
+  const double t = s.getTime();
+  const double power = actuatorPower(s);
+  const double damper = damperPower(s);
+  if (started_) {
+    const double dt = t - last_time_;
+    work_ += 0.5 * (power + last_power_) * dt;
+    damper_dissipated_ += 0.5 * (damper + last_damper_power_) * dt;
+  }
+  started_ = true;
+  last_time_ = t;
+  last_power_ = power;
+  last_damper_power_ = damper;
+}
+
+void Recorder::onSample(const SimTK::State& s) {
+  const Mechanism& m = mechanism_;
+  m.system.realize(s, SimTK::Stage::Acceleration);
+  std::vector<double> row;
+  row.reserve(header_.size());
+  row.push_back(s.getTime());
+  for (const auto& joint : m.joints) {
+    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i) {
+      const double u = joint.mobod.getOneU(s, SimTK::MobilizerUIndex(i));
+      const double tau = appliedJointTorque(s, joint.mobod, i);
+      row.push_back(joint.mobod.getOneQ(s, SimTK::MobilizerQIndex(i)));
+      row.push_back(u);
+      row.push_back(tau);
+      row.push_back(tau * u);
+    }
+  }
+  double spring_energy = 0.0;
+  for (const auto& spring : m.springs) {
+    row.push_back(m.springLength(s, spring));
+    spring_energy += spring.spring.calcPotentialEnergyContribution(s) +
+                     spring.stop.calcPotentialEnergyContribution(s);
+  }
+  for (const auto& foot : m.feet) {
+    const double height = foot.body.findStationLocationInGround(s, foot.p_BC)[1] - foot.radius;
+    row.push_back(height);
+    row.push_back(height < 0.0 ? 1.0 : 0.0);
+  }
+  const SimTK::Vec3 com = m.matter.calcSystemMassCenterLocationInGround(s);
+  const double gravity = m.gravity.calcPotentialEnergyContribution(s);
+  const double potential = m.system.calcPotentialEnergy(s);
+  row.push_back(com[0]);
+  row.push_back(com[1]);
+  row.push_back(com[2]);
+  row.push_back(m.system.calcKineticEnergy(s));
+  row.push_back(gravity);
+  row.push_back(spring_energy);
+  row.push_back(potential - gravity - spring_energy);
+  row.push_back(m.contact.getDissipatedEnergy(s) + damper_dissipated_);
+  row.push_back(work_);
+  rows_.push_back(std::move(row));
+}
+
+std::size_t Recorder::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header_.size(); ++i)
+    if (header_[i] == name) return i;
+  throw Error("no channel named '" + name + "'");
+}
+
+std::vector<double> Recorder::channel(const std::string& name) const {
+  const std::size_t c = column(name);
+  std::vector<double> values;
+  values.reserve(rows_.size());
+  for (const auto& row : rows_) values.push_back(row[c]);
+  return values;
+}
+
+std::string Recorder::toCsv() const {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < header_.size(); ++i) out << (i ? "," : "") << header_[i];
+  out << '\n' << std::setprecision(10);
+  for (const auto& row : rows_) {
+    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
+    out << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace gaitforge

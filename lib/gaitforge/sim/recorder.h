@@ -1,0 +1,51 @@
+#pragma once
+// Records a simulation's channels at the output rate, for the runs that are exported (the
+// optimizer's evaluations do not record). Channels, with units in their names:
+//   per joint mobility: <joint>_<axis>_angle_rad, _speed_rad_s, _torque_Nm, _power_W
+//   per suspension:     <spring>_length_m
+//   per foot:           <foot>_height_m (lowest point above ground), <foot>_contact (0/1)
+//   com_x_m, com_y_m, com_z_m
+//   kinetic_J, gravity_J, spring_J (springs and bump stops), contact_elastic_J,
+//   dissipated_J (contact, friction and suspension dampers), work_J (all driven joints)
+// Work and damper dissipation are integrated with the trapezoid rule over every internal
+// integrator step; contact dissipation is Simbody's own integral of the dissipated power.
+#include <string>
+#include <vector>
+
+#include "gaitforge/sim/simulation.h"
+
+namespace gaitforge {
+
+class Recorder : public SimulationObserver {
+ public:
+  explicit Recorder(const Mechanism& mechanism);
+
+  void onStep(const SimTK::State& s) override;
+  void onSample(const SimTK::State& s) override;
+
+  const std::vector<std::string>& header() const { return header_; }
+  const std::vector<std::vector<double>>& rows() const { return rows_; }
+  // Index of a channel by name; throws gaitforge::Error if there is none.
+  std::size_t column(const std::string& name) const;
+  std::vector<double> channel(const std::string& name) const;
+  std::string toCsv() const;
+
+  double work() const { return work_; }
+  double damperDissipation() const { return damper_dissipated_; }
+
+ private:
+  double actuatorPower(const SimTK::State& s) const;
+  double damperPower(const SimTK::State& s) const;
+
+  const Mechanism& mechanism_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<double>> rows_;
+  double work_ = 0.0;
+  double damper_dissipated_ = 0.0;
+  double last_time_ = 0.0;
+  double last_power_ = 0.0;
+  double last_damper_power_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace gaitforge

@@ -1,0 +1,103 @@
+#include "gaitforge/sim/simulation.h"
+
+#include <cmath>
+#include <exception>
+
+#include "gaitforge/core/error.h"
+
+namespace gaitforge {
+
+const std::vector<std::string>& integratorNames() {
+  static const std::vector<std::string> names = {
+      "RungeKuttaMerson", "RungeKuttaFeldberg", "RungeKutta3",
+      "SemiExplicitEuler2", "Verlet", "CPodes"};
+  return names;
+}
+
+namespace {
+
+std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
+                                                  const IntegratorSettings& settings) {
+  std::unique_ptr<SimTK::Integrator> integ;
+  const std::string& name = settings.integrator;
+  if (name == "RungeKuttaMerson") integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  else if (name == "RungeKuttaFeldberg") integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+  else if (name == "RungeKutta3") integ = std::make_unique<SimTK::RungeKutta3Integrator>(system);
+  else if (name == "SemiExplicitEuler2") integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
+  else if (name == "Verlet") integ = std::make_unique<SimTK::VerletIntegrator>(system);
+  else if (name == "CPodes") integ = std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+  else throw Error("unknown integrator '" + name + "'");
+  integ->setAccuracy(settings.accuracy);
+  // Every internal step is reported so costs see extremes between output samples.
+  integ->setReturnEveryInternalStep(true);
+  return integ;
+}
+
+bool stateIsFinite(const SimTK::State& s) {
+  for (int i = 0; i < s.getNQ(); ++i) if (!std::isfinite(s.getQ()[i])) return false;
+  for (int i = 0; i < s.getNU(); ++i) if (!std::isfinite(s.getU()[i])) return false;
+  return std::isfinite(s.getTime());
+}
+
+}  // namespace
+
+SimulationStatus simulate(const Mechanism& mechanism, double duration,
+                          const IntegratorSettings& settings,
+                          const std::vector<SimulationObserver*>& observers) {
+  GF_CHECK(duration > 0, "simulation duration must be positive, got " << duration);
+  GF_CHECK(settings.output_rate_hz > 0, "output rate must be positive");
+  SimulationStatus status;
+  const SimTK::System& system = mechanism.system;
+  try {
+    auto integ = makeIntegrator(system, settings);
+    integ->setFinalTime(duration);
+    integ->initialize(mechanism.initialState());
+    const SimTK::State& s = integ->getState();
+    system.realize(s, SimTK::Stage::Velocity);
+    for (auto* o : observers) { o->onStep(s); o->onSample(s); }
+
+    const double sample_dt = 1.0 / settings.output_rate_hz;
+    long next_sample = 1;
+    auto sampleTime = [&](long k) { return std::min(duration, k * sample_dt); };
+    while (true) {
+      const double report_time = sampleTime(next_sample);
+      const auto result = integ->stepTo(report_time, duration);
+      const SimTK::State& now = integ->getState();
+      if (!stateIsFinite(now)) {
+        status.outcome = SimulationOutcome::Failed;
+        status.failure = "state became NaN or infinite";
+        break;
+      }
+      system.realize(now, SimTK::Stage::Velocity);
+      bool stop = false;
+      for (auto* o : observers) {
+        o->onStep(now);
+        if (o->shouldTerminate(now)) stop = true;
+      }
+      const bool at_sample = result == SimTK::Integrator::ReachedReportTime ||
+                             std::abs(now.getTime() - report_time) < 1e-12;
+      if (at_sample) {
+        for (auto* o : observers) o->onSample(now);
+        ++next_sample;
+      }
+      if (stop) { status.outcome = SimulationOutcome::Terminated; break; }
+      if (at_sample && report_time >= duration) break;  // the last sample is the end
+      if (integ->isSimulationOver()) {
+        if (integ->getTerminationReason() != SimTK::Integrator::ReachedFinalTime) {
+          status.outcome = SimulationOutcome::Failed;
+          status.failure = SimTK::Integrator::getTerminationReasonString(
+              integ->getTerminationReason());
+        }
+        break;
+      }
+    }
+    status.end_time = integ->getTime();
+    status.steps = integ->getNumStepsTaken();
+  } catch (const std::exception& e) {
+    status.outcome = SimulationOutcome::Failed;
+    status.failure = e.what();
+  }
+  return status;
+}
+
+}  // namespace gaitforge

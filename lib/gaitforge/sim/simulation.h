@@ -1,0 +1,53 @@
+#pragma once
+// Runs one Mechanism from its initial state for a phase's duration with a chosen integrator.
+// Observers see the state after every internal integrator step (costs that need extremes,
+// work integration) and at every output sample (recording); any observer can end the run
+// early (a phase that can no longer succeed). A failed integration, a NaN in the state or an
+// exception ends the run as Failed: it is reported, never thrown.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "gaitforge/sim/mechanism.h"
+
+namespace gaitforge {
+
+struct IntegratorSettings {
+  std::string integrator = "RungeKuttaMerson";  // see integratorNames()
+  double accuracy = 1e-4;
+  double output_rate_hz = 100.0;               // samples per simulated second
+};
+
+// The integrator names IntegratorSettings accepts.
+const std::vector<std::string>& integratorNames();
+
+class SimulationObserver {
+ public:
+  virtual ~SimulationObserver() = default;
+  // After every internal step, and once at t = 0. State realized at least to Velocity.
+  virtual void onStep(const SimTK::State&) {}
+  // At t = 0 and every 1/output_rate_hz s after it, and at the end time.
+  virtual void onSample(const SimTK::State&) {}
+  // True ends the simulation now (checked after every step).
+  virtual bool shouldTerminate(const SimTK::State&) { return false; }
+};
+
+enum class SimulationOutcome { Completed, Terminated, Failed };
+
+struct SimulationStatus {
+  SimulationOutcome outcome = SimulationOutcome::Completed;
+  double end_time = 0.0;      // simulated time reached
+  long steps = 0;             // internal integrator steps taken (0 when it threw)
+  std::string failure;        // why it failed (empty unless Failed)
+  bool failed() const { return outcome == SimulationOutcome::Failed; }
+};
+
+// Simulates `mechanism` from its initial state for `duration` seconds. Observers are called in
+// the order given.
+SimulationStatus simulate(const Mechanism& mechanism, double duration,
+                          const IntegratorSettings& settings,
+                          const std::vector<SimulationObserver*>& observers);
+
+}  // namespace gaitforge

@@ -1,0 +1,113 @@
+// The simulation loop: output samples, early termination, and failures that are reported
+// instead of thrown.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/functions/sine_speed.h"
+#include "gaitforge/sim/recorder.h"
+#include "gaitforge/sim/simulation.h"
+
+namespace gaitforge {
+namespace {
+
+using namespace SimTK;
+
+// A free pendulum (no motion) on a pin: a passive system with a closed-form small-angle period.
+std::unique_ptr<Mechanism> pendulum(double length, double q0, bool driven) {
+  auto m = std::make_unique<Mechanism>();
+  const Vec3 com(0, -length, 0);
+  MobilizedBody::Pin bob(m->matter.Ground(), Transform(),
+                         Body::Rigid(MassProperties(1.0, com, UnitInertia::pointMassAt(com))),
+                         Transform());
+  if (driven) m->joints.push_back({"pin", bob, addPrescribedSpeed(bob, 1), {"pitch"}});
+  m->finalize([&](State& s) { bob.setOneQ(s, MobilizerQIndex(0), q0); });
+  return m;
+}
+
+// Speed that turns into NaN after t = 0.5 s, as a broken joint function would.
+class NanAfterHalfSecond : public JointFunction {
+ public:
+  double value(double t) const override {
+    return t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 0.1;
+  }
+  double derivative(double) const override { return 0.0; }
+  double integral(double t) const override { return 0.1 * t; }
+  std::unique_ptr<JointFunction> clone() const override {
+    return std::make_unique<NanAfterHalfSecond>();
+  }
+};
+
+class StopAt : public SimulationObserver {
+ public:
+  explicit StopAt(double t) : t_(t) {}
+  bool shouldTerminate(const State& s) override { return s.getTime() >= t_; }
+ private:
+  double t_;
+};
+
+TEST(Simulation, SamplesAtTheOutputRateFromZeroToTheEnd) {
+  auto m = pendulum(1.0, 0.1, false);
+  Recorder recorder(*m);
+  IntegratorSettings settings;
+  settings.output_rate_hz = 40;
+  const auto status = simulate(*m, 1.0, settings, {&recorder});
+  EXPECT_EQ(status.outcome, SimulationOutcome::Completed);
+  EXPECT_NEAR(status.end_time, 1.0, 1e-12);
+  const auto t = recorder.channel("time_s");
+  ASSERT_EQ(t.size(), 41u);
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(t[i], i / 40.0, 1e-12);
+}
+
+TEST(Simulation, SmallPendulumSwingsWithItsClosedFormPeriod) {
+  // T = 2 pi sqrt(l / g): after one period a small swing is back where it started.
+  const double length = 0.5, q0 = 0.01;
+  const double period = 2 * Pi * std::sqrt(length / 9.81);
+  auto m = pendulum(length, q0, false);
+  Recorder recorder(*m);
+  IntegratorSettings settings;
+  settings.accuracy = 1e-9;
+  settings.output_rate_hz = 1.0 / period;  // samples at 0 and at one period
+  simulate(*m, period, settings, {&recorder});
+  const auto& rows = recorder.rows();
+  ASSERT_EQ(rows.size(), 2u);
+  // The angle is not a channel of an undriven system; the centre of mass tells it.
+  const double x_end = rows.back()[recorder.column("com_x_m")];
+  EXPECT_NEAR(x_end, length * std::sin(q0), 1e-6);
+  // Half a period later it would be on the other side: check the test could fail.
+  EXPECT_GT(std::abs(x_end + length * std::sin(q0)), 1e-3);
+}
+
+TEST(Simulation, ObserverEndsTheRunEarly) {
+  auto m = pendulum(1.0, 0.1, false);
+  StopAt stop(0.3);
+  const auto status = simulate(*m, 2.0, IntegratorSettings{}, {&stop});
+  EXPECT_EQ(status.outcome, SimulationOutcome::Terminated);
+  EXPECT_GE(status.end_time, 0.3);
+  EXPECT_LT(status.end_time, 0.5);
+}
+
+TEST(Simulation, NanSpeedIsAFailedRunNotAnException) {
+  auto m = pendulum(1.0, 0.1, true);
+  m->joints[0].motion->setFunction(0, std::make_unique<NanAfterHalfSecond>());
+  SimulationStatus status;
+  ASSERT_NO_THROW(status = simulate(*m, 2.0, IntegratorSettings{}, {}));
+  EXPECT_EQ(status.outcome, SimulationOutcome::Failed);
+  EXPECT_FALSE(status.failure.empty());
+  EXPECT_LT(status.end_time, 2.0);
+}
+
+TEST(Simulation, EveryIntegratorNameRuns) {
+  for (const auto& name : integratorNames()) {
+    auto m = pendulum(1.0, 0.2, false);
+    IntegratorSettings settings;
+    settings.integrator = name;
+    settings.accuracy = 1e-3;
+    const auto status = simulate(*m, 0.5, settings, {});
+    EXPECT_EQ(status.outcome, SimulationOutcome::Completed) << name << ": " << status.failure;
+  }
+}
+
+}  // namespace
+}  // namespace gaitforge
