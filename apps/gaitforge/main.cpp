@@ -1,0 +1,71 @@
+// gaitforge: evolve gaits in Simbody simulations and compare optimizers on the same cost.
+// The program only parses its arguments and calls the library.
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/run/runner.h"
+#include "gaitforge/study/parser.h"
+
+namespace {
+
+// Exit statuses: 0 success, 1 a run failed, 2 bad input (nothing was run or written),
+// 130 stopped by Ctrl-C (finished runs and the interrupted one are written).
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void onInterrupt(int) { g_stop.store(true); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gaitforge: evolve legged gaits in Simbody and compare optimizers"};
+  app.require_subcommand(1);
+
+  std::string study_path;
+  gaitforge::RunRequest request;
+  std::uint64_t seed = 0;
+  CLI::App* run = app.add_subcommand("run", "optimize every phase of a study file");
+  run->add_option("study", study_path, "study file (TOML)")->required();
+  run->add_option("--out", request.out_dir, "results folder")->required();
+  auto* seed_option = run->add_option("--seed", seed, "run only this seed (default: the study's)");
+  run->add_option("--threads", request.threads, "worker threads (0 = one per core)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--budget", request.budget, "evaluation budget of the study")
+      ->check(CLI::IsMember({"quick", "full"}));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    // Everything is validated before anything runs or any folder is created.
+    const auto spec = gaitforge::study::parseStudyFile(study_path, gaitforge::catalog());
+    if (*seed_option) request.seed = seed;
+
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    const auto runs = gaitforge::runStudy(spec, request, &g_stop, std::cerr);
+    std::cout << "study " << spec.name << ", budget " << request.budget << ", results in "
+              << request.out_dir << "\n"
+              << gaitforge::formatSummary(runs);
+    return g_stop.load() ? kExitInterrupted : 0;
+  } catch (const gaitforge::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,75 @@
+#include "gaitforge/run/registry.h"
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/opt/ga.h"
+#include "gaitforge/phase/two_link_spring.h"
+#include "gaitforge/sim/simulation.h"
+
+namespace gaitforge {
+
+namespace {
+
+std::vector<study::SettingInfo> gaSettingInfo() {
+  const GaSettings d;
+  return {
+      {"population", true, 2, 100000, double(d.population),
+       "individuals per generation (thesis: 100)"},
+      {"generations", true, 0, 1e6, double(d.generations),
+       "generations, the initial one included; 0 = as many as the budget allows"},
+      {"elites", true, 0, 100000, double(d.elites),
+       "best individuals kept unchanged (thesis: 5)"},
+      {"crossover_rate", false, 0, 1, d.crossover_rate,
+       "probability that an adjacent pair crosses (thesis: 0.85)"},
+      {"swap_probability", false, 0, 1, d.swap_probability,
+       "per gene of a crossing pair (thesis: 0.5)"},
+      {"mutation_rate", false, 0, 1, d.mutation_rate, "per gene (thesis: 0.05)"},
+      {"mutation_step", false, 1e-9, 2, d.mutation_step,
+       "largest mutation in the [-1, 1] encoding, divided by generation + 1 (thesis: 0.25)"},
+  };
+}
+
+IntegratorSettings integratorSettings(const study::SimulationSettings& s) {
+  IntegratorSettings settings;
+  settings.integrator = s.integrator;
+  settings.accuracy = s.accuracy;
+  settings.output_rate_hz = s.output_rate_hz;
+  return settings;
+}
+
+std::vector<std::string> geneNamesOf(const study::PhaseSpec& spec) {
+  std::vector<std::string> names;
+  for (const auto& gene : spec.genes) names.push_back(gene.name);
+  return names;
+}
+
+}  // namespace
+
+const study::Catalog& catalog() {
+  static const study::Catalog c = [] {
+    study::Catalog c;
+    c.models.push_back({"two_link", TwoLinkSpringPhase::geneNames(), {"min_spring_length"}});
+    c.optimizers.push_back({"ga", gaSettingInfo()});
+    c.integrators = integratorNames();
+    return c;
+  }();
+  return c;
+}
+
+PhaseFactory phaseFactory(const study::PhaseSpec& spec) {
+  const IntegratorSettings settings = integratorSettings(spec.simulation);
+  const std::vector<std::string> genes = geneNamesOf(spec);
+  const double duration = spec.duration;
+  if (spec.model == "two_link" && spec.cost == "min_spring_length") {
+    return [=]() -> std::unique_ptr<Phase> {
+      return std::make_unique<TwoLinkSpringPhase>(TwoLinkSpec{}, duration, settings, genes);
+    };
+  }
+  throw Error("no phase for model '" + spec.model + "' with cost '" + spec.cost + "'");
+}
+
+std::unique_ptr<Optimizer> makeOptimizer(const study::OptimizerSpec& spec) {
+  if (spec.name == "ga") return std::make_unique<GeneticAlgorithm>(gaSettingsFromMap(spec.settings));
+  throw Error("unknown optimizer '" + spec.name + "'");
+}
+
+}  // namespace gaitforge

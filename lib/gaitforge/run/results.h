@@ -1,0 +1,40 @@
+#pragma once
+// One results folder per phase × optimizer × seed: DIR/<phase>/<optimizer>/seed-<N>/ with
+//   best.json        fitness, genes (name -> value), seed, evaluations, optimizer, phase, metrics
+//   history.csv      one row per generation
+//   timeseries.csv   the best individual re-simulated with every channel recorded
+//   study.toml       a copy of the study file
+// Every file is written atomically (core/atomic_file.h).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gaitforge/opt/optimizer.h"
+#include "gaitforge/phase/phase.h"
+#include "gaitforge/study/study.h"
+
+namespace gaitforge {
+
+struct RunRecord {
+  std::string study;
+  std::string phase;
+  std::string optimizer;
+  std::string budget;            // "quick" or "full"
+  std::uint64_t seed = 0;
+  std::vector<Gene> genes;
+  OptimizationResult result;
+  PhaseOutcome replay;           // the best genes simulated again, recorded
+  double wall_seconds = 0.0;
+};
+
+std::string runFolder(const std::string& out_dir, const std::string& phase,
+                      const std::string& optimizer, std::uint64_t seed);
+std::string historyCsv(const std::vector<GenerationRecord>& history);
+nlohmann::json bestJson(const RunRecord& record);
+// Writes best.json, history.csv, timeseries.csv and study.toml into `folder`.
+void writeRunFolder(const std::string& folder, const RunRecord& record,
+                    const std::string& timeseries_csv, const std::string& study_source);
+
+}  // namespace gaitforge

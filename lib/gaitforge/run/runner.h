@@ -1,0 +1,44 @@
+#pragma once
+// `gaitforge run`: every phase × optimizer × seed of a study, each optimized within the chosen
+// budget, its best genes re-simulated with recording, its folder written (run/results.h).
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "gaitforge/study/study.h"
+
+namespace gaitforge {
+
+struct RunRequest {
+  std::string out_dir;
+  std::optional<std::uint64_t> seed;  // overrides the study's seeds with this one
+  int threads = 0;                    // 0 = one per core; never changes the results
+  std::string budget = "quick";       // a key of StudySpec::budgets
+};
+
+struct RunSummary {
+  std::string phase;
+  std::string optimizer;
+  std::uint64_t seed = 0;
+  double best_fitness = 0.0;
+  long evaluations = 0;
+  long failed = 0;
+  int generations = 0;
+  double wall_seconds = 0.0;
+  bool stopped = false;
+  std::string folder;
+};
+
+// Runs the study; one progress line per generation goes to `progress`. When *stop becomes
+// true the current run ends after its generation, its folder is written, and no further runs
+// start. Throws gaitforge::Error for what cannot be run (e.g. an unknown budget name).
+std::vector<RunSummary> runStudy(const study::StudySpec& spec, const RunRequest& request,
+                                 const std::atomic<bool>* stop, std::ostream& progress);
+
+// A plain-text table of the runs, for the terminal.
+std::string formatSummary(const std::vector<RunSummary>& runs);
+
+}  // namespace gaitforge
