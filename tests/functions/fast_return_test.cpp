@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "quadrature.h"
+
 #include "gaitforge/core/error.h"
 #include "gaitforge/functions/sine_speed.h"
 
@@ -25,13 +27,7 @@ const std::vector<FastParams> kParamSets = {{1.0, 1.0, 0.0, 0.5},
                                             {-0.7, 12.0, -1.2, 0.9},
                                             {0.3, -0.5, 2.0, 0.6}};
 
-template <class F>
-double simpson(const F& f, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double sum = f(a) + f(b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * h);
-  return sum * h / 3;
-}
+using test_support::simpson;
 
 double warpedPhase(double x, double k) { return x + k * (1 - std::cos(x)); }
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "quadrature.h"
+
 #include "gaitforge/core/error.h"
 
 namespace gaitforge {
@@ -22,13 +24,7 @@ const std::vector<SineParams> kParamSets = {
     {1.0, 1.0, 0.0}, {2.5, 3.0, 0.4}, {-0.7, 12.0, -1.2}, {0.3, -0.5, 2.0}};
 
 // Composite Simpson on [a, b] with n (even) intervals: an independent check of integral().
-template <class F>
-double simpson(const F& f, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double sum = f(a) + f(b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * h);
-  return sum * h / 3;
-}
+using test_support::simpson;
 
 TEST(SineSpeed, ValueAtHandPoints) {
   SineSpeed f(2.0, 3.0, 0.4);

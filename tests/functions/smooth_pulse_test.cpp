@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "quadrature.h"
+
 #include "gaitforge/core/error.h"
 
 namespace gaitforge {
@@ -21,13 +23,7 @@ struct PulseParams {
 const std::vector<PulseParams> kParamSets = {
     {1.5, 0.3, 0.8}, {-2.0, 0.5, 0.5}, {0.8, 0.2, 1.5}, {3.0, 1.0, 2.0}};
 
-template <class F>
-double simpson(const F& f, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double sum = f(a) + f(b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * h);
-  return sum * h / 3;
-}
+using test_support::simpson;
 
 TEST(SmoothPulse, ZeroBeforeStartAndAfterEnd) {
   for (const auto& p : kParamSets) {
