@@ -16,10 +16,15 @@ if(sim_tests)
   gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# End-to-end: the command line on the two-link study at the quick budget.
-file(GLOB app_tests CONFIGURE_DEPENDS app/*.sh)
-foreach(script ${app_tests})
-  get_filename_component(name ${script} NAME_WE)
-  add_test(NAME app.${name}
-    COMMAND bash ${script} $<TARGET_FILE:gaitforge> ${PROJECT_SOURCE_DIR})
-endforeach()
+# End-to-end: the command line (the gaitforge binary) on the two-link study at the quick budget.
+file(GLOB app_test_sources CONFIGURE_DEPENDS app/*_test.cpp)
+if(app_test_sources)
+  add_executable(app_tests ${app_test_sources})
+  target_link_libraries(app_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(app_tests PRIVATE
+    "GAITFORGE_BIN=\"$<TARGET_FILE:gaitforge>\""
+    "GAITFORGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  add_dependencies(app_tests gaitforge)
+  # The quick run takes a minute or two; on a busy machine more.
+  gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()

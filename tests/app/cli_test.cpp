@@ -1,0 +1,409 @@
+// End-to-end tests of the command line: the gaitforge binary run on the thesis two-link study
+// (studies/thesis/ch2_two_link.toml) and on broken copies of it. Each test works in a fresh
+// temporary folder that is removed afterwards.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kSource = GAITFORGE_SOURCE_DIR;
+const fs::path kStudy = kSource / "studies" / "thesis" / "ch2_two_link.toml";
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// `text` with its one occurrence of `from` replaced by `to`; a study file that no longer holds
+// `from` exactly once means the test needs updating, which is reported as a failure.
+std::string replaceOnce(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  const bool once = at != std::string::npos && text.find(from, at + 1) == std::string::npos;
+  EXPECT_TRUE(once) << "the study file should hold '" << from << "' exactly once";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// 1-based line of the first occurrence of `needle` in `text`, 0 when absent.
+int lineOf(const std::string& text, const std::string& needle) {
+  const auto at = text.find(needle);
+  if (at == std::string::npos) return 0;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+int count(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// True when a "valid ...: a, b, c" list in `message` names `choice`.
+bool listsChoice(const std::string& message, const std::string& choice) {
+  return std::regex_search(message, std::regex("valid [a-z ]+: ([A-Za-z0-9_-]+, )*" + choice +
+                                               "(,|$|\\n| |\\))"));
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << "no column " << name;
+    return static_cast<std::size_t>(it - header.begin());
+  }
+  std::vector<double> numbers(const std::string& name) const {
+    const std::size_t c = column(name);
+    std::vector<double> values;
+    for (const auto& row : rows) values.push_back(c < row.size() ? std::stod(row[c]) : NAN);
+    return values;
+  }
+};
+
+Csv readCsv(const fs::path& path) {
+  Csv csv;
+  std::istringstream in(readFile(path));
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream cells_in(line);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    if (first) csv.header = cells;
+    else csv.rows.push_back(cells);
+    first = false;
+  }
+  return csv;
+}
+
+struct Output {
+  int status = -1;  // the exit status, or -1 when the program did not exit normally
+  std::string out;
+  std::string err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "gaitforge-cli-XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+
+  void TearDown() override {
+    if (child_ > 0) {  // a background run left behind by a failed test
+      ::kill(child_, SIGKILL);
+      ::waitpid(child_, nullptr, 0);
+    }
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+
+  // Runs gaitforge with `args`, its stdout and stderr captured to files in the test folder.
+  Output run(const std::vector<std::string>& args) {
+    std::string command = shellQuote(GAITFORGE_BIN);
+    for (const auto& arg : args) command += " " + shellQuote(arg);
+    command += " >" + shellQuote(outPath()) + " 2>" + shellQuote(errPath());
+    const int raw = std::system(command.c_str());
+    Output output;
+    output.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    output.out = readFile(outPath());
+    output.err = readFile(errPath());
+    return output;
+  }
+
+  // Starts gaitforge with `args` in the background, output captured as by run().
+  void start(const std::vector<std::string>& args) {
+    std::vector<std::string> words = {GAITFORGE_BIN};
+    words.insert(words.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& word : words) argv.push_back(word.data());
+    argv.push_back(nullptr);
+    const std::string out = outPath(), err = errPath();
+    child_ = ::fork();
+    ASSERT_GE(child_, 0);
+    if (child_ == 0) {
+      const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (out_fd < 0 || err_fd < 0 || ::dup2(out_fd, 1) < 0 || ::dup2(err_fd, 2) < 0) _exit(127);
+      ::execv(argv[0], argv.data());
+      _exit(127);
+    }
+  }
+
+  // The exit status of the background run once it has ended, or nullopt after `timeout`.
+  std::optional<int> waitForExit(std::chrono::seconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      int raw = 0;
+      const pid_t done = ::waitpid(child_, &raw, WNOHANG);
+      if (done == child_) {
+        child_ = -1;
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return std::nullopt;
+  }
+
+  // Waits until the background run's stderr holds `text`; false on timeout or if it exited.
+  bool waitForStderr(const std::string& text, std::chrono::seconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (readFile(errPath()).find(text) != std::string::npos) return true;
+      if (::waitpid(child_, nullptr, WNOHANG) == child_) {
+        child_ = -1;
+        return false;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+  }
+
+  fs::path writeStudy(const std::string& text) {
+    const fs::path path = dir_ / "study.toml";
+    writeFile(path, text);
+    return path;
+  }
+
+  // The study `text` must be refused with exit status 2 before anything is written, with a
+  // message at file:line that names every one of `words` and lists every one of `choices`.
+  void expectRefused(const std::string& text, int line, const std::vector<std::string>& words,
+                     const std::vector<std::string>& choices = {}) {
+    ASSERT_GT(line, 0) << "the test could not find the offending line";
+    const fs::path study = writeStudy(text);
+    const Output result =
+        run({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "1"});
+    EXPECT_EQ(result.status, 2) << result.err;
+    EXPECT_NE(result.err.find(study.string() + ":" + std::to_string(line) + ":"),
+              std::string::npos)
+        << "expected " << study.string() << ":" << line << " in: " << result.err;
+    for (const auto& word : words) EXPECT_NE(result.err.find(word), std::string::npos)
+        << "expected '" << word << "' in: " << result.err;
+    for (const auto& choice : choices) EXPECT_TRUE(listsChoice(result.err, choice))
+        << "expected the valid choices to list '" << choice << "' in: " << result.err;
+    EXPECT_FALSE(fs::exists(out())) << "bad input must not create the results folder";
+  }
+
+  fs::path out() const { return dir_ / "out"; }
+  fs::path outPath() const { return dir_ / "stdout.txt"; }
+  fs::path errPath() const { return dir_ / "stderr.txt"; }
+
+  fs::path dir_;
+  pid_t child_ = -1;
+};
+
+// --- a whole run -------------------------------------------------------------------------------
+
+TEST_F(CliTest, QuickBudgetRunOfTheTwoLinkStudy) {
+  const Output result = run({"run", kStudy.string(), "--out", out().string(), "--seed", "1",
+                             "--budget", "quick", "--threads", "2"});
+  ASSERT_EQ(result.status, 0) << result.err;
+
+  const fs::path folder = out() / "spring" / "ga" / "seed-1";
+  for (const char* name : {"best.json", "history.csv", "timeseries.csv", "study.toml"})
+    ASSERT_TRUE(fs::exists(folder / name)) << name;
+
+  // best.json
+  const json best = json::parse(readFile(folder / "best.json"));
+  for (const char* key : {"fitness", "replay_fitness", "genes", "seed", "evaluations",
+                          "optimizer", "phase", "metrics", "generations"})
+    ASSERT_TRUE(best.contains(key)) << key;
+  EXPECT_EQ(best["seed"], 1);
+  EXPECT_EQ(best["evaluations"], 955);  // 100 + 9 * 95: elites are not re-evaluated
+  EXPECT_EQ(best["optimizer"], "ga");
+  EXPECT_EQ(best["phase"], "spring");
+  EXPECT_EQ(best["generations"], 10);
+  EXPECT_EQ(best["stopped_early"], false);
+
+  // Table 2.3 ranges.
+  const std::vector<std::pair<std::string, std::pair<double, double>>> ranges = {
+      {"top_amplitude", {-2.0, 2.0}},    {"top_frequency", {0.0, 1.6}},
+      {"top_phase", {0.0, 1.6}},         {"bottom_amplitude", {-2.0, 2.0}},
+      {"bottom_frequency", {0.0, 1.6}},  {"bottom_phase", {0.0, 1.6}}};
+  ASSERT_TRUE(best["genes"].is_object());
+  EXPECT_EQ(best["genes"].size(), ranges.size());
+  for (const auto& [name, range] : ranges) {
+    ASSERT_TRUE(best["genes"].contains(name)) << name;
+    const double value = best["genes"][name].get<double>();
+    EXPECT_GE(value, range.first) << name;
+    EXPECT_LE(value, range.second) << name;
+  }
+
+  ASSERT_TRUE(best["metrics"].is_object());
+  ASSERT_TRUE(best["metrics"].contains("shortest_spring_fraction"));
+  ASSERT_TRUE(best["fitness"].is_number());
+  ASSERT_TRUE(best["replay_fitness"].is_number());
+  const double fitness = best["fitness"].get<double>();
+  const double shortest = best["metrics"]["shortest_spring_fraction"].get<double>();
+  EXPECT_GE(fitness, 0.99);  // the study's target_fitness
+  EXPECT_NEAR(best["replay_fitness"].get<double>(), fitness, 1e-12);
+  EXPECT_NEAR(fitness, 1.3 - shortest, 1e-9);  // eq. 2.3
+
+  // history.csv: one row per generation.
+  const Csv history = readCsv(folder / "history.csv");
+  ASSERT_EQ(history.rows.size(), 10u);
+  const auto best_so_far = history.numbers("best_so_far");
+  for (std::size_t i = 1; i < best_so_far.size(); ++i)
+    EXPECT_GE(best_so_far[i], best_so_far[i - 1]) << "generation " << i;
+  EXPECT_NEAR(best_so_far.back(), fitness, 1e-9);
+  const auto evaluations = history.numbers("evaluations");
+  for (std::size_t i = 0; i < evaluations.size(); ++i)
+    EXPECT_EQ(evaluations[i], 100.0 + 95.0 * static_cast<double>(i)) << "generation " << i;
+
+  // timeseries.csv: the best individual replayed, 6 s at 100 Hz including both ends.
+  const Csv series = readCsv(folder / "timeseries.csv");
+  ASSERT_FALSE(series.header.empty());
+  EXPECT_EQ(series.header.front(), "time_s");
+  for (const char* name : {"top_pitch_angle_rad", "top_pitch_torque_Nm", "top_pitch_power_W",
+                           "bottom_pitch_speed_rad_s", "spring_length_m", "kinetic_J", "work_J"})
+    EXPECT_NE(std::find(series.header.begin(), series.header.end(), name), series.header.end())
+        << name;
+  EXPECT_EQ(series.rows.size(), 601u);
+  const auto lengths = series.numbers("spring_length_m");
+  ASSERT_FALSE(lengths.empty());
+  const double sampled_shortest = *std::min_element(lengths.begin(), lengths.end()) / 0.05;
+  // The metric is taken at every integrator step, the CSV only at 100 Hz.
+  EXPECT_NEAR(sampled_shortest, shortest, 0.002);
+  EXPECT_GE(sampled_shortest, shortest - 1e-9);
+
+  // study.toml is the study file as it was read.
+  EXPECT_EQ(readFile(folder / "study.toml"), readFile(kStudy));
+
+  // Every file was written atomically: no temporary file is left.
+  for (const auto& entry : fs::recursive_directory_iterator(out()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
+        << entry.path();
+
+  // The summary table on stdout, the progress lines on stderr.
+  bool summary = false;
+  std::istringstream lines(result.out);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string phase, optimizer, seed;
+    words >> phase >> optimizer >> seed;
+    summary = summary || (phase == "spring" && optimizer == "ga" && seed == "1");
+  }
+  EXPECT_TRUE(summary) << result.out;
+  EXPECT_EQ(count(result.err, "gen"), 10) << result.err;
+}
+
+// --- bad input: exit status 2, a message at file:line, no results folder ---------------------
+
+TEST_F(CliTest, UnknownKeyIsRefused) {
+  const std::string text =
+      replaceOnce(readFile(kStudy), "seeds = [1, 2, 3]", "seedz = [1, 2, 3]");
+  expectRefused(text, lineOf(text, "seedz"), {"seedz"}, {"seeds"});
+}
+
+TEST_F(CliTest, WrongTypeIsRefused) {
+  const std::string text = replaceOnce(readFile(kStudy), "duration = 6.0", "duration = \"six\"");
+  expectRefused(text, lineOf(text, "duration = \"six\""), {"duration", "number"});
+}
+
+TEST_F(CliTest, MissingFieldIsRefused) {
+  const std::string text = replaceOnce(readFile(kStudy), "duration = 6.0", "");
+  // The missing key is reported at the table that lacks it.
+  expectRefused(text, lineOf(text, "[[phase]]"), {"duration", "missing"});
+}
+
+TEST_F(CliTest, GeneMinAboveMaxIsRefused) {
+  const std::string gene = "name = \"top_amplitude\"\nmin = -2.0\nmax = 2.0";
+  const std::string text =
+      replaceOnce(readFile(kStudy), gene, "name = \"top_amplitude\"\nmin = 3.0\nmax = 2.0");
+  // Reported at max, two lines below the gene's name.
+  expectRefused(text, lineOf(text, "name = \"top_amplitude\"") + 2,
+                {"top_amplitude", "min", "max"});
+}
+
+TEST_F(CliTest, UnknownModelIsRefused) {
+  const std::string text =
+      replaceOnce(readFile(kStudy), "model = \"two_link\"", "model = \"three_link\"");
+  expectRefused(text, lineOf(text, "model = \"three_link\""), {"model", "three_link"},
+                {"two_link"});
+}
+
+TEST_F(CliTest, UnknownOptimizerIsRefused) {
+  const std::string text = replaceOnce(readFile(kStudy), "name = \"ga\"", "name = \"pso\"");
+  expectRefused(text, lineOf(text, "name = \"pso\""), {"optimizer", "pso"}, {"ga"});
+}
+
+TEST_F(CliTest, MissingStudyFileIsRefused) {
+  const fs::path missing = dir_ / "no-such-study.toml";
+  const Output result = run({"run", missing.string(), "--out", out().string()});
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find(missing.string()), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
+TEST_F(CliTest, UnknownBudgetIsRefused) {
+  const Output result =
+      run({"run", kStudy.string(), "--out", out().string(), "--budget", "medium"});
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find("medium"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
+// --- Ctrl-C --------------------------------------------------------------------------------------
+
+TEST_F(CliTest, CtrlCStopsAfterTheCurrentGenerationAndKeepsResults) {
+  // A small population and no generation limit: the run would go on to the quick budget.
+  std::string text = readFile(kStudy);
+  text = replaceOnce(text, "population = 100", "population = 20");
+  text = replaceOnce(text, "generations = 50", "generations = 0");
+  const fs::path study = writeStudy(text);
+
+  start({"run", study.string(), "--out", out().string(), "--seed", "1", "--budget", "quick",
+         "--threads", "2"});
+  ASSERT_TRUE(waitForStderr("gen   1", std::chrono::seconds(120))) << readFile(errPath());
+  ASSERT_EQ(::kill(child_, SIGINT), 0);
+  const std::optional<int> status = waitForExit(std::chrono::seconds(120));
+  ASSERT_TRUE(status.has_value()) << "gaitforge did not exit after SIGINT";
+  EXPECT_EQ(*status, 130) << readFile(errPath());
+
+  const fs::path folder = out() / "spring" / "ga" / "seed-1";
+  ASSERT_TRUE(fs::exists(folder / "best.json")) << readFile(errPath());
+  const json best = json::parse(readFile(folder / "best.json"));
+  EXPECT_EQ(best["stopped_early"], true);
+  EXPECT_LT(best["evaluations"].get<long>(), 1000);
+  const Csv history = readCsv(folder / "history.csv");
+  EXPECT_EQ(static_cast<long>(history.rows.size()), best["generations"].get<long>());
+  EXPECT_GE(history.rows.size(), 2u);  // at least generations 0 and 1 had been reported
+  EXPECT_NE(readFile(outPath()).find("(stopped)"), std::string::npos) << readFile(outPath());
+}
+
+}  // namespace
