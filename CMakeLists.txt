@@ -13,7 +13,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(Simbody REQUIRED)
 find_package(Eigen3 REQUIRED)
-find_package(NLopt REQUIRED)
+# Debian ships NLopt's C and C++ configurations in cmake/nlopt and cmake/nlopt_cxx, both
+# named NLopt: prefer the C++ one (NLopt::nlopt_cxx, the library with GN_AGS).
+find_package(NLopt REQUIRED CONFIG
+  HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
 find_package(SUNDIALS REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -1,0 +1,373 @@
+#include "gaitforge/opt/nlopt_optimizer.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <exception>
+#include <new>
+#include <stdexcept>
+#include <utility>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/core/rng.h"
+
+namespace gaitforge {
+
+namespace {
+
+const char* const kMlsl = "GN_MLSL_LDS";
+
+// The plain NLopt algorithms we drive, by NLopt name. MLSL is separate: it needs a local one.
+const std::vector<std::pair<std::string, nlopt::algorithm>>& globalAlgorithms() {
+  static const std::vector<std::pair<std::string, nlopt::algorithm>> table = {
+      {"GN_CRS2_LM", nlopt::GN_CRS2_LM},
+      {"GN_ISRES", nlopt::GN_ISRES},
+      {"GN_ESCH", nlopt::GN_ESCH},
+      {"GN_DIRECT", nlopt::GN_DIRECT},
+      {"GN_DIRECT_L", nlopt::GN_DIRECT_L},
+      {"GN_DIRECT_L_RAND", nlopt::GN_DIRECT_L_RAND},
+      {"GN_AGS", nlopt::GN_AGS},
+  };
+  return table;
+}
+
+const std::vector<std::pair<std::string, nlopt::algorithm>>& localAlgorithms() {
+  static const std::vector<std::pair<std::string, nlopt::algorithm>> table = {
+      {"LN_SBPLX", nlopt::LN_SBPLX},
+      {"LN_BOBYQA", nlopt::LN_BOBYQA},
+      {"LN_NELDERMEAD", nlopt::LN_NELDERMEAD},
+      {"LN_COBYLA", nlopt::LN_COBYLA},
+      {"LN_NEWUOA_BOUND", nlopt::LN_NEWUOA_BOUND},
+      {"LN_PRAXIS", nlopt::LN_PRAXIS},
+  };
+  return table;
+}
+
+double flatObjective(unsigned, const double*, double*, void*) { return 0.0; }
+
+// GN_AGS lives in NLopt's C++ library only; the C library refuses it with "invalid argument".
+// Which one is linked depends on what find_package found, so ask once, at first use.
+bool agsAvailable() {
+  static const bool available = [] {
+    try {
+      nlopt::opt opt(nlopt::GN_AGS, 2);
+      opt.set_lower_bounds(-1.0);
+      opt.set_upper_bounds(1.0);
+      opt.set_maxeval(1);
+      opt.set_min_objective(flatObjective, nullptr);
+      std::vector<double> x(2, 0.0);
+      double value = 0.0;
+      opt.optimize(x, value);
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }();
+  return available;
+}
+
+bool findLocal(const std::string& name, nlopt::algorithm& out) {
+  for (const auto& [n, a] : localAlgorithms()) {
+    if (n == name) {
+      out = a;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string joinedNames() {
+  std::string out;
+  for (const std::string& name : nloptAlgorithmNames()) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+std::string localNames() {
+  std::string out;
+  for (const auto& entry : localAlgorithms()) {
+    if (!out.empty()) out += ", ";
+    out += entry.first;
+  }
+  return out;
+}
+
+// What a name in nloptAlgorithmNames() means to NLopt.
+struct AlgorithmSpec {
+  nlopt::algorithm main = nlopt::LN_SBPLX;
+  bool global = false;
+  bool has_local = false;  // MLSL: `local` drives its local searches
+  nlopt::algorithm local = nlopt::LN_SBPLX;
+};
+
+AlgorithmSpec resolve(const std::string& name, const NloptSettings& settings) {
+  GF_CHECK(name != "GN_AGS" || agsAvailable(),
+           "nlopt: GN_AGS is not available: gaitforge was linked with NLopt's C library, "
+           "which lacks it (NLopt::nlopt_cxx has it); valid: " << joinedNames());
+  GF_CHECK(std::find(nloptAlgorithmNames().begin(), nloptAlgorithmNames().end(), name) !=
+               nloptAlgorithmNames().end(),
+           "nlopt: unknown algorithm '" << name << "'; valid: " << joinedNames());
+  AlgorithmSpec spec;
+  const std::string mlsl = kMlsl;
+  if (name.compare(0, mlsl.size(), mlsl) == 0) {
+    spec.main = nlopt::GN_MLSL_LDS;
+    spec.global = true;
+    spec.has_local = true;
+    // "GN_MLSL_LDS+LN_X" names its local algorithm; plain "GN_MLSL_LDS" takes the setting's.
+    const std::string local =
+        name.size() > mlsl.size() ? name.substr(mlsl.size() + 1) : settings.local_algorithm;
+    GF_CHECK(findLocal(local, spec.local), "nlopt: unknown local algorithm '" << local << "'");
+    return spec;
+  }
+  for (const auto& [n, a] : globalAlgorithms()) {
+    if (n == name) {
+      spec.main = a;
+      spec.global = true;
+      return spec;
+    }
+  }
+  GF_CHECK(findLocal(name, spec.main), "nlopt: algorithm table out of sync for '" << name << "'");
+  return spec;
+}
+
+void setLocalStops(nlopt::opt& opt, const NloptSettings& settings) {
+  opt.set_xtol_abs(kNloptXtolAbs);
+  opt.set_ftol_rel(kNloptFtolRel);
+  if (settings.initial_step > 0.0) opt.set_initial_step(settings.initial_step);
+}
+
+// Everything the objective needs; NLopt passes it through its void* data.
+struct RunState {
+  Problem* problem = nullptr;
+  const std::vector<Gene>* genes = nullptr;
+  const RunOptions* options = nullptr;
+  std::string name;
+  std::chrono::steady_clock::time_point start;
+  long report_every = 1;
+
+  OptimizationResult result;
+  bool have_best = false;
+  std::vector<double> chunk;  // fitness of the points since the last history row
+  int chunk_index = 0;
+  bool stopping = false;      // the stop flag was seen: evaluate nothing more
+  // An error that must end the run (a broken Problem, a throwing callback). NLopt's C++
+  // wrapper would turn it into a bare runtime_error, so it is kept here and rethrown as is.
+  std::exception_ptr error;
+
+  void flushChunk() {
+    if (chunk.empty()) return;
+    GenerationRecord record = summarizeGeneration(chunk_index++, chunk);
+    record.evaluations = result.evaluations;
+    record.failed = result.failed_evaluations;
+    record.best_so_far = result.best_fitness;
+    record.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.history.push_back(record);
+    chunk.clear();
+    if (options->on_generation) options->on_generation(record);
+  }
+
+  // One evaluation of the encoded point x; returns NLopt's objective, -fitness.
+  double evaluate(unsigned n, const double* x) {
+    // Exact budget: refuse before evaluating, not after.
+    if (stopping || result.evaluations >= options->budget) throw nlopt::forced_stop();
+
+    // Some algorithms (COBYLA) may step slightly past a bound; the box is a promise to the
+    // Problem, so the point is clamped, and the clamped point is what gets recorded.
+    std::vector<double> encoded(x, x + n);
+    for (double& e : encoded) {
+      // A NaN point means the algorithm's own state has broken down: evaluating it would
+      // tell nothing, so this start is abandoned (not counted) and the run restarts.
+      if (std::isnan(e)) throw nlopt::forced_stop();
+      e = std::clamp(e, -1.0, 1.0);
+    }
+
+    bool failed = false;
+    double fitness = 0.0;
+    {
+      std::vector<Evaluation> evaluations;
+      try {
+        evaluations = problem->evaluate({decodeGenes(*genes, encoded)});
+      } catch (const std::exception&) {
+        // Problem::evaluate must not throw for a bad individual; if it does anyway, the
+        // individual is what failed, not the run.
+        failed = true;
+      }
+      if (!failed) {
+        GF_CHECK(evaluations.size() == 1, name << ": the problem returned "
+                                               << evaluations.size()
+                                               << " evaluations for a batch of 1");
+        failed = evaluations[0].failed || std::isnan(evaluations[0].fitness);
+        fitness = evaluations[0].fitness;
+      }
+    }
+    ++result.evaluations;
+    if (failed) {
+      ++result.failed_evaluations;
+      fitness = problem->failureFitness();
+    }
+    // Strictly better only: among equals the first found stays the best.
+    if (!have_best || fitness > result.best_fitness) {
+      have_best = true;
+      result.best_fitness = fitness;
+      result.best_encoded = encoded;
+    }
+
+    chunk.push_back(fitness);
+    if (static_cast<long>(chunk.size()) >= report_every) {
+      flushChunk();
+      // A natural end comes first: `stopped` means the run was cut short.
+      if (result.evaluations < options->budget && options->stop != nullptr &&
+          options->stop->load()) {
+        stopping = true;
+        result.stopped = true;
+      }
+    }
+    return std::clamp(-fitness, -kNloptObjectiveLimit, kNloptObjectiveLimit);
+  }
+};
+
+double objective(unsigned n, const double* x, double* /*grad*/, void* data) {
+  auto* state = static_cast<RunState*>(data);
+  try {
+    return state->evaluate(n, x);
+  } catch (const nlopt::forced_stop&) {
+    throw;
+  } catch (...) {
+    state->error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& nloptAlgorithmNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& entry : globalAlgorithms()) {
+      if (entry.second != nlopt::GN_AGS || agsAvailable()) out.push_back(entry.first);
+    }
+    out.push_back(kMlsl);
+    for (const auto& entry : localAlgorithms()) {
+      out.push_back(std::string(kMlsl) + "+" + entry.first);
+    }
+    for (const auto& entry : localAlgorithms()) out.push_back(entry.first);
+    return out;
+  }();
+  return names;
+}
+
+void validateNloptSettings(const NloptSettings& s) {
+  nlopt::algorithm unused;
+  GF_CHECK(findLocal(s.local_algorithm, unused),
+           "nlopt: local_algorithm must be one of " << localNames() << ", got '"
+                                                   << s.local_algorithm << "'");
+  // Written so that NaN fails too.
+  GF_CHECK(s.initial_step >= 0.0 && s.initial_step <= 2.0,
+           "nlopt: initial_step must be in [0, 2] (the encoding's width), got "
+               << s.initial_step);
+  GF_CHECK(s.report_every >= 0, "nlopt: report_every must be >= 0, got " << s.report_every);
+}
+
+NloptSettings nloptSettingsFromMap(const std::map<std::string, double>& settings) {
+  NloptSettings s;
+  for (const auto& [key, value] : settings) {
+    if (key == "initial_step") {
+      s.initial_step = value;
+    } else if (key == "report_every") {
+      GF_CHECK(std::isfinite(value) && value == std::floor(value) && value >= INT_MIN &&
+                   value <= INT_MAX,
+               "nlopt: setting 'report_every' must be an integer, got " << value);
+      s.report_every = static_cast<int>(value);
+    } else {
+      GF_CHECK(false, "nlopt: unknown setting '" << key << "'");
+    }
+  }
+  return s;
+}
+
+NloptOptimizer::NloptOptimizer(std::string algorithm, NloptSettings settings)
+    : algorithm_(std::move(algorithm)), settings_(std::move(settings)) {
+  validateNloptSettings(settings_);
+  resolve(algorithm_, settings_);  // refuses unknown names
+}
+
+OptimizationResult NloptOptimizer::run(Problem& problem, const RunOptions& options) {
+  const std::vector<Gene>& genes = problem.genes();
+  const std::string name = this->name();
+  GF_CHECK(!genes.empty(), name << ": the problem has no genes");
+  GF_CHECK(options.budget >= 1, name << ": the budget must be at least 1, got " << options.budget);
+  const AlgorithmSpec spec = resolve(algorithm_, settings_);
+  const auto n = static_cast<unsigned>(genes.size());
+  // NLopt would only say "invalid argument".
+  GF_CHECK(spec.main != nlopt::GN_AGS || n <= 10,
+           name << ": GN_AGS takes at most 10 genes, the problem has " << n);
+
+  RunState state;
+  state.problem = &problem;
+  state.genes = &genes;
+  state.options = &options;
+  state.name = name;
+  state.start = std::chrono::steady_clock::now();
+  state.report_every =
+      settings_.report_every > 0 ? settings_.report_every : 10 * static_cast<long>(n);
+
+  // NLopt's generator is per thread and seeded from the clock unless seeded here.
+  nlopt::srand(static_cast<unsigned long>(options.seed));
+  Rng rng(options.seed);
+
+  while (!state.stopping && state.result.evaluations < options.budget) {
+    std::vector<double> x(n);
+    for (double& e : x) e = rng.uniform(-1.0, 1.0);
+    const long before = state.result.evaluations;
+    const long remaining = options.budget - before;
+    try {
+      nlopt::opt opt(spec.main, n);
+      opt.set_lower_bounds(-1.0);
+      opt.set_upper_bounds(1.0);
+      opt.set_maxeval(static_cast<int>(std::min<long>(remaining, INT_MAX)));
+      if (spec.has_local) {
+        nlopt::opt local(spec.local, n);
+        setLocalStops(local, settings_);
+        opt.set_local_optimizer(local);
+      } else if (!spec.global) {
+        setLocalStops(opt, settings_);
+      }
+      opt.set_min_objective(objective, &state);
+      double value = 0.0;
+      opt.optimize(x, value);
+    } catch (const nlopt::forced_stop&) {
+      // The budget, the stop flag, a NaN point or a stored error: handled below.
+    } catch (const nlopt::roundoff_limited&) {
+      // The result is usable, as after convergence: restart.
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& e) {
+      if (state.error) std::rethrow_exception(state.error);
+      // Before any evaluation this is a misconfiguration (invalid arguments, a dimension the
+      // algorithm does not take): say so. After some progress the best so far is kept.
+      GF_CHECK(state.result.evaluations > 0,
+               name << ": NLopt failed before any evaluation: " << e.what());
+    }
+    if (state.error) std::rethrow_exception(state.error);
+    // A restart that evaluates nothing would do so again: end instead of spinning.
+    if (state.result.evaluations == before) break;
+  }
+  state.flushChunk();
+
+  OptimizationResult result = std::move(state.result);
+  result.best_genes = decodeGenes(genes, result.best_encoded);
+  return result;
+}
+
+std::unique_ptr<Optimizer> makeNloptOptimizer(const std::string& name_after_prefix,
+                                              const NloptSettings& settings) {
+  return std::make_unique<NloptOptimizer>(name_after_prefix, settings);
+}
+
+}  // namespace gaitforge
