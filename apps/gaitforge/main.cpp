@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/run/compare.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/runner.h"
 #include "gaitforge/study/parser.h"
@@ -42,6 +43,16 @@ int main(int argc, char** argv) {
   run->add_option("--budget", request.budget, "evaluation budget of the study")
       ->check(CLI::IsMember({"quick", "full"}));
 
+  gaitforge::CompareRequest compare_request;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "run every optimizer of a study over every seed and compare them");
+  compare->add_option("study", study_path, "study file (TOML)")->required();
+  compare->add_option("--out", compare_request.out_dir, "results folder")->required();
+  compare->add_option("--jobs", compare_request.jobs, "runs side by side (0 = one per core)")
+      ->check(CLI::NonNegativeNumber);
+  compare->add_option("--budget", compare_request.budget, "evaluation budget of the study")
+      ->check(CLI::IsMember({"quick", "full"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,10 +67,15 @@ int main(int argc, char** argv) {
 
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
-    const auto runs = gaitforge::runStudy(spec, request, &g_stop, std::cerr);
-    std::cout << "study " << spec.name << ", budget " << request.budget << ", results in "
-              << request.out_dir << "\n"
-              << gaitforge::formatSummary(runs);
+    if (*compare) {
+      const auto runs = gaitforge::runComparison(spec, compare_request, &g_stop, std::cerr);
+      std::cout << gaitforge::summaryMarkdown(spec, compare_request.budget, runs);
+    } else {
+      const auto runs = gaitforge::runStudy(spec, request, &g_stop, std::cerr);
+      std::cout << "study " << spec.name << ", budget " << request.budget << ", results in "
+                << request.out_dir << "\n"
+                << gaitforge::formatSummary(runs);
+    }
     return g_stop.load() ? kExitInterrupted : 0;
   } catch (const gaitforge::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

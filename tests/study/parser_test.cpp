@@ -37,6 +37,7 @@ Catalog testCatalog() {
   catalog.optimizers.push_back(ga);
   catalog.integrators = {"RungeKuttaMerson", "RungeKuttaFeldberg", "RungeKutta3",
                          "SemiExplicitEuler2", "Verlet",           "CPodes"};
+  catalog.models.push_back({"analytic", {}, {"sphere", "rosenbrock"}, true});
   return catalog;
 }
 
@@ -594,6 +595,66 @@ TEST(StudyParser, ParseStudyFileReadsATemporaryFile) {
     EXPECT_EQ(std::string(error.what()).rfind(path.string() + ":", 0), 0u) << error.what();
   }
   std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace gaitforge::study
+
+namespace gaitforge::study {
+namespace {
+
+const char* kAnalytic = R"([study]
+name = "a"
+seeds = [1]
+
+[budget]
+quick = 10
+full = 20
+
+[[phase]]
+name = "sphere"
+model = "analytic"
+cost = "sphere"
+dimension = 4
+min = -5
+max = 5
+
+[[optimizer]]
+name = "ga"
+)";
+
+TEST(StudyParser, AnalyticPhaseGeneratesItsGenes) {
+  const StudySpec spec = parseStudyText(kAnalytic, "test.toml", testCatalog());
+  const auto& genes = spec.phases.at(0).genes;
+  ASSERT_EQ(genes.size(), 4u);
+  EXPECT_EQ(genes[0].name, "x0");
+  EXPECT_EQ(genes[3].name, "x3");
+  EXPECT_EQ(genes[2].min, -5.0);
+  EXPECT_EQ(genes[2].max, 5.0);
+}
+
+TEST(StudyParser, AnalyticPhaseRefusesSimulationKeysAndBadRanges) {
+  std::string text = kAnalytic;
+  const std::string with_duration =
+      text.replace(text.find("dimension = 4"), 13, "dimension = 4\nduration = 6");
+  expectError(parseError(with_duration), lineOf(with_duration, "duration = 6"), 0,
+              {"phase[0].duration", "does not apply to analytic", "dimension, min, max"});
+  std::string zero = kAnalytic;
+  zero.replace(zero.find("dimension = 4"), 13, "dimension = 0");
+  expectError(parseError(zero), lineOf(zero, "dimension = 0"), 0, {"phase[0].dimension"});
+  std::string inverted = kAnalytic;
+  inverted.replace(inverted.find("max = 5"), 7, "max = -6");
+  expectError(parseError(inverted), lineOf(inverted, "max = -6"), 0, {"must be below max"});
+  std::string missing = kAnalytic;
+  missing.replace(missing.find("min = -5\n"), 9, "");
+  expectError(parseError(missing), lineOf(missing, "[[phase]]"), 0, {"phase[0].min"});
+}
+
+TEST(StudyParser, SimulatedPhaseRefusesAnalyticKeys) {
+  std::string text = validStudy();
+  text.replace(text.find("duration = "), 0, "dimension = 3\n");
+  expectError(parseError(text), lineOf(text, "dimension = 3"), 0,
+              {"phase[0].dimension", "does not apply to simulated model 'two_link'"});
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 
 #include "gaitforge/core/thread_pool.h"
 #include "gaitforge/opt/problem.h"
-#include "gaitforge/run/registry.h"
+#include "gaitforge/run/registry.h"  // PhaseFactory
 
 namespace gaitforge {
 

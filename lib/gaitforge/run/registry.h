@@ -1,5 +1,5 @@
 #pragma once
-// The names a study file can use and what they build: models and their costs (as Phases),
+// The names a study file can use and what they build: models and their costs (as Problems),
 // optimizers and integrators. One place to add a model or an optimizer.
 #include <functional>
 #include <memory>
@@ -11,12 +11,23 @@
 
 namespace gaitforge {
 
+class PhaseProblem;
+
 // What the study-file parser validates against.
 const study::Catalog& catalog();
 
-// Builds one Phase of `spec` (call once per worker thread: each gets its own Simbody system).
+// Builds one Phase of a simulated `spec` (call once per worker thread: each gets its own
+// Simbody system).
 using PhaseFactory = std::function<std::unique_ptr<Phase>()>;
 PhaseFactory phaseFactory(const study::PhaseSpec& spec);
+
+// A study phase ready to optimize. `simulated` points into `problem` for simulated phases
+// (for replays with recording) and is null for analytic ones.
+struct PhaseInstance {
+  std::unique_ptr<Problem> problem;
+  PhaseProblem* simulated = nullptr;
+};
+PhaseInstance makePhaseInstance(const study::PhaseSpec& spec, int threads);
 
 std::unique_ptr<Optimizer> makeOptimizer(const study::OptimizerSpec& spec);
 

@@ -51,9 +51,15 @@ nlohmann::json bestJson(const RunRecord& r) {
     genes[r.genes[i].name] = r.result.best_genes[i];
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, value] : r.replay.metrics) metrics[name] = number(value);
-  nlohmann::json simulation = {{"outcome", outcomeName(r.replay.status.outcome)},
-                               {"end_time_s", r.replay.status.end_time}};
-  if (r.replay.status.failed()) simulation["failure"] = r.replay.status.failure;
+  nlohmann::json target = nullptr, to_target = nullptr;
+  if (r.target) target = *r.target;
+  if (r.evaluations_to_target) to_target = *r.evaluations_to_target;
+  nlohmann::json simulation = nullptr;
+  if (r.simulated) {
+    simulation = {{"outcome", outcomeName(r.replay.status.outcome)},
+                  {"end_time_s", r.replay.status.end_time}};
+    if (r.replay.status.failed()) simulation["failure"] = r.replay.status.failure;
+  }
   return {
       {"study", r.study},
       {"phase", r.phase},
@@ -61,7 +67,9 @@ nlohmann::json bestJson(const RunRecord& r) {
       {"seed", r.seed},
       {"budget", r.budget},
       {"fitness", number(r.result.best_fitness)},
-      {"replay_fitness", number(r.replay.evaluation.fitness)},
+      {"replay_fitness", r.simulated ? number(r.replay.evaluation.fitness) : nlohmann::json(nullptr)},
+      {"target_fitness", target},
+      {"evaluations_to_target", to_target},
       {"genes", genes},
       {"evaluations", r.result.evaluations},
       {"failed_evaluations", r.result.failed_evaluations},
@@ -78,7 +86,7 @@ void writeRunFolder(const std::string& folder, const RunRecord& record,
   namespace fs = std::filesystem;
   const fs::path dir(folder);
   writeFileAtomically((dir / "history.csv").string(), historyCsv(record.result.history));
-  writeFileAtomically((dir / "timeseries.csv").string(), timeseries_csv);
+  if (record.simulated) writeFileAtomically((dir / "timeseries.csv").string(), timeseries_csv);
   writeFileAtomically((dir / "study.toml").string(), study_source);
   // best.json last: its presence says the folder is complete.
   writeFileAtomically((dir / "best.json").string(), bestJson(record).dump(2) + "\n");

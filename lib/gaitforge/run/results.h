@@ -6,6 +6,8 @@
 //   study.toml       a copy of the study file
 // Every file is written atomically (core/atomic_file.h).
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -25,7 +27,11 @@ struct RunRecord {
   std::uint64_t seed = 0;
   std::vector<Gene> genes;
   OptimizationResult result;
-  PhaseOutcome replay;           // the best genes simulated again, recorded
+  PhaseOutcome replay;           // the best genes simulated again, recorded (simulated phases)
+  bool simulated = true;         // false for analytic phases: no replay, no timeseries
+  std::optional<double> target;  // the study's target fitness, if any
+  std::optional<long> evaluations_to_target;
+  std::vector<std::pair<long, double>> improvements;  // (evaluation, best so far)
   double wall_seconds = 0.0;
 };
 
@@ -33,7 +39,8 @@ std::string runFolder(const std::string& out_dir, const std::string& phase,
                       const std::string& optimizer, std::uint64_t seed);
 std::string historyCsv(const std::vector<GenerationRecord>& history);
 nlohmann::json bestJson(const RunRecord& record);
-// Writes best.json, history.csv, timeseries.csv and study.toml into `folder`.
+// Writes best.json, history.csv, timeseries.csv (simulated phases) and study.toml into
+// `folder`.
 void writeRunFolder(const std::string& folder, const RunRecord& record,
                     const std::string& timeseries_csv, const std::string& study_source);
 

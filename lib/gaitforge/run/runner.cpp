@@ -4,9 +4,8 @@
 #include <fmt/format.h>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/opt/tracked_problem.h"
 #include "gaitforge/run/phase_problem.h"
-#include "gaitforge/run/registry.h"
-#include "gaitforge/run/results.h"
 
 namespace gaitforge {
 
@@ -22,54 +21,81 @@ std::string progressLine(const std::string& label, const GenerationRecord& g, lo
 
 }  // namespace
 
+long studyBudget(const study::StudySpec& spec, const std::string& name) {
+  const auto it = spec.budgets.find(name);
+  GF_CHECK(it != spec.budgets.end(), "study has no budget '" << name << "'");
+  return it->second;
+}
+
+RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase,
+                     const study::OptimizerSpec& optimizer_spec, std::uint64_t seed,
+                     const std::string& budget_name, PhaseInstance& instance,
+                     const std::string& out_dir, const std::atomic<bool>* stop,
+                     const std::function<void(const GenerationRecord&)>& on_generation) {
+  auto optimizer = makeOptimizer(optimizer_spec);
+  TrackedProblem tracked(*instance.problem, spec.target_fitness);
+  RunOptions options;
+  options.budget = studyBudget(spec, budget_name);
+  options.seed = seed;
+  options.stop = stop;
+  options.on_generation = on_generation;
+
+  RunRecord record;
+  record.study = spec.name;
+  record.phase = phase.name;
+  record.optimizer = optimizer_spec.name;
+  record.budget = budget_name;
+  record.seed = seed;
+  record.genes = phase.genes;
+  record.target = spec.target_fitness;
+  const auto start = std::chrono::steady_clock::now();
+  record.result = optimizer->run(tracked, options);
+  record.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  record.evaluations_to_target = tracked.evaluationsToTarget();
+  record.improvements = tracked.improvements();
+
+  std::string timeseries;
+  record.simulated = instance.simulated != nullptr;
+  if (record.simulated) {
+    // The best individual again, this time with every channel recorded.
+    Phase& replayed = instance.simulated->phase(0);
+    Recorder recorder(replayed.mechanism());
+    record.replay = replayed.run(record.result.best_genes, &recorder);
+    timeseries = recorder.toCsv();
+  } else {
+    record.replay.evaluation = {record.result.best_fitness, false};
+    record.replay.metrics = {{"f", -record.result.best_fitness}};
+  }
+  writeRunFolder(runFolder(out_dir, phase.name, optimizer_spec.name, seed), record, timeseries,
+                 spec.source);
+  return record;
+}
+
 std::vector<RunSummary> runStudy(const study::StudySpec& spec, const RunRequest& request,
                                  const std::atomic<bool>* stop, std::ostream& progress) {
-  const auto budget_it = spec.budgets.find(request.budget);
-  GF_CHECK(budget_it != spec.budgets.end(), "study has no budget '" << request.budget << "'");
-  const long budget = budget_it->second;
+  const long budget = studyBudget(spec, request.budget);
   const std::vector<std::uint64_t> seeds =
       request.seed ? std::vector<std::uint64_t>{*request.seed} : spec.seeds;
 
   std::vector<RunSummary> runs;
   for (const auto& phase_spec : spec.phases) {
-    PhaseProblem problem(phase_spec.genes, phaseFactory(phase_spec), request.threads);
+    PhaseInstance instance = makePhaseInstance(phase_spec, request.threads);
     for (const auto& optimizer_spec : spec.optimizers) {
       for (const std::uint64_t seed : seeds) {
         if (stop && stop->load()) return runs;
         const std::string label =
             fmt::format("[{}/{}/seed-{}]", phase_spec.name, optimizer_spec.name, seed);
-        auto optimizer = makeOptimizer(optimizer_spec);
-        RunOptions options;
-        options.budget = budget;
-        options.seed = seed;
-        options.stop = stop;
-        options.on_generation = [&](const GenerationRecord& g) {
-          progress << progressLine(label, g, budget) << std::flush;
-        };
-        const auto start = std::chrono::steady_clock::now();
-        RunRecord record;
-        record.study = spec.name;
-        record.phase = phase_spec.name;
-        record.optimizer = optimizer_spec.name;
-        record.budget = request.budget;
-        record.seed = seed;
-        record.genes = phase_spec.genes;
-        record.result = optimizer->run(problem, options);
-        record.wall_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-        // The best individual again, this time with every channel recorded.
-        Phase& phase = problem.phase(0);
-        Recorder recorder(phase.mechanism());
-        record.replay = phase.run(record.result.best_genes, &recorder);
-
-        const std::string folder = runFolder(request.out_dir, phase_spec.name,
-                                             optimizer_spec.name, seed);
-        writeRunFolder(folder, record, recorder.toCsv(), spec.source);
+        const RunRecord record = executeRun(
+            spec, phase_spec, optimizer_spec, seed, request.budget, instance, request.out_dir,
+            stop, [&](const GenerationRecord& g) {
+              progress << progressLine(label, g, budget) << std::flush;
+            });
         runs.push_back({phase_spec.name, optimizer_spec.name, seed, record.result.best_fitness,
                         record.result.evaluations, record.result.failed_evaluations,
                         static_cast<int>(record.result.history.size()), record.wall_seconds,
-                        record.result.stopped, folder});
+                        record.result.stopped,
+                        runFolder(request.out_dir, phase_spec.name, optimizer_spec.name, seed)});
       }
     }
   }

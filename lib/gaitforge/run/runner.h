@@ -2,12 +2,16 @@
 // `gaitforge run`: every phase × optimizer × seed of a study, each optimized within the chosen
 // budget, its best genes re-simulated with recording, its folder written (run/results.h).
 #include <atomic>
+#include <functional>
 #include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "gaitforge/opt/optimizer.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/run/results.h"
 #include "gaitforge/study/study.h"
 
 namespace gaitforge {
@@ -31,6 +35,18 @@ struct RunSummary {
   bool stopped = false;
   std::string folder;
 };
+
+// One optimizer x seed on `instance`: optimizes within `budget` evaluations, re-simulates the
+// best genes with recording (simulated phases), writes the run's folder under `out_dir` and
+// returns its record. `on_generation` may be empty.
+RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase,
+                     const study::OptimizerSpec& optimizer, std::uint64_t seed,
+                     const std::string& budget_name, PhaseInstance& instance,
+                     const std::string& out_dir, const std::atomic<bool>* stop,
+                     const std::function<void(const GenerationRecord&)>& on_generation);
+
+// The evaluation budget `name` of a study; throws gaitforge::Error if it has none.
+long studyBudget(const study::StudySpec& spec, const std::string& name);
 
 // Runs the study; one progress line per generation goes to `progress`. When *stop becomes
 // true the current run ends after its generation, its folder is written, and no further runs

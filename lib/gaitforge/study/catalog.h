@@ -12,6 +12,9 @@ struct ModelInfo {
   std::string name;                 // e.g. "two_link"
   std::vector<std::string> genes;   // every parameter a study must give a gene for
   std::vector<std::string> costs;   // costs defined for this model, e.g. "min_spring_length"
+  // An analytic model has no simulation: its phase gives `dimension`, `min` and `max` instead
+  // of genes, duration and simulation settings, and its genes are x0..x{dimension-1}.
+  bool analytic = false;
 };
 
 struct SettingInfo {

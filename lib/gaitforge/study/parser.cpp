@@ -310,7 +310,9 @@ class StudyReader {
   PhaseSpec readPhase(const toml::table& table, const std::string& path,
                       const std::vector<PhaseSpec>& earlier) const {
     const std::string where = "in [[phase]]";
-    checkKeys(table, path, where, {"name", "model", "cost", "duration", "simulation", "gene"});
+    checkKeys(table, path, where,
+              {"name", "model", "cost", "duration", "simulation", "gene", "dimension", "min",
+               "max"});
     PhaseSpec phase;
     phase.where = locate(table);
 
@@ -354,6 +356,24 @@ class StudyReader {
     for (const auto& cost : model->costs) known_cost = known_cost || cost == phase.cost;
     if (!known_cost) fail(cost_node, cost_path + ": unknown cost '" + phase.cost + "'" + costs);
 
+    // Simulated and analytic models take different keys; refuse the other kind's.
+    const std::vector<std::string> foreign =
+        model->analytic ? std::vector<std::string>{"duration", "simulation", "gene"}
+                        : std::vector<std::string>{"dimension", "min", "max"};
+    for (const auto& key : foreign) {
+      if (const toml::node* node = table.get(key)) {
+        fail(*node, child(path, key) + " does not apply to " +
+                        (model->analytic ? "analytic" : "simulated") + " model '" +
+                        model->name + "'; it takes " +
+                        (model->analytic ? "dimension, min, max"
+                                         : "duration, simulation, gene"));
+      }
+    }
+    if (model->analytic) {
+      readAnalyticGenes(table, path, where, phase);
+      return phase;
+    }
+
     const std::string duration_path = child(path, "duration");
     const toml::node& duration = required(table, path, "duration", where, " (seconds)");
     phase.duration = asNumber(duration, duration_path);
@@ -395,6 +415,28 @@ class StudyReader {
                       model->name + "': " + joinNames(missing));
     }
     return phase;
+  }
+
+  // dimension (integer 1..1000), min < max: genes x0..x{n-1}, each in [min, max].
+  void readAnalyticGenes(const toml::table& table, const std::string& path,
+                         const std::string& where, PhaseSpec& phase) const {
+    const std::string dimension_path = child(path, "dimension");
+    const toml::node& dimension_node = required(table, path, "dimension", where);
+    const std::int64_t dimension = asInteger(dimension_node, dimension_path);
+    if (dimension < 1 || dimension > 1000) {
+      fail(dimension_node, dimension_path + " must be between 1 and 1000, got " +
+                               std::to_string(dimension));
+    }
+    const toml::node& min_node = required(table, path, "min", where);
+    const toml::node& max_node = required(table, path, "max", where);
+    const double min = asNumber(min_node, child(path, "min"));
+    const double max = asNumber(max_node, child(path, "max"));
+    if (!(min < max)) {
+      fail(max_node, child(path, "max") + ": min (" + formatNumber(min) +
+                         ") must be below max (" + formatNumber(max) + ")");
+    }
+    for (std::int64_t i = 0; i < dimension; ++i)
+      phase.genes.push_back({"x" + std::to_string(i), min, max, 0.0, ""});
   }
 
   SimulationSettings readSimulation(const toml::node& node, const std::string& path) const {

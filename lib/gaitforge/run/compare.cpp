@@ -1,0 +1,217 @@
+#include "gaitforge/run/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/thread_pool.h"
+#include "gaitforge/report/statistics.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/run/runner.h"
+
+namespace gaitforge {
+
+namespace {
+
+void sortRuns(std::vector<CompareRun>& runs, const study::StudySpec* spec = nullptr) {
+  // Study order when known (phases and optimizers as written), else by name.
+  auto rank = [&](const std::string& name, bool phase) -> long {
+    if (spec == nullptr) return 0;
+    if (phase) {
+      for (std::size_t i = 0; i < spec->phases.size(); ++i)
+        if (spec->phases[i].name == name) return long(i);
+    } else {
+      for (std::size_t i = 0; i < spec->optimizers.size(); ++i)
+        if (spec->optimizers[i].name == name) return long(i);
+    }
+    return 0;
+  };
+  std::sort(runs.begin(), runs.end(), [&](const CompareRun& a, const CompareRun& b) {
+    const auto ka = std::make_tuple(rank(a.phase, true), a.phase, rank(a.optimizer, false),
+                                    a.optimizer, a.seed);
+    const auto kb = std::make_tuple(rank(b.phase, true), b.phase, rank(b.optimizer, false),
+                                    b.optimizer, b.seed);
+    return ka < kb;
+  });
+}
+
+std::string number(double x) { return fmt::format("{:.10g}", x); }
+
+void writeTables(const study::StudySpec& spec, const CompareRequest& request,
+                 const std::vector<CompareRun>& runs) {
+  const std::filesystem::path dir(request.out_dir);
+  writeFileAtomically((dir / "comparison.csv").string(), comparisonCsv(runs));
+  writeFileAtomically((dir / "convergence.csv").string(), convergenceCsv(runs));
+  writeFileAtomically((dir / "summary.md").string(),
+                      summaryMarkdown(spec, request.budget, runs));
+}
+
+}  // namespace
+
+std::vector<CompareRun> runComparison(const study::StudySpec& spec,
+                                      const CompareRequest& request,
+                                      const std::atomic<bool>* stop, std::ostream& progress) {
+  const long budget = studyBudget(spec, request.budget);
+  struct Task {
+    const study::PhaseSpec* phase;
+    const study::OptimizerSpec* optimizer;
+    std::uint64_t seed;
+  };
+  std::vector<Task> tasks;
+  for (const auto& phase : spec.phases)
+    for (const auto& optimizer : spec.optimizers)
+      for (const std::uint64_t seed : spec.seeds) tasks.push_back({&phase, &optimizer, seed});
+
+  progress << fmt::format("compare {}: {} runs of {} evaluations\n", spec.name, tasks.size(),
+                          budget)
+           << std::flush;
+  std::vector<CompareRun> runs;
+  std::mutex mutex;
+  ThreadPool pool(request.jobs);
+  pool.parallelFor(tasks.size(), [&](std::size_t i, int) {
+    const Task& task = tasks[i];
+    if (stop && stop->load()) return;
+    // Each run owns its problem (its own Simbody systems) and runs single-threaded.
+    PhaseInstance instance = makePhaseInstance(*task.phase, 1);
+    const RunRecord record = executeRun(spec, *task.phase, *task.optimizer, task.seed,
+                                        request.budget, instance, request.out_dir, stop, {});
+    CompareRun run;
+    run.phase = task.phase->name;
+    run.optimizer = task.optimizer->name;
+    run.seed = task.seed;
+    run.best = record.result.best_fitness;
+    run.evaluations = record.result.evaluations;
+    run.failed = record.result.failed_evaluations;
+    run.evaluations_to_target = record.evaluations_to_target;
+    run.wall_seconds = record.wall_seconds;
+    run.stopped = record.result.stopped;
+    run.improvements = record.improvements;
+
+    const std::lock_guard<std::mutex> lock(mutex);
+    runs.push_back(std::move(run));
+    const CompareRun& done = runs.back();
+    progress << fmt::format("[{}/{}/seed-{}] best {:.6g}  evals {}  to target {}  {:.1f} s{}"
+                            "  ({}/{} runs)\n",
+                            done.phase, done.optimizer, done.seed, done.best, done.evaluations,
+                            done.evaluations_to_target
+                                ? std::to_string(*done.evaluations_to_target)
+                                : std::string("-"),
+                            done.wall_seconds, done.stopped ? "  (stopped)" : "", runs.size(),
+                            tasks.size())
+             << std::flush;
+    writeTables(spec, request, runs);
+  });
+  sortRuns(runs, &spec);
+  return runs;
+}
+
+std::string comparisonCsv(std::vector<CompareRun> runs) {
+  sortRuns(runs);
+  std::ostringstream out;
+  out << "phase,optimizer,seed,final_best,evaluations,evaluations_to_target,wall_s,failed,"
+         "stopped\n";
+  for (const auto& r : runs) {
+    out << r.phase << ',' << r.optimizer << ',' << r.seed << ',' << number(r.best) << ','
+        << r.evaluations << ','
+        << (r.evaluations_to_target ? std::to_string(*r.evaluations_to_target) : "") << ','
+        << number(r.wall_seconds) << ',' << r.failed << ',' << (r.stopped ? 1 : 0) << '\n';
+  }
+  return out.str();
+}
+
+std::string convergenceCsv(std::vector<CompareRun> runs) {
+  sortRuns(runs);
+  std::ostringstream out;
+  out << "phase,optimizer,seed,evaluations,best_so_far\n";
+  for (const auto& r : runs) {
+    for (const auto& [evaluations, best] : r.improvements)
+      out << r.phase << ',' << r.optimizer << ',' << r.seed << ',' << evaluations << ','
+          << number(best) << '\n';
+    // The final point, so every curve reaches the run's end on the evaluation axis.
+    if (!r.improvements.empty() && r.improvements.back().first != r.evaluations)
+      out << r.phase << ',' << r.optimizer << ',' << r.seed << ',' << r.evaluations << ','
+          << number(r.improvements.back().second) << '\n';
+  }
+  return out.str();
+}
+
+std::string summaryMarkdown(const study::StudySpec& spec, const std::string& budget,
+                            std::vector<CompareRun> runs) {
+  sortRuns(runs, &spec);
+  std::ostringstream out;
+  const auto budget_it = spec.budgets.find(budget);
+  out << "# Comparison: " << spec.name << "\n\n"
+      << "Budget `" << budget << "`: "
+      << (budget_it != spec.budgets.end() ? std::to_string(budget_it->second) : "?")
+      << " evaluations per run; fitness is maximized. ";
+  if (spec.target_fitness)
+    out << "Target fitness " << number(*spec.target_fitness) << ". ";
+  out << "IQR = first to third quartile of the final best. aRT = evaluations spent over all "
+         "runs (a successful run counted up to the target) / successful runs (COCO's average "
+         "running time). p = two-sided Wilcoxon rank-sum p-value of the final best against "
+         "the reference optimizer.\n";
+  for (const auto& phase : spec.phases) {
+    // The reference is the thesis's GA when the study has it, else the first optimizer.
+    std::string reference = spec.optimizers.front().name;
+    for (const auto& o : spec.optimizers)
+      if (o.name == "ga") reference = "ga";
+    auto finals = [&](const std::string& optimizer) {
+      std::vector<double> v;
+      for (const auto& r : runs)
+        if (r.phase == phase.name && r.optimizer == optimizer && !r.stopped) v.push_back(r.best);
+      return v;
+    };
+    const std::vector<double> reference_finals = finals(reference);
+    out << "\n## Phase `" << phase.name << "` (" << phase.model << ", " << phase.cost
+        << ")\n\n"
+        << "| optimizer | runs | median | IQR | best | worst | success | aRT | p vs "
+        << reference << " | failed evals | mean wall s |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& optimizer : spec.optimizers) {
+      std::vector<double> v;
+      std::vector<long> used;
+      std::vector<bool> success;
+      long failed = 0;
+      double wall = 0.0;
+      for (const auto& r : runs) {
+        if (r.phase != phase.name || r.optimizer != optimizer.name || r.stopped) continue;
+        v.push_back(r.best);
+        const bool ok = r.evaluations_to_target.has_value();
+        success.push_back(ok);
+        used.push_back(ok ? *r.evaluations_to_target : r.evaluations);
+        failed += r.failed;
+        wall += r.wall_seconds;
+      }
+      if (v.empty()) {
+        out << "| " << optimizer.name << " | 0 | | | | | | | | | |\n";
+        continue;
+      }
+      const Quartiles q = quartiles(v);
+      const double best = *std::max_element(v.begin(), v.end());
+      const double worst = *std::min_element(v.begin(), v.end());
+      std::string success_text = "-", art_text = "-";
+      if (spec.target_fitness) {
+        success_text = fmt::format("{:.0f} %", 100.0 * successRate(success));
+        const double art = expectedRunningTime(used, success);
+        art_text = std::isfinite(art) ? fmt::format("{:.0f}", art) : "∞";
+      }
+      const std::string p_text =
+          optimizer.name == reference || reference_finals.empty()
+              ? "-"
+              : fmt::format("{:.3g}", wilcoxonRankSumPValue(v, reference_finals));
+      out << fmt::format("| {} | {} | {:.6g} | {:.6g} – {:.6g} | {:.6g} | {:.6g} | {} | {} | {} "
+                         "| {} | {:.1f} |\n",
+                         optimizer.name, v.size(), q.median, q.q1, q.q3, best, worst,
+                         success_text, art_text, p_text, failed, wall / double(v.size()));
+    }
+  }
+  return out.str();
+}
+
+}  // namespace gaitforge

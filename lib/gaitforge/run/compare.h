@@ -1,0 +1,55 @@
+#pragma once
+// `gaitforge compare`: every optimizer of a study over every seed on the same phase, cost and
+// budget, then the tables that say which does better:
+//   comparison.csv  one row per phase x optimizer x seed: final best, evaluations to the
+//                   study's target (empty if never), wall seconds, failed evaluations
+//   convergence.csv best so far against evaluations for every run (at every improvement)
+//   summary.md      per optimizer: median and interquartile range of the final best, best,
+//                   worst, success rate at the target, aRT (COCO's average running time) and
+//                   the Wilcoxon rank-sum p-value against the GA
+// Runs go side by side (one per core, each single-threaded): NLopt and Simbody's CMA-ES
+// evaluate one point at a time, so parallel runs use the cores where batches cannot. Every
+// run also writes its own results folder; the three tables are rewritten after each finished
+// run, so a stopped comparison keeps every run that finished.
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gaitforge/study/study.h"
+
+namespace gaitforge {
+
+struct CompareRequest {
+  std::string out_dir;
+  std::string budget = "quick";  // a key of StudySpec::budgets
+  int jobs = 0;                  // runs side by side; 0 = one per core
+};
+
+struct CompareRun {
+  std::string phase;
+  std::string optimizer;
+  std::uint64_t seed = 0;
+  double best = 0.0;
+  long evaluations = 0;
+  long failed = 0;
+  std::optional<long> evaluations_to_target;
+  double wall_seconds = 0.0;
+  bool stopped = false;  // cut short by Ctrl-C: listed, but left out of the statistics
+  std::vector<std::pair<long, double>> improvements;
+};
+
+std::vector<CompareRun> runComparison(const study::StudySpec& spec,
+                                      const CompareRequest& request,
+                                      const std::atomic<bool>* stop, std::ostream& progress);
+
+// The three tables, from runs in any order (they are sorted by phase, optimizer, seed).
+std::string comparisonCsv(std::vector<CompareRun> runs);
+std::string convergenceCsv(std::vector<CompareRun> runs);
+std::string summaryMarkdown(const study::StudySpec& spec, const std::string& budget,
+                            std::vector<CompareRun> runs);
+
+}  // namespace gaitforge

@@ -1,0 +1,127 @@
+// gaitforge compare: the tables, and a real comparison on an analytic study.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/run/compare.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/study/parser.h"
+
+namespace gaitforge {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kStudy = R"(
+[study]
+name = "tiny"
+seeds = [1, 2, 3]
+target_fitness = -1e-3
+
+[budget]
+quick = 300
+full = 600
+
+[[phase]]
+name = "sphere"
+model = "analytic"
+cost = "sphere"
+dimension = 3
+min = -5.0
+max = 5.0
+
+[[optimizer]]
+name = "ga"
+population = 20
+generations = 0
+
+[[optimizer]]
+name = "cmaes"
+
+[[optimizer]]
+name = "nlopt:LN_SBPLX"
+)";
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// comparison.csv without its wall-time column, which is the only thing allowed to differ.
+std::string withoutWallTime(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    if (cells.size() > 6) cells.erase(cells.begin() + 6);
+    for (const auto& c : cells) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(Compare, AnalyticComparisonWritesTablesAndIsTheSameForAnyJobCount) {
+  const auto spec = study::parseStudyText(kStudy, "tiny.toml", catalog());
+  const fs::path base = fs::temp_directory_path() / "gaitforge-compare-test";
+  fs::remove_all(base);
+  std::ostringstream progress;
+  CompareRequest one{(base / "one").string(), "quick", 1};
+  CompareRequest two{(base / "two").string(), "quick", 2};
+  const auto runs_one = runComparison(spec, one, nullptr, progress);
+  const auto runs_two = runComparison(spec, two, nullptr, progress);
+  ASSERT_EQ(runs_one.size(), 9u);  // 3 optimizers x 3 seeds
+  for (const auto& r : runs_one) {
+    EXPECT_LE(r.evaluations, 300) << r.optimizer;
+    EXPECT_FALSE(r.stopped);
+    // On a 3-D sphere every optimizer gets well below f = 1 within 300 evaluations.
+    EXPECT_GT(r.best, -1.0) << r.optimizer << " seed " << r.seed;
+  }
+  const std::string csv = readFile(base / "one" / "comparison.csv");
+  EXPECT_EQ(withoutWallTime(csv), withoutWallTime(readFile(base / "two" / "comparison.csv")));
+  EXPECT_NE(csv.find("sphere,cmaes,2,"), std::string::npos);
+  EXPECT_EQ(readFile(base / "one" / "convergence.csv"),
+            readFile(base / "two" / "convergence.csv"));
+  const std::string summary = readFile(base / "one" / "summary.md");
+  EXPECT_NE(summary.find("| nlopt:LN_SBPLX | 3 |"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("p vs ga"), std::string::npos);
+  EXPECT_TRUE(fs::exists(base / "one" / "sphere" / "cmaes" / "seed-3" / "best.json"));
+  fs::remove_all(base);
+}
+
+TEST(Compare, SummaryStatisticsFromKnownRuns) {
+  const auto spec = study::parseStudyText(kStudy, "tiny.toml", catalog());
+  std::vector<CompareRun> runs;
+  // GA: finals -3, -2, -1, never at the target (-1e-3). CMA-ES: 0, -1e-4, -0.5 with two runs
+  // at the target after 100 and 200 evaluations of 300.
+  for (std::uint64_t s = 1; s <= 3; ++s)
+    runs.push_back({"sphere", "ga", s, -double(4 - s), 300, 0, std::nullopt, 1.0, false, {}});
+  runs.push_back({"sphere", "cmaes", 1, 0.0, 300, 0, 100, 1.0, false, {{1, -5.0}, {100, 0.0}}});
+  runs.push_back({"sphere", "cmaes", 2, -1e-4, 300, 2, 200, 1.0, false, {}});
+  runs.push_back({"sphere", "cmaes", 3, -0.5, 300, 0, std::nullopt, 1.0, false, {}});
+  const std::string summary = summaryMarkdown(spec, "quick", runs);
+  // GA row: median -2, IQR -2.5 to -1.5 (type-7 quartiles), success 0 %, aRT infinite.
+  EXPECT_NE(summary.find("| ga | 3 | -2 | -2.5 – -1.5 | -1 | -3 | 0 % | ∞ | - | 0 |"),
+            std::string::npos)
+      << summary;
+  // CMA-ES: median -1e-4, quartiles -0.25005 and -5e-5, success 67 %, aRT (100 + 200 + 300)
+  // / 2 = 300, exact Wilcoxon p of {0, -1e-4, -0.5} against {-3, -2, -1}: complete
+  // separation, 2 / C(6, 3) = 0.1.
+  EXPECT_NE(summary.find("| cmaes | 3 | -0.0001 | -0.25005 – -5e-05 | 0 | -0.5 | 67 % | 300 | 0.1 | 2 |"),
+            std::string::npos)
+      << summary;
+  const std::string convergence = convergenceCsv(runs);
+  EXPECT_NE(convergence.find("sphere,cmaes,1,100,0\nsphere,cmaes,1,300,0\n"), std::string::npos)
+      << convergence;
+  const std::string csv = comparisonCsv(runs);
+  EXPECT_NE(csv.find("sphere,cmaes,3,-0.5,300,,1,0,0\n"), std::string::npos) << csv;
+}
+
+}  // namespace
+}  // namespace gaitforge
