@@ -407,3 +407,38 @@ TEST_F(CliTest, CtrlCStopsAfterTheCurrentGenerationAndKeepsResults) {
 }
 
 }  // namespace
+
+// --- compare -------------------------------------------------------------------------------------
+
+namespace {
+
+const fs::path kAnalyticStudy =
+    fs::path(GAITFORGE_SOURCE_DIR) / "studies" / "compare" / "analytic.toml";
+
+TEST_F(CliTest, CompareAnalyticStudyWritesTheThreeTables) {
+  const Output result =
+      run({"compare", kAnalyticStudy.string(), "--out", out().string(), "--budget", "quick"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  for (const char* name : {"comparison.csv", "convergence.csv", "summary.md"})
+    EXPECT_TRUE(fs::exists(out() / name)) << name;
+  // 5 phases x 7 optimizers x 5 seeds, one row each plus the header.
+  const std::string csv = readFile(out() / "comparison.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 5 * 7 * 5);
+  EXPECT_NE(result.out.find("## Phase `rosenbrock`"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("| cmaes | 5 |"), std::string::npos) << result.out;
+  EXPECT_TRUE(fs::exists(out() / "sphere" / "nlopt_LN_SBPLX" / "seed-5" / "best.json"));
+}
+
+TEST_F(CliTest, CompareRefusesAnUnknownNloptAlgorithmListingTheValidOnes) {
+  std::string text = readFile(kAnalyticStudy);
+  text.replace(text.find("nlopt:GN_ISRES"), 14, "nlopt:GN_NOPE");
+  const fs::path study = dir_ / "bad.toml";
+  std::ofstream(study) << text;
+  const Output result = run({"compare", study.string(), "--out", out().string()});
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find("nlopt:GN_NOPE"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("nlopt:GN_ISRES"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
+}  // namespace
