@@ -300,54 +300,35 @@ OptimizationResult Cmaes::run(Problem& problem, const RunOptions& options) {
   GF_CHECK(options.budget >= lambda,
            "cmaes: a budget of " << options.budget << " evaluations does not fit the first "
                                  << "generation of " << lambda);
-  const auto start = std::chrono::steady_clock::now();
 
   OptimizationResult result;
+  RunLedger ledger(problem, result, std::chrono::steady_clock::now());
   Rng rng(options.seed);
   // The mean is drawn before any normal deviate, as cmaes::initialMean documents.
   std::vector<double> mean = cmaes::initialMean(n, rng);
   cmaes::StandardNormal normal(rng);
   Descent descent(mean, s.initial_step, lambda);
   int restarts_left = s.restarts;
-  bool have_best = false;
 
-  for (int generation = 0;; ++generation) {
+  for (;;) {
     descent.sample(normal);
-    const std::vector<Eigen::VectorXd>& points = descent.points();
+    std::vector<std::vector<double>> encoded;
+    encoded.reserve(descent.points().size());
+    for (const auto& x : descent.points()) encoded.push_back(toStd(x));
     std::vector<std::vector<double>> batch;
-    batch.reserve(points.size());
-    for (const auto& x : points) batch.push_back(decodeGenes(genes, toStd(x)));
+    batch.reserve(encoded.size());
+    for (const auto& e : encoded) batch.push_back(decodeGenes(genes, e));
     const std::vector<Evaluation> evaluations = problem.evaluate(batch);
     GF_CHECK(evaluations.size() == batch.size(),
              "cmaes: the problem returned " << evaluations.size()
                                             << " evaluations for a batch of " << batch.size());
-    result.evaluations += static_cast<long>(batch.size());
 
-    std::vector<double> fitness(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const Evaluation& e = evaluations[i];
-      // A NaN would break the ranking; it is a failure like any other.
-      if (e.failed || std::isnan(e.fitness)) {
-        ++result.failed_evaluations;
-        fitness[i] = problem.failureFitness();
-      } else {
-        fitness[i] = e.fitness;
-      }
-      // Strictly better only: among equals the first found stays the best.
-      if (!have_best || fitness[i] > result.best_fitness) {
-        have_best = true;
-        result.best_fitness = fitness[i];
-        result.best_encoded = toStd(points[i]);
-      }
+    std::vector<double> fitness(encoded.size());
+    for (std::size_t i = 0; i < encoded.size(); ++i) {
+      fitness[i] = ledger.record(evaluations[i], encoded[i]);
     }
 
-    GenerationRecord record = summarizeGeneration(generation, fitness);
-    record.evaluations = result.evaluations;
-    record.failed = result.failed_evaluations;
-    record.best_so_far = result.best_fitness;
-    record.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.history.push_back(record);
+    const GenerationRecord record = ledger.addGeneration(fitness);
     if (options.on_generation) options.on_generation(record);
 
     // A natural end is checked first: `stopped` means the run was cut short.

@@ -175,15 +175,14 @@ OptimizationResult GeneticAlgorithm::run(Problem& problem, const RunOptions& opt
   GF_CHECK(options.budget >= s.population,
            "ga: a budget of " << options.budget << " evaluations does not fit the initial "
                               << "population of " << s.population);
-  const auto start = std::chrono::steady_clock::now();
   const long later_cost = s.population - s.elites;
 
   OptimizationResult result;
+  RunLedger ledger(problem, result, std::chrono::steady_clock::now());
   Rng rng(options.seed);
   std::vector<ga::Individual> population =
       ga::initialPopulation(static_cast<std::size_t>(s.population), genes.size(), rng);
   std::vector<double> fitness(population.size());
-  bool have_best = false;
 
   // Evaluates population[from..) as one batch into fitness[from..) and updates the best.
   auto evaluateFrom = [&](std::size_t from) {
@@ -196,35 +195,14 @@ OptimizationResult GeneticAlgorithm::run(Problem& problem, const RunOptions& opt
     GF_CHECK(evaluations.size() == batch.size(),
              "ga: the problem returned " << evaluations.size() << " evaluations for a batch of "
                                          << batch.size());
-    result.evaluations += static_cast<long>(batch.size());
     for (std::size_t j = 0; j < evaluations.size(); ++j) {
-      const std::size_t i = from + j;
-      const Evaluation& e = evaluations[j];
-      // A NaN that slipped through would break the ranking; it is a failure like any other.
-      if (e.failed || std::isnan(e.fitness)) {
-        ++result.failed_evaluations;
-        fitness[i] = problem.failureFitness();
-      } else {
-        fitness[i] = e.fitness;
-      }
-      // Strictly better only: among equals the first found stays the best.
-      if (!have_best || fitness[i] > result.best_fitness) {
-        have_best = true;
-        result.best_fitness = fitness[i];
-        result.best_encoded = population[i];
-      }
+      fitness[from + j] = ledger.record(evaluations[j], population[from + j]);
     }
   };
 
   evaluateFrom(0);
   for (int generation = 0;; ++generation) {
-    GenerationRecord record = summarizeGeneration(generation, fitness);
-    record.evaluations = result.evaluations;
-    record.failed = result.failed_evaluations;
-    record.best_so_far = result.best_fitness;
-    record.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.history.push_back(record);
+    const GenerationRecord record = ledger.addGeneration(fitness);
     if (options.on_generation) options.on_generation(record);
 
     // A natural end is checked first: `stopped` means the run was cut short.

@@ -143,17 +143,23 @@ void setLocalStops(nlopt::opt& opt, const NloptSettings& settings) {
 
 // Everything the objective needs; NLopt passes it through its void* data.
 struct RunState {
-  Problem* problem = nullptr;
-  const std::vector<Gene>* genes = nullptr;
-  const RunOptions* options = nullptr;
+  RunState(Problem& problem, const RunOptions& options, std::string name, long report_every)
+      : problem(&problem),
+        genes(&problem.genes()),
+        options(&options),
+        name(std::move(name)),
+        report_every(report_every),
+        ledger(problem, result, std::chrono::steady_clock::now()) {}
+
+  Problem* problem;
+  const std::vector<Gene>* genes;
+  const RunOptions* options;
   std::string name;
-  std::chrono::steady_clock::time_point start;
-  long report_every = 1;
+  long report_every;
 
   OptimizationResult result;
-  bool have_best = false;
+  RunLedger ledger;           // fills `result`
   std::vector<double> chunk;  // fitness of the points since the last history row
-  int chunk_index = 0;
   bool stopping = false;      // the stop flag was seen: evaluate nothing more
   // An error that must end the run (a broken Problem, a throwing callback). NLopt's C++
   // wrapper would turn it into a bare runtime_error, so it is kept here and rethrown as is.
@@ -161,13 +167,7 @@ struct RunState {
 
   void flushChunk() {
     if (chunk.empty()) return;
-    GenerationRecord record = summarizeGeneration(chunk_index++, chunk);
-    record.evaluations = result.evaluations;
-    record.failed = result.failed_evaluations;
-    record.best_so_far = result.best_fitness;
-    record.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.history.push_back(record);
+    const GenerationRecord record = ledger.addGeneration(chunk);
     chunk.clear();
     if (options->on_generation) options->on_generation(record);
   }
@@ -187,8 +187,7 @@ struct RunState {
       e = std::clamp(e, -1.0, 1.0);
     }
 
-    bool failed = false;
-    double fitness = 0.0;
+    Evaluation evaluation;
     {
       std::vector<Evaluation> evaluations;
       try {
@@ -196,27 +195,16 @@ struct RunState {
       } catch (const std::exception&) {
         // Problem::evaluate must not throw for a bad individual; if it does anyway, the
         // individual is what failed, not the run.
-        failed = true;
+        evaluation.failed = true;
       }
-      if (!failed) {
+      if (!evaluation.failed) {
         GF_CHECK(evaluations.size() == 1, name << ": the problem returned "
                                                << evaluations.size()
                                                << " evaluations for a batch of 1");
-        failed = evaluations[0].failed || std::isnan(evaluations[0].fitness);
-        fitness = evaluations[0].fitness;
+        evaluation = evaluations[0];
       }
     }
-    ++result.evaluations;
-    if (failed) {
-      ++result.failed_evaluations;
-      fitness = problem->failureFitness();
-    }
-    // Strictly better only: among equals the first found stays the best.
-    if (!have_best || fitness > result.best_fitness) {
-      have_best = true;
-      result.best_fitness = fitness;
-      result.best_encoded = encoded;
-    }
+    const double fitness = ledger.record(evaluation, encoded);
 
     chunk.push_back(fitness);
     if (static_cast<long>(chunk.size()) >= report_every) {
@@ -308,14 +296,9 @@ OptimizationResult NloptOptimizer::run(Problem& problem, const RunOptions& optio
   GF_CHECK(spec.main != nlopt::GN_AGS || n <= 10,
            name << ": GN_AGS takes at most 10 genes, the problem has " << n);
 
-  RunState state;
-  state.problem = &problem;
-  state.genes = &genes;
-  state.options = &options;
-  state.name = name;
-  state.start = std::chrono::steady_clock::now();
-  state.report_every =
-      settings_.report_every > 0 ? settings_.report_every : 10 * static_cast<long>(n);
+  RunState state(problem, options, name,
+                 settings_.report_every > 0 ? settings_.report_every
+                                            : 10 * static_cast<long>(n));
 
   // NLopt's generator is per thread and seeded from the clock unless seeded here.
   nlopt::srand(static_cast<unsigned long>(options.seed));

@@ -2,6 +2,7 @@
 // The one face every optimizer shows: run a Problem within an evaluation budget from a seed,
 // return the best genes and a per-generation history. Fitness is maximized (see problem.h).
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -53,5 +54,36 @@ class Optimizer {
 
 // Statistics of one generation's fitness values (best/mean/median/worst; maximization).
 GenerationRecord summarizeGeneration(int generation, const std::vector<double>& fitness);
+
+// The bookkeeping every optimizer shares, filling one OptimizationResult: record() each
+// evaluation as it comes back, then addGeneration() with the fitness values record() returned
+// for a generation's points. Counts, the best and history rows then agree across optimizers.
+// The ledger keeps references to `problem` and `result`: both must outlive it.
+class RunLedger {
+ public:
+  // Wall seconds in the history are measured from `start`, the start of the run.
+  RunLedger(const Problem& problem, OptimizationResult& result,
+            std::chrono::steady_clock::time_point start);
+  RunLedger(const RunLedger&) = delete;
+  RunLedger& operator=(const RunLedger&) = delete;
+
+  // Counts one evaluation of `encoded` (the point in the [-1, 1] encoding) and returns the
+  // fitness to use for it: problem.failureFitness() if it failed or its fitness is NaN (also
+  // counted as a failure), else its fitness. A strictly better fitness makes the point the
+  // run's best; among equals the first found stays.
+  double record(const Evaluation& evaluation, const std::vector<double>& encoded);
+
+  // Appends to result.history, and returns, the row of the next generation (numbered from 0)
+  // with these fitness values: summarizeGeneration plus the counts so far, the run's best and
+  // the wall seconds since the start. Reporting it (RunOptions::on_generation) is the caller's.
+  GenerationRecord addGeneration(const std::vector<double>& fitness);
+
+ private:
+  const Problem& problem_;
+  OptimizationResult& result_;
+  std::chrono::steady_clock::time_point start_;
+  bool have_best_ = false;
+  int next_generation_ = 0;
+};
 
 }  // namespace gaitforge

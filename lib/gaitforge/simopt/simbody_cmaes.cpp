@@ -87,17 +87,22 @@ class ScratchDirectory {
 
 // Everything one run needs while c-cmaes calls back; the OptimizerSystem points here.
 struct RunState {
-  Problem* problem = nullptr;
-  const std::vector<Gene>* genes = nullptr;
-  const RunOptions* options = nullptr;
+  RunState(Problem& problem, const RunOptions& options, std::size_t lambda)
+      : problem(&problem),
+        genes(&problem.genes()),
+        options(&options),
+        lambda(lambda),
+        ledger(problem, result, std::chrono::steady_clock::now()) {}
+
+  Problem* problem;
+  const std::vector<Gene>* genes;
+  const RunOptions* options;
   ScratchDirectory* scratch = nullptr;
-  std::size_t lambda = 0;
-  std::chrono::steady_clock::time_point start;
+  std::size_t lambda;
 
   OptimizationResult result;
-  bool have_best = false;
+  RunLedger ledger;                // fills `result`
   std::vector<double> generation;  // fitness of this generation's points so far
-  int generation_index = 0;
   bool stop_requested = false;     // the stop flag was seen at a generation boundary
   bool stopping = false;           // evaluate nothing more
   // An error that must end the run (a broken Problem, a throwing callback). Throwing it
@@ -107,13 +112,7 @@ struct RunState {
 
   void flushGeneration() {
     if (generation.empty()) return;
-    GenerationRecord record = summarizeGeneration(generation_index++, generation);
-    record.evaluations = result.evaluations;
-    record.failed = result.failed_evaluations;
-    record.best_so_far = result.best_fitness;
-    record.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.history.push_back(record);
+    const GenerationRecord record = ledger.addGeneration(generation);
     generation.clear();
     if (options->on_generation) options->on_generation(record);
   }
@@ -121,33 +120,21 @@ struct RunState {
   // The fitness of one encoded point; failures score problem->failureFitness().
   double evaluate(const std::vector<double>& encoded) {
     std::vector<Evaluation> evaluations;
-    bool failed = false;
+    Evaluation evaluation;
     try {
       evaluations = problem->evaluate({decodeGenes(*genes, encoded)});
     } catch (const std::exception&) {
       // Problem::evaluate must not throw for a bad individual; if it does anyway, the
       // individual is what failed, not the run.
-      failed = true;
+      evaluation.failed = true;
     }
-    double fitness = 0.0;
-    if (!failed) {
+    if (!evaluation.failed) {
       GF_CHECK(evaluations.size() == 1, "simbody-cmaes: the problem returned "
                                             << evaluations.size()
                                             << " evaluations for a batch of 1");
-      failed = evaluations[0].failed || std::isnan(evaluations[0].fitness);
-      fitness = evaluations[0].fitness;
+      evaluation = evaluations[0];
     }
-    ++result.evaluations;
-    if (failed) {
-      ++result.failed_evaluations;
-      fitness = problem->failureFitness();
-    }
-    // Strictly better only: among equals the first found stays the best.
-    if (!have_best || fitness > result.best_fitness) {
-      have_best = true;
-      result.best_fitness = fitness;
-      result.best_encoded = encoded;
-    }
+    const double fitness = ledger.record(evaluation, encoded);
     generation.push_back(fitness);
     // c-cmaes asks for exactly lambda points per generation, so this is its boundary.
     if (generation.size() == lambda) {
@@ -267,12 +254,8 @@ OptimizationResult SimbodyCmaes::run(Problem& problem, const RunOptions& options
   const int n = static_cast<int>(genes.size());
 
   std::lock_guard<std::mutex> lock(runMutex());
-  RunState state;
-  state.problem = &problem;
-  state.genes = &genes;
-  state.options = &options;
-  state.lambda = static_cast<std::size_t>(simbodyCmaesPopulation(settings_, genes.size()));
-  state.start = std::chrono::steady_clock::now();
+  RunState state(problem, options,
+                 static_cast<std::size_t>(simbodyCmaesPopulation(settings_, genes.size())));
 
   // The same initial mean as gaitforge's "cmaes" draws for this seed.
   Rng rng(options.seed);
