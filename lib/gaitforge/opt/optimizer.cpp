@@ -34,8 +34,7 @@ RunLedger::RunLedger(const Problem& problem, OptimizationResult& result,
 double RunLedger::record(const Evaluation& evaluation, const std::vector<double>& encoded) {
   ++result_.evaluations;
   double fitness = evaluation.fitness;
-  // A NaN that slipped through would break rankings; it is a failure like any other.
-  if (evaluation.failed || std::isnan(evaluation.fitness)) {
+  if (evaluation.countsAsFailed()) {
     ++result_.failed_evaluations;
     fitness = problem_.failureFitness();
   }

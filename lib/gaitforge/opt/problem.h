@@ -29,6 +29,9 @@ std::vector<double> decodeGenes(const std::vector<Gene>& genes, const std::vecto
 struct Evaluation {
   double fitness = 0.0;  // maximized
   bool failed = false;   // simulation blew up, threw or went NaN; fitness is then the worst
+
+  // Failed, or a NaN fitness that slipped through (it would break every ranking).
+  bool countsAsFailed() const { return failed || fitness != fitness; }
 };
 
 class Problem {

@@ -1,6 +1,5 @@
 #include "gaitforge/opt/tracked_problem.h"
 
-#include <cmath>
 
 namespace gaitforge {
 
@@ -12,7 +11,7 @@ std::vector<Evaluation> TrackedProblem::evaluate(const std::vector<std::vector<d
   for (const Evaluation& e : results) {
     ++evaluations_;
     // A failure scores the failure fitness, as the optimizers themselves count it.
-    const bool failed = e.failed || std::isnan(e.fitness);
+    const bool failed = e.countsAsFailed();
     if (failed) ++failed_;
     const double fitness = failed ? inner_.failureFitness() : e.fitness;
     if (improvements_.empty() || fitness > improvements_.back().second)
