@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gaitforge/core/error.h"
+#include "same_run.h"
 #include "gaitforge/core/rng.h"
 #include "gaitforge/opt/analytic.h"
 
@@ -244,24 +245,7 @@ TEST(Cmaes, SameSeedSameRunForAnyThreadCount) {
   AnalyticProblem two("rastrigin", 6, -5, 5, 2);
   const OptimizationResult a = Cmaes(settings).run(one, options(3000, 5));
   const OptimizationResult b = Cmaes(settings).run(two, options(3000, 5));
-  EXPECT_EQ(a.best_fitness, b.best_fitness);
-  EXPECT_EQ(a.best_encoded, b.best_encoded);
-  EXPECT_EQ(a.best_genes, b.best_genes);
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(a.failed_evaluations, b.failed_evaluations);
-  ASSERT_EQ(a.history.size(), b.history.size());
-  for (std::size_t g = 0; g < a.history.size(); ++g) {
-    const GenerationRecord& x = a.history[g];
-    const GenerationRecord& y = b.history[g];
-    EXPECT_EQ(x.generation, y.generation);
-    EXPECT_EQ(x.evaluations, y.evaluations);
-    EXPECT_EQ(x.failed, y.failed);
-    EXPECT_EQ(x.best, y.best);
-    EXPECT_EQ(x.mean, y.mean);
-    EXPECT_EQ(x.median, y.median);
-    EXPECT_EQ(x.worst, y.worst);
-    EXPECT_EQ(x.best_so_far, y.best_so_far);
-  }
+  test_support::expectSameRun(a, b);
 }
 
 TEST(Cmaes, DifferentSeedsDiffer) {

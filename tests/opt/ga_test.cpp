@@ -10,11 +10,14 @@
 #include <vector>
 
 #include "gaitforge/core/error.h"
+#include "same_run.h"
 #include "gaitforge/core/rng.h"
 #include "gaitforge/core/thread_pool.h"
 
 namespace gaitforge {
 namespace {
+
+using test_support::expectSameRun;
 
 // f = -sum x^2 on genes in [-5, 5]: maximum 0 at the origin, which is on the encoding grid.
 class SphereProblem : public Problem {
@@ -419,27 +422,6 @@ TEST(GeneticAlgorithm, ResultIsConsistent) {
   EXPECT_EQ(r.best_fitness, f);
   EXPECT_EQ(r.best_fitness, r.history.back().best_so_far);
   EXPECT_FALSE(r.stopped);
-}
-
-void expectSameRun(const OptimizationResult& a, const OptimizationResult& b) {
-  EXPECT_EQ(a.best_genes, b.best_genes);
-  EXPECT_EQ(a.best_encoded, b.best_encoded);
-  EXPECT_EQ(a.best_fitness, b.best_fitness);
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(a.failed_evaluations, b.failed_evaluations);
-  ASSERT_EQ(a.history.size(), b.history.size());
-  for (std::size_t g = 0; g < a.history.size(); ++g) {
-    const GenerationRecord& x = a.history[g];
-    const GenerationRecord& y = b.history[g];
-    EXPECT_EQ(x.generation, y.generation);
-    EXPECT_EQ(x.evaluations, y.evaluations);
-    EXPECT_EQ(x.failed, y.failed);
-    EXPECT_EQ(x.best, y.best) << "generation " << g;
-    EXPECT_EQ(x.mean, y.mean) << "generation " << g;
-    EXPECT_EQ(x.median, y.median) << "generation " << g;
-    EXPECT_EQ(x.worst, y.worst) << "generation " << g;
-    EXPECT_EQ(x.best_so_far, y.best_so_far) << "generation " << g;
-  }
 }
 
 TEST(GeneticAlgorithm, SameSeedSameRunForAnyThreadCount) {

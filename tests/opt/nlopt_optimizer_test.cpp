@@ -12,10 +12,13 @@
 #include <vector>
 
 #include "gaitforge/core/error.h"
+#include "same_run.h"
 #include "gaitforge/opt/analytic.h"
 
 namespace gaitforge {
 namespace {
+
+using test_support::expectSameRun;
 
 // Not centred on any optimum: DIRECT evaluates the box's centre first, and on [-5, 5] that is
 // already the optimum of sphere, ellipsoid, rastrigin and ackley, so it could not improve.
@@ -100,19 +103,6 @@ OptimizationResult runOn(Problem& problem, const std::string& algorithm, long bu
   options.budget = budget;
   options.seed = seed;
   return optimizer.run(problem, options);
-}
-
-void expectSameRun(const OptimizationResult& a, const OptimizationResult& b) {
-  // EXPECT_EQ on doubles is exact: these must be bit-identical, not merely close.
-  EXPECT_EQ(a.best_fitness, b.best_fitness);
-  EXPECT_EQ(a.best_encoded, b.best_encoded);
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  ASSERT_EQ(a.history.size(), b.history.size());
-  for (std::size_t i = 0; i < a.history.size(); ++i) {
-    EXPECT_EQ(a.history[i].best, b.history[i].best) << "chunk " << i;
-    EXPECT_EQ(a.history[i].mean, b.history[i].mean) << "chunk " << i;
-    EXPECT_EQ(a.history[i].worst, b.history[i].worst) << "chunk " << i;
-  }
 }
 
 TEST(NloptOptimizer, NamesAndErrors) {
