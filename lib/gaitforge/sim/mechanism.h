@@ -31,6 +31,16 @@ struct Suspension {
   SimTK::Force::MobilityLinearStop stop; // bump stops at the compressed / extended limits
 };
 
+// A box drawn for the model and checked for ground clearance: links, cart body, wheels. Feet
+// and wheels may touch the ground; anything else touching it is reported (a fall).
+struct Shape {
+  std::string name;
+  SimTK::MobilizedBody body;
+  SimTK::Transform X_BS;                 // box centre and axes in the body frame
+  SimTK::Vec3 half_extents;              // m
+  bool may_touch_ground = false;
+};
+
 struct Foot {
   std::string name;
   SimTK::MobilizedBody body;
@@ -54,6 +64,7 @@ class Mechanism {
   std::vector<DrivenJoint> joints;
   std::vector<Suspension> springs;
   std::vector<Foot> feet;
+  std::vector<Shape> shapes;
 
   // Call once after the builder added everything: realizes the topology and stores the
   // model's initial posture (set by the builder through `setInitialPosture`).
@@ -61,7 +72,13 @@ class Mechanism {
   // The state every simulation starts from (time 0, posture set, realized to Position).
   const SimTK::State& initialState() const { return initial_state_; }
 
+  // Replaces the initial state (for a phase that starts where another ended); its time is
+  // reset to 0 so that joint functions start from their beginning.
+  void setInitialState(const SimTK::State& s);
+
   double springLength(const SimTK::State& s, const Suspension& spring) const;
+  // Height above the ground (y = 0) of the lowest corner of a shape. Stage::Position.
+  double lowestCorner(const SimTK::State& s, const Shape& shape) const;
 
  private:
   SimTK::State initial_state_;

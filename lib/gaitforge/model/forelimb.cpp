@@ -1,0 +1,191 @@
+#include "gaitforge/model/forelimb.h"
+
+#include <cmath>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/model/inertia.h"
+
+namespace gaitforge {
+
+using namespace SimTK;
+
+namespace {
+const double kDegree = Pi / 180.0;
+// Bump stops: much stiffer than the spring, dissipative so they do not bounce.
+constexpr double kStopStiffnessFactor = 100.0;
+constexpr double kStopDissipation = 1.0;  // s/m
+
+// The joint frame of a limb's mobilizers, on both sides of the joint. Right limb: Rx(pi), so
+// the joint's axes are (+X, -Y, -Z): roll about forward, yaw about down, pitch about left.
+// Left limb: Ry(pi), axes (-X, +Y, -Z): the mirror image for roll and yaw, the same pitch.
+Rotation jointFrame(int side) {
+  return side > 0 ? Rotation(Pi, XAxis) : Rotation(Pi, YAxis);
+}
+
+// A cuboid link from the body origin to `end` (body frame), cross-section w x d.
+Body::Rigid linkBody(double mass, const Vec3& end, double w, double d) {
+  const Rotation R_BS(UnitVec3(end), YAxis);  // the box's y axis along the link
+  return Body::Rigid(
+      shapeMassProperties(mass, end / 2, R_BS, cuboidInertia(mass, w, end.norm(), d)));
+}
+
+Shape linkShape(const std::string& name, const MobilizedBody& body, const Vec3& end, double w,
+                double d) {
+  return {name, body, Transform(Rotation(UnitVec3(end), YAxis), end / 2),
+          Vec3(w / 2, end.norm() / 2, d / 2), false};
+}
+}  // namespace
+
+void ForelimbSpec::validate() const {
+  auto positive = [](double v, const char* field) {
+    GF_CHECK(v > 0 && std::isfinite(v), "forelimb: " << field << " must be positive, got " << v);
+  };
+  positive(scapula_length, "scapula_length");
+  positive(lateral_offset, "lateral_offset");
+  positive(humerus_length, "humerus_length");
+  positive(forearm_length, "forearm_length");
+  positive(link_width, "link_width");
+  positive(link_depth, "link_depth");
+  positive(scapula_mass, "scapula_mass");
+  positive(humerus_mass, "humerus_mass");
+  positive(forearm_mass, "forearm_mass");
+  positive(foot_mass, "foot_mass");
+  positive(foot_radius, "foot_radius");
+  positive(spring_rest_length, "spring_rest_length");
+  positive(spring_stiffness, "spring_stiffness");
+  positive(contact_stiffness, "contact_stiffness");
+  GF_CHECK(slant_deg > 0 && slant_deg < 90,
+           "forelimb: slant_deg must be in (0, 90) degrees, got " << slant_deg);
+  GF_CHECK(scapula_length > lateral_offset,
+           "forelimb: scapula_length (" << scapula_length << " m) must exceed lateral_offset ("
+                                        << lateral_offset << " m)");
+  GF_CHECK(spring_damping >= 0, "forelimb: spring_damping must not be negative");
+  GF_CHECK(spring_min_fraction > 0 && spring_min_fraction < 1,
+           "forelimb: spring_min_fraction must be in (0, 1), got " << spring_min_fraction);
+  GF_CHECK(spring_max_fraction > 1, "forelimb: spring_max_fraction must exceed 1");
+  GF_CHECK(std::abs(humerus_rest_deg) < 90 && std::abs(forearm_rest_deg) < 90,
+           "forelimb: rest angles must be within (-90, 90) degrees of the vertical");
+  GF_CHECK(contact_dissipation >= 0, "forelimb: contact_dissipation must not be negative");
+  GF_CHECK(friction_static >= friction_dynamic && friction_dynamic >= 0,
+           "forelimb: need friction_static >= friction_dynamic >= 0");
+}
+
+double ForelimbSpec::scapulaSagittal() const {
+  return std::sqrt(scapula_length * scapula_length - lateral_offset * lateral_offset);
+}
+
+double ForelimbSpec::limbMass() const {
+  return scapula_mass + humerus_mass + forearm_mass + foot_mass;
+}
+
+double ForelimbSpec::restHeight() const {
+  return scapulaSagittal() * std::sin(slant_deg * kDegree) +
+         humerus_length * std::cos(humerus_rest_deg * kDegree) +
+         (forearm_length + spring_rest_length) * std::cos(forearm_rest_deg * kDegree) +
+         foot_radius;
+}
+
+ContactMaterial ForelimbSpec::contactMaterial() const {
+  return ContactMaterial(contact_stiffness, contact_dissipation, friction_static,
+                         friction_dynamic, friction_viscous);
+}
+
+Vec3 Forelimb::jointA(const State& s) const { return scapula.getBodyOriginLocation(s); }
+Vec3 Forelimb::jointB(const State& s) const {
+  return scapula.findStationLocationInGround(s, p_scapula_B);
+}
+Vec3 Forelimb::jointC(const State& s) const {
+  return humerus.findStationLocationInGround(s, p_humerus_C);
+}
+Vec3 Forelimb::forearmEnd(const State& s) const {
+  return forearm.findStationLocationInGround(s, p_forearm_E);
+}
+Vec3 Forelimb::footCentre(const State& s) const { return foot.getBodyOriginLocation(s); }
+
+Forelimb addForelimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int side,
+                     const std::string& name, const ForelimbSpec& spec) {
+  spec.validate();
+  GF_CHECK(side == 1 || side == -1, "forelimb: side must be +1 (right) or -1 (left)");
+  Forelimb limb;
+  limb.name = name;
+  limb.side = side;
+  const double theta = spec.slant_deg * kDegree;
+  const double a2 = spec.humerus_rest_deg * kDegree;
+  const double a3 = spec.forearm_rest_deg * kDegree;
+  const double p = spec.scapulaSagittal();
+  const double w = spec.link_width, d = spec.link_depth;
+  limb.p_scapula_B = Vec3(p * std::cos(theta), -p * std::sin(theta), side * spec.lateral_offset);
+  limb.p_humerus_C = spec.humerus_length * Vec3(-std::sin(a2), -std::cos(a2), 0);
+  limb.p_forearm_E = spec.forearm_length * Vec3(std::sin(a3), -std::cos(a3), 0);
+  const Rotation R_J = jointFrame(side);
+
+  // Scapula-body joint A.
+  const Body::Rigid scapula_body = linkBody(spec.scapula_mass, limb.p_scapula_B, w, d);
+  int scapula_mobilities = 1;
+  if (spec.scapula_joint == ScapulaJoint::Pitch) {
+    limb.scapula = MobilizedBody::Pin(parent, Transform(R_J, p_PA), scapula_body, Transform(R_J));
+  } else {
+    limb.scapula =
+        MobilizedBody::Gimbal(parent, Transform(R_J, p_PA), scapula_body, Transform(R_J));
+    scapula_mobilities = 3;
+  }
+  limb.humerus = MobilizedBody::Pin(limb.scapula, Transform(R_J, limb.p_scapula_B),
+                                    linkBody(spec.humerus_mass, limb.p_humerus_C, w, d),
+                                    Transform(R_J));
+  limb.forearm = MobilizedBody::Pin(limb.humerus, Transform(R_J, limb.p_humerus_C),
+                                    linkBody(spec.forearm_mass, limb.p_forearm_E, w, d),
+                                    Transform(R_J));
+
+  // Suspension: a slider along the forearm (its X axis), q = 0 at the rest length, so spring
+  // length = rest length + q from the forearm's end to the foot's centre.
+  const UnitVec3 along(limb.p_forearm_E);
+  const Rotation R_slide(along, XAxis);
+  const Vec3 p_rest = limb.p_forearm_E + spec.spring_rest_length * Vec3(along);
+  Body::Rigid foot_body(
+      MassProperties(spec.foot_mass, Vec3(0), sphereInertia(spec.foot_mass, spec.foot_radius)));
+  foot_body.addContactSurface(
+      Transform(), ContactSurface(ContactGeometry::Sphere(spec.foot_radius), spec.contactMaterial()));
+  limb.foot = MobilizedBody::Slider(limb.forearm, Transform(R_slide, p_rest), foot_body,
+                                    Transform(R_slide));
+
+  const double l0 = spec.spring_rest_length;
+  Force::MobilityLinearSpring spring(m.forces, limb.foot, MobilizerQIndex(0),
+                                     spec.spring_stiffness, 0.0);
+  Force::MobilityLinearDamper(m.forces, limb.foot, MobilizerUIndex(0), spec.spring_damping);
+  Force::MobilityLinearStop stop(m.forces, limb.foot, MobilizerQIndex(0),
+                                 kStopStiffnessFactor * spec.spring_stiffness, kStopDissipation,
+                                 -(1.0 - spec.spring_min_fraction) * l0,
+                                 (spec.spring_max_fraction - 1.0) * l0);
+
+  const std::vector<std::string> scapula_axes =
+      scapula_mobilities == 1 ? std::vector<std::string>{"pitch"}
+                              : std::vector<std::string>{"roll", "yaw", "pitch"};
+  limb.scapula_joint = static_cast<int>(m.joints.size());
+  m.joints.push_back({name + "_scapula", limb.scapula,
+                      addPrescribedSpeed(limb.scapula, scapula_mobilities), scapula_axes});
+  limb.shoulder_joint = static_cast<int>(m.joints.size());
+  m.joints.push_back(
+      {name + "_shoulder", limb.humerus, addPrescribedSpeed(limb.humerus, 1), {"pitch"}});
+  limb.elbow_joint = static_cast<int>(m.joints.size());
+  m.joints.push_back(
+      {name + "_elbow", limb.forearm, addPrescribedSpeed(limb.forearm, 1), {"pitch"}});
+  m.springs.push_back({name + "_spring", limb.foot, l0, spec.spring_damping, spring, stop});
+  m.feet.push_back({name + "_foot", limb.foot, Vec3(0), spec.foot_radius});
+  m.shapes.push_back(linkShape(name + "_scapula", limb.scapula, limb.p_scapula_B, w, d));
+  m.shapes.push_back(linkShape(name + "_humerus", limb.humerus, limb.p_humerus_C, w, d));
+  m.shapes.push_back(linkShape(name + "_forearm", limb.forearm, limb.p_forearm_E, w, d));
+  return limb;
+}
+
+void addFloor(Mechanism& m, double friction_static, double friction_dynamic,
+              double friction_viscous) {
+  // Simbody combines the two materials of a contact in series, so a floor much stiffer than a
+  // foot leaves the foot's own stiffness (and its dissipation) in charge.
+  const ContactMaterial floor(kFloorStiffness, 0.0, friction_static, friction_dynamic,
+                              friction_viscous);
+  // The half-space's outward normal is -X of its frame: turn it to +Y.
+  m.matter.Ground().updBody().addContactSurface(
+      Transform(Rotation(-Pi / 2, ZAxis)), ContactSurface(ContactGeometry::HalfSpace(), floor));
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,100 @@
+#pragma once
+// The thesis's limb (sections 3.2-3.2.1, 4.1, Table 3.1), built once and used by every model
+// that has limbs: a scapula link from the scapula-body joint A to the shoulder B, offset
+// laterally by d so that A and B are not in one sagittal plane; a shoulder-elbow link (B to the
+// elbow C); an elbow-foot link from C; a passive prismatic suspension with a spring along the
+// elbow-foot link; a sphere foot with compliant contact.
+//
+// Frames: X forward, Y up, Z to the right. Every link's body frame has its origin at the
+// link's inboard joint and, at the rest posture (all joint angles 0), the orientation of the
+// body the limb hangs from; joint angles are measured from the rest posture. Axis signs (the
+// thesis's own are unknown; these reproduce the signs of its gene ranges, doc/models.md):
+//   pitch + = nose down (a hanging link's end swings backward), about the lateral axis;
+//   roll  + = the foot swings inward (towards the body's midline), about the forward axis;
+//   yaw   + = the toe turns outward, about the vertical axis;
+// roll and yaw are mirrored between left and right, so mirrored limbs take equal angles.
+// A roll-pitch-yaw scapula-body joint is one Gimbal (body-fixed roll, yaw, pitch), cheaper than
+// three pins with massless bodies between them.
+//
+// Every dimension the thesis leaves open is a field of ForelimbSpec, with its reason in
+// doc/models.md; the defaults here are the one place the values live.
+#include <string>
+
+#include "gaitforge/sim/mechanism.h"
+
+namespace gaitforge {
+
+enum class ScapulaJoint { Pitch, RollPitchYaw };
+
+struct ForelimbSpec {
+  double scapula_length = 0.115;   // m, l: A to B in 3-D (the thesis's optimized value)
+  double slant_deg = 54.7;         // theta: A->B below the horizontal in the sagittal plane
+  double lateral_offset = 0.06;    // m, d: B outboard of A (Table 3.1)
+  double humerus_length = 0.1;     // m, L2 (shoulder-elbow)
+  double forearm_length = 0.1;     // m, L3 (elbow to the suspension's top)
+  double link_width = 0.01;        // m, L4: link cross-section (Table 3.1)
+  double link_depth = 0.01;        // m, L5
+  double scapula_mass = 0.25;      // kg, m1
+  double humerus_mass = 0.25;      // kg, m2
+  double forearm_mass = 0.25;      // kg, m3
+  double foot_mass = 0.05;         // kg
+  double foot_radius = 0.015;      // m
+  double spring_rest_length = 0.02;   // m, suspension from the forearm's end to the foot centre
+  double spring_stiffness = 5000.0;   // N/m
+  double spring_damping = 20.0;       // N·s/m
+  double spring_min_fraction = 0.1;   // bump stop at 10 % of rest length
+  double spring_max_fraction = 1.5;   // and at 150 %
+  // Rest posture (folded, as a resting dog's forelimb): the shoulder-elbow link points down
+  // and back, the elbow-foot link down and forward, each this far from the vertical.
+  double humerus_rest_deg = 70.0;
+  double forearm_rest_deg = 70.0;
+  ScapulaJoint scapula_joint = ScapulaJoint::Pitch;
+  // Foot-ground contact (compliant, Hunt-Crossley with Stribeck friction): rubber-like.
+  double contact_stiffness = 1e6;     // Pa
+  double contact_dissipation = 1.0;   // s/m
+  double friction_static = 0.8;
+  double friction_dynamic = 0.6;
+  double friction_viscous = 0.0;
+
+  // Throws gaitforge::Error naming the first invalid field.
+  void validate() const;
+  // Length of the scapula's projection on the sagittal plane: sqrt(l^2 - d^2).
+  double scapulaSagittal() const;
+  double limbMass() const;
+  // Height of A above the ground at the rest posture with the foot just touching the ground
+  // and the spring at its rest length.
+  double restHeight() const;
+  SimTK::ContactMaterial contactMaterial() const;
+};
+
+// The bodies and the points the costs need, each in its body's frame.
+struct Forelimb {
+  std::string name;                 // "left", "right" or "limb"
+  int side = 1;                     // +1 right (+Z), -1 left
+  SimTK::MobilizedBody scapula, humerus, forearm, foot;
+  SimTK::Vec3 p_scapula_B;          // shoulder B on the scapula
+  SimTK::Vec3 p_humerus_C;          // elbow C on the humerus
+  SimTK::Vec3 p_forearm_E;          // forearm's end (suspension top) on the forearm
+  // Indices into Mechanism::joints of the scapula-body, shoulder and elbow joints.
+  int scapula_joint = -1, shoulder_joint = -1, elbow_joint = -1;
+
+  SimTK::Vec3 jointA(const SimTK::State& s) const;   // Ground positions, Stage::Position
+  SimTK::Vec3 jointB(const SimTK::State& s) const;
+  SimTK::Vec3 jointC(const SimTK::State& s) const;
+  SimTK::Vec3 forearmEnd(const SimTK::State& s) const;
+  SimTK::Vec3 footCentre(const SimTK::State& s) const;
+};
+
+// Adds a limb hanging from `parent` with A at `p_PA` (parent frame), its joints named
+// "<name>_scapula", "<name>_shoulder", "<name>_elbow", its spring "<name>_spring", its foot
+// "<name>_foot"; link boxes and the foot go into the mechanism's shapes.
+Forelimb addForelimb(Mechanism& m, SimTK::MobilizedBody& parent, const SimTK::Vec3& p_PA,
+                     int side, const std::string& name, const ForelimbSpec& spec);
+
+// The ground: a half-space at y = 0, a hard floor (kFloorStiffness) so that the feet's and
+// wheels' own materials set how far they sink, with the given friction.
+constexpr double kFloorStiffness = 1e9;  // Pa
+void addFloor(Mechanism& m, double friction_static, double friction_dynamic,
+              double friction_viscous);
+
+}  // namespace gaitforge
