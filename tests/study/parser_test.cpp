@@ -19,10 +19,12 @@ namespace {
 // the registry (and Simbody).
 Catalog testCatalog() {
   Catalog catalog;
-  catalog.models.push_back({"two_link",
-                            {"top_amplitude", "top_frequency", "top_phase", "bottom_amplitude",
-                             "bottom_frequency", "bottom_phase"},
-                            {"min_spring_length"}});
+  ModelInfo two_link;
+  two_link.name = "two_link";
+  two_link.costs = {{"min_spring_length",
+                     {"top_amplitude", "top_frequency", "top_phase", "bottom_amplitude",
+                      "bottom_frequency", "bottom_phase"}}};
+  catalog.models.push_back(two_link);
   OptimizerInfo ga;
   ga.name = "ga";
   ga.settings = {
@@ -37,7 +39,20 @@ Catalog testCatalog() {
   catalog.optimizers.push_back(ga);
   catalog.integrators = {"RungeKuttaMerson", "RungeKuttaFeldberg", "RungeKutta3",
                          "SemiExplicitEuler2", "Verlet",           "CPodes"};
-  catalog.models.push_back({"analytic", {}, {"sphere", "rosenbrock"}, true});
+  ModelInfo analytic;
+  analytic.name = "analytic";
+  analytic.costs = {{"sphere", {}}, {"rosenbrock", {}}};
+  analytic.analytic = true;
+  catalog.models.push_back(analytic);
+  // A model made up for the parser: it hands over, its two costs drive different genes, and it
+  // has one option of each kind.
+  ModelInfo hopper;
+  hopper.name = "hopper";
+  hopper.costs = {{"height", {"leg_length", "push"}}, {"speed", {"leg_length", "stride"}}};
+  hopper.options = {{"ground", {"flat", "rough", "slope"}, 0, 0, "flat", 0, "terrain"},
+                    {"damping", {}, 0, 10, "", 0.5, "joint damping, N m s/rad"}};
+  hopper.handover = true;
+  catalog.models.push_back(hopper);
   return catalog;
 }
 
@@ -176,6 +191,10 @@ TEST(StudyParser, ParsesEveryFieldOfAValidStudy) {
   EXPECT_EQ(phase.simulation.integrator, "RungeKuttaFeldberg");
   EXPECT_DOUBLE_EQ(phase.simulation.accuracy, 1e-5);
   EXPECT_DOUBLE_EQ(phase.simulation.output_rate_hz, 50.0);
+  EXPECT_TRUE(phase.choices.empty());  // two_link has no options
+  EXPECT_TRUE(phase.values.empty());
+  EXPECT_EQ(phase.start_from, "");
+  EXPECT_EQ(phase.start_file, "");
   EXPECT_EQ(phase.where.file, "ch2.toml");
   EXPECT_EQ(phase.where.line, lineOf(text, "[[phase]]"));
   EXPECT_EQ(phase.where.column, 1);
@@ -528,8 +547,10 @@ TEST(StudyParser, RefusesAnUnknownCostListingTheModelsCosts) {
 TEST(StudyParser, RefusesAnUnknownGeneListingTheModelsGenes) {
   const std::string text = replaced(validStudy(), "name = \"top_phase\"", "name = \"knee\"");
   expectError(parseError(text), lineOf(text, "knee"), 8,
-              {"phase[0].gene[4].name", "unknown gene 'knee'", "top_amplitude", "top_frequency",
-               "top_phase", "bottom_amplitude", "bottom_frequency", "bottom_phase"});
+              {"phase[0].gene[4].name", "unknown gene 'knee'",
+               "valid genes for model 'two_link' with cost 'min_spring_length'", "top_amplitude",
+               "top_frequency", "top_phase", "bottom_amplitude", "bottom_frequency",
+               "bottom_phase"});
 }
 
 TEST(StudyParser, RefusesAnUnknownIntegratorListingTheIntegrators) {
@@ -558,12 +579,13 @@ TEST(StudyParser, RefusesAPhaseThatLacksModelGenes) {
                                                   "min = -1\nmax = 1\n", "");
   const InputError error = parseError(text);
   expectError(error, lineOf(text, "[[phase]]"), 1,
-              {"phase[0].gene", "phase 'spring' lacks genes for model 'two_link': bottom_phase"});
+              {"phase[0].gene", "phase 'spring' lacks genes for model 'two_link' with cost "
+                                 "'min_spring_length': bottom_phase"});
 
   const std::string none = replaced(validStudy(), kGenes, "");
   expectError(parseError(none), lineOf(none, "[[phase]]"), 1,
-              {"lacks genes for model 'two_link': top_amplitude, top_frequency, top_phase, "
-               "bottom_amplitude, bottom_frequency, bottom_phase"});
+              {"lacks genes for model 'two_link' with cost 'min_spring_length': top_amplitude, "
+               "top_frequency, top_phase, bottom_amplitude, bottom_frequency, bottom_phase"});
 }
 
 TEST(StudyParser, ParseStudyFileReadsATemporaryFile) {
@@ -648,6 +670,14 @@ TEST(StudyParser, AnalyticPhaseRefusesSimulationKeysAndBadRanges) {
   std::string missing = kAnalytic;
   missing.replace(missing.find("min = -5\n"), 9, "");
   expectError(parseError(missing), lineOf(missing, "[[phase]]"), 0, {"phase[0].min"});
+  // Options and hand-over belong to simulated models.
+  for (const std::string added : {"start_from = \"x\"", "start_file = \"x\"", "options = {}"}) {
+    SCOPED_TRACE(added);
+    std::string with = kAnalytic;
+    with.replace(with.find("dimension = 4"), 13, "dimension = 4\n" + added);
+    expectError(parseError(with), lineOf(with, added), 0,
+                {"does not apply to analytic model 'analytic'"});
+  }
 }
 
 TEST(StudyParser, SimulatedPhaseRefusesAnalyticKeys) {
@@ -655,6 +685,257 @@ TEST(StudyParser, SimulatedPhaseRefusesAnalyticKeys) {
   text.replace(text.find("duration = "), 0, "dimension = 3\n");
   expectError(parseError(text), lineOf(text, "dimension = 3"), 0,
               {"phase[0].dimension", "does not apply to simulated model 'two_link'"});
+}
+
+}  // namespace
+}  // namespace gaitforge::study
+
+namespace gaitforge::study {
+namespace {
+
+// Two phases of the test catalog's hopper: "run" starts from "stand" and sets one option.
+const char* const kStand = R"([[phase]]
+name = "stand"
+model = "hopper"
+cost = "height"
+duration = 2
+
+[[phase.gene]]
+name = "leg_length"
+min = 0.5
+max = 1
+
+[[phase.gene]]
+name = "push"
+min = 0
+max = 1
+
+)";
+
+const char* const kRun = R"([[phase]]
+name = "run"
+model = "hopper"
+cost = "speed"
+duration = 4
+start_from = "stand"
+
+[phase.options]
+ground = "rough"
+
+[[phase.gene]]
+name = "leg_length"
+min = 0.5
+max = 1
+
+[[phase.gene]]
+name = "stride"
+min = 0.1
+max = 2
+
+)";
+
+const char* const kRelayHeader = R"([study]
+name = "relay"
+seeds = [1]
+
+[budget]
+quick = 10
+full = 20
+
+)";
+
+std::string relayStudy(const std::string& phases = std::string(kStand) + kRun) {
+  return kRelayHeader + phases + "[[optimizer]]\nname = \"ga\"\n";
+}
+
+TEST(StudyParserHopper, ParsesGenesOptionsAndHandOver) {
+  const std::string text = relayStudy();
+  const StudySpec spec = parseStudyText(text, "relay.toml", testCatalog());
+  ASSERT_EQ(spec.phases.size(), 2u);
+  const PhaseSpec& stand = spec.phases[0];
+  EXPECT_EQ(stand.genes.size(), 2u);
+  EXPECT_EQ(stand.genes[1].name, "push");
+  // Options not given take their defaults.
+  EXPECT_EQ(stand.choices, (std::map<std::string, std::string>{{"ground", "flat"}}));
+  EXPECT_EQ(stand.values, (std::map<std::string, double>{{"damping", 0.5}}));
+  EXPECT_EQ(stand.start_from, "");
+  const PhaseSpec& run = spec.phases[1];
+  EXPECT_EQ(run.genes[1].name, "stride");
+  EXPECT_EQ(run.choices, (std::map<std::string, std::string>{{"ground", "rough"}}));
+  EXPECT_EQ(run.values, (std::map<std::string, double>{{"damping", 0.5}}));
+  EXPECT_EQ(run.start_from, "stand");
+  EXPECT_EQ(run.start_file, "");
+
+  // A number option accepts an integer.
+  const std::string damping =
+      replaced(text, "ground = \"rough\"\n", "ground = \"slope\"\ndamping = 10\n");
+  const StudySpec set = parseStudyText(damping, "relay.toml", testCatalog());
+  EXPECT_EQ(set.phases[1].choices.at("ground"), "slope");
+  EXPECT_DOUBLE_EQ(set.phases[1].values.at("damping"), 10.0);
+}
+
+TEST(StudyParserHopper, GenesDependOnTheCost) {
+  // push is a gene of cost 'height', not of cost 'speed'.
+  const std::string text = replaced(relayStudy(), "name = \"stride\"", "name = \"push\"");
+  expectError(parseError(text), lineOf(text, "name = \"push\"\nmin = 0.1"), 8,
+              {"phase[1].gene[1].name", "unknown gene 'push'",
+               "valid genes for model 'hopper' with cost 'speed': leg_length, stride"});
+
+  const std::string missing =
+      replaced(relayStudy(), "[[phase.gene]]\nname = \"push\"\nmin = 0\nmax = 1\n", "");
+  expectError(parseError(missing), lineOf(missing, "[[phase]]"), 1,
+              {"phase[0].gene", "phase 'stand' lacks genes for model 'hopper' with cost "
+                                "'height': push"});
+}
+
+TEST(StudyParserHopper, RefusesBadOptions) {
+  const std::string unknown = replaced(relayStudy(), "ground = \"rough\"\n",
+                                       "ground = \"rough\"\ngrip = 1\n");
+  expectError(parseError(unknown), lineOf(unknown, "grip = 1"), 1,
+              {"unknown key phase[1].options.grip in [phase.options]",
+               "valid options for model 'hopper': ground, damping"});
+
+  // A model without options refuses any.
+  const std::string none = replaced(validStudy(), "\n[phase.simulation]\n",
+                                    "\n[phase.options]\nwheels = 2\n\n[phase.simulation]\n");
+  expectError(parseError(none), lineOf(none, "wheels = 2"), 1,
+              {"unknown key phase[0].options.wheels", "model 'two_link' takes no options"});
+
+  const std::string choice = replaced(relayStudy(), "ground = \"rough\"", "ground = \"ice\"");
+  expectError(parseError(choice), lineOf(choice, "ground = \"ice\""), 10,
+              {"phase[1].options.ground (terrain): unknown choice 'ice'",
+               "valid choices: flat, rough, slope"});
+
+  struct Case {
+    std::string to, fragment;
+  };
+  const std::vector<Case> cases = {
+      {"damping = 12",
+       "phase[1].options.damping (joint damping, N m s/rad) must be between 0 and 10, got 12"},
+      {"damping = -0.5", "got -0.5"},
+      {"damping = inf", "phase[1].options.damping must be a finite number, got inf"},
+      {"damping = \"high\"", "phase[1].options.damping must be a number, got a string"},
+      {"ground = 3", "phase[1].options.ground must be a string, got an integer"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.to);
+    const std::string text = replaced(relayStudy(), "ground = \"rough\"", c.to);
+    const int column = columnOf(text, c.to) + static_cast<int>(c.to.find(" = ")) + 3;
+    expectError(parseError(text), lineOf(text, c.to), column, {c.fragment.c_str()});
+  }
+
+  // [phase.options] must be a table.
+  const std::string table =
+      replaced(relayStudy(), "\n[phase.options]\nground = \"rough\"\n", "options = 3\n");
+  expectError(parseError(table), lineOf(table, "options = 3"), 11,
+              {"phase[1].options must be a table, got an integer"});
+}
+
+TEST(StudyParserHopper, RefusesStartFromAnythingButAnEarlierPhase) {
+  // The first phase has no earlier phase; naming a later one does not help.
+  const std::string first = replaced(relayStudy(), "cost = \"height\"\n",
+                                     "cost = \"height\"\nstart_from = \"run\"\n");
+  expectError(parseError(first), lineOf(first, "start_from = \"run\""), 14,
+              {"phase[0].start_from: 'run' is not an earlier phase of this study",
+               "there are no earlier phases"});
+
+  // A phase cannot start from itself.
+  const std::string self = replaced(relayStudy(), "start_from = \"stand\"", "start_from = \"run\"");
+  expectError(parseError(self), lineOf(self, "start_from = \"run\""), 14,
+              {"phase[1].start_from: 'run' is not an earlier phase", "earlier phases: stand"});
+
+  // A third phase lists both earlier ones.
+  const std::string third = relayStudy(std::string(kStand) + kRun +
+                                       replaced(replaced(kRun, "name = \"run\"", "name = \"rest\""),
+                                                "start_from = \"stand\"", "start_from = \"fly\""));
+  expectError(parseError(third), lineOf(third, "start_from = \"fly\""), 14,
+              {"phase[2].start_from: 'fly' is not an earlier phase",
+               "earlier phases: stand, run"});
+}
+
+TEST(StudyParserHopper, RefusesHandOverWithModelsThatCannot) {
+  const std::string two_link = replaced(validStudy(), "duration = 6.0\n",
+                                        "duration = 6.0\nstart_from = \"spring\"\n");
+  expectError(parseError(two_link), lineOf(two_link, "start_from"), 14,
+              {"phase[0].start_from", "model 'two_link' does not support hand-over"});
+  const std::string file = replaced(validStudy(), "duration = 6.0\n",
+                                    "duration = 6.0\nstart_file = \"handover.json\"\n");
+  expectError(parseError(file), lineOf(file, "start_file"), 14,
+              {"phase[0].start_file", "model 'two_link' does not support hand-over"});
+
+  // A hopper phase cannot start from a two_link phase.
+  const std::string from = replaced(validStudy(), "\n[[optimizer]]\n",
+                                    "\n" + replaced(kRun, "\"stand\"", "\"spring\"") +
+                                        "[[optimizer]]\n");
+  expectError(parseError(from), lineOf(from, "start_from"), 14,
+              {"phase[1].start_from", "phase 'spring' has model 'two_link'",
+               "cannot hand over"});
+}
+
+TEST(StudyParserHopper, RefusesStartFromWithStartFile) {
+  const std::string text = replaced(relayStudy(), "start_from = \"stand\"\n",
+                                    "start_from = \"stand\"\nstart_file = \"handover.json\"\n");
+  expectError(parseError(text), lineOf(text, "start_file"), 14,
+              {"phase[1].start_file", "not both"});
+}
+
+TEST(StudyParserHopper, RefusesAStartFileThatIsNotAFile) {
+  const std::string missing =
+      replaced(relayStudy(), "start_from = \"stand\"",
+               "start_file = \"/nonexistent/gaitforge/x/../handover.json\"");
+  expectError(parseError(missing), lineOf(missing, "start_file"), 14,
+              {"phase[1].start_file",
+               "hand-over file '/nonexistent/gaitforge/handover.json' does not exist"});
+
+  const std::string folder = std::filesystem::temp_directory_path().string();
+  const std::string directory =
+      replaced(relayStudy(), "start_from = \"stand\"", "start_file = '" + folder + "'");
+  expectError(parseError(directory), lineOf(directory, "start_file"), 14,
+              {"phase[1].start_file", "is not a regular file"});
+
+  const std::string empty = replaced(relayStudy(), "start_from = \"stand\"", "start_file = \"\"");
+  expectError(parseError(empty), lineOf(empty, "start_file"), 14,
+              {"phase[1].start_file must not be empty"});
+}
+
+TEST(StudyParserHopper, ResolvesStartFileFromTheStudyFilesFolder) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "gaitforge_parser_test_handover";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "earlier");
+  std::ofstream(dir / "earlier" / "handover.json") << "{}\n";
+  const fs::path study = dir / "study.toml";
+  const std::string relative = "start_file = \"./earlier/../earlier/handover.json\"";
+  std::ofstream(study) << relayStudy(replaced(kRun, "start_from = \"stand\"", relative));
+  const StudySpec spec = parseStudyFile(study.string(), testCatalog());
+  ASSERT_EQ(spec.phases.size(), 1u);
+  EXPECT_EQ(spec.phases[0].start_file, (dir / "earlier" / "handover.json").string());
+  EXPECT_EQ(spec.phases[0].start_from, "");
+
+  // From text, the path is taken as written (normalized): here an absolute one.
+  const std::string absolute = (dir / "." / "earlier" / "handover.json").string();
+  const StudySpec text = parseStudyText(
+      relayStudy(replaced(kRun, "start_from = \"stand\"", "start_file = '" + absolute + "'")),
+      "relay.toml", testCatalog());
+  EXPECT_EQ(text.phases[0].start_file, (dir / "earlier" / "handover.json").string());
+
+  // The same relative path, read from a study elsewhere, names no file: it is relative to the
+  // study file, not to the working directory.
+  fs::create_directories(dir / "other");
+  const fs::path elsewhere = dir / "other" / "study.toml";
+  std::ofstream(elsewhere) << relayStudy(
+      replaced(kRun, "start_from = \"stand\"", "start_file = \"earlier/handover.json\""));
+  try {
+    parseStudyFile(elsewhere.string(), testCatalog());
+    ADD_FAILURE() << "no error for a start_file next to another study";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), elsewhere.string());
+    EXPECT_EQ(error.line(), lineOf(relayStudy(kRun), "start_from"));
+    EXPECT_NE(error.message().find((dir / "other" / "earlier" / "handover.json").string()),
+              std::string::npos)
+        << error.message();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

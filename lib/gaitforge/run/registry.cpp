@@ -86,8 +86,16 @@ std::vector<std::string> geneNamesOf(const study::PhaseSpec& spec) {
 const study::Catalog& catalog() {
   static const study::Catalog c = [] {
     study::Catalog c;
-    c.models.push_back({"two_link", TwoLinkSpringPhase::geneNames(), {"min_spring_length"}});
-    c.models.push_back({"analytic", {}, analyticFunctionNames(), true});
+    study::ModelInfo two_link;
+    two_link.name = "two_link";
+    two_link.costs = {{"min_spring_length", TwoLinkSpringPhase::geneNames()}};
+    c.models.push_back(two_link);
+    study::ModelInfo analytic;
+    analytic.name = "analytic";
+    // Analytic genes are x0..x{dimension-1}, given by the phase's dimension, not by name.
+    for (const auto& function : analyticFunctionNames()) analytic.costs.push_back({function, {}});
+    analytic.analytic = true;
+    c.models.push_back(analytic);
     c.optimizers.push_back({"ga", gaSettingInfo()});
     c.optimizers.push_back({"cmaes", cmaesSettingInfo()});
     c.optimizers.push_back({"simbody-cmaes", simbodyCmaesSettingInfo()});

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <locale>
 #include <sstream>
 #include <string>
@@ -112,8 +113,10 @@ std::vector<std::string> namesOf(const std::vector<Info>& infos) {
 // first problem it finds, at the position of the node that has it.
 class StudyReader {
  public:
-  StudyReader(std::string file, const Catalog& catalog)
-      : file_(std::move(file)), catalog_(catalog) {}
+  // base_dir: the folder relative paths in the study are resolved from ("" for a study given
+  // as text, whose paths are taken as written).
+  StudyReader(std::string file, std::filesystem::path base_dir, const Catalog& catalog)
+      : file_(std::move(file)), base_dir_(std::move(base_dir)), catalog_(catalog) {}
 
   StudySpec read(const toml::table& root) {
     StudySpec spec;
@@ -140,9 +143,10 @@ class StudyReader {
   }
 
   // A misspelt key would otherwise be silently ignored and its default used: refuse it. The
-  // first unknown key in the file is reported (the table itself is ordered by name).
+  // first unknown key in the file is reported (the table itself is ordered by name). listing
+  // replaces the default "; valid keys: ..." where the keys are better named otherwise.
   void checkKeys(const toml::table& table, const std::string& path, const std::string& where,
-                 const std::vector<std::string>& valid) const {
+                 const std::vector<std::string>& valid, const std::string& listing = "") const {
     const toml::key* first = nullptr;
     for (auto&& [key, value] : table) {
       (void)value;
@@ -157,7 +161,8 @@ class StudyReader {
     }
     if (first != nullptr) {
       fail(first->source(), "unknown key " + child(path, std::string(first->str())) + " " +
-                                where + "; valid keys: " + joinNames(valid));
+                                where +
+                                (listing.empty() ? "; valid keys: " + joinNames(valid) : listing));
     }
   }
 
@@ -311,8 +316,8 @@ class StudyReader {
                       const std::vector<PhaseSpec>& earlier) const {
     const std::string where = "in [[phase]]";
     checkKeys(table, path, where,
-              {"name", "model", "cost", "duration", "simulation", "gene", "dimension", "min",
-               "max"});
+              {"name", "model", "cost", "duration", "simulation", "gene", "options", "start_from",
+               "start_file", "dimension", "min", "max"});
     PhaseSpec phase;
     phase.where = locate(table);
 
@@ -349,26 +354,32 @@ class StudyReader {
 
     const std::string cost_path = child(path, "cost");
     const std::string costs = "; valid costs for model '" + model->name +
-                              "': " + joinNames(model->costs);
+                              "': " + joinNames(namesOf(model->costs));
     const toml::node& cost_node = required(table, path, "cost", where, costs);
     phase.cost = asString(cost_node, cost_path);
-    bool known_cost = false;
-    for (const auto& cost : model->costs) known_cost = known_cost || cost == phase.cost;
-    if (!known_cost) fail(cost_node, cost_path + ": unknown cost '" + phase.cost + "'" + costs);
+    const CostInfo* cost = nullptr;
+    for (const auto& info : model->costs) {
+      if (info.name == phase.cost) cost = &info;
+    }
+    if (cost == nullptr) fail(cost_node, cost_path + ": unknown cost '" + phase.cost + "'" + costs);
 
     // Simulated and analytic models take different keys; refuse the other kind's.
     const std::vector<std::string> foreign =
-        model->analytic ? std::vector<std::string>{"duration", "simulation", "gene"}
-                        : std::vector<std::string>{"dimension", "min", "max"};
+        model->analytic
+            ? std::vector<std::string>{"duration", "simulation", "gene", "options", "start_from",
+                                       "start_file"}
+            : std::vector<std::string>{"dimension", "min", "max"};
     for (const auto& key : foreign) {
       if (const toml::node* node = table.get(key)) {
         fail(*node, child(path, key) + " does not apply to " +
                         (model->analytic ? "analytic" : "simulated") + " model '" +
                         model->name + "'; it takes " +
                         (model->analytic ? "dimension, min, max"
-                                         : "duration, simulation, gene"));
+                                         : "duration, simulation, gene, options"));
       }
     }
+    readOptions(table.get("options"), child(path, "options"), *model, phase);
+    readHandover(table, path, *model, earlier, phase);
     if (model->analytic) {
       readAnalyticGenes(table, path, where, phase);
       return phase;
@@ -391,7 +402,7 @@ class StudyReader {
       const auto tables = asTables(*genes, genes_path, "[[phase.gene]]");
       for (std::size_t i = 0; i < tables.size(); ++i) {
         const std::string gene_path = item(genes_path, i);
-        Gene gene = readGene(*tables[i], gene_path, *model);
+        Gene gene = readGene(*tables[i], gene_path, *model, *cost);
         for (const auto& other : phase.genes) {
           if (other.name == gene.name) {
             fail(*tables[i]->get("name"),
@@ -402,19 +413,121 @@ class StudyReader {
         phase.genes.push_back(std::move(gene));
       }
     }
-    // Every model parameter must come from the study: a silent default would be an
+    // Every parameter the cost drives must come from the study: a silent default would be an
     // unrecorded choice in the results.
     std::vector<std::string> missing;
-    for (const auto& gene : model->genes) {
+    for (const auto& gene : cost->genes) {
       bool declared = false;
       for (const auto& have : phase.genes) declared = declared || have.name == gene;
       if (!declared) missing.push_back(gene);
     }
     if (!missing.empty()) {
       fail(table, genes_path + ": phase '" + phase.name + "' lacks genes for model '" +
-                      model->name + "': " + joinNames(missing));
+                      model->name + "' with cost '" + cost->name + "': " + joinNames(missing));
     }
     return phase;
+  }
+
+  // [phase.options]: every option of the model ends up in phase.choices or phase.values, those
+  // not given at their defaults, so that the results record every setting the model ran with.
+  void readOptions(const toml::node* node, const std::string& path, const ModelInfo& model,
+                   PhaseSpec& phase) const {
+    const toml::table* table = node == nullptr ? nullptr : &asTable(*node, path);
+    if (table != nullptr) {
+      const std::string listing =
+          model.options.empty()
+              ? "; model '" + model.name + "' takes no options"
+              : "; valid options for model '" + model.name +
+                    "': " + joinNames(namesOf(model.options));
+      checkKeys(*table, path, "in [phase.options]", namesOf(model.options), listing);
+    }
+    for (const auto& option : model.options) {
+      const toml::node* value = table == nullptr ? nullptr : table->get(option.name);
+      const std::string key = child(path, option.name);
+      // Range and choice errors say what the option is: its name alone may not.
+      const std::string described = option.help.empty() ? key : key + " (" + option.help + ")";
+      if (!option.choices.empty()) {
+        if (value == nullptr) {
+          phase.choices[option.name] = option.default_choice;
+          continue;
+        }
+        const std::string choice = asString(*value, key);
+        bool known = false;
+        for (const auto& have : option.choices) known = known || have == choice;
+        if (!known) {
+          fail(*value, described + ": unknown choice '" + choice +
+                           "'; valid choices: " + joinNames(option.choices));
+        }
+        phase.choices[option.name] = choice;
+        continue;
+      }
+      if (value == nullptr) {
+        phase.values[option.name] = option.default_value;
+        continue;
+      }
+      const double number = asNumber(*value, key);
+      if (!(number >= option.min && number <= option.max)) {
+        fail(*value, described + " must be between " + formatNumber(option.min) + " and " +
+                         formatNumber(option.max) + ", got " + formatNumber(number));
+      }
+      phase.values[option.name] = number;
+    }
+  }
+
+  // start_from / start_file: the phase starts from a final state handed over by an earlier
+  // phase or by a file. Both sides must be models that can hand over: another model's state
+  // would not fit.
+  void readHandover(const toml::table& table, const std::string& path, const ModelInfo& model,
+                    const std::vector<PhaseSpec>& earlier, PhaseSpec& phase) const {
+    const toml::node* from = table.get("start_from");
+    const toml::node* file = table.get("start_file");
+    if (from == nullptr && file == nullptr) return;
+    if (from != nullptr && file != nullptr) {
+      fail(*file, child(path, "start_file") + ": a phase starts either from an earlier phase " +
+                      "(start_from) or from a file (start_file), not both");
+    }
+    const toml::node& given = from != nullptr ? *from : *file;
+    const std::string key = child(path, from != nullptr ? "start_from" : "start_file");
+    if (!model.handover) {
+      fail(given, key + ": model '" + model.name + "' does not support hand-over; its phases " +
+                      "cannot start from another phase's final state or a hand-over file");
+    }
+
+    if (from != nullptr) {
+      phase.start_from = asString(*from, key);
+      std::vector<std::string> names;
+      const PhaseSpec* source = nullptr;
+      for (const auto& other : earlier) {
+        names.push_back(other.name);
+        if (other.name == phase.start_from) source = &other;
+      }
+      if (source == nullptr) {
+        fail(*from, key + ": '" + phase.start_from + "' is not an earlier phase of this study" +
+                        (names.empty() ? "; there are no earlier phases"
+                                       : "; earlier phases: " + joinNames(names)));
+      }
+      for (const auto& info : catalog_.models) {
+        if (info.name == source->model && !info.handover) {
+          fail(*from, key + ": phase '" + source->name + "' has model '" + info.name +
+                          "', which cannot hand over its final state");
+        }
+      }
+      return;
+    }
+
+    const std::string written = asString(*file, key);
+    if (written.empty()) fail(*file, key + " must not be empty");
+    // A relative path is relative to the study file, so a study runs from any folder.
+    const std::filesystem::path resolved = (base_dir_ / written).lexically_normal();
+    std::error_code error;
+    const auto status = std::filesystem::status(resolved, error);
+    if (!std::filesystem::exists(status)) {
+      fail(*file, key + ": hand-over file '" + resolved.string() + "' does not exist");
+    }
+    if (!std::filesystem::is_regular_file(status)) {
+      fail(*file, key + ": hand-over file '" + resolved.string() + "' is not a regular file");
+    }
+    phase.start_file = resolved.string();
   }
 
   // dimension (integer 1..1000), min < max: genes x0..x{n-1}, each in [min, max].
@@ -471,19 +584,19 @@ class StudyReader {
     return settings;
   }
 
-  Gene readGene(const toml::table& table, const std::string& path,
-                const ModelInfo& model) const {
+  Gene readGene(const toml::table& table, const std::string& path, const ModelInfo& model,
+                const CostInfo& cost) const {
     const std::string where = "in [[phase.gene]]";
     checkKeys(table, path, where, {"name", "min", "max", "unit", "resolution"});
     Gene gene;
 
     const std::string name_path = child(path, "name");
-    const std::string genes = "; valid genes for model '" + model.name +
-                              "': " + joinNames(model.genes);
+    const std::string genes = "; valid genes for model '" + model.name + "' with cost '" +
+                              cost.name + "': " + joinNames(cost.genes);
     const toml::node& name = required(table, path, "name", where, genes);
     gene.name = asString(name, name_path);
     bool known = false;
-    for (const auto& have : model.genes) known = known || have == gene.name;
+    for (const auto& have : cost.genes) known = known || have == gene.name;
     if (!known) fail(name, name_path + ": unknown gene '" + gene.name + "'" + genes);
 
     gene.min = asNumber(required(table, path, "min", where), child(path, "min"));
@@ -573,13 +686,12 @@ class StudyReader {
   }
 
   std::string file_;
+  std::filesystem::path base_dir_;
   const Catalog& catalog_;
 };
 
-}  // namespace
-
-StudySpec parseStudyText(const std::string& text, const std::string& file_name,
-                         const Catalog& catalog) {
+StudySpec parseText(const std::string& text, const std::string& file_name,
+                    const std::filesystem::path& base_dir, const Catalog& catalog) {
   toml::table root;
   try {
     root = toml::parse(std::string_view(text), std::string_view(file_name));
@@ -588,9 +700,16 @@ StudySpec parseStudyText(const std::string& text, const std::string& file_name,
     throw InputError(file_name, static_cast<int>(begin.line), static_cast<int>(begin.column),
                      std::string(error.description()));
   }
-  StudySpec spec = StudyReader(file_name, catalog).read(root);
+  StudySpec spec = StudyReader(file_name, base_dir, catalog).read(root);
   spec.source = text;
   return spec;
+}
+
+}  // namespace
+
+StudySpec parseStudyText(const std::string& text, const std::string& file_name,
+                         const Catalog& catalog) {
+  return parseText(text, file_name, {}, catalog);
 }
 
 StudySpec parseStudyFile(const std::string& path, const Catalog& catalog) {
@@ -610,7 +729,7 @@ StudySpec parseStudyFile(const std::string& path, const Catalog& catalog) {
     throw InputError(path, 0, 0,
                      std::string("cannot read study file: ") + std::strerror(read_errno));
   }
-  StudySpec spec = parseStudyText(text, path, catalog);
+  StudySpec spec = parseText(text, path, std::filesystem::path(path).parent_path(), catalog);
   spec.path = path;
   return spec;
 }

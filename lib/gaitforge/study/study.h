@@ -30,7 +30,13 @@ struct PhaseSpec {
   std::string cost;         // one of the model's costs
   double duration = 0.0;    // simulated seconds
   SimulationSettings simulation;
-  std::vector<Gene> genes;  // in the order of the file; names are the model's parameters
+  std::vector<Gene> genes;  // in the order of the file; names are the cost's parameters
+  // The model's options, every option of the model filled (defaults for those not given).
+  std::map<std::string, std::string> choices;  // string options
+  std::map<std::string, double> values;        // number options
+  // Hand-over: at most one is set, and only for a model with ModelInfo::handover.
+  std::string start_from;   // name of an earlier phase whose final state this phase starts from
+  std::string start_file;   // hand-over file; relative paths resolved from the study's folder
   SourceLocation where;
 };
 
