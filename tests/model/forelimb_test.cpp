@@ -106,18 +106,19 @@ TEST(ForelimbCart, MassesAndWheelInertia) {
   EXPECT_NEAR(right[2], spec.girdle_width / 2 + spec.limb.lateral_offset, 1e-12);
 }
 
-// With the limbs lifted the front no longer stands on its feet: a short boom puts its weight
-// over the cart so that it does not tip forward.
-ForelimbCart shortBoomCart() {
+// The limbs lifted: a hinge 0.1 m higher holds the front off the ground, and a short torso
+// puts the front's weight over the cart so that it does not tip forward.
+ForelimbCart liftedCart() {
   ForelimbCartSpec spec;
-  spec.boom_length = 0.01;
+  spec.torso_length = 0.01;
+  spec.hinge_height = spec.limb.restHeight() + 0.1;
   return buildForelimbCart(spec);
 }
 
-// Lifts the limbs clear of the ground (the girdle locked high) so that only the wheels touch.
+// Locks the hinge level so that only the wheels touch the ground.
 SimTK::State liftedStart(const ForelimbCart& model) {
   SimTK::State s = model.mechanism->initialState();
-  model.girdle.lockAt(s, 0.3, SimTK::Motion::Position);
+  model.girdle.lockAt(s, 0.0, SimTK::Motion::Position);
   model.mechanism->system.realize(s, SimTK::Stage::Position);
   return s;
 }
@@ -139,7 +140,7 @@ std::vector<double> cartPositions(const ForelimbCart& model, double duration) {
 }
 
 TEST(ForelimbCart, PassiveCartRollsFreely) {
-  ForelimbCart model = shortBoomCart();
+  ForelimbCart model = liftedCart();
   SimTK::State s = liftedStart(model);
   const double v = 0.1, r = 0.02;
   model.cart.setUToFitLinearVelocity(s, Vec3(v, 0, 0));
@@ -153,7 +154,7 @@ TEST(ForelimbCart, PassiveCartRollsFreely) {
 }
 
 TEST(ForelimbCart, DrivenCartRollsAtWheelSpeedTimesRadius) {
-  ForelimbCart model = shortBoomCart();
+  ForelimbCart model = liftedCart();
   SimTK::State s = liftedStart(model);
   model.setWheelsDriven(s, 3.5);
   model.mechanism->setInitialState(s);

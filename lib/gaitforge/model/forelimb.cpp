@@ -68,6 +68,8 @@ void ForelimbSpec::validate() const {
   GF_CHECK(contact_dissipation >= 0, "forelimb: contact_dissipation must not be negative");
   GF_CHECK(friction_static >= friction_dynamic && friction_dynamic >= 0,
            "forelimb: need friction_static >= friction_dynamic >= 0");
+  GF_CHECK(friction_transition_speed > 0,
+           "forelimb: friction_transition_speed must be positive");
 }
 
 double ForelimbSpec::scapulaSagittal() const {
@@ -177,12 +179,12 @@ Forelimb addForelimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int 
   return limb;
 }
 
-void addFloor(Mechanism& m, double friction_static, double friction_dynamic,
-              double friction_viscous) {
+void addFloor(Mechanism& m, const ForelimbSpec& spec) {
   // Simbody combines the two materials of a contact in series, so a floor much stiffer than a
   // foot leaves the foot's own stiffness (and its dissipation) in charge.
-  const ContactMaterial floor(kFloorStiffness, 0.0, friction_static, friction_dynamic,
-                              friction_viscous);
+  const ContactMaterial floor(kFloorStiffness, 0.0, spec.friction_static,
+                              spec.friction_dynamic, spec.friction_viscous);
+  m.contact.setTransitionVelocity(spec.friction_transition_speed);
   // The half-space's outward normal is -X of its frame: turn it to +Y.
   m.matter.Ground().updBody().addContactSurface(
       Transform(Rotation(-Pi / 2, ZAxis)), ContactSurface(ContactGeometry::HalfSpace(), floor));

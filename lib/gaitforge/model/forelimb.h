@@ -55,6 +55,10 @@ struct ForelimbSpec {
   double friction_static = 0.8;
   double friction_dynamic = 0.6;
   double friction_viscous = 0.0;
+  // Below this slip speed friction acts as a steep viscous creep (Simbody's Stribeck model,
+  // default 0.01 m/s). Sticking light feet make that slope the stiffest thing in the model:
+  // 0.03 m/s needs a third of the integrator steps and changed a standing fitness by 0.4 %.
+  double friction_transition_speed = 0.03;  // m/s
 
   // Throws gaitforge::Error naming the first invalid field.
   void validate() const;
@@ -92,9 +96,9 @@ Forelimb addForelimb(Mechanism& m, SimTK::MobilizedBody& parent, const SimTK::Ve
                      int side, const std::string& name, const ForelimbSpec& spec);
 
 // The ground: a half-space at y = 0, a hard floor (kFloorStiffness) so that the feet's and
-// wheels' own materials set how far they sink, with the given friction.
+// wheels' own materials set how far they sink, with the spec's friction (coefficients and
+// transition speed).
 constexpr double kFloorStiffness = 1e9;  // Pa
-void addFloor(Mechanism& m, double friction_static, double friction_dynamic,
-              double friction_viscous);
+void addFloor(Mechanism& m, const ForelimbSpec& spec);
 
 }  // namespace gaitforge

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "gaitforge/core/error.h"
-#include "gaitforge/functions/smooth_pulse.h"
+#include "gaitforge/functions/speed_ramp.h"
 #include "gaitforge/model/inertia.h"
 
 namespace gaitforge {
@@ -11,12 +11,9 @@ namespace gaitforge {
 using namespace SimTK;
 
 namespace {
-// A driven wheel's speed holds "for ever" after its ramp: far beyond any phase's duration.
-constexpr double kForever = 1e9;  // s
-// The girdle's guide has no upper limit in practice: the limbs cannot lift it this far.
-constexpr double kGuideTop = 1.0;  // m above the cart's axles
-constexpr double kStopStiffness = 1e5;  // N/m, girdle bump stop
+constexpr double kStopStiffness = 100.0;  // N·m/rad, hinge bump stops
 constexpr double kStopDissipation = 1.0;
+constexpr double kPostWidth = 0.01;       // m, the hinge's post and the torso beam (drawing)
 
 Body::Rigid cuboidBody(double mass, const Vec3& size) {
   return Body::Rigid(
@@ -30,7 +27,8 @@ void ForelimbCartSpec::validate() const {
        {std::pair{body_length, "body_length"}, {body_width, "body_width"},
         {body_height, "body_height"}, {body_mass, "body_mass"}, {wheel_radius, "wheel_radius"},
         {wheel_width, "wheel_width"}, {wheel_mass, "wheel_mass"}, {wheelbase, "wheelbase"},
-        {boom_length, "boom_length"}, {girdle_mass, "girdle_mass"},
+        {torso_length, "torso_length"}, {pitch_limit_deg, "pitch_limit_deg"},
+        {girdle_mass, "girdle_mass"},
         {girdle_length, "girdle_length"}, {girdle_height, "girdle_height"},
         {girdle_width, "girdle_width"}, {wheel_ramp_s, "wheel_ramp_s"},
         {wheel_contact_stiffness, "wheel_contact_stiffness"}}) {
@@ -42,9 +40,13 @@ void ForelimbCartSpec::validate() const {
   GF_CHECK(wheel_gap >= 0, "forelimb_cart: wheel_gap must not be negative");
   GF_CHECK(body_height / 2 < wheel_radius,
            "forelimb_cart: the body (height " << body_height << " m) would touch the ground");
-  GF_CHECK(lowest_girdle > 0 && lowest_girdle < limb.restHeight(),
-           "forelimb_cart: lowest_girdle must be in (0, rest height " << limb.restHeight()
-                                                                      << " m)");
+  GF_CHECK(hinge_height >= 0, "forelimb_cart: hinge_height must not be negative");
+  GF_CHECK(hingeHeight() > wheel_radius + body_height / 2,
+           "forelimb_cart: the hinge must be above the cart's body");
+}
+
+double ForelimbCartSpec::hingeHeight() const {
+  return hinge_height > 0 ? hinge_height : limb.restHeight();
 }
 
 double ForelimbCartSpec::totalMass() const {
@@ -52,9 +54,10 @@ double ForelimbCartSpec::totalMass() const {
 }
 
 void ForelimbCart::setWheelsDriven(State& s, double speed) const {
-  const double ramp = wheel_ramp_s_;
+  // Each wheel ramps from the speed it turns at in `s` (a phase may start rolling).
   for (std::size_t i = 0; i < wheels.size(); ++i) {
-    wheel_drives[i]->setFunction(0, std::make_unique<SmoothPulse>(speed, ramp, kForever));
+    const double now = wheels[i].getOneU(s, MobilizerUIndex(0));
+    wheel_drives[i]->setFunction(0, std::make_unique<SpeedRamp>(now, speed, wheel_ramp_s_));
     wheels[i].getMotion().enable(s);
   }
 }
@@ -80,8 +83,9 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
   model.cart = MobilizedBody::Free(m.matter.Ground(), Transform(),
                                    cuboidBody(spec.body_mass, body_size), Transform());
   m.shapes.push_back({"cart", model.cart, Transform(), body_size / 2, false});
-  m.shapes.push_back({"boom", model.cart, Transform(Vec3(spec.boom_length / 2, 0, 0)),
-                      Vec3(spec.boom_length / 2, 0.005, 0.005), false});
+  const double post = spec.hingeHeight() - r;  // hinge above the cart's origin
+  m.shapes.push_back({"post", model.cart, Transform(Vec3(0, post / 2, 0)),
+                      Vec3(kPostWidth / 2, post / 2, kPostWidth / 2), false});
 
   // Wheels: pins about the lateral axis, frames turned as the limbs' so + rolls forward. The
   // contact surface is a sphere of the wheel's radius: on flat ground it touches at the same
@@ -105,29 +109,31 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
                         wheel, Transform(), Vec3(r, r, spec.wheel_width / 2), true});
   }
 
-  // The girdle slides along the cart's Y axis at the boom's end; q = height of its centre
-  // (and of the joints A) above the axles.
-  const Rotation x_to_y(Pi / 2, ZAxis);
+  // Torso and girdle: one body on the hinge, its origin at the girdle's centre; q = 0 holds
+  // the torso level, + pitches it nose down (the limbs' convention).
   const Vec3 girdle_size(spec.girdle_length, spec.girdle_height, spec.girdle_width);
-  model.girdle = MobilizedBody::Slider(model.cart, Transform(x_to_y, Vec3(spec.boom_length, 0, 0)),
-                                       cuboidBody(spec.girdle_mass, girdle_size),
-                                       Transform(x_to_y));
+  model.girdle = MobilizedBody::Pin(model.cart, Transform(R_J, Vec3(0, post, 0)),
+                                    cuboidBody(spec.girdle_mass, girdle_size),
+                                    Transform(R_J, Vec3(-spec.torso_length, 0, 0)));
   m.shapes.push_back({"girdle", model.girdle, Transform(), girdle_size / 2, false});
+  m.shapes.push_back({"torso", model.girdle, Transform(Vec3(-spec.torso_length / 2, 0, 0)),
+                      Vec3(spec.torso_length / 2, kPostWidth / 2, kPostWidth / 2), false});
+  const double limit = spec.pitch_limit_deg * Pi / 180;
   Force::MobilityLinearStop(m.forces, model.girdle, MobilizerQIndex(0), kStopStiffness,
-                            kStopDissipation, spec.lowest_girdle - r, kGuideTop);
+                            kStopDissipation, -limit, limit);
 
   model.left = addForelimb(m, model.girdle, Vec3(0, 0, -spec.girdle_width / 2), -1, "left",
                            spec.limb);
   model.right = addForelimb(m, model.girdle, Vec3(0, 0, spec.girdle_width / 2), +1, "right",
                             spec.limb);
-  addFloor(m, spec.limb.friction_static, spec.limb.friction_dynamic, spec.limb.friction_viscous);
+  addFloor(m, spec.limb);
 
-  const double girdle_q = spec.limb.restHeight() - r;
-  const MobilizedBody cart = model.cart, girdle = model.girdle;
+  // At rest the girdle is at the limbs' rest height: with the default hinge the torso is level;
+  // a higher hinge (a test lifting the limbs) lifts the whole front with it.
+  const MobilizedBody cart = model.cart;
   const std::vector<MobilizedBody> wheels = model.wheels;
   m.finalize([&](State& s) {
-    cart.setQToFitTranslation(s, Vec3(-spec.boom_length, r, 0));
-    girdle.setOneQ(s, MobilizerQIndex(0), girdle_q);
+    cart.setQToFitTranslation(s, Vec3(-spec.torso_length, r, 0));
     for (const auto& wheel : wheels) wheel.getMotion().disable(s);
   });
   return model;

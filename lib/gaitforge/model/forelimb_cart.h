@@ -1,15 +1,19 @@
 #pragma once
 // Two forelimbs on a wheeled support cart (thesis section 4.1, Figs. 4.1-4.3). The cart stands
 // in for the missing hind limbs: a body of 0.14 x 0.1 x 0.02 m on four wheels (0.04 m across,
-// 0.01 m wide, a small gap from the body), free to roll, skid and turn on the ground. A boom
-// carries a vertical guide ahead of the cart in which the shoulder girdle slides freely up and
-// down: the girdle (with the two scapula-body joints) rises as the limbs stand up while the
-// cart keeps it level and upright, as the support of chapter 3 did for one limb. The limbs'
-// weight therefore rests on their feet; the cart carries only itself.
+// 0.01 m wide, a small gap from the body), free to roll, skid and turn on the ground. A post on
+// the cart carries a passive pitch hinge (the thesis's "passive rotational support"); a rigid
+// torso runs forward from it to the shoulder girdle that holds the two scapula-body joints.
+// The front thus stands on three points, the hinge and the two feet: it cannot tip forward or
+// back, the hinge takes part of its weight onto the cart, and the torso pitches a little as
+// the limbs raise the girdle (about 10 degrees from rest to the 0.24 m standing height).
+// The hinge sits at the girdle's rest height, so the torso is level at the rest posture.
+// (A first design with the girdle in a free vertical guide on the cart failed: a front that
+// stands on one line of feet needs a pitch moment the 2 kg cart cannot give, and it tipped.)
 //
 // Wheels are passive or driven at a constant speed (section 5.4: 3.5 rad/s); a driven wheel
-// reaches its speed over a short smooth ramp (a speed step would be an impulse) and can push
-// only as hard as friction lets it.
+// reaches its speed over a short smooth ramp from the speed it had (a speed step would be an
+// impulse) and can push only as hard as friction lets it.
 #include <memory>
 #include <vector>
 
@@ -28,12 +32,13 @@ struct ForelimbCartSpec {
   double wheel_mass = 0.4;         // kg each
   double wheel_gap = 0.005;        // m between the body's side and a wheel
   double wheelbase = 0.1;          // m between front and rear axles
-  double boom_length = 0.2;        // m from the cart's centre forward to the girdle guide
-  double girdle_mass = 0.4;        // kg: with the limbs the front weighs 2 kg (section 4.1)
+  double torso_length = 0.4;       // m from the hinge to the girdle's centre (0.24 m body + ...)
+  double hinge_height = 0.0;       // m above the ground; 0 = the girdle's rest height
+  double pitch_limit_deg = 45.0;   // bump stops of the hinge, nose up and down
+  double girdle_mass = 0.4;        // kg (torso and girdle): the front weighs 2 kg (section 4.1)
   double girdle_length = 0.04;     // m, along X
   double girdle_height = 0.02;     // m
   double girdle_width = 0.1;       // m between the two scapula-body joints A
-  double lowest_girdle = 0.08;     // m: a bump stop keeps A at least this high
   double wheel_ramp_s = 0.2;       // s for a driven wheel to reach its speed
   // Wheel-ground contact: hard rubber, stiffer than the feet, so that the wheels sink little
   // (compliant contact shortens the rolling radius by the penetration).
@@ -42,12 +47,13 @@ struct ForelimbCartSpec {
 
   void validate() const;
   double totalMass() const;        // cart, wheels, girdle and both limbs
+  double hingeHeight() const;      // hinge_height, or the girdle's rest height if 0
 };
 
 struct ForelimbCart {
   std::unique_ptr<Mechanism> mechanism;
   SimTK::MobilizedBody cart;       // free body: the cart's frame at its centre, axles' height
-  SimTK::MobilizedBody girdle;     // slides along the cart's vertical guide
+  SimTK::MobilizedBody girdle;     // torso and girdle, on the hinge; origin at the girdle
   std::vector<SimTK::MobilizedBody> wheels;
   std::vector<PrescribedSpeed*> wheel_drives;
   Forelimb left, right;

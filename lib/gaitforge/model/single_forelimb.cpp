@@ -17,7 +17,7 @@ SingleForelimb buildSingleForelimb(const ForelimbSpec& spec) {
   model.support = MobilizedBody::Slider(along_x, Transform(x_to_y, Vec3(0, spec.restHeight(), 0)),
                                         Body::Massless(), Transform(x_to_y));
   model.limb = addForelimb(m, model.support, Vec3(0), +1, "limb", spec);
-  addFloor(m, spec.friction_static, spec.friction_dynamic, spec.friction_viscous);
+  addFloor(m, spec);
   m.finalize([](State&) {});  // q = 0 is the rest posture
   return model;
 }

@@ -2,6 +2,7 @@
 // A phase: one model, the mapping from genes to its joint functions, a cost and a duration,
 // built once per worker thread and run for one gene vector at a time.
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,8 @@ struct PhaseOutcome {
   Evaluation evaluation;                               // fitness (maximized) or failed
   SimulationStatus status;
   std::vector<std::pair<std::string, double>> metrics; // physical results, in units named
+  // The state the run ended in, for recorded runs of phases a later phase can start from.
+  std::optional<SimTK::State> final_state;
 };
 
 class Phase {
@@ -27,6 +30,9 @@ class Phase {
   virtual PhaseOutcome run(const std::vector<double>& genes, Recorder* recorder) = 0;
   virtual double failureFitness() const = 0;
   virtual const Mechanism& mechanism() const = 0;
+  // The mechanism run(genes) will simulate: a recorder for that run must be made for it.
+  // Phases whose genes change the model's geometry build it here.
+  virtual const Mechanism& prepare(const std::vector<double>& /*genes*/) { return mechanism(); }
 };
 
 }  // namespace gaitforge

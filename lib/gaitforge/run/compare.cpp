@@ -73,40 +73,54 @@ std::vector<CompareRun> runComparison(const study::StudySpec& spec,
            << std::flush;
   std::vector<CompareRun> runs;
   std::mutex mutex;
+  HandoverBook book;
   ThreadPool pool(request.jobs);
-  pool.parallelFor(tasks.size(), [&](std::size_t i, int) {
-    const Task& task = tasks[i];
-    if (stop && stop->load()) return;
-    // Each run owns its problem (its own Simbody systems) and runs single-threaded.
-    PhaseInstance instance = makePhaseInstance(*task.phase, 1);
-    const RunRecord record = executeRun(spec, *task.phase, *task.optimizer, task.seed,
-                                        request.budget, instance, request.out_dir, stop, {});
-    CompareRun run;
-    run.phase = task.phase->name;
-    run.optimizer = task.optimizer->name;
-    run.seed = task.seed;
-    run.best = record.result.best_fitness;
-    run.evaluations = record.result.evaluations;
-    run.failed = record.result.failed_evaluations;
-    run.evaluations_to_target = record.evaluations_to_target;
-    run.wall_seconds = record.wall_seconds;
-    run.stopped = record.result.stopped;
-    run.improvements = record.improvements;
+  // Phase by phase: a phase may start where an earlier phase's runs ended.
+  for (const auto& phase : spec.phases) {
+    std::vector<const Task*> phase_tasks;
+    for (const auto& task : tasks)
+      if (task.phase == &phase) phase_tasks.push_back(&task);
+    pool.parallelFor(phase_tasks.size(), [&](std::size_t i, int) {
+      const Task& task = *phase_tasks[i];
+      if (stop && stop->load()) return;
+      std::vector<HandoverStep> prelude;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        prelude = book.preludeFor(*task.phase, task.optimizer->name, task.seed);
+      }
+      // Each run owns its problem (its own Simbody systems) and runs single-threaded.
+      PhaseInstance instance = makePhaseInstance(*task.phase, 1, prelude);
+      const RunRecord record = executeRun(spec, *task.phase, *task.optimizer, task.seed,
+                                          request.budget, instance, request.out_dir, stop, {},
+                                          prelude);
+      CompareRun run;
+      run.phase = task.phase->name;
+      run.optimizer = task.optimizer->name;
+      run.seed = task.seed;
+      run.best = record.result.best_fitness;
+      run.evaluations = record.result.evaluations;
+      run.failed = record.result.failed_evaluations;
+      run.evaluations_to_target = record.evaluations_to_target;
+      run.wall_seconds = record.wall_seconds;
+      run.stopped = record.result.stopped;
+      run.improvements = record.improvements;
 
-    const std::lock_guard<std::mutex> lock(mutex);
-    runs.push_back(std::move(run));
-    const CompareRun& done = runs.back();
-    progress << fmt::format("[{}/{}/seed-{}] best {:.6g}  evals {}  to target {}  {:.1f} s{}"
-                            "  ({}/{} runs)\n",
-                            done.phase, done.optimizer, done.seed, done.best, done.evaluations,
-                            done.evaluations_to_target
-                                ? std::to_string(*done.evaluations_to_target)
-                                : std::string("-"),
-                            done.wall_seconds, done.stopped ? "  (stopped)" : "", runs.size(),
-                            tasks.size())
-             << std::flush;
-    writeTables(spec, request, runs);
-  });
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (record.handover) book.add(run.phase, run.optimizer, run.seed, *record.handover);
+      runs.push_back(std::move(run));
+      const CompareRun& done = runs.back();
+      progress << fmt::format("[{}/{}/seed-{}] best {:.6g}  evals {}  to target {}  {:.1f} s{}"
+                              "  ({}/{} runs)\n",
+                              done.phase, done.optimizer, done.seed, done.best, done.evaluations,
+                              done.evaluations_to_target
+                                  ? std::to_string(*done.evaluations_to_target)
+                                  : std::string("-"),
+                              done.wall_seconds, done.stopped ? "  (stopped)" : "", runs.size(),
+                              tasks.size())
+               << std::flush;
+      writeTables(spec, request, runs);
+    });
+  }
   sortRuns(runs, &spec);
   return runs;
 }

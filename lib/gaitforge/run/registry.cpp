@@ -5,6 +5,9 @@
 #include "gaitforge/opt/cmaes.h"
 #include "gaitforge/opt/ga.h"
 #include "gaitforge/opt/nlopt_optimizer.h"
+#include "gaitforge/phase/forelimb_cart.h"
+#include "gaitforge/phase/gene_slots.h"
+#include "gaitforge/phase/single_forelimb_stand.h"
 #include "gaitforge/phase/two_link_spring.h"
 #include "gaitforge/run/phase_problem.h"
 #include "gaitforge/sim/simulation.h"
@@ -81,6 +84,94 @@ std::vector<std::string> geneNamesOf(const study::PhaseSpec& spec) {
   return names;
 }
 
+// The cart's tasks by cost name.
+const std::vector<std::pair<std::string, CartTask>>& cartCosts() {
+  static const std::vector<std::pair<std::string, CartTask>> costs = {
+      {"stand_up", CartTask::Stand}, {"step", CartTask::Step}, {"walk", CartTask::Walk}};
+  return costs;
+}
+
+study::OptionInfo choiceOption(std::string name, std::vector<std::string> choices,
+                               std::string default_choice, std::string help) {
+  study::OptionInfo o;
+  o.name = std::move(name);
+  o.choices = std::move(choices);
+  o.default_choice = std::move(default_choice);
+  o.help = std::move(help);
+  return o;
+}
+
+study::OptionInfo numberOption(std::string name, double min, double max, double default_value,
+                               std::string help) {
+  study::OptionInfo o;
+  o.name = std::move(name);
+  o.min = min;
+  o.max = max;
+  o.default_value = default_value;
+  o.help = std::move(help);
+  return o;
+}
+
+void addForelimbModels(study::Catalog& c) {
+  study::ModelInfo single;
+  single.name = "single_forelimb";
+  single.costs = {{"stand_up", SingleForelimbStandPhase::geneNames()}};
+  c.models.push_back(single);
+
+  const CartPhaseSettings d;
+  for (const ScapulaJoint scapula : {ScapulaJoint::Pitch, ScapulaJoint::RollPitchYaw}) {
+    study::ModelInfo cart;
+    cart.name = scapula == ScapulaJoint::Pitch ? "forelimb_cart" : "forelimb_cart_rpy";
+    for (const auto& [cost, task] : cartCosts())
+      cart.costs.push_back({cost, ForelimbCartPhase::geneNames(task, scapula)});
+    cart.options = {
+        choiceOption("wheels", {"passive", "driven"}, "passive",
+                     "the cart's wheels roll freely or are driven at wheel_speed"),
+        numberOption("wheel_speed", -20, 20, d.wheel_speed,
+                     "rad/s of driven wheels, + forward (section 5.4: 3.5)"),
+        numberOption("standing_height", 0.05, 0.5, d.standing_height,
+                     "m, target height of the scapula-body joints (section 5.2: 0.24)"),
+        numberOption("frequency", 0.01, 10, d.frequency_hz,
+                     "Hz of the periodic joint speeds (sections 4.3, 5.2: 0.8)"),
+        numberOption("reference_speed", 0.001, 2, d.reference_speed,
+                     "m/s, target forward speed of walking (section 5.2: 0.15)")};
+    cart.handover = true;
+    c.models.push_back(cart);
+  }
+}
+
+CartPhaseSettings cartSettings(const study::PhaseSpec& spec) {
+  CartPhaseSettings settings;
+  bool known = false;
+  for (const auto& [cost, task] : cartCosts()) {
+    if (cost == spec.cost) {
+      settings.task = task;
+      known = true;
+    }
+  }
+  GF_CHECK(known, "model '" << spec.model << "' has no cost '" << spec.cost << "'");
+  settings.duration = spec.duration;
+  settings.integrator = integratorSettings(spec.simulation);
+  auto choice = [&](const char* name, const std::string& fallback) {
+    const auto it = spec.choices.find(name);
+    return it == spec.choices.end() ? fallback : it->second;
+  };
+  auto value = [&](const char* name, double fallback) {
+    const auto it = spec.values.find(name);
+    return it == spec.values.end() ? fallback : it->second;
+  };
+  settings.wheels_driven = choice("wheels", "passive") == "driven";
+  settings.wheel_speed = value("wheel_speed", settings.wheel_speed);
+  settings.standing_height = value("standing_height", settings.standing_height);
+  settings.frequency_hz = value("frequency", settings.frequency_hz);
+  settings.reference_speed = value("reference_speed", settings.reference_speed);
+  return settings;
+}
+
+bool isCartModel(const std::string& model) {
+  return model == "forelimb_cart" || model == "forelimb_cart_rpy";
+}
+
 }  // namespace
 
 const study::Catalog& catalog() {
@@ -96,6 +187,7 @@ const study::Catalog& catalog() {
     for (const auto& function : analyticFunctionNames()) analytic.costs.push_back({function, {}});
     analytic.analytic = true;
     c.models.push_back(analytic);
+    addForelimbModels(c);
     c.optimizers.push_back({"ga", gaSettingInfo()});
     c.optimizers.push_back({"cmaes", cmaesSettingInfo()});
     c.optimizers.push_back({"simbody-cmaes", simbodyCmaesSettingInfo()});
@@ -107,19 +199,50 @@ const study::Catalog& catalog() {
   return c;
 }
 
-PhaseFactory phaseFactory(const study::PhaseSpec& spec) {
+PhaseFactory phaseFactory(const study::PhaseSpec& spec,
+                          const std::vector<HandoverStep>& prelude) {
   const IntegratorSettings settings = integratorSettings(spec.simulation);
   const std::vector<std::string> genes = geneNamesOf(spec);
   const double duration = spec.duration;
+  GF_CHECK(prelude.empty() || isCartModel(spec.model),
+           "model '" << spec.model << "' cannot start from another phase's final state");
   if (spec.model == "two_link" && spec.cost == "min_spring_length") {
     return [=]() -> std::unique_ptr<Phase> {
       return std::make_unique<TwoLinkSpringPhase>(TwoLinkSpec{}, duration, settings, genes);
     };
   }
+  if (spec.model == "single_forelimb" && spec.cost == "stand_up") {
+    return [=]() -> std::unique_ptr<Phase> {
+      return std::make_unique<SingleForelimbStandPhase>(ForelimbSpec{}, duration, settings,
+                                                        genes);
+    };
+  }
+  if (isCartModel(spec.model)) {
+    ForelimbCartSpec cart;
+    cart.limb.scapula_joint =
+        spec.model == "forelimb_cart" ? ScapulaJoint::Pitch : ScapulaJoint::RollPitchYaw;
+    const CartPhaseSettings phase_settings = cartSettings(spec);
+    std::vector<CartPrelude> steps;
+    for (const auto& step : prelude) {
+      GF_CHECK(isCartModel(step.spec.model),
+               "phase '" << spec.name << "' cannot start from phase '" << step.spec.name
+                         << "' of model '" << step.spec.model << "'");
+      CartPrelude p;
+      p.settings = cartSettings(step.spec);
+      const GeneSlots slots(ForelimbCartPhase::geneNames(p.settings.task, cart.limb.scapula_joint),
+                            geneNamesOf(step.spec), step.spec.model);
+      p.genes = slots.canonical(step.genes);
+      steps.push_back(std::move(p));
+    }
+    return [=]() -> std::unique_ptr<Phase> {
+      return std::make_unique<ForelimbCartPhase>(cart, phase_settings, genes, steps);
+    };
+  }
   throw Error("no phase for model '" + spec.model + "' with cost '" + spec.cost + "'");
 }
 
-PhaseInstance makePhaseInstance(const study::PhaseSpec& spec, int threads) {
+PhaseInstance makePhaseInstance(const study::PhaseSpec& spec, int threads,
+                                const std::vector<HandoverStep>& prelude) {
   PhaseInstance instance;
   if (spec.model == "analytic") {
     instance.problem = std::make_unique<AnalyticProblem>(
@@ -127,7 +250,8 @@ PhaseInstance makePhaseInstance(const study::PhaseSpec& spec, int threads) {
         spec.genes.front().max, threads);
     return instance;
   }
-  auto problem = std::make_unique<PhaseProblem>(spec.genes, phaseFactory(spec), threads);
+  auto problem =
+      std::make_unique<PhaseProblem>(spec.genes, phaseFactory(spec, prelude), threads);
   instance.simulated = problem.get();
   instance.problem = std::move(problem);
   return instance;

@@ -88,6 +88,9 @@ void writeRunFolder(const std::string& folder, const RunRecord& record,
   writeFileAtomically((dir / "history.csv").string(), historyCsv(record.result.history));
   if (record.simulated) writeFileAtomically((dir / "timeseries.csv").string(), timeseries_csv);
   writeFileAtomically((dir / "study.toml").string(), study_source);
+  if (record.handover)
+    writeFileAtomically((dir / "handover.json").string(),
+                        handoverJson(*record.handover).dump(1) + "\n");
   // best.json last: its presence says the folder is complete.
   writeFileAtomically((dir / "best.json").string(), bestJson(record).dump(2) + "\n");
 }

@@ -4,6 +4,8 @@
 //   history.csv      one row per generation
 //   timeseries.csv   the best individual re-simulated with every channel recorded
 //   study.toml       a copy of the study file
+//   handover.json    phases that support hand-over: the chain of phases that led to the best
+//                    run's final state, and that state (run/handover.h)
 // Every file is written atomically (core/atomic_file.h).
 #include <cstdint>
 #include <optional>
@@ -15,6 +17,7 @@
 
 #include "gaitforge/opt/optimizer.h"
 #include "gaitforge/phase/phase.h"
+#include "gaitforge/run/handover.h"
 #include "gaitforge/study/study.h"
 
 namespace gaitforge {
@@ -33,6 +36,7 @@ struct RunRecord {
   std::optional<long> evaluations_to_target;
   std::vector<std::pair<long, double>> improvements;  // (evaluation, best so far)
   double wall_seconds = 0.0;
+  std::optional<Handover> handover;  // where the best run ended, for a later phase
 };
 
 std::string runFolder(const std::string& out_dir, const std::string& phase,

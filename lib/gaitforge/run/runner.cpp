@@ -1,6 +1,7 @@
 #include "gaitforge/run/runner.h"
 
 #include <chrono>
+#include <optional>
 #include <fmt/format.h>
 
 #include "gaitforge/core/error.h"
@@ -31,7 +32,8 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
                      const study::OptimizerSpec& optimizer_spec, std::uint64_t seed,
                      const std::string& budget_name, PhaseInstance& instance,
                      const std::string& out_dir, const std::atomic<bool>* stop,
-                     const std::function<void(const GenerationRecord&)>& on_generation) {
+                     const std::function<void(const GenerationRecord&)>& on_generation,
+                     const std::vector<HandoverStep>& prelude) {
   auto optimizer = makeOptimizer(optimizer_spec);
   TrackedProblem tracked(*instance.problem, spec.target_fitness);
   RunOptions options;
@@ -60,9 +62,19 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
   if (record.simulated) {
     // The best individual again, this time with every channel recorded.
     Phase& replayed = instance.simulated->phase(0);
-    Recorder recorder(replayed.mechanism());
+    Recorder recorder(replayed.prepare(record.result.best_genes));
     record.replay = replayed.run(record.result.best_genes, &recorder);
     timeseries = recorder.toCsv();
+    if (record.replay.final_state) {
+      const SimTK::State& end = *record.replay.final_state;
+      Handover handover;
+      handover.steps = prelude;
+      handover.steps.push_back({phase, record.result.best_genes});
+      handover.time = end.getTime();
+      for (int i = 0; i < end.getNQ(); ++i) handover.q.push_back(end.getQ()[i]);
+      for (int i = 0; i < end.getNU(); ++i) handover.u.push_back(end.getU()[i]);
+      record.handover = std::move(handover);
+    }
   } else {
     record.replay.evaluation = {record.result.best_fitness, false};
     record.replay.metrics = {{"f", -record.result.best_fitness}};
@@ -72,6 +84,24 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
   return record;
 }
 
+void HandoverBook::add(const std::string& phase, const std::string& optimizer,
+                       std::uint64_t seed, const Handover& handover) {
+  handovers_[{phase, optimizer, seed}] = handover;
+}
+
+std::vector<HandoverStep> HandoverBook::preludeFor(const study::PhaseSpec& phase,
+                                                   const std::string& optimizer,
+                                                   std::uint64_t seed) const {
+  if (!phase.start_file.empty()) return readHandoverFile(phase.start_file).steps;
+  if (phase.start_from.empty()) return {};
+  const auto it = handovers_.find({phase.start_from, optimizer, seed});
+  GF_CHECK(it != handovers_.end(), "phase '" << phase.name << "' starts from phase '"
+                                             << phase.start_from << "' (" << optimizer
+                                             << ", seed " << seed
+                                             << "), which left no final state");
+  return it->second.steps;
+}
+
 std::vector<RunSummary> runStudy(const study::StudySpec& spec, const RunRequest& request,
                                  const std::atomic<bool>* stop, std::ostream& progress) {
   const long budget = studyBudget(spec, request.budget);
@@ -79,18 +109,36 @@ std::vector<RunSummary> runStudy(const study::StudySpec& spec, const RunRequest&
       request.seed ? std::vector<std::uint64_t>{*request.seed} : spec.seeds;
 
   std::vector<RunSummary> runs;
+  HandoverBook book;
   for (const auto& phase_spec : spec.phases) {
-    PhaseInstance instance = makePhaseInstance(phase_spec, request.threads);
+    // A phase that starts from another's runs needs its own problem per optimizer and seed;
+    // any other phase shares one across its runs.
+    std::optional<PhaseInstance> shared;
+    std::vector<HandoverStep> shared_prelude;
+    if (phase_spec.start_from.empty()) {
+      shared_prelude = book.preludeFor(phase_spec, "", 0);
+      shared = makePhaseInstance(phase_spec, request.threads, shared_prelude);
+    }
     for (const auto& optimizer_spec : spec.optimizers) {
       for (const std::uint64_t seed : seeds) {
         if (stop && stop->load()) return runs;
+        std::optional<PhaseInstance> own;
+        std::vector<HandoverStep> prelude = shared_prelude;
+        if (!shared) {
+          prelude = book.preludeFor(phase_spec, optimizer_spec.name, seed);
+          own = makePhaseInstance(phase_spec, request.threads, prelude);
+        }
+        PhaseInstance& instance = shared ? *shared : *own;
         const std::string label =
             fmt::format("[{}/{}/seed-{}]", phase_spec.name, optimizer_spec.name, seed);
         const RunRecord record = executeRun(
             spec, phase_spec, optimizer_spec, seed, request.budget, instance, request.out_dir,
-            stop, [&](const GenerationRecord& g) {
+            stop,
+            [&](const GenerationRecord& g) {
               progress << progressLine(label, g, budget) << std::flush;
-            });
+            },
+            prelude);
+        if (record.handover) book.add(phase_spec.name, optimizer_spec.name, seed, *record.handover);
         runs.push_back({phase_spec.name, optimizer_spec.name, seed, record.result.best_fitness,
                         record.result.evaluations, record.result.failed_evaluations,
                         static_cast<int>(record.result.history.size()), record.wall_seconds,

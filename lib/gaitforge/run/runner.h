@@ -3,6 +3,8 @@
 // budget, its best genes re-simulated with recording, its folder written (run/results.h).
 #include <atomic>
 #include <functional>
+#include <map>
+#include <tuple>
 #include <cstdint>
 #include <optional>
 #include <ostream>
@@ -43,7 +45,23 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
                      const study::OptimizerSpec& optimizer, std::uint64_t seed,
                      const std::string& budget_name, PhaseInstance& instance,
                      const std::string& out_dir, const std::atomic<bool>* stop,
-                     const std::function<void(const GenerationRecord&)>& on_generation);
+                     const std::function<void(const GenerationRecord&)>& on_generation,
+                     const std::vector<HandoverStep>& prelude = {});
+
+// Where each phase × optimizer × seed run ended, for phases that start from it.
+class HandoverBook {
+ public:
+  void add(const std::string& phase, const std::string& optimizer, std::uint64_t seed,
+           const Handover& handover);
+  // The prelude a run of `phase` starts from: its start_from phase's hand-over for the same
+  // optimizer and seed, or its start_file's, or none. Throws gaitforge::Error if the earlier
+  // run is missing (stopped, or not a phase that hands over).
+  std::vector<HandoverStep> preludeFor(const study::PhaseSpec& phase,
+                                       const std::string& optimizer, std::uint64_t seed) const;
+
+ private:
+  std::map<std::tuple<std::string, std::string, std::uint64_t>, Handover> handovers_;
+};
 
 // The evaluation budget `name` of a study; throws gaitforge::Error if it has none.
 long studyBudget(const study::StudySpec& spec, const std::string& name);

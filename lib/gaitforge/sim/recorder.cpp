@@ -1,5 +1,6 @@
 #include "gaitforge/sim/recorder.h"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -12,6 +13,7 @@ Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
   for (const auto& joint : mechanism.joints) {
     for (const auto& axis : joint.axes) {
       const std::string base = joint.name + "_" + axis;
+      mobility_names_.push_back(base);
       for (const char* suffix : {"_angle_rad", "_speed_rad_s", "_torque_Nm", "_power_W"})
         header_.push_back(base + suffix);
     }
@@ -24,6 +26,15 @@ Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
   for (const char* name : {"com_x_m", "com_y_m", "com_z_m", "kinetic_J", "gravity_J", "spring_J",
                            "contact_elastic_J", "dissipated_J", "work_J"})
     header_.push_back(name);
+  joint_energy_.assign(mobility_names_.size(), 0.0);
+  last_abs_power_.assign(mobility_names_.size(), 0.0);
+}
+
+std::vector<std::pair<std::string, double>> Recorder::jointEnergies() const {
+  std::vector<std::pair<std::string, double>> energies;
+  for (std::size_t i = 0; i < mobility_names_.size(); ++i)
+    energies.emplace_back(mobility_names_[i], joint_energy_[i]);
+  return energies;
 }
 
 double Recorder::actuatorPower(const SimTK::State& s) const {
@@ -49,10 +60,19 @@ void Recorder::onStep(const SimTK::State& s) {
   const double t = s.getTime();
   const double power = actuatorPower(s);
   const double damper = damperPower(s);
+  const double dt = started_ ? t - last_time_ : 0.0;
   if (started_) {
-    const double dt = t - last_time_;
     work_ += 0.5 * (power + last_power_) * dt;
     damper_dissipated_ += 0.5 * (damper + last_damper_power_) * dt;
+  }
+  std::size_t k = 0;
+  for (const auto& joint : mechanism_.joints) {
+    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i, ++k) {
+      const double p = std::abs(appliedJointTorque(s, joint.mobod, i) *
+                                joint.mobod.getOneU(s, SimTK::MobilizerUIndex(i)));
+      if (started_) joint_energy_[k] += 0.5 * (p + last_abs_power_[k]) * dt;
+      last_abs_power_[k] = p;
+    }
   }
   started_ = true;
   last_time_ = t;

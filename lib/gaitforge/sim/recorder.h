@@ -10,6 +10,7 @@
 // Work and damper dissipation are integrated with the trapezoid rule over every internal
 // integrator step; contact dissipation is Simbody's own integral of the dissipated power.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gaitforge/sim/simulation.h"
@@ -31,6 +32,9 @@ class Recorder : public SimulationObserver {
   std::string toCsv() const;
 
   double work() const { return work_; }
+  // Per joint mobility, "<joint>_<axis>": the energy its motor handled, integral of |power| dt
+  // (positive and negative work both cost a real motor), in J.
+  std::vector<std::pair<std::string, double>> jointEnergies() const;
   double damperDissipation() const { return damper_dissipated_; }
 
  private:
@@ -45,6 +49,9 @@ class Recorder : public SimulationObserver {
   double last_time_ = 0.0;
   double last_power_ = 0.0;
   double last_damper_power_ = 0.0;
+  std::vector<std::string> mobility_names_;
+  std::vector<double> joint_energy_;       // per mobility, J
+  std::vector<double> last_abs_power_;     // per mobility, W
   bool started_ = false;
 };
 

@@ -43,7 +43,8 @@ bool stateIsFinite(const SimTK::State& s) {
 
 SimulationStatus simulate(const Mechanism& mechanism, double duration,
                           const IntegratorSettings& settings,
-                          const std::vector<SimulationObserver*>& observers) {
+                          const std::vector<SimulationObserver*>& observers,
+                          SimTK::State* final_state) {
   GF_CHECK(duration > 0, "simulation duration must be positive, got " << duration);
   GF_CHECK(settings.output_rate_hz > 0, "output rate must be positive");
   SimulationStatus status;
@@ -93,6 +94,7 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
     }
     status.end_time = integ->getTime();
     status.steps = integ->getNumStepsTaken();
+    if (final_state) *final_state = integ->getState();
   } catch (const std::exception& e) {
     status.outcome = SimulationOutcome::Failed;
     status.failure = e.what();

@@ -45,9 +45,11 @@ struct SimulationStatus {
 };
 
 // Simulates `mechanism` from its initial state for `duration` seconds. Observers are called in
-// the order given.
+// the order given. When `final_state` is given it receives the state the run ended in (a
+// later phase may start from it).
 SimulationStatus simulate(const Mechanism& mechanism, double duration,
                           const IntegratorSettings& settings,
-                          const std::vector<SimulationObserver*>& observers);
+                          const std::vector<SimulationObserver*>& observers,
+                          SimTK::State* final_state = nullptr);
 
 }  // namespace gaitforge

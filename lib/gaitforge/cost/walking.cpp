@@ -1,0 +1,20 @@
+#include "gaitforge/cost/walking.h"
+
+#include "gaitforge/cost/target_score.h"
+
+namespace gaitforge {
+
+double standingHeightScore(double height, double standing_height) {
+  return targetScore(height, standing_height, standing_height);
+}
+
+double liftedFootScore(double foot_height, double standing_height) {
+  const double target = kLiftFraction * standing_height;
+  return targetScore(foot_height, target, target);
+}
+
+double forwardSpeedScore(double speed, double reference_speed) {
+  return targetScore(speed, reference_speed, reference_speed);
+}
+
+}  // namespace gaitforge

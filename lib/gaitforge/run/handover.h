@@ -1,0 +1,36 @@
+#pragma once
+// Phase hand-over: a phase that starts where earlier phases ended (study key start_from or
+// start_file). A hand-over is the chain of phases that led to a state, each with its spec and
+// the genes it ran, plus the state itself (q, u) as a record. The later phase re-simulates the
+// chain on its own model (so a pitch-only standing phase can hand over to a roll-pitch-yaw
+// walking model, whose extra joints simply stay still) and checks nothing else: the chain is
+// the hand-over, the state is for reading and for tests.
+//
+// Every simulated run whose phase supports hand-over writes DIR/<phase>/<optimizer>/seed-N/
+// handover.json: the steps of its own prelude, then itself with its best genes.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gaitforge/study/study.h"
+
+namespace gaitforge {
+
+struct HandoverStep {
+  study::PhaseSpec spec;       // what ran (genes' ranges kept for the record)
+  std::vector<double> genes;   // the values it ran, in spec.genes order
+};
+
+struct Handover {
+  std::vector<HandoverStep> steps;  // oldest first; the last one ended in the state below
+  double time = 0.0;                // simulated time of the last step's end, s
+  std::vector<double> q, u;         // that state's generalized coordinates and speeds
+};
+
+nlohmann::json handoverJson(const Handover& handover);
+// Reads a handover.json file; throws InputError naming the file and what is wrong.
+Handover readHandoverFile(const std::string& path);
+Handover handoverFromJson(const nlohmann::json& json, const std::string& where);
+
+}  // namespace gaitforge
