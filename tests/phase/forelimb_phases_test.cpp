@@ -1,0 +1,147 @@
+// The forelimb phases: standing terms against values worked out by hand, the hand-over of a
+// final state from one phase to the next, falls, and repeatable evaluations.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/cost/standing.h"
+#include "gaitforge/phase/forelimb_cart.h"
+#include "gaitforge/phase/single_forelimb_stand.h"
+#include "gaitforge/sim/recorder.h"
+
+namespace gaitforge {
+namespace {
+
+// At the rest posture (doc of tests/model/forelimb_test.cpp for the positions):
+// scapula-humerus centres (0.0800689 + 0.0342020) / 2 = 0.0571355 apart, target
+// 0.7 (0.0981071 + 0.1) / 2 = 0.0693375 -> term 1 - 0.0122020 / 0.0693375 = 0.8240197;
+// humerus-forearm centres 0.0342020 apart, target 0.8 * 0.1 = 0.08 -> 1 - 0.045798 / 0.08 =
+// 0.4275250; at rest the scapula's top is still -> 1.
+TEST(StandingTerms, RestPostureScoresAsWorkedOutByHand) {
+  const ForelimbSpec spec;
+  SingleForelimb model = buildSingleForelimb(spec);
+  const SimTK::State& s = model.mechanism->initialState();
+  model.mechanism->system.realize(s, SimTK::Stage::Velocity);
+  const SimTK::Vec3 com = model.mechanism->matter.calcSystemMassCenterLocationInGround(s);
+  const StandingTerms terms = standingTerms(s, {&model.limb}, spec, com);
+  EXPECT_NEAR(terms.scapula_stretch, 0.8240197, 1e-6);
+  EXPECT_NEAR(terms.humerus_stretch, 0.4275250, 1e-6);
+  EXPECT_DOUBLE_EQ(terms.stillness, 1.0);
+  // Balance: the centre of mass against the foot's contact point, from the same positions.
+  const double angle = std::atan2(com[0] - model.limb.footCentre(s)[0], com[1]);
+  EXPECT_NEAR(terms.balance, 1.0 - std::abs(angle) / (SimTK::Pi / 4), 1e-12);
+  EXPECT_NEAR(terms.fitness(),
+              (terms.scapula_stretch + terms.humerus_stretch + 1.0 + terms.balance) / 4, 1e-15);
+}
+
+// Hand-picked standing pulses: shoulder back by 0.6 rad, elbow forward by 1.1 rad, scapula
+// 0.2 rad nose up, each over a 1.5 s pulse.
+const std::vector<double> kStandGenes = {-0.2, 0.5, 1.0, -0.6, 0.5, 1.0, 1.1, 0.5, 1.0};
+
+TEST(SingleForelimbStandPhase, HandPickedPulsesStandTheLimbUp) {
+  SingleForelimbStandPhase phase(ForelimbSpec{}, 2.0, IntegratorSettings{},
+                                 SingleForelimbStandPhase::geneNames());
+  std::vector<double> genes = kStandGenes;
+  genes.push_back(0.115);
+  genes.push_back(54.7);
+  const PhaseOutcome outcome = phase.run(genes, nullptr);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+  double height = 0, touched = 1;
+  for (const auto& [name, value] : outcome.metrics) {
+    if (name == "joint_A_height_m") height = value;
+    if (name == "touched_ground") touched = value;
+  }
+  // From the 0.170 m rest height up to about the thesis's 0.24 m standing height.
+  EXPECT_GT(height, 0.23);
+  EXPECT_EQ(touched, 0.0);
+  EXPECT_GT(outcome.evaluation.fitness, 0.7);
+  // The same genes give the same fitness again (the model is rebuilt only for new geometry).
+  EXPECT_EQ(phase.run(genes, nullptr).evaluation.fitness, outcome.evaluation.fitness);
+}
+
+TEST(SingleForelimbStandPhase, ACollapseIsAFallScoredBelowHalf) {
+  SingleForelimbStandPhase phase(ForelimbSpec{}, 2.0, IntegratorSettings{},
+                                 SingleForelimbStandPhase::geneNames());
+  // Shoulder and elbow folded further down, fast: the links reach the ground.
+  const std::vector<double> genes = {0, 0.1, 1, -0.0, 0.1, 1, -5.0, 0.1, 1.0, 0.115, 54.7};
+  const PhaseOutcome outcome = phase.run(genes, nullptr);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+  double touched = 0, when = 0;
+  for (const auto& [name, value] : outcome.metrics) {
+    if (name == "touched_ground") touched = value;
+    if (name == "touch_time_s") when = value;
+  }
+  EXPECT_EQ(touched, 1.0);
+  EXPECT_GT(when, 0.0);
+  EXPECT_LT(when, 2.0);
+  EXPECT_EQ(outcome.status.outcome, SimulationOutcome::Terminated);
+  EXPECT_LE(outcome.evaluation.fitness, 0.5 * when / 2.0 + 1e-12);
+}
+
+CartPhaseSettings standSettings() {
+  CartPhaseSettings s;
+  s.task = CartTask::Stand;
+  s.duration = 2.0;
+  return s;
+}
+
+TEST(ForelimbCartPhase, HandOverStartsTheNextPhaseInTheEarlierOnesFinalState) {
+  const ForelimbCartSpec spec;
+  ForelimbCartPhase stand(spec, standSettings(),
+                          ForelimbCartPhase::geneNames(CartTask::Stand, ScapulaJoint::Pitch), {});
+  Recorder recorder(stand.prepare(kStandGenes));
+  const PhaseOutcome stood = stand.run(kStandGenes, &recorder);
+  ASSERT_FALSE(stood.evaluation.failed) << stood.status.failure;
+  ASSERT_TRUE(stood.final_state.has_value());
+
+  CartPhaseSettings step;
+  step.task = CartTask::Step;
+  step.duration = 0.4;
+  ForelimbCartPhase next(spec, step,
+                         ForelimbCartPhase::geneNames(CartTask::Step, ScapulaJoint::Pitch),
+                         {{standSettings(), kStandGenes}});
+  const SimTK::State& start = next.startState();
+  EXPECT_EQ(start.getTime(), 0.0);
+  ASSERT_EQ(start.getNQ(), stood.final_state->getNQ());
+  for (int i = 0; i < start.getNQ(); ++i)
+    EXPECT_DOUBLE_EQ(start.getQ()[i], stood.final_state->getQ()[i]) << "q" << i;
+  for (int i = 0; i < start.getNU(); ++i)
+    EXPECT_DOUBLE_EQ(start.getU()[i], stood.final_state->getU()[i]) << "u" << i;
+
+  // On a roll-pitch-yaw model the same standing re-simulated leaves roll and yaw at zero and
+  // the posture where the pitch-only model left it (the Gimbal's extra joints stay still).
+  ForelimbCartSpec rpy = spec;
+  rpy.limb.scapula_joint = ScapulaJoint::RollPitchYaw;
+  ForelimbCartPhase walk(rpy, CartPhaseSettings{},
+                         ForelimbCartPhase::geneNames(CartTask::Stand, ScapulaJoint::RollPitchYaw),
+                         {{standSettings(), kStandGenes}});
+  const SimTK::State& s_rpy = walk.startState();
+  walk.mechanism().system.realize(s_rpy, SimTK::Stage::Position);
+  stand.mechanism().system.realize(*stood.final_state, SimTK::Stage::Position);
+  const auto& joints = walk.mechanism().joints;
+  const SimTK::MobilizedBody& left_scapula = joints[0].mobod;
+  EXPECT_EQ(joints[0].axes.size(), 3u);
+  EXPECT_NEAR(left_scapula.getOneQ(s_rpy, SimTK::MobilizerQIndex(0)), 0.0, 1e-12);  // roll
+  EXPECT_NEAR(left_scapula.getOneQ(s_rpy, SimTK::MobilizerQIndex(1)), 0.0, 1e-12);  // yaw
+  const SimTK::Vec3 foot_rpy = walk.mechanism().feet[0].body.getBodyOriginLocation(s_rpy);
+  const SimTK::Vec3 foot_pitch =
+      stand.mechanism().feet[0].body.getBodyOriginLocation(*stood.final_state);
+  EXPECT_NEAR((foot_rpy - foot_pitch).norm(), 0.0, 1e-4);
+}
+
+TEST(ForelimbCartPhase, StandingRaisesTheFrontAndRepeats) {
+  ForelimbCartPhase stand(ForelimbCartSpec{}, standSettings(),
+                          ForelimbCartPhase::geneNames(CartTask::Stand, ScapulaJoint::Pitch), {});
+  const PhaseOutcome a = stand.run(kStandGenes, nullptr);
+  const PhaseOutcome b = stand.run(kStandGenes, nullptr);
+  ASSERT_FALSE(a.evaluation.failed) << a.status.failure;
+  EXPECT_EQ(a.evaluation.fitness, b.evaluation.fitness);
+  double height = 0;
+  for (const auto& [name, value] : a.metrics)
+    if (name == "joint_A_height_m") height = value;
+  EXPECT_GT(height, 0.21);  // from 0.170 m at rest
+  EXPECT_GT(a.evaluation.fitness, 0.6);
+}
+
+}  // namespace
+}  // namespace gaitforge
