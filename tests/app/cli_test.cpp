@@ -442,3 +442,62 @@ TEST_F(CliTest, CompareRefusesAnUnknownNloptAlgorithmListingTheValidOnes) {
 }
 
 }  // namespace
+
+// --- the forelimb studies of chapters 3-5 at the quick budget -----------------------------------
+
+class ThesisStudyTest : public CliTest {
+ protected:
+  // Runs `study` (under studies/thesis/) at the quick budget with seed 1 and checks that every
+  // phase's folder is complete, its fitness in [0, 1], its replay agreeing with it.
+  std::vector<json> runQuick(const std::string& study, const std::vector<std::string>& phases) {
+    const fs::path path = kSource / "studies" / "thesis" / study;
+    const Output result = run({"run", path.string(), "--out", out().string(), "--seed", "1",
+                               "--budget", "quick", "--threads", "2"});
+    EXPECT_EQ(result.status, 0) << result.err;
+    std::vector<json> bests;
+    for (const auto& phase : phases) {
+      const fs::path folder = out() / phase / "ga" / "seed-1";
+      EXPECT_TRUE(fs::exists(folder / "best.json")) << folder;
+      EXPECT_TRUE(fs::exists(folder / "timeseries.csv")) << folder;
+      if (!fs::exists(folder / "best.json")) continue;
+      const json best = json::parse(readFile(folder / "best.json"));
+      const double fitness = best.at("fitness").get<double>();
+      EXPECT_GE(fitness, 0.0) << phase;
+      EXPECT_LE(fitness, 1.0) << phase;
+      EXPECT_NEAR(best.at("replay_fitness").get<double>(), fitness, 1e-12) << phase;
+      bests.push_back(best);
+    }
+    return bests;
+  }
+};
+
+TEST_F(ThesisStudyTest, SingleForelimbQuickRun) {
+  const auto bests = runQuick("ch3_single_forelimb.toml", {"standing"});
+  ASSERT_EQ(bests.size(), 1u);
+  const json& metrics = bests[0].at("metrics");
+  for (const char* key : {"scapula_stretch_term", "humerus_stretch_term", "stillness_term",
+                          "balance_term", "joint_A_height_m", "touched_ground",
+                          "limb_shoulder_pitch_energy_J"})
+    EXPECT_TRUE(metrics.contains(key)) << key;
+  EXPECT_EQ(bests[0].at("genes").size(), 11u);
+}
+
+TEST_F(ThesisStudyTest, ForelimbStandingAndIntermediateQuickRunHandsOver) {
+  const auto bests = runQuick("ch4_forelimbs_stand.toml", {"standing", "intermediate"});
+  ASSERT_EQ(bests.size(), 2u);
+  for (const char* key : {"joint_A_height_m", "forward_speed_m_s", "lateral_drift_m",
+                          "touched_ground", "left_elbow_pitch_energy_J"})
+    EXPECT_TRUE(bests[1].at("metrics").contains(key)) << key;
+  // The intermediate phase started from the standing run: its hand-over holds both steps,
+  // and the standing step's genes are the standing run's best.
+  const json handover =
+      json::parse(readFile(out() / "intermediate" / "ga" / "seed-1" / "handover.json"));
+  ASSERT_EQ(handover.at("steps").size(), 2u);
+  EXPECT_EQ(handover["steps"][0]["phase"]["name"], "standing");
+  EXPECT_EQ(handover["steps"][1]["phase"]["name"], "intermediate");
+  std::vector<double> genes;
+  for (const auto& gene : handover["steps"][0]["phase"]["genes"])
+    genes.push_back(bests[0]["genes"][gene["name"].get<std::string>()].get<double>());
+  EXPECT_EQ(handover["steps"][0]["genes"].get<std::vector<double>>(), genes);
+  EXPECT_FALSE(handover["final_state"]["q"].empty());
+}
