@@ -14,6 +14,8 @@ gtest_discover_tests(base_tests DISCOVERY_TIMEOUT 60)
 if(sim_tests)
   add_executable(sim_tests ${sim_tests})
   target_link_libraries(sim_tests PRIVATE gaitforge_sim GTest::gtest_main)
+  # The regression test reads the stored best results under tests/data/.
+  target_compile_definitions(sim_tests PRIVATE "GAITFORGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -4,6 +4,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/model/inertia.h"
+#include "gaitforge/model/suspended_foot.h"
 
 namespace gaitforge {
 
@@ -11,9 +12,6 @@ using namespace SimTK;
 
 namespace {
 const double kDegree = Pi / 180.0;
-// Bump stops: much stiffer than the spring, dissipative so they do not bounce.
-constexpr double kStopStiffnessFactor = 100.0;
-constexpr double kStopDissipation = 1.0;  // s/m
 
 // The joint frame of a limb's mobilizers, on both sides of the joint. Right limb: Rx(pi), so
 // the joint's axes are (+X, -Y, -Z): roll about forward, yaw about down, pitch about left.
@@ -138,26 +136,18 @@ Forelimb addForelimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int 
                                     linkBody(spec.forearm_mass, limb.p_forearm_E, w, d),
                                     Transform(R_J));
 
-  // Suspension: a slider along the forearm (its X axis), q = 0 at the rest length, so spring
-  // length = rest length + q from the forearm's end to the foot's centre.
-  const UnitVec3 along(limb.p_forearm_E);
-  const Rotation R_slide(along, XAxis);
-  const Vec3 p_rest = limb.p_forearm_E + spec.spring_rest_length * Vec3(along);
-  Body::Rigid foot_body(
-      MassProperties(spec.foot_mass, Vec3(0), sphereInertia(spec.foot_mass, spec.foot_radius)));
-  foot_body.addContactSurface(
-      Transform(), ContactSurface(ContactGeometry::Sphere(spec.foot_radius), spec.contactMaterial()));
-  limb.foot = MobilizedBody::Slider(limb.forearm, Transform(R_slide, p_rest), foot_body,
-                                    Transform(R_slide));
-
-  const double l0 = spec.spring_rest_length;
-  Force::MobilityLinearSpring spring(m.forces, limb.foot, MobilizerQIndex(0),
-                                     spec.spring_stiffness, 0.0);
-  Force::MobilityLinearDamper(m.forces, limb.foot, MobilizerUIndex(0), spec.spring_damping);
-  Force::MobilityLinearStop stop(m.forces, limb.foot, MobilizerQIndex(0),
-                                 kStopStiffnessFactor * spec.spring_stiffness, kStopDissipation,
-                                 -(1.0 - spec.spring_min_fraction) * l0,
-                                 (spec.spring_max_fraction - 1.0) * l0);
+  // Suspension along the forearm from its end.
+  SuspendedFootSpec foot;
+  foot.rest_length = spec.spring_rest_length;
+  foot.stiffness = spec.spring_stiffness;
+  foot.damping = spec.spring_damping;
+  foot.min_fraction = spec.spring_min_fraction;
+  foot.max_fraction = spec.spring_max_fraction;
+  foot.foot_mass = spec.foot_mass;
+  foot.foot_radius = spec.foot_radius;
+  foot.material = spec.contactMaterial();
+  limb.foot = addSuspendedFoot(m, limb.forearm, limb.p_forearm_E, UnitVec3(limb.p_forearm_E),
+                               foot, name + "_spring", name + "_foot");
 
   const std::vector<std::string> scapula_axes =
       scapula_mobilities == 1 ? std::vector<std::string>{"pitch"}
@@ -171,8 +161,6 @@ Forelimb addForelimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int 
   limb.elbow_joint = static_cast<int>(m.joints.size());
   m.joints.push_back(
       {name + "_elbow", limb.forearm, addPrescribedSpeed(limb.forearm, 1), {"pitch"}});
-  m.springs.push_back({name + "_spring", limb.foot, l0, spec.spring_damping, spring, stop});
-  m.feet.push_back({name + "_foot", limb.foot, Vec3(0), spec.foot_radius});
   m.shapes.push_back(linkShape(name + "_scapula", limb.scapula, limb.p_scapula_B, w, d));
   m.shapes.push_back(linkShape(name + "_humerus", limb.humerus, limb.p_humerus_C, w, d));
   m.shapes.push_back(linkShape(name + "_forearm", limb.forearm, limb.p_forearm_E, w, d));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/model/suspended_foot.h"
 
 namespace gaitforge {
 
@@ -10,10 +11,6 @@ using namespace SimTK;
 
 namespace {
 const double kDegree = Pi / 180.0;
-// The bump stops are much stiffer than the spring, so reaching one is unmistakable in the
-// spring length, and dissipative, so it does not bounce.
-constexpr double kStopStiffnessFactor = 100.0;
-constexpr double kStopDissipation = 1.0;  // s/m
 constexpr double kMaxExtensionFraction = 0.5;
 
 // A slender link along -Y of its body frame, from the inboard pin at the origin.
@@ -63,37 +60,28 @@ std::unique_ptr<Mechanism> buildTwoLink(const TwoLinkSpec& spec) {
                            linkBody(spec.link_mass, spec.lower_length, spec.link_width),
                            Transform());
 
-  // The slider's X axis points along the lower link (-Y of its frame); q = 0 is the spring at
-  // rest length, so spring length = rest length + q, measured from the link's end to the
-  // foot's centre.
-  const Transform X_LF(Rotation(-Pi / 2, ZAxis),
-                       Vec3(0, -spec.lower_length - spec.spring_rest_length, 0));
-  Body::Rigid foot_body(MassProperties(spec.foot_mass, Vec3(0),
-                                       UnitInertia::sphere(spec.foot_radius)));
+  // The suspension runs along the lower link (-Y of its frame) from its end.
   const ContactMaterial material(spec.contact_stiffness, spec.contact_dissipation,
                                  spec.friction_static, spec.friction_dynamic,
                                  spec.friction_viscous);
-  foot_body.addContactSurface(Transform(),
-                              ContactSurface(ContactGeometry::Sphere(spec.foot_radius), material));
-  MobilizedBody::Slider foot(lower, X_LF, foot_body, Transform());
+  SuspendedFootSpec foot;
+  foot.rest_length = spec.spring_rest_length;
+  foot.stiffness = spec.spring_stiffness;
+  foot.damping = spec.spring_damping;
+  foot.min_fraction = spec.spring_min_fraction;
+  foot.max_fraction = 1.0 + kMaxExtensionFraction;
+  foot.foot_mass = spec.foot_mass;
+  foot.foot_radius = spec.foot_radius;
+  foot.material = material;
+  addSuspendedFoot(*m, lower, Vec3(0, -spec.lower_length, 0), UnitVec3(0, -1, 0), foot,
+                   "spring", "foot");
 
   // The ground: a half-space whose outward normal (-X of its frame) is turned to +Y.
   m->matter.Ground().updBody().addContactSurface(
       Transform(Rotation(-Pi / 2, ZAxis)), ContactSurface(ContactGeometry::HalfSpace(), material));
 
-  const double l0 = spec.spring_rest_length;
-  Force::MobilityLinearSpring spring(m->forces, foot, MobilizerQIndex(0), spec.spring_stiffness,
-                                     0.0);
-  Force::MobilityLinearDamper(m->forces, foot, MobilizerUIndex(0), spec.spring_damping);
-  Force::MobilityLinearStop stop(m->forces, foot, MobilizerQIndex(0),
-                                 kStopStiffnessFactor * spec.spring_stiffness, kStopDissipation,
-                                 -(1.0 - spec.spring_min_fraction) * l0,
-                                 kMaxExtensionFraction * l0);
-
   m->joints.push_back({"top", upper, addPrescribedSpeed(upper, 1), {"pitch"}});
   m->joints.push_back({"bottom", lower, addPrescribedSpeed(lower, 1), {"pitch"}});
-  m->springs.push_back({"spring", foot, l0, spec.spring_damping, spring, stop});
-  m->feet.push_back({"foot", foot, Vec3(0), spec.foot_radius});
 
   const double q_upper = spec.upper_angle_deg * kDegree;
   const double q_lower = spec.knee_angle_deg * kDegree;

@@ -206,15 +206,9 @@ PhaseOutcome ForelimbCartPhase::run(const std::vector<double>& genes, Recorder* 
          {"simulated_s", outcome.status.end_time},
          {"integrator_steps", static_cast<double>(outcome.status.steps)}};
     outcome.metrics.insert(outcome.metrics.end(), physical.begin(), physical.end());
-    if (recorder) {
-      for (const auto& [name, energy] : recorder->jointEnergies())
-        outcome.metrics.push_back({name + "_energy_J", energy});
-      outcome.final_state = final_state;
-    }
+    if (recorder) addRecordedResults(outcome, *recorder, final_state);
   } catch (const std::exception& e) {
-    outcome.evaluation = {failureFitness(), true};
-    outcome.status.outcome = SimulationOutcome::Failed;
-    outcome.status.failure = e.what();
+    outcome = failedOutcome(failureFitness(), e.what());
   }
   return outcome;
 }

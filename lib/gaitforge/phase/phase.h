@@ -21,6 +21,13 @@ struct PhaseOutcome {
   std::optional<SimTK::State> final_state;
 };
 
+// The outcome of a run that threw: a failed evaluation at `failure_fitness`, with the reason.
+PhaseOutcome failedOutcome(double failure_fitness, const std::string& why);
+// For a recorded run: each joint's energy (<joint>_<axis>_energy_J) into the metrics and the
+// final state kept for a later phase.
+void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
+                        const SimTK::State& final_state);
+
 class Phase {
  public:
   virtual ~Phase() = default;

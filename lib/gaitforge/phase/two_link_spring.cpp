@@ -61,9 +61,7 @@ PhaseOutcome TwoLinkSpringPhase::run(const std::vector<double>& genes, Recorder*
     };
     if (recorder) outcome.metrics.push_back({"actuator_work_J", recorder->work()});
   } catch (const std::exception& e) {
-    outcome.evaluation = {failureFitness(), true};
-    outcome.status.outcome = SimulationOutcome::Failed;
-    outcome.status.failure = e.what();
+    outcome = failedOutcome(failureFitness(), e.what());
   }
   return outcome;
 }
