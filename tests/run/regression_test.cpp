@@ -1,0 +1,84 @@
+// Replays the best genes that the thesis studies found at their full budget with seed 1 (the
+// runs reported in doc/results.md; their handover.json and best.json are stored under
+// tests/data/regression/) and checks that the fitness and the key metrics come out the same,
+// and that each still meets what the forelimb issue asks of it. A change to a model, a cost
+// or the integration that moves these numbers shows up here.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "gaitforge/run/handover.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/sim/recorder.h"
+
+namespace gaitforge {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kData = fs::path(GAITFORGE_SOURCE_DIR) / "tests" / "data" / "regression";
+
+struct Stored {
+  const char* name;         // <name>.handover.json and <name>.best.json
+  double min_fitness;       // what the issue asks of it (0 = nothing)
+  double min_speed;         // m/s over the phase (walking), else 0
+};
+
+class Regression : public ::testing::TestWithParam<Stored> {};
+
+double metric(const std::vector<std::pair<std::string, double>>& metrics,
+              const std::string& name) {
+  for (const auto& [key, value] : metrics)
+    if (key == name) return value;
+  ADD_FAILURE() << "no metric " << name;
+  return NAN;
+}
+
+TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
+  const Stored& stored = GetParam();
+  const fs::path handover_path = kData / (std::string(stored.name) + ".handover.json");
+  const fs::path best_path = kData / (std::string(stored.name) + ".best.json");
+  ASSERT_TRUE(fs::exists(handover_path)) << handover_path;
+  ASSERT_TRUE(fs::exists(best_path)) << best_path;
+  const Handover handover = readHandoverFile(handover_path.string());
+  std::ifstream in(best_path);
+  const nlohmann::json best = nlohmann::json::parse(in);
+
+  std::vector<HandoverStep> prelude = handover.steps;
+  const HandoverStep last = prelude.back();
+  prelude.pop_back();
+  std::unique_ptr<Phase> phase = phaseFactory(last.spec, prelude)();
+  Recorder recorder(phase->prepare(last.genes));
+  const PhaseOutcome outcome = phase->run(last.genes, &recorder);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+
+  const double fitness = best.at("fitness").get<double>();
+  EXPECT_NEAR(outcome.evaluation.fitness, fitness, 1e-6);
+  for (const char* key : {"joint_A_height_m", "forward_speed_m_s", "lateral_drift_m",
+                          "touched_ground"}) {
+    if (!best.at("metrics").contains(key)) continue;
+    EXPECT_NEAR(metric(outcome.metrics, key), best["metrics"][key].get<double>(), 1e-6) << key;
+  }
+  // The final state is the one the hand-over recorded.
+  ASSERT_TRUE(outcome.final_state.has_value());
+  ASSERT_EQ(static_cast<std::size_t>(outcome.final_state->getNQ()), handover.q.size());
+  for (std::size_t i = 0; i < handover.q.size(); ++i)
+    EXPECT_NEAR(outcome.final_state->getQ()[static_cast<int>(i)], handover.q[i], 1e-6) << i;
+
+  EXPECT_GE(outcome.evaluation.fitness, stored.min_fitness);
+  if (stored.min_speed > 0) {
+    EXPECT_GE(metric(outcome.metrics, "forward_speed_m_s"), stored.min_speed);
+    EXPECT_EQ(metric(outcome.metrics, "touched_ground"), 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
+                         ::testing::Values(Stored{"ch3_standing", 0.8, 0}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace gaitforge
