@@ -501,3 +501,31 @@ TEST_F(ThesisStudyTest, ForelimbStandingAndIntermediateQuickRunHandsOver) {
   EXPECT_EQ(handover["steps"][0]["genes"].get<std::vector<double>>(), genes);
   EXPECT_FALSE(handover["final_state"]["q"].empty());
 }
+
+// The walking cases start from the stored chapter 4 hand-over (studies/thesis/handover/).
+void expectWalkingQuickRun(const std::vector<json>& bests) {
+  ASSERT_EQ(bests.size(), 1u);
+  for (const char* key : {"forward_speed_m_s", "lateral_drift_m", "joint_A_height_m",
+                          "touched_ground", "left_elbow_pitch_energy_J", "speed_term"})
+    EXPECT_TRUE(bests[0].at("metrics").contains(key)) << key;
+}
+
+TEST_F(ThesisStudyTest, WalkingCase1QuickRun) {
+  expectWalkingQuickRun(runQuick("ch5_forelimbs_walk_case1.toml", {"walking"}));
+}
+TEST_F(ThesisStudyTest, WalkingCase2QuickRun) {
+  expectWalkingQuickRun(runQuick("ch5_forelimbs_walk_case2.toml", {"walking"}));
+}
+TEST_F(ThesisStudyTest, WalkingCase3QuickRunHasRollAndYaw) {
+  const auto bests = runQuick("ch5_forelimbs_walk_case3.toml", {"walking"});
+  expectWalkingQuickRun(bests);
+  if (!bests.empty()) {
+    EXPECT_EQ(bests[0].at("genes").size(), 7u);
+    EXPECT_TRUE(bests[0].at("metrics").contains("left_scapula_roll_energy_J"));
+  }
+}
+TEST_F(ThesisStudyTest, WalkingCase4QuickRunHasRollAndYaw) {
+  const auto bests = runQuick("ch5_forelimbs_walk_case4.toml", {"walking"});
+  expectWalkingQuickRun(bests);
+  if (!bests.empty()) EXPECT_EQ(bests[0].at("genes").size(), 7u);
+}
