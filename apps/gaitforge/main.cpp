@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   compare->add_option("--budget", compare_request.budget, "evaluation budget of the study")
       ->check(CLI::IsMember({"quick", "full"}));
+  compare->add_flag("--resume", compare_request.resume,
+                    "keep the finished runs of an earlier comparison of the same study in --out");
 
   try {
     app.parse(argc, argv);

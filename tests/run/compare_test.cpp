@@ -95,6 +95,42 @@ TEST(Compare, AnalyticComparisonWritesTablesAndIsTheSameForAnyJobCount) {
   fs::remove_all(base);
 }
 
+TEST(Compare, ResumeKeepsFinishedRunsOfTheSameStudyAndRunsTheRest) {
+  const auto spec = study::parseStudyText(kStudy, "tiny.toml", catalog());
+  const fs::path base = fs::temp_directory_path() / "gaitforge-compare-resume-test";
+  fs::remove_all(base);
+  std::ostringstream first_progress;
+  CompareRequest request{base.string(), "quick", 2};
+  runComparison(spec, request, nullptr, first_progress);
+  const std::string csv = readFile(base / "comparison.csv");
+  const std::string convergence = readFile(base / "convergence.csv");
+  // One run's folder lost (as if the comparison had been killed before it finished).
+  fs::remove(base / "sphere" / "cmaes" / "seed-2" / "best.json");
+
+  request.resume = true;
+  std::ostringstream progress;
+  const auto runs = runComparison(spec, request, nullptr, progress);
+  ASSERT_EQ(runs.size(), 9u);
+  const std::string text = progress.str();
+  std::size_t kept = 0;
+  for (auto at = text.find("kept from an earlier comparison"); at != std::string::npos;
+       at = text.find("kept from an earlier comparison", at + 1))
+    ++kept;
+  EXPECT_EQ(kept, 8u) << text;
+  EXPECT_NE(text.find("[sphere/cmaes/seed-2] best"), std::string::npos) << text;
+  // The same numbers as the uninterrupted comparison (wall time of the re-run one aside).
+  EXPECT_EQ(withoutWallTime(readFile(base / "comparison.csv")), withoutWallTime(csv));
+  EXPECT_EQ(readFile(base / "convergence.csv"), convergence);
+
+  // A changed study text is a different comparison: nothing is kept.
+  const auto changed = study::parseStudyText(std::string(kStudy) + "\n# changed\n", "tiny.toml",
+                                             catalog());
+  std::ostringstream again;
+  runComparison(changed, request, nullptr, again);
+  EXPECT_EQ(again.str().find("kept from an earlier comparison"), std::string::npos);
+  fs::remove_all(base);
+}
+
 TEST(Compare, SummaryStatisticsFromKnownRuns) {
   const auto spec = study::parseStudyText(kStudy, "tiny.toml", catalog());
   std::vector<CompareRun> runs;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -12,7 +14,9 @@
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/thread_pool.h"
 #include "gaitforge/report/statistics.h"
+#include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
+#include "gaitforge/run/results.h"
 #include "gaitforge/run/runner.h"
 
 namespace gaitforge {
@@ -52,6 +56,37 @@ void writeTables(const study::StudySpec& spec, const CompareRequest& request,
                       summaryMarkdown(spec, request.budget, runs));
 }
 
+// A finished run of the same study and budget in `folder`, if there is one to reuse.
+std::optional<CompareRun> finishedRun(const study::StudySpec& spec, const std::string& budget,
+                                      const std::string& folder, std::optional<Handover>* handover) {
+  namespace fs = std::filesystem;
+  const fs::path dir(folder);
+  for (const char* file : {"best.json", "improvements.csv", "study.toml"})
+    if (!fs::exists(dir / file)) return std::nullopt;
+  std::ifstream study_in(dir / "study.toml", std::ios::binary);
+  const std::string source((std::istreambuf_iterator<char>(study_in)),
+                           std::istreambuf_iterator<char>());
+  if (source != spec.source) return std::nullopt;
+  std::ifstream best_in(dir / "best.json");
+  const nlohmann::json best = nlohmann::json::parse(best_in, nullptr, false);
+  if (best.is_discarded() || best.value("budget", "") != budget ||
+      best.value("stopped_early", true))
+    return std::nullopt;
+  CompareRun run;
+  run.phase = best.at("phase").get<std::string>();
+  run.optimizer = best.at("optimizer").get<std::string>();
+  run.seed = best.at("seed").get<std::uint64_t>();
+  run.best = best.at("fitness").is_null() ? NAN : best.at("fitness").get<double>();
+  run.evaluations = best.at("evaluations").get<long>();
+  run.failed = best.at("failed_evaluations").get<long>();
+  if (!best.at("evaluations_to_target").is_null())
+    run.evaluations_to_target = best.at("evaluations_to_target").get<long>();
+  run.wall_seconds = best.at("wall_seconds").get<double>();
+  run.improvements = readImprovementsCsv((dir / "improvements.csv").string());
+  if (fs::exists(dir / "handover.json")) *handover = readHandoverFile((dir / "handover.json").string());
+  return run;
+}
+
 }  // namespace
 
 std::vector<CompareRun> runComparison(const study::StudySpec& spec,
@@ -83,6 +118,22 @@ std::vector<CompareRun> runComparison(const study::StudySpec& spec,
     pool.parallelFor(phase_tasks.size(), [&](std::size_t i, int) {
       const Task& task = *phase_tasks[i];
       if (stop && stop->load()) return;
+      if (request.resume) {
+        std::optional<Handover> handover;
+        std::optional<CompareRun> done = finishedRun(
+            spec, request.budget,
+            runFolder(request.out_dir, task.phase->name, task.optimizer->name, task.seed),
+            &handover);
+        if (done) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          if (handover) book.add(done->phase, done->optimizer, done->seed, *handover);
+          progress << fmt::format("[{}/{}/seed-{}] kept from an earlier comparison\n",
+                                  done->phase, done->optimizer, done->seed)
+                   << std::flush;
+          runs.push_back(std::move(*done));
+          return;
+        }
+      }
       std::vector<HandoverStep> prelude;
       {
         const std::lock_guard<std::mutex> lock(mutex);
@@ -121,6 +172,8 @@ std::vector<CompareRun> runComparison(const study::StudySpec& spec,
       writeTables(spec, request, runs);
     });
   }
+  // Once more with every run, kept ones included (a kept run does not rewrite the tables).
+  if (!runs.empty()) writeTables(spec, request, runs);
   sortRuns(runs, &spec);
   return runs;
 }

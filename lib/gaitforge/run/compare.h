@@ -10,7 +10,8 @@
 // Runs go side by side (one per core, each single-threaded): NLopt and Simbody's CMA-ES
 // evaluate one point at a time, so parallel runs use the cores where batches cannot. Every
 // run also writes its own results folder; the three tables are rewritten after each finished
-// run, so a stopped comparison keeps every run that finished.
+// run, so a stopped comparison keeps every run that finished; with `resume`, a later
+// comparison into the same folder takes those runs as they are and runs only the others.
 #include <atomic>
 #include <cstdint>
 #include <optional>
@@ -27,6 +28,9 @@ struct CompareRequest {
   std::string out_dir;
   std::string budget = "quick";  // a key of StudySpec::budgets
   int jobs = 0;                  // runs side by side; 0 = one per core
+  // Reuse every run whose folder is complete (best.json, improvements.csv) and was made by
+  // the same study text at the same budget, without being stopped.
+  bool resume = false;
 };
 
 struct CompareRun {

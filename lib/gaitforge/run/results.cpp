@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/error.h"
 
 namespace gaitforge {
 
@@ -28,6 +30,29 @@ std::string historyCsv(const std::vector<GenerationRecord>& history) {
         << g.mean << ',' << g.median << ',' << g.worst << ',' << g.best_so_far << ','
         << g.wall_seconds << '\n';
   return out.str();
+}
+
+std::string improvementsCsv(const std::vector<std::pair<long, double>>& improvements) {
+  std::ostringstream out;
+  out << "evaluations,best_so_far\n" << std::setprecision(17);
+  for (const auto& [evaluations, best] : improvements) out << evaluations << ',' << best << '\n';
+  return out.str();
+}
+
+std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path) {
+  std::ifstream in(path);
+  GF_CHECK(in, "cannot read " << path);
+  std::string line;
+  std::getline(in, line);
+  GF_CHECK(line == "evaluations,best_so_far", path << ": not an improvements table");
+  std::vector<std::pair<long, double>> improvements;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const auto comma = line.find(',');
+    GF_CHECK(comma != std::string::npos, path << ": malformed line '" << line << "'");
+    improvements.emplace_back(std::stol(line.substr(0, comma)), std::stod(line.substr(comma + 1)));
+  }
+  return improvements;
 }
 
 namespace {
@@ -86,6 +111,7 @@ void writeRunFolder(const std::string& folder, const RunRecord& record,
   namespace fs = std::filesystem;
   const fs::path dir(folder);
   writeFileAtomically((dir / "history.csv").string(), historyCsv(record.result.history));
+  writeFileAtomically((dir / "improvements.csv").string(), improvementsCsv(record.improvements));
   if (record.simulated) writeFileAtomically((dir / "timeseries.csv").string(), timeseries_csv);
   writeFileAtomically((dir / "study.toml").string(), study_source);
   if (record.handover)

@@ -2,6 +2,7 @@
 // One results folder per phase × optimizer × seed: DIR/<phase>/<optimizer>/seed-<N>/ with
 //   best.json        fitness, genes (name -> value), seed, evaluations, optimizer, phase, metrics
 //   history.csv      one row per generation
+//   improvements.csv every improvement of the best so far: evaluation, best (for compare)
 //   timeseries.csv   the best individual re-simulated with every channel recorded
 //   study.toml       a copy of the study file
 //   handover.json    phases that support hand-over: the chain of phases that led to the best
@@ -42,6 +43,9 @@ struct RunRecord {
 std::string runFolder(const std::string& out_dir, const std::string& phase,
                       const std::string& optimizer, std::uint64_t seed);
 std::string historyCsv(const std::vector<GenerationRecord>& history);
+std::string improvementsCsv(const std::vector<std::pair<long, double>>& improvements);
+// Reads an improvements.csv back; throws gaitforge::Error if it is malformed.
+std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path);
 nlohmann::json bestJson(const RunRecord& record);
 // Writes best.json, history.csv, timeseries.csv (simulated phases) and study.toml into
 // `folder`.
