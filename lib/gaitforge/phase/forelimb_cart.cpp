@@ -187,7 +187,10 @@ PhaseOutcome ForelimbCartPhase::run(const std::vector<double>& genes, Recorder* 
         break;
       }
     }
-    if (touch.touched()) fitness *= 0.5 * touch.touchTime() / settings_.duration;
+    if (touch.touched()) {
+      fitness *= 0.5 * touch.touchTime() / settings_.duration;
+      outcome.note = touchNote(touch);
+    }
     outcome.evaluation = {fitness, false};
 
     const SimTK::Vec3 mid = model_.shoulderMidpoint(final_state);

@@ -19,6 +19,7 @@ struct PhaseOutcome {
   std::vector<std::pair<std::string, double>> metrics; // physical results, in units named
   // The state the run ended in, for recorded runs of phases a later phase can start from.
   std::optional<SimTK::State> final_state;
+  std::string note;  // what a reader should know, e.g. which body touched the ground when
 };
 
 // The outcome of a run that threw: a failed evaluation at `failure_fitness`, with the reason.

@@ -80,7 +80,10 @@ PhaseOutcome SingleForelimbStandPhase::run(const std::vector<double>& genes, Rec
     const StandingTerms terms =
         standingTerms(scored, {&limb}, spec_, m.matter.calcSystemMassCenterLocationInGround(scored));
     double fitness = terms.fitness();
-    if (touch.touched()) fitness *= 0.5 * touch.touchTime() / duration_;
+    if (touch.touched()) {
+      fitness *= 0.5 * touch.touchTime() / duration_;
+      outcome.note = touchNote(touch);
+    }
     outcome.evaluation = {fitness, false};
 
     m.system.realize(final_state, SimTK::Stage::Velocity);

@@ -84,6 +84,7 @@ nlohmann::json bestJson(const RunRecord& r) {
     simulation = {{"outcome", outcomeName(r.replay.status.outcome)},
                   {"end_time_s", r.replay.status.end_time}};
     if (r.replay.status.failed()) simulation["failure"] = r.replay.status.failure;
+    if (!r.replay.note.empty()) simulation["note"] = r.replay.note;
   }
   return {
       {"study", r.study},

@@ -1,5 +1,7 @@
 #include "gaitforge/sim/ground_touch.h"
 
+#include <cstdio>
+
 namespace gaitforge {
 
 GroundTouchMonitor::GroundTouchMonitor(const Mechanism& mechanism, bool stop_on_touch)
@@ -15,6 +17,13 @@ void GroundTouchMonitor::onStep(const SimTK::State& s) {
       return;
     }
   }
+}
+
+std::string touchNote(const GroundTouchMonitor& monitor) {
+  if (!monitor.touched()) return "";
+  char time[32];
+  std::snprintf(time, sizeof time, "%.3f", monitor.touchTime());
+  return monitor.touchedShape() + " touched the ground at " + time + " s";
 }
 
 }  // namespace gaitforge

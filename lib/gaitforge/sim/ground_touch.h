@@ -31,4 +31,7 @@ class GroundTouchMonitor : public SimulationObserver {
   std::string shape_;
 };
 
+// "<shape> touched the ground at <t> s", for a run's notes.
+std::string touchNote(const GroundTouchMonitor& monitor);
+
 }  // namespace gaitforge
