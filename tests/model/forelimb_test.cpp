@@ -21,8 +21,8 @@ void expectNear(const Vec3& actual, const Vec3& expected, double tolerance) {
 // By hand, defaults: l = 0.115, d = 0.06 -> sagittal p = sqrt(0.115^2 - 0.06^2) = 0.0981071;
 // theta = 54.7 deg (cos 0.5778576, sin 0.8161376); links 0.1 m at 70 deg from the vertical
 // (sin 0.9396926, cos 0.3420201); spring 0.02 m; foot radius 0.015 m.
-// A->B = (0.0566925, -0.0800689, 0.06); B->C = (-0.0939693, -0.0342020, 0);
-// C->E = (0.0939693, -0.0342020, 0); E->foot = (0.0187939, -0.0068404, 0);
+// A->B = (0.0566925, -0.0800689, 0.06); B->C = (0.0939693, -0.0342020, 0) (forward);
+// C->E = (-0.0939693, -0.0342020, 0) (back); E->foot = (-0.0187939, -0.0068404, 0);
 // rest height of A = 0.0800689 + 2 * 0.0342020 + 0.0068404 + 0.015 = 0.1703133.
 TEST(SingleForelimb, RestGeometryMatchesHandComputedPositions) {
   const ForelimbSpec spec;
@@ -32,9 +32,9 @@ TEST(SingleForelimb, RestGeometryMatchesHandComputedPositions) {
   const Forelimb& limb = model.limb;
   const Vec3 A(0, 0.1703133, 0);
   const Vec3 B = A + Vec3(0.0566925, -0.0800689, 0.06);
-  const Vec3 C = B + Vec3(-0.0939693, -0.0342020, 0);
-  const Vec3 E = C + Vec3(0.0939693, -0.0342020, 0);
-  const Vec3 foot = E + Vec3(0.0187939, -0.0068404, 0);
+  const Vec3 C = B + Vec3(0.0939693, -0.0342020, 0);
+  const Vec3 E = C + Vec3(-0.0939693, -0.0342020, 0);
+  const Vec3 foot = E + Vec3(-0.0187939, -0.0068404, 0);
   expectNear(limb.jointA(s), A, 1e-6);
   expectNear(limb.jointB(s), B, 1e-6);
   expectNear(limb.jointC(s), C, 1e-6);

@@ -13,12 +13,10 @@ using namespace SimTK;
 namespace {
 const double kDegree = Pi / 180.0;
 
-// The joint frame of a limb's mobilizers, on both sides of the joint. Right limb: Rx(pi), so
-// the joint's axes are (+X, -Y, -Z): roll about forward, yaw about down, pitch about left.
-// Left limb: Ry(pi), axes (-X, +Y, -Z): the mirror image for roll and yaw, the same pitch.
-Rotation jointFrame(int side) {
-  return side > 0 ? Rotation(Pi, XAxis) : Rotation(Pi, YAxis);
-}
+// The joint frame of a limb's mobilizers, on both sides of the joint. Right limb: the body's
+// own axes (+X, +Y, +Z): roll about forward, yaw about up, pitch about right (nose up).
+// Left limb: Rz(pi), axes (-X, -Y, +Z): the mirror image for roll and yaw, the same pitch.
+Rotation jointFrame(int side) { return side > 0 ? Rotation() : Rotation(Pi, ZAxis); }
 
 // A cuboid link from the body origin to `end` (body frame), cross-section w x d.
 Body::Rigid linkBody(double mass, const Vec3& end, double w, double d) {
@@ -115,8 +113,8 @@ Forelimb addForelimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int 
   const double p = spec.scapulaSagittal();
   const double w = spec.link_width, d = spec.link_depth;
   limb.p_scapula_B = Vec3(p * std::cos(theta), -p * std::sin(theta), side * spec.lateral_offset);
-  limb.p_humerus_C = spec.humerus_length * Vec3(-std::sin(a2), -std::cos(a2), 0);
-  limb.p_forearm_E = spec.forearm_length * Vec3(std::sin(a3), -std::cos(a3), 0);
+  limb.p_humerus_C = spec.humerus_length * Vec3(std::sin(a2), -std::cos(a2), 0);
+  limb.p_forearm_E = spec.forearm_length * Vec3(-std::sin(a3), -std::cos(a3), 0);
   const Rotation R_J = jointFrame(side);
 
   // Scapula-body joint A.

@@ -8,10 +8,11 @@
 // Frames: X forward, Y up, Z to the right. Every link's body frame has its origin at the
 // link's inboard joint and, at the rest posture (all joint angles 0), the orientation of the
 // body the limb hangs from; joint angles are measured from the rest posture. Axis signs (the
-// thesis's own are unknown; these reproduce the signs of its gene ranges, doc/models.md):
-//   pitch + = nose down (a hanging link's end swings backward), about the lateral axis;
+// thesis's own are unknown; with the rest posture below these give its standing gene ranges
+// the motion that stands the limb up, doc/models.md):
+//   pitch + = nose up (a hanging link's end swings forward), about the lateral axis;
 //   roll  + = the foot swings inward (towards the body's midline), about the forward axis;
-//   yaw   + = the toe turns outward, about the vertical axis;
+//   yaw   + = the toe turns inward, about the vertical axis;
 // roll and yaw are mirrored between left and right, so mirrored limbs take equal angles.
 // A roll-pitch-yaw scapula-body joint is one Gimbal (body-fixed roll, yaw, pitch), cheaper than
 // three pins with massless bodies between them.
@@ -44,8 +45,9 @@ struct ForelimbSpec {
   double spring_damping = 20.0;       // N·s/m
   double spring_min_fraction = 0.1;   // bump stop at 10 % of rest length
   double spring_max_fraction = 1.5;   // and at 150 %
-  // Rest posture (folded, as a resting dog's forelimb): the shoulder-elbow link points down
-  // and back, the elbow-foot link down and forward, each this far from the vertical.
+  // Rest posture (folded): the shoulder-elbow link points down and forward, the elbow-foot
+  // link down and back, each this far from the vertical (doc/models.md compares this with the
+  // dog-like fold, elbow behind the shoulder, on the chapter 3-4 studies).
   double humerus_rest_deg = 70.0;
   double forearm_rest_deg = 70.0;
   ScapulaJoint scapula_joint = ScapulaJoint::Pitch;

@@ -87,7 +87,7 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
   m.shapes.push_back({"post", model.cart, Transform(Vec3(0, post / 2, 0)),
                       Vec3(kPostWidth / 2, post / 2, kPostWidth / 2), false});
 
-  // Wheels: pins about the lateral axis, frames turned as the limbs' so + rolls forward. The
+  // Wheels: pins about the lateral axis, frames turned by Rx(pi) so + rolls forward. The
   // contact surface is a sphere of the wheel's radius: on flat ground it touches at the same
   // point as the cylinder would, and Simbody's compliant contact handles it in closed form.
   const ContactMaterial wheel_material(spec.wheel_contact_stiffness,
@@ -110,11 +110,11 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
   }
 
   // Torso and girdle: one body on the hinge, its origin at the girdle's centre; q = 0 holds
-  // the torso level, + pitches it nose down (the limbs' convention).
+  // the torso level, + pitches it nose up (the limbs' convention).
   const Vec3 girdle_size(spec.girdle_length, spec.girdle_height, spec.girdle_width);
-  model.girdle = MobilizedBody::Pin(model.cart, Transform(R_J, Vec3(0, post, 0)),
+  model.girdle = MobilizedBody::Pin(model.cart, Transform(Vec3(0, post, 0)),
                                     cuboidBody(spec.girdle_mass, girdle_size),
-                                    Transform(R_J, Vec3(-spec.torso_length, 0, 0)));
+                                    Transform(Vec3(-spec.torso_length, 0, 0)));
   m.shapes.push_back({"girdle", model.girdle, Transform(), girdle_size / 2, false});
   m.shapes.push_back({"torso", model.girdle, Transform(Vec3(-spec.torso_length / 2, 0, 0)),
                       Vec3(spec.torso_length / 2, kPostWidth / 2, kPostWidth / 2), false});
