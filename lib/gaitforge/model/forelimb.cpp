@@ -16,7 +16,7 @@ const double kDegree = Pi / 180.0;
 // The joint frame of a limb's mobilizers, on both sides of the joint. Right limb: the body's
 // own axes (+X, +Y, +Z): roll about forward, yaw about up, pitch about right (nose up).
 // Left limb: Rz(pi), axes (-X, -Y, +Z): the mirror image for roll and yaw, the same pitch.
-Rotation jointFrame(int side) { return side > 0 ? Rotation() : Rotation(Pi, ZAxis); }
+Rotation jointFrame(int side) { return Rotation(side > 0 ? 0.0 : Pi, ZAxis); }
 
 // A cuboid link from the body origin to `end` (body frame), cross-section w x d.
 Body::Rigid linkBody(double mass, const Vec3& end, double w, double d) {
