@@ -1,4 +1,5 @@
-// Evaluations per second of a study's first phase on 1 and 2 threads.
+// Evaluations per second of a study's first phase on 1 and 2 threads. A phase that starts from
+// a hand-over file (start_file) starts there, as in a run.
 //
 //   build/bin/bench_eval_rate [STUDY] [--batch N] [--repeats R]
 //
@@ -16,6 +17,7 @@
 
 #include "gaitforge/core/rng.h"
 #include "gaitforge/opt/ga.h"
+#include "gaitforge/run/handover.h"
 #include "gaitforge/run/phase_problem.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/study/parser.h"
@@ -47,10 +49,13 @@ int main(int argc, char** argv) {
   for (const auto& encoded : ga::initialPopulation(batch_size, phase.genes.size(), rng))
     batch.push_back(decodeGenes(phase.genes, encoded));
 
+  const std::vector<HandoverStep> prelude =
+      phase.start_file.empty() ? std::vector<HandoverStep>{} : readHandoverFile(phase.start_file).steps;
   const std::vector<int> thread_counts = {1, 2};
   std::vector<std::unique_ptr<PhaseProblem>> problems;
   for (int t : thread_counts)
-    problems.push_back(std::make_unique<PhaseProblem>(phase.genes, phaseFactory(phase), t));
+    problems.push_back(
+        std::make_unique<PhaseProblem>(phase.genes, phaseFactory(phase, prelude), t));
 
   std::vector<std::vector<double>> rates(thread_counts.size());
   for (int r = 0; r < repeats; ++r) {
