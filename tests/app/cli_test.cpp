@@ -485,6 +485,8 @@ TEST_F(ThesisStudyTest, SingleForelimbQuickRun) {
 TEST_F(ThesisStudyTest, ForelimbStandingAndIntermediateQuickRunHandsOver) {
   const auto bests = runQuick("ch4_forelimbs_stand.toml", {"standing", "intermediate"});
   ASSERT_EQ(bests.size(), 2u);
+  // The study's second optimizer ran both phases too.
+  EXPECT_TRUE(fs::exists(out() / "intermediate" / "nlopt_LN_SBPLX" / "seed-1" / "handover.json"));
   for (const char* key : {"joint_A_height_m", "forward_speed_m_s", "lateral_drift_m",
                           "touched_ground", "left_elbow_pitch_energy_J"})
     EXPECT_TRUE(bests[1].at("metrics").contains(key)) << key;
