@@ -20,23 +20,15 @@ const std::vector<std::string>& TwoLinkSpringPhase::geneNames() {
 TwoLinkSpringPhase::TwoLinkSpringPhase(const TwoLinkSpec& spec, double duration,
                                        IntegratorSettings settings,
                                        const std::vector<std::string>& gene_order)
-    : mechanism_(buildTwoLink(spec)), duration_(duration), settings_(std::move(settings)) {
-  const auto& names = geneNames();
-  GF_CHECK(gene_order.size() == names.size(),
-           "two_link needs " << names.size() << " genes, got " << gene_order.size());
-  for (const auto& name : gene_order) {
-    const auto it = std::find(names.begin(), names.end(), name);
-    GF_CHECK(it != names.end(), "two_link has no gene '" << name << "'");
-    slot_.push_back(static_cast<int>(it - names.begin()));
-  }
-}
+    : mechanism_(buildTwoLink(spec)),
+      duration_(duration),
+      settings_(std::move(settings)),
+      slots_(geneNames(), gene_order, "two_link") {}
 
 PhaseOutcome TwoLinkSpringPhase::run(const std::vector<double>& genes, Recorder* recorder) {
   PhaseOutcome outcome;
   try {
-    GF_CHECK(genes.size() == slot_.size(), "two_link: expected " << slot_.size() << " genes");
-    double p[6];
-    for (std::size_t i = 0; i < genes.size(); ++i) p[slot_[i]] = genes[i];
+    const std::vector<double> p = slots_.canonical(genes);
     Mechanism& m = *mechanism_;
     m.joints[0].motion->setFunction(0, std::make_unique<SineSpeed>(p[0], p[1], p[2]));
     m.joints[1].motion->setFunction(0, std::make_unique<SineSpeed>(p[3], p[4], p[5]));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gaitforge/model/two_link.h"
+#include "gaitforge/phase/gene_slots.h"
 #include "gaitforge/phase/phase.h"
 
 namespace gaitforge {
@@ -28,7 +29,7 @@ class TwoLinkSpringPhase : public Phase {
   std::unique_ptr<Mechanism> mechanism_;
   double duration_;
   IntegratorSettings settings_;
-  std::vector<int> slot_;  // slot_[i] = position in geneNames() of the i-th gene of run()
+  GeneSlots slots_;
 };
 
 }  // namespace gaitforge

@@ -28,6 +28,7 @@ Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
     header_.push_back(name);
   joint_energy_.assign(mobility_names_.size(), 0.0);
   last_abs_power_.assign(mobility_names_.size(), 0.0);
+  mobility_power_.assign(mobility_names_.size(), 0.0);
 }
 
 std::vector<std::pair<std::string, double>> Recorder::jointEnergies() const {
@@ -35,15 +36,6 @@ std::vector<std::pair<std::string, double>> Recorder::jointEnergies() const {
   for (std::size_t i = 0; i < mobility_names_.size(); ++i)
     energies.emplace_back(mobility_names_[i], joint_energy_[i]);
   return energies;
-}
-
-double Recorder::actuatorPower(const SimTK::State& s) const {
-  double power = 0.0;
-  for (const auto& joint : mechanism_.joints)
-    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i)
-      power += appliedJointTorque(s, joint.mobod, i) *
-               joint.mobod.getOneU(s, SimTK::MobilizerUIndex(i));
-  return power;
 }
 
 double Recorder::damperPower(const SimTK::State& s) const {
@@ -58,21 +50,26 @@ double Recorder::damperPower(const SimTK::State& s) const {
 void Recorder::onStep(const SimTK::State& s) {
   mechanism_.system.realize(s, SimTK::Stage::Acceleration);
   const double t = s.getTime();
-  const double power = actuatorPower(s);
+  // Each motor's power once: summed for the work, its magnitude for the joint's energy.
+  double power = 0.0;
+  std::size_t k = 0;
+  for (const auto& joint : mechanism_.joints) {
+    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i, ++k) {
+      mobility_power_[k] = appliedJointTorque(s, joint.mobod, i) *
+                           joint.mobod.getOneU(s, SimTK::MobilizerUIndex(i));
+      power += mobility_power_[k];
+    }
+  }
   const double damper = damperPower(s);
   const double dt = started_ ? t - last_time_ : 0.0;
   if (started_) {
     work_ += 0.5 * (power + last_power_) * dt;
     damper_dissipated_ += 0.5 * (damper + last_damper_power_) * dt;
   }
-  std::size_t k = 0;
-  for (const auto& joint : mechanism_.joints) {
-    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i, ++k) {
-      const double p = std::abs(appliedJointTorque(s, joint.mobod, i) *
-                                joint.mobod.getOneU(s, SimTK::MobilizerUIndex(i)));
-      if (started_) joint_energy_[k] += 0.5 * (p + last_abs_power_[k]) * dt;
-      last_abs_power_[k] = p;
-    }
+  for (std::size_t m = 0; m < mobility_power_.size(); ++m) {
+    const double p = std::abs(mobility_power_[m]);
+    if (started_) joint_energy_[m] += 0.5 * (p + last_abs_power_[m]) * dt;
+    last_abs_power_[m] = p;
   }
   started_ = true;
   last_time_ = t;

@@ -38,7 +38,6 @@ class Recorder : public SimulationObserver {
   double damperDissipation() const { return damper_dissipated_; }
 
  private:
-  double actuatorPower(const SimTK::State& s) const;
   double damperPower(const SimTK::State& s) const;
 
   const Mechanism& mechanism_;
@@ -52,6 +51,7 @@ class Recorder : public SimulationObserver {
   std::vector<std::string> mobility_names_;
   std::vector<double> joint_energy_;       // per mobility, J
   std::vector<double> last_abs_power_;     // per mobility, W
+  std::vector<double> mobility_power_;     // this step's, per mobility, W (no allocation per step)
   bool started_ = false;
 };
 
