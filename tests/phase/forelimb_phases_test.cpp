@@ -1,6 +1,8 @@
 // The forelimb phases: standing terms against values worked out by hand, the hand-over of a
 // final state from one phase to the next, falls, and repeatable evaluations.
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -141,6 +143,36 @@ TEST(ForelimbCartPhase, StandingRaisesTheFrontAndRepeats) {
     if (name == "joint_A_height_m") height = value;
   EXPECT_GT(height, 0.21);  // from 0.170 m at rest
   EXPECT_GT(a.evaluation.fitness, 0.6);
+}
+
+// Section 4.3: the right limb is 180 degrees out of phase with the left. For the sines on the
+// scapula and shoulder that is the opposite amplitude; the fast-return elbow must be the left
+// one half a period later, not its negative (which would push the body the other way).
+TEST(ForelimbCartPhase, WalkingRightLimbRunsTheLeftsFunctionsHalfAPeriodLater) {
+  CartPhaseSettings settings;
+  settings.task = CartTask::Walk;
+  settings.duration = 0.01;
+  ForelimbCartPhase walk(ForelimbCartSpec{}, settings,
+                         ForelimbCartPhase::geneNames(CartTask::Walk, ScapulaJoint::Pitch), {});
+  const double elbow_amplitude = 2.4;
+  walk.run({0.9, 0.3, elbow_amplitude}, nullptr);
+  auto functionOf = [&](const std::string& name) -> const JointFunction& {
+    for (const DrivenJoint& joint : walk.mechanism().joints)
+      if (joint.name == name) return *joint.motion->function(0);
+    throw std::runtime_error("no joint " + name);
+  };
+  const JointFunction& left_elbow = functionOf("left_elbow");
+  const JointFunction& right_elbow = functionOf("right_elbow");
+  const JointFunction& left_scapula = functionOf("left_scapula");
+  const JointFunction& right_scapula = functionOf("right_scapula");
+  const double half_period = 0.5 / settings.frequency_hz;
+  double largest_sum = 0.0;
+  for (double t = half_period; t < 4.0; t += 0.01) {
+    EXPECT_NEAR(right_elbow.value(t), left_elbow.value(t - half_period), 1e-9) << t;
+    EXPECT_NEAR(right_scapula.value(t), -left_scapula.value(t), 1e-9) << t;
+    largest_sum = std::max(largest_sum, std::abs(right_elbow.value(t) + left_elbow.value(t)));
+  }
+  EXPECT_GT(largest_sum, 0.3 * elbow_amplitude);  // not simply the negated left elbow
 }
 
 }  // namespace

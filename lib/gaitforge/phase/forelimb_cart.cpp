@@ -95,15 +95,24 @@ void ForelimbCartPhase::setJointFunctions(CartTask task, const std::vector<doubl
         shoulder->setFunction(0, std::make_unique<SineSpeed>(sign * p[1], omega, 0.0));
         elbow->setFunction(0, std::make_unique<SineSpeed>(sign * p[2], omega, 0.0));
         break;
-      case CartTask::Walk:
-        scapula->setFunction(pitch, std::make_unique<SineSpeed>(sign * p[0], omega, 0.0));
-        shoulder->setFunction(0, std::make_unique<SineSpeed>(sign * p[1], omega, 0.0));
-        elbow->setFunction(0, std::make_unique<FastReturn>(sign * p[2], omega, 0.0));
+      case CartTask::Walk: {
+        // "180 degrees out of phase" (section 4.3): the right limb runs the left's functions
+        // half a period later. For the sines that is exactly the opposite amplitude; for the
+        // fast-return elbow it is not: a negated elbow would make its fast half in the other
+        // direction, so one elbow would push the body forward while the other pushed it back.
+        // Delayed, both elbows swing fast the same way, evenly spaced half a cycle apart. (The
+        // right elbow's speed then starts at A sin(pi + 2k), not 0: a speed step at t = 0, as
+        // every joint already has when walking takes over from the intermediate phase.)
+        const double delay = left ? 0.0 : SimTK::Pi;
+        scapula->setFunction(pitch, std::make_unique<SineSpeed>(p[0], omega, delay));
+        shoulder->setFunction(0, std::make_unique<SineSpeed>(p[1], omega, delay));
+        elbow->setFunction(0, std::make_unique<FastReturn>(p[2], omega, delay));
         if (spec_.limb.scapula_joint == ScapulaJoint::RollPitchYaw) {
           scapula->setFunction(0, std::make_unique<SineSpeed>(left ? p[3] : p[4], omega, 0.0));
           scapula->setFunction(1, std::make_unique<SineSpeed>(left ? p[5] : p[6], omega, 0.0));
         }
         break;
+      }
     }
   }
 }

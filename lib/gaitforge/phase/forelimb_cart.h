@@ -6,9 +6,10 @@
 // - Step (4.3): sine speeds on the three pitch joints, left = +amplitude, right = -amplitude
 //   (3 genes); fitness: the mean of standing height and lifted foot (cost/walking.h).
 // - Walk (5.2-5.6): sine speeds on the scapula and shoulder pitch, the fast-return function on
-//   the elbow, left = +amplitude, right = -amplitude (3 genes); with a roll-pitch-yaw scapula
-//   also sine speeds on each limb's roll and yaw with their own amplitudes (4 more genes);
-//   fitness: the mean of standing height and forward speed (cost/walking.h).
+//   the elbow, the right limb half a period behind the left (for the sines that is right =
+//   -amplitude) (3 genes); with a roll-pitch-yaw scapula also sine speeds on each limb's roll
+//   and yaw with their own amplitudes (4 more genes); fitness: the mean of standing height and
+//   forward speed (cost/walking.h).
 // The periodic functions start at phase zero at the phase's own t = 0.
 //
 // A body other than a foot or wheel reaching the ground is a fall: the run is scored at that
