@@ -9,6 +9,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/run/compare.h"
+#include "gaitforge/run/evaluate.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/runner.h"
 #include "gaitforge/study/parser.h"
@@ -55,6 +56,19 @@ int main(int argc, char** argv) {
   compare->add_flag("--resume", compare_request.resume,
                     "keep the finished runs of an earlier comparison of the same study in --out");
 
+  std::string phase_name, gene_text, start_file, evaluate_out;
+  CLI::App* evaluate = app.add_subcommand(
+      "evaluate", "simulate one phase once with the given genes and print its fitness and metrics");
+  evaluate->add_option("study", study_path, "study file (TOML)")->required();
+  evaluate->add_option("--phase", phase_name, "the study's phase to simulate")->required();
+  evaluate->add_option("--genes", gene_text, "gene values in the study's order: a,b,c,...")
+      ->required();
+  evaluate->add_option("--start", start_file,
+                       "handover.json to start from (instead of the phase's start_file; needed "
+                       "for a phase with start_from)");
+  evaluate->add_option("--out", evaluate_out,
+                       "also write evaluation.json, timeseries.csv and handover.json here");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -69,6 +83,13 @@ int main(int argc, char** argv) {
 
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
+    if (*evaluate) {
+      const auto result = gaitforge::evaluateGenes(spec, phase_name,
+                                                   gaitforge::parseGeneList(gene_text), start_file);
+      if (!evaluate_out.empty()) gaitforge::writeEvaluationFolder(evaluate_out, result);
+      std::cout << gaitforge::evaluationJson(result).dump(2) << "\n";
+      return result.outcome.evaluation.countsAsFailed() ? kExitFailure : 0;
+    }
     if (*compare) {
       const auto runs = gaitforge::runComparison(spec, compare_request, &g_stop, std::cerr);
       std::cout << gaitforge::summaryMarkdown(spec, compare_request.budget, runs);

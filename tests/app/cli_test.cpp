@@ -322,6 +322,33 @@ TEST_F(CliTest, QuickBudgetRunOfTheTwoLinkStudy) {
   EXPECT_EQ(count(result.err, "gen"), 10) << result.err;
 }
 
+// --- evaluate: one phase, given genes ---------------------------------------------------------
+
+TEST_F(CliTest, EvaluateSimulatesGivenGenesOnceAndWritesTheFolderOnRequest) {
+  const std::string genes = "1.2,0.8,0.3,-0.9,0.8,1.1";
+  const Output printed = run({"evaluate", kStudy.string(), "--phase", "spring", "--genes", genes});
+  ASSERT_EQ(printed.status, 0) << printed.err;
+  const json shown = json::parse(printed.out);
+  EXPECT_EQ(shown["genes"]["top_amplitude"], 1.2);
+  EXPECT_EQ(shown["genes"]["bottom_phase"], 1.1);
+  ASSERT_TRUE(shown["fitness"].is_number());
+  EXPECT_GT(shown["fitness"].get<double>(), 0.0);
+
+  const Output written = run({"evaluate", kStudy.string(), "--phase", "spring", "--genes", genes,
+                              "--out", out().string()});
+  ASSERT_EQ(written.status, 0) << written.err;
+  const json stored = json::parse(readFile(out() / "evaluation.json"));
+  EXPECT_EQ(stored["fitness"], shown["fitness"]);  // the same simulation, bit for bit
+  const Csv series = readCsv(out() / "timeseries.csv");
+  EXPECT_GT(series.rows.size(), 500u);  // 6 s at 100 Hz
+
+  const Output refused = run({"evaluate", kStudy.string(), "--phase", "spring", "--genes", "1,2",
+                              "--out", (dir_ / "other").string()});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("has 6 genes"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir_ / "other"));
+}
+
 // --- bad input: exit status 2, a message at file:line, no results folder ---------------------
 
 TEST_F(CliTest, UnknownKeyIsRefused) {

@@ -53,6 +53,17 @@ study::PhaseSpec phaseFromJson(const nlohmann::json& j) {
 
 }  // namespace
 
+Handover handoverAfter(const std::vector<HandoverStep>& prelude, const study::PhaseSpec& phase,
+                       const std::vector<double>& genes, const SimTK::State& end) {
+  Handover handover;
+  handover.steps = prelude;
+  handover.steps.push_back({phase, genes});
+  handover.time = end.getTime();
+  for (int i = 0; i < end.getNQ(); ++i) handover.q.push_back(end.getQ()[i]);
+  for (int i = 0; i < end.getNU(); ++i) handover.u.push_back(end.getU()[i]);
+  return handover;
+}
+
 nlohmann::json handoverJson(const Handover& h) {
   nlohmann::json steps = nlohmann::json::array();
   for (const auto& step : h.steps)

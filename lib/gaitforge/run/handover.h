@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <SimTKcommon.h>
 #include <nlohmann/json.hpp>
 
 #include "gaitforge/study/study.h"
@@ -27,6 +28,10 @@ struct Handover {
   double time = 0.0;                // simulated time of the last step's end, s
   std::vector<double> q, u;         // that state's generalized coordinates and speeds
 };
+
+// The hand-over of a phase that ran `genes` after `prelude` and ended in `end`.
+Handover handoverAfter(const std::vector<HandoverStep>& prelude, const study::PhaseSpec& phase,
+                       const std::vector<double>& genes, const SimTK::State& end);
 
 nlohmann::json handoverJson(const Handover& handover);
 // Reads a handover.json file; throws InputError naming the file and what is wrong.

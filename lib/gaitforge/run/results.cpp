@@ -55,11 +55,11 @@ std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path
   return improvements;
 }
 
-namespace {
-// JSON has no NaN or infinity: such a metric is written as null.
-nlohmann::json number(double value) {
+nlohmann::json jsonNumber(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
+
+namespace {
 const char* outcomeName(SimulationOutcome outcome) {
   switch (outcome) {
     case SimulationOutcome::Completed: return "completed";
@@ -75,7 +75,7 @@ nlohmann::json bestJson(const RunRecord& r) {
   for (std::size_t i = 0; i < r.genes.size() && i < r.result.best_genes.size(); ++i)
     genes[r.genes[i].name] = r.result.best_genes[i];
   nlohmann::json metrics = nlohmann::json::object();
-  for (const auto& [name, value] : r.replay.metrics) metrics[name] = number(value);
+  for (const auto& [name, value] : r.replay.metrics) metrics[name] = jsonNumber(value);
   nlohmann::json target = nullptr, to_target = nullptr;
   if (r.target) target = *r.target;
   if (r.evaluations_to_target) to_target = *r.evaluations_to_target;
@@ -92,8 +92,8 @@ nlohmann::json bestJson(const RunRecord& r) {
       {"optimizer", r.optimizer},
       {"seed", r.seed},
       {"budget", r.budget},
-      {"fitness", number(r.result.best_fitness)},
-      {"replay_fitness", r.simulated ? number(r.replay.evaluation.fitness) : nlohmann::json(nullptr)},
+      {"fitness", jsonNumber(r.result.best_fitness)},
+      {"replay_fitness", r.simulated ? jsonNumber(r.replay.evaluation.fitness) : nlohmann::json(nullptr)},
       {"target_fitness", target},
       {"evaluations_to_target", to_target},
       {"genes", genes},

@@ -46,6 +46,8 @@ std::string historyCsv(const std::vector<GenerationRecord>& history);
 std::string improvementsCsv(const std::vector<std::pair<long, double>>& improvements);
 // Reads an improvements.csv back; throws gaitforge::Error if it is malformed.
 std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path);
+// JSON has no NaN or infinity: such a value is written as null.
+nlohmann::json jsonNumber(double value);
 nlohmann::json bestJson(const RunRecord& record);
 // Writes best.json, history.csv, timeseries.csv (simulated phases) and study.toml into
 // `folder`.

@@ -65,16 +65,9 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
     Recorder recorder(replayed.prepare(record.result.best_genes));
     record.replay = replayed.run(record.result.best_genes, &recorder);
     timeseries = recorder.toCsv();
-    if (record.replay.final_state) {
-      const SimTK::State& end = *record.replay.final_state;
-      Handover handover;
-      handover.steps = prelude;
-      handover.steps.push_back({phase, record.result.best_genes});
-      handover.time = end.getTime();
-      for (int i = 0; i < end.getNQ(); ++i) handover.q.push_back(end.getQ()[i]);
-      for (int i = 0; i < end.getNU(); ++i) handover.u.push_back(end.getU()[i]);
-      record.handover = std::move(handover);
-    }
+    if (record.replay.final_state)
+      record.handover =
+          handoverAfter(prelude, phase, record.result.best_genes, *record.replay.final_state);
   } else {
     record.replay.evaluation = {record.result.best_fitness, false};
     record.replay.metrics = {{"f", -record.result.best_fitness}};

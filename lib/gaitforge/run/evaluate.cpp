@@ -1,0 +1,114 @@
+#include "gaitforge/run/evaluate.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/error.h"
+#include "gaitforge/run/phase_problem.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/run/results.h"
+
+namespace gaitforge {
+
+namespace {
+
+const study::PhaseSpec& findPhase(const study::StudySpec& spec, const std::string& name) {
+  std::ostringstream valid;
+  for (const auto& phase : spec.phases) {
+    if (phase.name == name) return phase;
+    valid << (valid.tellp() > 0 ? ", " : "") << phase.name;
+  }
+  throw InputError(spec.path, 0, 0,
+                   "no phase '" + name + "' in study " + spec.name + "; valid phases: " +
+                       valid.str());
+}
+
+}  // namespace
+
+std::vector<double> parseGeneList(const std::string& text) {
+  std::vector<double> values;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    const char* begin = item.c_str();
+    char* end = nullptr;
+    const double value = std::strtod(begin, &end);
+    while (end && (*end == ' ' || *end == '\t')) ++end;
+    if (item.empty() || end == begin || *end != '\0')
+      throw InputError("--genes: '" + item + "' is not a number (expected a,b,c,...)");
+    values.push_back(value);
+  }
+  return values;
+}
+
+GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,
+                             const std::vector<double>& values, const std::string& start_file) {
+  const study::PhaseSpec& phase = findPhase(spec, phase_name);
+  std::ostringstream names;
+  for (const auto& gene : phase.genes) names << (names.tellp() > 0 ? ", " : "") << gene.name;
+  if (values.size() != phase.genes.size())
+    throw InputError("--genes: phase '" + phase.name + "' has " +
+                     std::to_string(phase.genes.size()) + " genes (" + names.str() +
+                     "), got " + std::to_string(values.size()) + " values");
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const Gene& gene = phase.genes[i];
+    if (!(values[i] >= gene.min && values[i] <= gene.max)) {
+      std::ostringstream message;
+      message << "--genes: " << gene.name << " = " << values[i] << " is outside its range ["
+              << gene.min << ", " << gene.max << "] in the study";
+      throw InputError(message.str());
+    }
+  }
+  const std::string& file = start_file.empty() ? phase.start_file : start_file;
+  if (file.empty() && !phase.start_from.empty())
+    throw InputError("phase '" + phase.name + "' starts from phase '" + phase.start_from +
+                     "', which evaluate does not run: give --start with its handover.json");
+  const std::vector<HandoverStep> prelude =
+      file.empty() ? std::vector<HandoverStep>{} : readHandoverFile(file).steps;
+
+  GeneEvaluation result;
+  result.phase = phase.name;
+  result.genes = phase.genes;
+  result.values = values;
+  PhaseInstance instance = makePhaseInstance(phase, 1, prelude);
+  if (!instance.simulated) {
+    result.outcome.evaluation = instance.problem->evaluate({values}).front();
+    return result;
+  }
+  Phase& simulated = instance.simulated->phase(0);
+  Recorder recorder(simulated.prepare(values));
+  result.outcome = simulated.run(values, &recorder);
+  result.timeseries_csv = recorder.toCsv();
+  if (result.outcome.final_state)
+    result.handover = handoverAfter(prelude, phase, values, *result.outcome.final_state);
+  return result;
+}
+
+nlohmann::json evaluationJson(const GeneEvaluation& e) {
+  nlohmann::json genes = nlohmann::json::object();
+  for (std::size_t i = 0; i < e.genes.size(); ++i) genes[e.genes[i].name] = e.values[i];
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& [name, value] : e.outcome.metrics) metrics[name] = jsonNumber(value);
+  return {{"phase", e.phase},
+          {"genes", genes},
+          {"fitness", jsonNumber(e.outcome.evaluation.fitness)},
+          {"failed", e.outcome.evaluation.countsAsFailed()},
+          {"note", e.outcome.note},
+          {"failure", e.outcome.status.failure},
+          {"metrics", metrics}};
+}
+
+void writeEvaluationFolder(const std::string& dir, const GeneEvaluation& e) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  writeFileAtomically((fs::path(dir) / "evaluation.json").string(),
+                      evaluationJson(e).dump(2) + "\n");
+  if (!e.timeseries_csv.empty())
+    writeFileAtomically((fs::path(dir) / "timeseries.csv").string(), e.timeseries_csv);
+  if (e.handover)
+    writeFileAtomically((fs::path(dir) / "handover.json").string(),
+                        handoverJson(*e.handover).dump(1) + "\n");
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,43 @@
+#pragma once
+// One phase of a study simulated once with genes the user gives (for example a thesis table's
+// published values, or a best.json's genes on a changed model), with every channel recorded.
+// The phase starts where its study says (start_file) or from a hand-over file given here
+// (needed for a phase with start_from, whose earlier phase is not run).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gaitforge/phase/phase.h"
+#include "gaitforge/run/handover.h"
+#include "gaitforge/study/study.h"
+
+namespace gaitforge {
+
+struct GeneEvaluation {
+  std::string phase;
+  std::vector<Gene> genes;           // the phase's genes, in study order
+  std::vector<double> values;        // what was evaluated, same order
+  PhaseOutcome outcome;              // fitness, metrics, note, final state
+  std::string timeseries_csv;        // empty for analytic phases
+  std::optional<Handover> handover;  // for phases that hand over
+};
+
+// Throws InputError (naming the phase, the gene and its range, or the valid phase names) for
+// an unknown phase, a wrong number of values, a value outside its gene's range, or a phase
+// with start_from but no `start_file`. `start_file` (may be empty) overrides the study's.
+GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,
+                             const std::vector<double>& values, const std::string& start_file);
+
+// "a,b,c" -> numbers; throws InputError naming the item that is not a number.
+std::vector<double> parseGeneList(const std::string& text);
+
+// evaluation.json: phase, genes by name, fitness, failed, note, metrics.
+nlohmann::json evaluationJson(const GeneEvaluation& evaluation);
+
+// Writes evaluation.json, timeseries.csv and handover.json (those that apply) into `dir`,
+// each atomically.
+void writeEvaluationFolder(const std::string& dir, const GeneEvaluation& evaluation);
+
+}  // namespace gaitforge
