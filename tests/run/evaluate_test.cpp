@@ -1,5 +1,6 @@
-// gaitforge evaluate's library side: one phase simulated with given genes; bad gene lists are
-// refused naming what is wrong.
+// gaitforge evaluate's library side: one phase simulated with given genes. The thesis's own
+// walking genes (Table 5.2) must walk our forelimbs forward from the stored chapter 4
+// hand-over, and bad gene lists are refused naming what is wrong.
 #include <filesystem>
 #include <string>
 
@@ -16,6 +17,13 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kStudies = fs::path(GAITFORGE_SOURCE_DIR) / "studies" / "thesis";
 
+double metric(const PhaseOutcome& outcome, const std::string& name) {
+  for (const auto& [key, value] : outcome.metrics)
+    if (key == name) return value;
+  ADD_FAILURE() << "no metric " << name;
+  return NAN;
+}
+
 std::string errorOf(const study::StudySpec& spec, const std::string& phase,
                     const std::vector<double>& values, const std::string& start = "") {
   try {
@@ -24,6 +32,26 @@ std::string errorOf(const study::StudySpec& spec, const std::string& phase,
     return e.what();
   }
   return "";
+}
+
+// Table 5.2, case 1 (pitch-only scapula, passive cart): the thesis measured 0.087, 0.105 and
+// 0.092 m/s. Over 6 s from the stored hand-over ours must move forward at >= 0.08 m/s (the
+// forelimb issue's figure) with nothing but feet and wheels on the ground, and keep roughly
+// straight (the cart once turned round on a narrower track).
+TEST(EvaluateGenes, ThesisCase1GenesWalkForward) {
+  const auto spec =
+      study::parseStudyFile((kStudies / "ch5_forelimbs_walk_case1.toml").string(), catalog());
+  for (const std::vector<double>& genes :
+       {std::vector<double>{0.94, 0.05, 2.415}, {1.31, 0.24, 2.34}, {1.05, 0.46, 1.88}}) {
+    const GeneEvaluation e = evaluateGenes(spec, "walking", genes, "");
+    ASSERT_FALSE(e.outcome.evaluation.failed) << e.outcome.status.failure;
+    EXPECT_EQ(metric(e.outcome, "touched_ground"), 0.0) << genes[0] << ": " << e.outcome.note;
+    EXPECT_GE(metric(e.outcome, "forward_speed_m_s"), 0.08) << genes[0];
+    EXPECT_LT(std::abs(metric(e.outcome, "cart_heading_deg")), 20.0) << genes[0];
+    EXPECT_FALSE(e.timeseries_csv.empty());
+    ASSERT_TRUE(e.handover.has_value());
+    EXPECT_EQ(e.handover->steps.size(), 3u);  // standing, intermediate, this walk
+  }
 }
 
 TEST(EvaluateGenes, BadGeneListsAreRefusedSayingWhy) {

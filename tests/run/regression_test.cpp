@@ -78,7 +78,7 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
 
 INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                          ::testing::Values(Stored{"ch3_standing", 0.8, 0},
-                                           // 0.839: short of the 0.9 (doc/results.md)
+                                           // 0.837: short of the 0.9 (doc/results.md)
                                            Stored{"ch4_standing", 0.83, 0},
                                            Stored{"ch4_intermediate", 0.9, 0},
                                            Stored{"ch4_standing_sbplx", 0.9, 0}),

@@ -1,7 +1,9 @@
 #pragma once
 // Two forelimbs on a wheeled support cart (thesis section 4.1, Figs. 4.1-4.3). The cart stands
 // in for the missing hind limbs: a body of 0.14 x 0.1 x 0.02 m on four wheels (0.04 m across,
-// 0.01 m wide, a small gap from the body), free to roll, skid and turn on the ground. A post on
+// 0.01 m wide), free to roll, skid and turn on the ground. The wheels sit on 0.05 m axle stubs
+// (a 0.21 m track), not the thesis's "small gap": on a narrower track the 2 kg cart cannot
+// carry the roll moment of a front standing on one foot and it tipped over (doc/models.md). A post on
 // the cart carries a passive pitch hinge (the thesis's "passive rotational support"); a rigid
 // torso runs forward from it to the shoulder girdle that holds the two scapula-body joints.
 // The front thus stands on three points, the hinge and the two feet: it cannot tip forward or
@@ -30,7 +32,7 @@ struct ForelimbCartSpec {
   double wheel_radius = 0.02;      // m (0.04 m diameter)
   double wheel_width = 0.01;       // m
   double wheel_mass = 0.4;         // kg each
-  double wheel_gap = 0.005;        // m between the body's side and a wheel
+  double wheel_gap = 0.05;         // m between the body's side and a wheel (the axle stub)
   double wheelbase = 0.1;          // m between front and rear axles
   double torso_length = 0.4;       // m from the hinge to the girdle's centre (0.24 m body + ...)
   double hinge_height = 0.0;       // m above the ground; 0 = the girdle's rest height
