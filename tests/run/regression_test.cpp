@@ -81,7 +81,8 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            // 0.837: short of the 0.9 (doc/results.md)
                                            Stored{"ch4_standing", 0.83, 0},
                                            Stored{"ch4_intermediate", 0.9, 0},
-                                           Stored{"ch4_standing_sbplx", 0.9, 0}),
+                                           Stored{"ch4_standing_sbplx", 0.9, 0},
+                                           Stored{"ch5_walk_case1", 0.8, 0.08}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
