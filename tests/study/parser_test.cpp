@@ -940,3 +940,72 @@ TEST(StudyParserHopper, ResolvesStartFileFromTheStudyFilesFolder) {
 
 }  // namespace
 }  // namespace gaitforge::study
+
+namespace gaitforge::study {
+namespace {
+
+// Per-phase optimizers: a study of two optimizers where only "ga" runs "run", starting from
+// "other"'s runs of "stand".
+Catalog twoOptimizerCatalog() {
+  Catalog catalog = testCatalog();
+  OptimizerInfo other;
+  other.name = "other";
+  catalog.optimizers.push_back(other);
+  return catalog;
+}
+
+std::string chainStudy(const std::string& run_keys) {
+  std::string run = kRun;
+  run = replaced(run, "start_from = \"stand\"\n", "start_from = \"stand\"\n" + run_keys);
+  return std::string(kRelayHeader) + kStand + run +
+         "[[optimizer]]\nname = \"ga\"\n\n[[optimizer]]\nname = \"other\"\n";
+}
+
+InputError chainError(const std::string& text) {
+  try {
+    parseStudyText(text, "test.toml", twoOptimizerCatalog());
+  } catch (const InputError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "no InputError for:\n" << text;
+  return InputError("no error");
+}
+
+TEST(StudyParserPhaseOptimizers, ReadsWhichOptimizersRunAPhaseAndWhoseRunItStartsFrom) {
+  const StudySpec spec = parseStudyText(
+      chainStudy("optimizers = [\"ga\"]\nstart_optimizer = \"other\"\n"), "chain.toml",
+      twoOptimizerCatalog());
+  EXPECT_TRUE(spec.phases[0].optimizers.empty());
+  EXPECT_TRUE(runsPhase(spec.phases[0], "other"));
+  EXPECT_EQ(spec.phases[1].optimizers, (std::vector<std::string>{"ga"}));
+  EXPECT_FALSE(runsPhase(spec.phases[1], "other"));
+  EXPECT_EQ(spec.phases[1].start_optimizer, "other");
+}
+
+TEST(StudyParserPhaseOptimizers, RefusesNamesThatAreNotTheStudysAndChainsThatCannotStart) {
+  const std::string unknown = chainStudy("optimizers = [\"ga\", \"cmaes\"]\n");
+  expectError(chainError(unknown), lineOf(unknown, "optimizers = "), 0,
+              {"phase[1].optimizers[1]: 'cmaes' is not an optimizer of this study",
+               "valid optimizers (this study's): ga, other"});
+  const std::string twice = chainStudy("optimizers = [\"ga\", \"ga\"]\n");
+  expectError(chainError(twice), lineOf(twice, "optimizers = "), 0, {"listed twice"});
+  const std::string start = chainStudy("start_optimizer = \"best\"\n");
+  expectError(chainError(start), lineOf(start, "start_optimizer"), 0,
+              {"'best' is not an optimizer of this study", "ga, other"});
+  // start_optimizer without start_from.
+  const std::string alone = std::string(kRelayHeader) +
+                            replaced(kStand, "duration = 2\n",
+                                     "duration = 2\nstart_optimizer = \"ga\"\n") +
+                            "[[optimizer]]\nname = \"ga\"\n";
+  expectError(chainError(alone), lineOf(alone, "start_optimizer"), 0,
+              {"applies only to a phase with start_from"});
+  // "stand" is run by "ga" only, so "other"'s runs of "run" would have nothing to start from.
+  std::string orphan = chainStudy("");
+  orphan = replaced(orphan, "duration = 2\n", "duration = 2\noptimizers = [\"ga\"]\n");
+  expectError(chainError(orphan), lineOf(orphan, "start_from = \"stand\""), 0,
+              {"would start other's runs from other's runs of phase 'stand'",
+               "set start_optimizer"});
+}
+
+}  // namespace
+}  // namespace gaitforge::study

@@ -101,7 +101,8 @@ std::vector<CompareRun> runComparison(const study::StudySpec& spec,
   std::vector<Task> tasks;
   for (const auto& phase : spec.phases)
     for (const auto& optimizer : spec.optimizers)
-      for (const std::uint64_t seed : spec.seeds) tasks.push_back({&phase, &optimizer, seed});
+      if (study::runsPhase(phase, optimizer.name))
+        for (const std::uint64_t seed : spec.seeds) tasks.push_back({&phase, &optimizer, seed});
 
   progress << fmt::format("compare {}: {} runs of {} evaluations\n", spec.name, tasks.size(),
                           budget)
@@ -225,9 +226,10 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
          "the reference optimizer.\n";
   for (const auto& phase : spec.phases) {
     // The reference is the thesis's GA when the study has it, else the first optimizer.
-    std::string reference = spec.optimizers.front().name;
+    std::string reference;
     for (const auto& o : spec.optimizers)
-      if (o.name == "ga") reference = "ga";
+      if (study::runsPhase(phase, o.name) && (reference.empty() || o.name == "ga"))
+        reference = o.name;
     auto finals = [&](const std::string& optimizer) {
       std::vector<double> v;
       for (const auto& r : runs)
@@ -241,6 +243,7 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
         << reference << " | failed evals | mean wall s |\n"
         << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& optimizer : spec.optimizers) {
+      if (!study::runsPhase(phase, optimizer.name)) continue;
       std::vector<double> v;
       std::vector<long> used;
       std::vector<bool> success;

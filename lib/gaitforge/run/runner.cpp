@@ -87,9 +87,10 @@ std::vector<HandoverStep> HandoverBook::preludeFor(const study::PhaseSpec& phase
                                                    std::uint64_t seed) const {
   if (!phase.start_file.empty()) return readHandoverFile(phase.start_file).steps;
   if (phase.start_from.empty()) return {};
-  const auto it = handovers_.find({phase.start_from, optimizer, seed});
+  const std::string& source = phase.start_optimizer.empty() ? optimizer : phase.start_optimizer;
+  const auto it = handovers_.find({phase.start_from, source, seed});
   GF_CHECK(it != handovers_.end(), "phase '" << phase.name << "' starts from phase '"
-                                             << phase.start_from << "' (" << optimizer
+                                             << phase.start_from << "' (" << source
                                              << ", seed " << seed
                                              << "), which left no final state");
   return it->second.steps;
@@ -113,6 +114,7 @@ std::vector<RunSummary> runStudy(const study::StudySpec& spec, const RunRequest&
       shared = makePhaseInstance(phase_spec, request.threads, shared_prelude);
     }
     for (const auto& optimizer_spec : spec.optimizers) {
+      if (!study::runsPhase(phase_spec, optimizer_spec.name)) continue;
       for (const std::uint64_t seed : seeds) {
         if (stop && stop->load()) return runs;
         std::optional<PhaseInstance> own;

@@ -54,7 +54,7 @@ class HandoverBook {
   void add(const std::string& phase, const std::string& optimizer, std::uint64_t seed,
            const Handover& handover);
   // The prelude a run of `phase` starts from: its start_from phase's hand-over for the same
-  // optimizer and seed, or its start_file's, or none. Throws gaitforge::Error if the earlier
+  // seed and optimizer (or the phase's start_optimizer), or its start_file's, or none. Throws gaitforge::Error if the earlier
   // run is missing (stopped, or not a phase that hands over).
   std::vector<HandoverStep> preludeFor(const study::PhaseSpec& phase,
                                        const std::string& optimizer, std::uint64_t seed) const;

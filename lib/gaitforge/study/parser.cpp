@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -125,6 +126,7 @@ class StudyReader {
     readBudget(root, spec);
     readPhases(root, spec);
     readOptimizers(root, spec);
+    readPhaseOptimizers(root, spec);
     return spec;
   }
 
@@ -317,7 +319,7 @@ class StudyReader {
     const std::string where = "in [[phase]]";
     checkKeys(table, path, where,
               {"name", "model", "cost", "duration", "simulation", "gene", "options", "start_from",
-               "start_file", "dimension", "min", "max"});
+               "start_file", "start_optimizer", "optimizers", "dimension", "min", "max"});
     PhaseSpec phase;
     phase.where = locate(table);
 
@@ -622,6 +624,66 @@ class StudyReader {
       }
     }
     return gene;
+  }
+
+  // Per phase, after the optimizers are known: `optimizers` (which of the study's optimizers
+  // run it; default all) and `start_optimizer` (with start_from: whose run of the earlier
+  // phase it starts from; default each optimizer its own). Every run that needs a hand-over
+  // must find one: refused here, not after hours of running.
+  void readPhaseOptimizers(const toml::table& root, StudySpec& spec) const {
+    const auto tables = asTables(*root.get("phase"), "phase", "[[phase]]");
+    std::vector<std::string> all;
+    for (const auto& o : spec.optimizers) all.push_back(o.name);
+    const std::string valid = "; valid optimizers (this study's): " + joinNames(all);
+    auto isStudyOptimizer = [&](const std::string& name) {
+      return std::find(all.begin(), all.end(), name) != all.end();
+    };
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      const toml::table& table = *tables[i];
+      PhaseSpec& phase = spec.phases[i];
+      const std::string path = item("phase", i);
+      if (const toml::node* node = table.get("optimizers")) {
+        const std::string key = child(path, "optimizers");
+        const toml::array& names = asArray(*node, key);
+        if (names.empty()) fail(*node, key + " must name at least one optimizer" + valid);
+        for (std::size_t j = 0; j < names.size(); ++j) {
+          const std::string name = asString(*names.get(j), item(key, j));
+          if (!isStudyOptimizer(name))
+            fail(*names.get(j), item(key, j) + ": '" + name + "' is not an optimizer of this study" +
+                                    valid);
+          if (std::find(phase.optimizers.begin(), phase.optimizers.end(), name) !=
+              phase.optimizers.end())
+            fail(*names.get(j), item(key, j) + ": '" + name + "' is listed twice");
+          phase.optimizers.push_back(name);
+        }
+      }
+      const toml::node* start = table.get("start_optimizer");
+      if (start != nullptr) {
+        const std::string key = child(path, "start_optimizer");
+        phase.start_optimizer = asString(*start, key);
+        if (phase.start_from.empty())
+          fail(*start, key + " applies only to a phase with start_from (it names whose run of "
+                             "that phase to start from)");
+        if (!isStudyOptimizer(phase.start_optimizer))
+          fail(*start, key + ": '" + phase.start_optimizer + "' is not an optimizer of this study" +
+                           valid);
+      }
+      if (phase.start_from.empty()) continue;
+      const PhaseSpec* source = nullptr;
+      for (const auto& other : spec.phases)
+        if (other.name == phase.start_from) source = &other;
+      for (const auto& o : spec.optimizers) {
+        if (!runsPhase(phase, o.name)) continue;
+        const std::string& needed = phase.start_optimizer.empty() ? o.name : phase.start_optimizer;
+        if (!runsPhase(*source, needed)) {
+          const toml::node& at = start != nullptr ? *start : *table.get("start_from");
+          fail(at, child(path, start != nullptr ? "start_optimizer" : "start_from") + ": phase '" +
+                       phase.name + "' would start " + o.name + "'s runs from " + needed +
+                       "'s runs of phase '" + source->name + "', but " + needed +
+                       " does not run it; set start_optimizer to one that does");
+        }
+      }
+    }
   }
 
   void readOptimizers(const toml::table& root, StudySpec& spec) const {

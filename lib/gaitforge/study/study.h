@@ -37,8 +37,19 @@ struct PhaseSpec {
   // Hand-over: at most one is set, and only for a model with ModelInfo::handover.
   std::string start_from;   // name of an earlier phase whose final state this phase starts from
   std::string start_file;   // hand-over file; relative paths resolved from the study's folder
+  // With start_from: whose runs of that phase to start from ("" = each optimizer its own).
+  std::string start_optimizer;
+  std::vector<std::string> optimizers;  // the study's optimizers that run it ("" = all)
   SourceLocation where;
 };
+
+// Whether `optimizer` runs `phase` (every optimizer does unless the phase lists some).
+inline bool runsPhase(const PhaseSpec& phase, const std::string& optimizer) {
+  if (phase.optimizers.empty()) return true;
+  for (const auto& name : phase.optimizers)
+    if (name == optimizer) return true;
+  return false;
+}
 
 struct OptimizerSpec {
   std::string name;                         // one of Catalog::optimizers, e.g. "ga"
