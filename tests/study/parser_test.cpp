@@ -147,9 +147,9 @@ int columnOf(const std::string& text, const std::string& needle) {
   return static_cast<int>(line_start == std::string::npos ? at + 1 : at - line_start);
 }
 
-InputError parseError(const std::string& text) {
+InputError parseError(const std::string& text, const Catalog& catalog = testCatalog()) {
   try {
-    parseStudyText(text, "test.toml", testCatalog());
+    parseStudyText(text, "test.toml", catalog);
   } catch (const InputError& error) {
     return error;
   }
@@ -962,13 +962,7 @@ std::string chainStudy(const std::string& run_keys) {
 }
 
 InputError chainError(const std::string& text) {
-  try {
-    parseStudyText(text, "test.toml", twoOptimizerCatalog());
-  } catch (const InputError& error) {
-    return error;
-  }
-  ADD_FAILURE() << "no InputError for:\n" << text;
-  return InputError("no error");
+  return parseError(text, twoOptimizerCatalog());
 }
 
 TEST(StudyParserPhaseOptimizers, ReadsWhichOptimizersRunAPhaseAndWhoseRunItStartsFrom) {
