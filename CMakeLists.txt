@@ -11,7 +11,44 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-find_package(Simbody REQUIRED)
+# Simbody: prefer the Release build that scripts/build-simbody.sh caches outside the checkout
+# (Debian's package was built without NDEBUG and runs its debug checks on every step); Debian's
+# package is the fallback that always works. -DGAITFORGE_SIMBODY=debian forces the package.
+set(GAITFORGE_SIMBODY "auto" CACHE STRING "Simbody to build against: auto, release or debian")
+set_property(CACHE GAITFORGE_SIMBODY PROPERTY STRINGS auto release debian)
+if(DEFINED ENV{GAITFORGE_CACHE})
+  set(gaitforge_cache "$ENV{GAITFORGE_CACHE}")
+elseif(DEFINED ENV{XDG_CACHE_HOME})
+  set(gaitforge_cache "$ENV{XDG_CACHE_HOME}/gaitforge")
+else()
+  set(gaitforge_cache "$ENV{HOME}/.cache/gaitforge")
+endif()
+set(GAITFORGE_SIMBODY_PREFIX "${gaitforge_cache}/simbody-3.7-release" CACHE PATH
+  "Where scripts/build-simbody.sh installs the Release Simbody")
+set(gaitforge_release_simbody_found OFF)
+# find_package reuses a cached Simbody_DIR: drop it when it points at the other Simbody, so
+# switching between the two needs no fresh build folder.
+string(FIND "${Simbody_DIR}" "${GAITFORGE_SIMBODY_PREFIX}" gaitforge_simbody_dir_in_prefix)
+if(NOT GAITFORGE_SIMBODY STREQUAL "debian" AND EXISTS "${GAITFORGE_SIMBODY_PREFIX}/.complete")
+  if(NOT gaitforge_simbody_dir_in_prefix EQUAL 0)
+    unset(Simbody_DIR CACHE)
+  endif()
+  find_package(Simbody 3.7 CONFIG PATHS "${GAITFORGE_SIMBODY_PREFIX}" NO_DEFAULT_PATH)
+  set(gaitforge_release_simbody_found ${Simbody_FOUND})
+endif()
+if(gaitforge_release_simbody_found)
+  set(GAITFORGE_SIMBODY_BUILD "Release build in ${GAITFORGE_SIMBODY_PREFIX}")
+elseif(GAITFORGE_SIMBODY STREQUAL "release")
+  message(FATAL_ERROR "GAITFORGE_SIMBODY=release but no finished build in "
+    "${GAITFORGE_SIMBODY_PREFIX}: run scripts/build-simbody.sh")
+else()
+  if(gaitforge_simbody_dir_in_prefix EQUAL 0 OR NOT Simbody_FOUND)
+    unset(Simbody_DIR CACHE)
+  endif()
+  find_package(Simbody REQUIRED)
+  set(GAITFORGE_SIMBODY_BUILD "Debian package (built without NDEBUG)")
+endif()
+message(STATUS "gaitforge: Simbody ${Simbody_VERSION}, ${GAITFORGE_SIMBODY_BUILD}")
 find_package(Eigen3 REQUIRED)
 # Debian ships NLopt's C and C++ configurations in cmake/nlopt and cmake/nlopt_cxx, both
 # named NLopt: prefer the C++ one (NLopt::nlopt_cxx, the library with GN_AGS).

@@ -14,6 +14,7 @@ packages=(
   libfmt-dev              # formatting
   nlohmann-json3-dev      # best.json
   libgtest-dev googletest # tests
+  liblapack-dev libblas-dev dpkg-dev xz-utils  # scripts/build-simbody.sh (Release Simbody)
 )
 
 missing=()
@@ -33,3 +34,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "setup: all dependencies present" >&2
 fi
+
+# A Release build of Simbody from Debian's source package, cached outside the checkout
+# (about 10 minutes once; never fatal: without it the build uses Debian's package).
+bash "$(dirname "$0")/build-simbody.sh"

@@ -31,6 +31,8 @@ extern "C" void onInterrupt(int) { g_stop.store(true); }
 int main(int argc, char** argv) {
   CLI::App app{"gaitforge: evolve legged gaits in Simbody and compare optimizers"};
   app.require_subcommand(1);
+  // Which Simbody the program was linked against matters for speed (doc/performance.md).
+  app.set_version_flag("--version", "gaitforge " GAITFORGE_VERSION "\n" GAITFORGE_SIMBODY_BUILD);
 
   std::string study_path;
   gaitforge::RunRequest request;

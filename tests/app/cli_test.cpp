@@ -397,6 +397,15 @@ TEST_F(CliTest, MissingStudyFileIsRefused) {
   EXPECT_FALSE(fs::exists(out()));
 }
 
+TEST_F(CliTest, VersionNamesTheSimbodyTheProgramUses) {
+  const Output result = run({"--version"});
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.out.find("gaitforge 0."), std::string::npos) << result.out;
+  const bool names_one = result.out.find("Release build in") != std::string::npos ||
+                         result.out.find("Debian package") != std::string::npos;
+  EXPECT_TRUE(names_one) << result.out;
+}
+
 TEST_F(CliTest, UnknownBudgetIsRefused) {
   const Output result =
       run({"run", kStudy.string(), "--out", out().string(), "--budget", "medium"});
