@@ -193,6 +193,43 @@ TEST(StatisticsWilcoxon, BadInputThrows) {
 
 // ---- expected running time, success rate ----
 
+// ---- ranks and Spearman's rank correlation ----
+
+TEST(StatisticsAverageRanks, TiesShareTheMeanOfTheirRanks) {
+  const std::vector<double> ranks = averageRanks({10.0, 30.0, 20.0, 20.0});
+  const std::vector<double> expected = {1.0, 4.0, 2.5, 2.5};
+  EXPECT_EQ(ranks, expected);
+  EXPECT_THROW(averageRanks({1.0, kNan}), Error);
+}
+
+TEST(StatisticsSpearman, NoTiesMatchesTheSquaredRankDifferenceFormula) {
+  // rho = 1 - 6 sum d^2 / (n (n^2 - 1)) = 1 - 6 * 4 / 120 = 0.8.
+  EXPECT_NEAR(spearmanRankCorrelation({1, 2, 3, 4, 5}, {2, 1, 4, 3, 5}), 0.8, 1e-15);
+}
+
+TEST(StatisticsSpearman, MonotoneTransformsGivePlusOrMinusOne) {
+  const std::vector<double> x = {0.3, -1.0, 2.0, 0.9};
+  std::vector<double> up, down;
+  for (double v : x) {
+    up.push_back(std::exp(v));
+    down.push_back(-v * v * v);
+  }
+  EXPECT_NEAR(spearmanRankCorrelation(x, up), 1.0, 1e-15);
+  EXPECT_NEAR(spearmanRankCorrelation(x, down), -1.0, 1e-15);
+}
+
+TEST(StatisticsSpearman, TiesUseAverageRanks) {
+  // ranks of y: {1, 2, 3.5, 5, 3.5}; Pearson of the ranks = 8 / sqrt(10 * 9.5).
+  EXPECT_NEAR(spearmanRankCorrelation({1, 2, 3, 4, 5}, {5, 6, 7, 8, 7}),
+              8.0 / std::sqrt(95.0), 1e-15);
+}
+
+TEST(StatisticsSpearman, BadInputThrows) {
+  EXPECT_THROW(spearmanRankCorrelation({1, 2}, {1, 2, 3}), Error);
+  EXPECT_THROW(spearmanRankCorrelation({1}, {1}), Error);
+  EXPECT_THROW(spearmanRankCorrelation({1, 2, 3}, {4, 4, 4}), Error);
+}
+
 TEST(StatisticsExpectedRunningTime, FailedRunsChargedToSuccesses) {
   // COCO: all evaluations spent (100 + 200 + 1000) over the number of successes (2).
   EXPECT_DOUBLE_EQ(expectedRunningTime({100, 200, 1000}, {true, true, false}), 650.0);

@@ -82,6 +82,42 @@ Quartiles quartiles(std::vector<double> values) {
   return {sortedQuantile(sorted, 0.25), sortedQuantile(sorted, 0.5), sortedQuantile(sorted, 0.75)};
 }
 
+std::vector<double> averageRanks(const std::vector<double>& values) {
+  checkNoNan(values, "averageRanks");
+  const std::size_t n = values.size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t l, std::size_t r) { return values[l] < values[r]; });
+  std::vector<double> ranks(n);
+  for (std::size_t start = 0; start < n;) {
+    std::size_t end = start + 1;
+    while (end < n && values[order[end]] == values[order[start]]) ++end;
+    // Ranks start+1 .. end (1-based) average to (start + 1 + end) / 2.
+    const double average_rank = 0.5 * static_cast<double>(start + 1 + end);
+    for (std::size_t k = start; k < end; ++k) ranks[order[k]] = average_rank;
+    start = end;
+  }
+  return ranks;
+}
+
+double spearmanRankCorrelation(const std::vector<double>& x, const std::vector<double>& y) {
+  GF_CHECK(x.size() == y.size(), "spearmanRankCorrelation: samples differ in length");
+  GF_CHECK(x.size() >= 2, "spearmanRankCorrelation: needs at least 2 pairs");
+  const std::vector<double> rx = averageRanks(x);
+  const std::vector<double> ry = averageRanks(y);
+  const double n = static_cast<double>(x.size());
+  const double mean = (n + 1.0) / 2.0;  // the mean of any average ranking of n values
+  double sxy = 0.0, sxx = 0.0, syy = 0.0;
+  for (std::size_t i = 0; i < rx.size(); ++i) {
+    sxy += (rx[i] - mean) * (ry[i] - mean);
+    sxx += (rx[i] - mean) * (rx[i] - mean);
+    syy += (ry[i] - mean) * (ry[i] - mean);
+  }
+  GF_CHECK(sxx > 0.0 && syy > 0.0, "spearmanRankCorrelation: a sample is constant");
+  return sxy / std::sqrt(sxx * syy);
+}
+
 double wilcoxonRankSumPValue(const std::vector<double>& a, const std::vector<double>& b) {
   GF_CHECK(!a.empty(), "wilcoxonRankSumPValue: first sample is empty");
   GF_CHECK(!b.empty(), "wilcoxonRankSumPValue: second sample is empty");
@@ -92,24 +128,17 @@ double wilcoxonRankSumPValue(const std::vector<double>& a, const std::vector<dou
   const std::size_t nb = b.size();
   const std::size_t n = na + nb;
 
-  // Pool (value, is from a) and rank; each run of equal values gets the mean of its ranks.
-  std::vector<std::pair<double, bool>> pooled;
-  pooled.reserve(n);
-  for (double x : a) pooled.emplace_back(x, true);
-  for (double y : b) pooled.emplace_back(y, false);
-  std::sort(pooled.begin(), pooled.end(),
-            [](const auto& l, const auto& r) { return l.first < r.first; });
-
+  std::vector<double> pooled(a);
+  pooled.insert(pooled.end(), b.begin(), b.end());
+  const std::vector<double> ranks = averageRanks(pooled);
   double rank_sum_a = 0.0;
+  for (std::size_t i = 0; i < na; ++i) rank_sum_a += ranks[i];
+
+  std::sort(pooled.begin(), pooled.end());
   double tie_term = 0.0;  // sum over tie groups of t^3 - t
   for (std::size_t start = 0; start < n;) {
     std::size_t end = start + 1;
-    while (end < n && pooled[end].first == pooled[start].first) ++end;
-    // Ranks start+1 .. end (1-based) average to (start + 1 + end) / 2.
-    const double average_rank = 0.5 * static_cast<double>(start + 1 + end);
-    for (std::size_t k = start; k < end; ++k) {
-      if (pooled[k].second) rank_sum_a += average_rank;
-    }
+    while (end < n && pooled[end] == pooled[start]) ++end;
     const double t = static_cast<double>(end - start);
     tie_term += t * t * t - t;
     start = end;

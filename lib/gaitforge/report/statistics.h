@@ -46,6 +46,16 @@ Quartiles quartiles(std::vector<double> values);
 // The result does not depend on the order of the arguments. Throws Error when a or b is empty.
 double wilcoxonRankSumPValue(const std::vector<double>& a, const std::vector<double>& b);
 
+// The 1-based ranks of the values in their given order, ties getting the average of the ranks
+// they span: {10, 30, 20, 20} -> {1, 4, 2.5, 2.5}. Throws Error on NaN.
+std::vector<double> averageRanks(const std::vector<double>& values);
+
+// Spearman's rank correlation of paired samples: the Pearson correlation of their average
+// ranks, in [-1, 1]; 1 when both order the pairs the same way. Used to check that a cheaper
+// integrator setting ranks gene vectors as the reference does. Throws Error when the lengths
+// differ, there are fewer than 2 pairs, or a sample is constant (no ordering to compare).
+double spearmanRankCorrelation(const std::vector<double>& x, const std::vector<double>& y);
+
 // COCO's average running time (aRT, formerly ERT) of a set of runs on one target:
 //   aRT = (sum over all runs of evaluations_used[i]) / (number of successful runs),
 // where evaluations_used[i] is, for a successful run, the evaluations it took to reach the

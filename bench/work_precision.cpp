@@ -1,0 +1,211 @@
+// Work-precision of the integrator settings on a study's first phase: for a fixed set of gene
+// vectors, how far each setting's fitness is from a tight reference, whether it ranks the
+// vectors as the reference does, and what one evaluation costs.
+//
+//   build/bin/bench_work_precision STUDY [--random N] [--best best.json]... [--csv FILE]
+//       [--reference INTEGRATOR:ACCURACY] [--settings I:A,I:A,...] [--range R]
+//
+// Vectors: every --best file's genes (a study's best runs, found with the study's own setting)
+// plus N random ones (seed 1, the GA's initial-population grid; default 8). A phase that starts
+// from a hand-over file starts there, re-simulated with the hand-over's own settings, as in a
+// run: only the phase's own integrator changes.
+//
+// A setting is acceptable when its largest |fitness - reference| over the vectors is at most
+// 1 % of the fitness range (R, default 1: the thesis's costs all lie in [0, 1]) and its
+// Spearman rank correlation with the reference is at least 0.95. The fastest acceptable
+// setting is marked. Figures, not a test: record them in doc/performance.md.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/core/rng.h"
+#include "gaitforge/opt/ga.h"
+#include "gaitforge/report/statistics.h"
+#include "gaitforge/run/handover.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/study/parser.h"
+
+using namespace gaitforge;
+
+namespace {
+
+struct Setting {
+  std::string integrator;
+  double accuracy = 0.0;
+  std::string label() const {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s %.0e", integrator.c_str(), accuracy);
+    return buf;
+  }
+};
+
+Setting parseSetting(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw InputError("setting '" + text + "': want INTEGRATOR:ACCURACY");
+  return {text.substr(0, colon), std::atof(text.substr(colon + 1).c_str())};
+}
+
+std::vector<Setting> parseSettings(const std::string& text) {
+  std::vector<Setting> settings;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!item.empty()) settings.push_back(parseSetting(item));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return settings;
+}
+
+struct Run {
+  double fitness = 0.0;
+  bool failed = false;
+  double ms = 0.0;
+  long steps = 0;
+};
+
+// Every vector once under one setting, single-threaded, each timed on its own.
+std::vector<Run> runAll(study::PhaseSpec phase, const Setting& setting,
+                        const std::vector<HandoverStep>& prelude,
+                        const std::vector<std::vector<double>>& vectors) {
+  phase.simulation.integrator = setting.integrator;
+  phase.simulation.accuracy = setting.accuracy;
+  const std::unique_ptr<Phase> worker = phaseFactory(phase, prelude)();
+  std::vector<Run> runs;
+  for (const auto& genes : vectors) {
+    const auto start = std::chrono::steady_clock::now();
+    const PhaseOutcome outcome = worker->run(genes, nullptr);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    runs.push_back({outcome.evaluation.fitness, outcome.evaluation.countsAsFailed(),
+                    1000.0 * seconds, outcome.status.steps});
+  }
+  return runs;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::string study_path = "studies/thesis/ch2_two_link.toml", csv_path;
+  int random_count = 8;
+  double range = 1.0;
+  std::vector<std::string> best_files;
+  Setting reference{"RungeKuttaMerson", 1e-7};
+  std::vector<Setting> settings = parseSettings(
+      "RungeKuttaMerson:1e-3,RungeKuttaMerson:1e-4,RungeKuttaMerson:1e-5,"
+      "RungeKuttaFeldberg:1e-3,RungeKuttaFeldberg:1e-4,RungeKutta3:1e-3,RungeKutta3:1e-4,"
+      "SemiExplicitEuler2:1e-2,SemiExplicitEuler2:1e-3,Verlet:1e-3,Verlet:1e-4,"
+      "CPodes:1e-3,CPodes:1e-4");
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--random" && has_value) random_count = std::atoi(argv[++i]);
+    else if (arg == "--best" && has_value) best_files.push_back(argv[++i]);
+    else if (arg == "--csv" && has_value) csv_path = argv[++i];
+    else if (arg == "--reference" && has_value) reference = parseSetting(argv[++i]);
+    else if (arg == "--settings" && has_value) settings = parseSettings(argv[++i]);
+    else if (arg == "--range" && has_value) range = std::atof(argv[++i]);
+    else study_path = arg;
+  }
+  const auto spec = study::parseStudyFile(study_path, catalog());
+  const study::PhaseSpec& phase = spec.phases.front();
+
+  std::vector<std::vector<double>> vectors;
+  std::vector<std::string> names;
+  for (const auto& file : best_files) {
+    std::ifstream in(file);
+    const nlohmann::json best = nlohmann::json::parse(in);
+    std::vector<double> genes;
+    for (const Gene& g : phase.genes) genes.push_back(best.at("genes").at(g.name).get<double>());
+    vectors.push_back(genes);
+    names.push_back(file);
+  }
+  Rng rng(1);
+  for (const auto& encoded : ga::initialPopulation(random_count, phase.genes.size(), rng)) {
+    vectors.push_back(decodeGenes(phase.genes, encoded));
+    names.push_back("random-" + std::to_string(names.size() - best_files.size() + 1));
+  }
+
+  const std::vector<HandoverStep> prelude =
+      phase.start_file.empty() ? std::vector<HandoverStep>{} : readHandoverFile(phase.start_file).steps;
+
+  std::printf("study %s, phase %s: %zu vectors (%zu best, %d random), reference %s, range %g\n",
+              spec.name.c_str(), phase.name.c_str(), vectors.size(), best_files.size(),
+              random_count, reference.label().c_str(), range);
+  const std::vector<Run> ref = runAll(phase, reference, prelude, vectors);
+  std::vector<double> ref_fitness;
+  for (const Run& r : ref) ref_fitness.push_back(r.fitness);
+
+  std::ofstream csv;
+  if (!csv_path.empty()) {
+    csv.open(csv_path);
+    csv << "setting,vector,fitness,reference_fitness,failed,ms,steps\n";
+  }
+  auto writeRows = [&](const Setting& s, const std::vector<Run>& runs) {
+    if (!csv) return;
+    for (std::size_t v = 0; v < runs.size(); ++v)
+      csv << s.label() << ',' << names[v] << ',' << fmt::format("{:.17g}", runs[v].fitness) << ','
+          << fmt::format("{:.17g}", ref[v].fitness) << ',' << (runs[v].failed ? 1 : 0) << ','
+          << runs[v].ms << ',' << runs[v].steps << '\n';
+  };
+  writeRows(reference, ref);
+
+  std::printf("%-26s %10s %8s %12s %12s %9s %7s  %s\n", "setting", "ms/eval", "steps",
+              "max|dfit|", "best |dfit|", "spearman", "failed", "acceptable");
+  auto medianOf = [](const std::vector<Run>& runs, auto field) {
+    std::vector<double> v;
+    for (const Run& r : runs) v.push_back(field(r));
+    return median(v);
+  };
+  std::printf("%-26s %10.1f %8.0f %12s %12s %9s %7s  reference\n", reference.label().c_str(),
+              medianOf(ref, [](const Run& r) { return r.ms; }),
+              medianOf(ref, [](const Run& r) { return double(r.steps); }), "-", "-", "-", "-");
+  std::string fastest;
+  double fastest_ms = INFINITY;
+  for (const Setting& s : settings) {
+    const std::vector<Run> runs = runAll(phase, s, prelude, vectors);
+    writeRows(s, runs);
+    double worst = 0.0, best_vectors = 0.0;
+    int failed = 0;
+    std::vector<double> fitness;
+    for (std::size_t v = 0; v < runs.size(); ++v) {
+      const double d = std::fabs(runs[v].fitness - ref[v].fitness);
+      worst = std::max(worst, d);
+      if (v < best_files.size()) best_vectors = std::max(best_vectors, d);
+      failed += runs[v].failed ? 1 : 0;
+      fitness.push_back(runs[v].fitness);
+    }
+    double rho = NAN;
+    try {
+      rho = spearmanRankCorrelation(ref_fitness, fitness);
+    } catch (const Error&) {
+    }
+    const double ms = medianOf(runs, [](const Run& r) { return r.ms; });
+    const bool ok = worst <= 0.01 * range && rho >= 0.95;
+    if (ok && ms < fastest_ms) {
+      fastest_ms = ms;
+      fastest = s.label();
+    }
+    std::printf("%-26s %10.1f %8.0f %12.2e %12.2e %9.4f %7d  %s\n", s.label().c_str(), ms,
+                medianOf(runs, [](const Run& r) { return double(r.steps); }), worst,
+                best_files.empty() ? NAN : best_vectors, rho, failed, ok ? "yes" : "no");
+    std::fflush(stdout);
+  }
+  std::printf("fastest acceptable: %s (%.1f ms per evaluation)\n",
+              fastest.empty() ? "none" : fastest.c_str(), fastest_ms);
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "bench_work_precision: %s\n", e.what());
+  return 2;
+}
