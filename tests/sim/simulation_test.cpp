@@ -109,5 +109,108 @@ TEST(Simulation, EveryIntegratorNameRuns) {
   }
 }
 
+// ---- SUNDIALS CVODE (sim/cvode_simulation.h), both methods ----
+
+class ConstantSpeed : public JointFunction {
+ public:
+  explicit ConstantSpeed(double w) : w_(w) {}
+  double value(double) const override { return w_; }
+  double derivative(double) const override { return 0.0; }
+  double integral(double t) const override { return w_ * t; }
+  std::unique_ptr<JointFunction> clone() const override {
+    return std::make_unique<ConstantSpeed>(w_);
+  }
+ private:
+  double w_;
+};
+
+// The CVODE methods, with RungeKuttaMerson as the control that the expectations are right.
+class CvodeSimulation : public ::testing::TestWithParam<const char*> {
+ protected:
+  IntegratorSettings settings(double accuracy) const {
+    IntegratorSettings s;
+    s.integrator = GetParam();
+    s.accuracy = accuracy;
+    return s;
+  }
+};
+
+TEST_P(CvodeSimulation, SmallPendulumSwingsWithItsClosedFormPeriod) {
+  const double length = 0.5, q0 = 0.01;
+  const double period = 2 * Pi * std::sqrt(length / 9.81);
+  auto m = pendulum(length, q0, false);
+  Recorder recorder(*m);
+  IntegratorSettings s = settings(1e-9);
+  s.output_rate_hz = 2.0 / period;  // samples at 0, half a period (interpolated) and one period
+  const auto status = simulate(*m, period, s, {&recorder});
+  ASSERT_EQ(status.outcome, SimulationOutcome::Completed) << status.failure;
+  EXPECT_GT(status.steps, 10);
+  const auto x = recorder.channel("com_x_m");
+  ASSERT_EQ(x.size(), 3u);
+  EXPECT_NEAR(x[1], -length * std::sin(q0), 1e-6);  // the other side
+  EXPECT_NEAR(x[2], length * std::sin(q0), 1e-6);   // back where it started
+}
+
+TEST_P(CvodeSimulation, SamplesAtTheOutputRateFromZeroToTheEnd) {
+  auto m = pendulum(1.0, 0.1, false);
+  Recorder recorder(*m);
+  IntegratorSettings s = settings(1e-4);
+  s.output_rate_hz = 40;
+  const auto status = simulate(*m, 1.0, s, {&recorder});
+  EXPECT_EQ(status.outcome, SimulationOutcome::Completed) << status.failure;
+  EXPECT_NEAR(status.end_time, 1.0, 1e-12);
+  const auto t = recorder.channel("time_s");
+  ASSERT_EQ(t.size(), 41u);
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(t[i], i / 40.0, 1e-12);
+}
+
+TEST_P(CvodeSimulation, PrescribedSpeedIsFollowed) {
+  // Driven at 0.3 rad/s whatever gravity does: the angle grows by 0.3 rad per second.
+  auto m = pendulum(1.0, 0.1, true);
+  m->joints[0].motion->setFunction(0, std::make_unique<ConstantSpeed>(0.3));
+  SimTK::State end;
+  const auto status = simulate(*m, 1.0, settings(1e-6), {}, &end);
+  ASSERT_EQ(status.outcome, SimulationOutcome::Completed) << status.failure;
+  EXPECT_NEAR(end.getQ()[0], 0.1 + 0.3, 1e-6);
+  EXPECT_NEAR(end.getU()[0], 0.3, 1e-12);
+}
+
+TEST_P(CvodeSimulation, FreeBodyFallsAndSpinsAndEndsInQuaternions) {
+  // A free ball thrown up and spinning about its own z axis: y = v t - g t^2 / 2 and the
+  // rotation after t is z by w t. CVODE runs on Euler angles; the end state is handed back
+  // with the quaternion (7 q) the other integrators use.
+  auto m = std::make_unique<Mechanism>();
+  MobilizedBody::Free ball(m->matter.Ground(), Transform(),
+                           Body::Rigid(MassProperties(2.0, Vec3(0), UnitInertia(0.01))),
+                           Transform());
+  const double v = 3.0, w = 1.0, t = 0.8;
+  m->finalize([&](State& s) {
+    ball.setOneU(s, MobilizerUIndex(2), w);  // a Free's u: angular, then linear velocity
+    ball.setOneU(s, MobilizerUIndex(4), v);
+  });
+  SimTK::State end;
+  const auto status = simulate(*m, t, settings(1e-8), {}, &end);
+  ASSERT_EQ(status.outcome, SimulationOutcome::Completed) << status.failure;
+  ASSERT_EQ(end.getNQ(), 7);
+  m->system.realize(end, Stage::Position);
+  EXPECT_NEAR(ball.getBodyOriginLocation(end)[1], v * t - 0.5 * 9.81 * t * t, 1e-6);
+  const Rotation expected(w * t, ZAxis);
+  const Rotation error = ~expected * ball.getBodyRotation(end);
+  EXPECT_LT(std::abs(error.convertRotationToAngleAxis()[0]), 1e-6);
+}
+
+TEST_P(CvodeSimulation, NanSpeedIsAFailedRunNotAnException) {
+  auto m = pendulum(1.0, 0.1, true);
+  m->joints[0].motion->setFunction(0, std::make_unique<NanAfterHalfSecond>());
+  SimulationStatus status;
+  ASSERT_NO_THROW(status = simulate(*m, 2.0, settings(1e-4), {}));
+  EXPECT_EQ(status.outcome, SimulationOutcome::Failed);
+  EXPECT_FALSE(status.failure.empty());
+  EXPECT_LT(status.end_time, 2.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothMethods, CvodeSimulation,
+                         ::testing::Values("CVODE_BDF", "CVODE_Adams", "RungeKuttaMerson"));
+
 }  // namespace
 }  // namespace gaitforge

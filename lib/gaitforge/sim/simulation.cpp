@@ -4,13 +4,14 @@
 #include <exception>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/sim/cvode_simulation.h"
 
 namespace gaitforge {
 
 const std::vector<std::string>& integratorNames() {
   static const std::vector<std::string> names = {
       "RungeKuttaMerson", "RungeKuttaFeldberg", "RungeKutta3",
-      "SemiExplicitEuler2", "Verlet", "CPodes"};
+      "SemiExplicitEuler2", "Verlet", "CPodes", "CVODE_BDF", "CVODE_Adams"};
   return names;
 }
 
@@ -33,13 +34,13 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
   return integ;
 }
 
+}  // namespace
+
 bool stateIsFinite(const SimTK::State& s) {
   for (int i = 0; i < s.getNQ(); ++i) if (!std::isfinite(s.getQ()[i])) return false;
   for (int i = 0; i < s.getNU(); ++i) if (!std::isfinite(s.getU()[i])) return false;
   return std::isfinite(s.getTime());
 }
-
-}  // namespace
 
 SimulationStatus simulate(const Mechanism& mechanism, double duration,
                           const IntegratorSettings& settings,
@@ -47,6 +48,8 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
                           SimTK::State* final_state) {
   GF_CHECK(duration > 0, "simulation duration must be positive, got " << duration);
   GF_CHECK(settings.output_rate_hz > 0, "output rate must be positive");
+  if (isCvodeIntegrator(settings.integrator))
+    return simulateWithCvode(mechanism, duration, settings, observers, final_state);
   SimulationStatus status;
   const SimTK::System& system = mechanism.system;
   try {

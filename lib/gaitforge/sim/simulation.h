@@ -44,6 +44,9 @@ struct SimulationStatus {
   bool failed() const { return outcome == SimulationOutcome::Failed; }
 };
 
+// False when a q, a u or the time is NaN or infinite (the run blew up).
+bool stateIsFinite(const SimTK::State& s);
+
 // Simulates `mechanism` from its initial state for `duration` seconds. Observers are called in
 // the order given. When `final_state` is given it receives the state the run ended in (a
 // later phase may start from it).
