@@ -9,7 +9,7 @@ target_include_directories(gaitforge_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gaitforge_base PRIVATE -Wall -Wextra)
 target_link_libraries(gaitforge_base PUBLIC Threads::Threads fmt::fmt
   NLopt::nlopt_cxx
-  PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen)
+  PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # gaitforge_sim: models, simulation, costs, the phase runner: everything on Simbody.
 file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/report/time_series_export.h"
 #include "gaitforge/run/compare.h"
 #include "gaitforge/run/evaluate.h"
 #include "gaitforge/run/registry.h"
@@ -71,6 +72,16 @@ int main(int argc, char** argv) {
   evaluate->add_option("--out", evaluate_out,
                        "also write evaluation.json, timeseries.csv and handover.json here");
 
+  std::string export_dir, export_format = "csv";
+  CLI::App* export_cmd = app.add_subcommand(
+      "export", "write the best run's time series of each phase to RESULTS_DIR/export/");
+  export_cmd->add_option("results", export_dir, "results folder of a run or comparison")
+      ->required();
+  export_cmd->add_option("--format", export_format,
+                         "csv (the run's timeseries.csv) or sto (OpenSim Storage, angles in "
+                         "degrees)")
+      ->check(CLI::IsMember({"csv", "sto"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -79,6 +90,11 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*export_cmd) {
+      for (const auto& path : gaitforge::exportBestTimeSeries(export_dir, export_format))
+        std::cout << path << "\n";
+      return 0;
+    }
     // Everything is validated before anything runs or any folder is created.
     const auto spec = gaitforge::study::parseStudyFile(study_path, gaitforge::catalog());
     if (*seed_option) request.seed = seed;

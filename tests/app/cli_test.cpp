@@ -320,6 +320,19 @@ TEST_F(CliTest, QuickBudgetRunOfTheTwoLinkStudy) {
   }
   EXPECT_TRUE(summary) << result.out;
   EXPECT_EQ(count(result.err, "gen"), 10) << result.err;
+
+  // export --format sto: the same series as an OpenSim Storage file, angles in degrees.
+  const Output exported = run({"export", out().string(), "--format", "sto"});
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  const fs::path sto = out() / "export" / "spring_ga_seed-1.sto";
+  EXPECT_NE(exported.out.find(sto.string()), std::string::npos) << exported.out;
+  const std::string sto_text = readFile(sto);
+  EXPECT_NE(sto_text.find("version=1\nnRows=601\n"), std::string::npos);
+  EXPECT_NE(sto_text.find("inDegrees=yes\nendheader\ntime\t"), std::string::npos);
+  EXPECT_NE(sto_text.find("\ttop_pitch_angle_deg\t"), std::string::npos);
+  const Output bad_format = run({"export", out().string(), "--format", "mot"});
+  EXPECT_EQ(bad_format.status, 2) << bad_format.err;
+  EXPECT_NE(bad_format.err.find("sto"), std::string::npos) << bad_format.err;
 }
 
 // --- evaluate: one phase, given genes ---------------------------------------------------------

@@ -1,0 +1,221 @@
+#include "gaitforge/report/time_series_export.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/error.h"
+
+namespace gaitforge {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDegreesPerRadian = 180.0 / M_PI;
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, separator)) cells.push_back(cell);
+  if (!line.empty() && line.back() == separator) cells.push_back("");
+  return cells;
+}
+
+double parseCell(const std::string& cell, const std::string& where, int line) {
+  const char* begin = cell.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(begin, &end);
+  if (cell.empty() || end == begin || *end != '\0')
+    throw InputError(where, line, 0, "'" + cell + "' is not a number");
+  return value;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    out.push_back(line);
+  }
+  return out;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+TimeSeriesTable parseTimeSeriesCsv(const std::string& text, const std::string& where) {
+  const std::vector<std::string> all = lines(text);
+  if (all.empty() || all.front().empty()) throw InputError(where, 1, 0, "no header line");
+  TimeSeriesTable table;
+  table.columns = split(all.front(), ',');
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    if (all[i].empty()) continue;
+    const int line = static_cast<int>(i + 1);
+    const std::vector<std::string> cells = split(all[i], ',');
+    if (cells.size() != table.columns.size())
+      throw InputError(where, line, 0,
+                       fmt::format("{} cells where the header has {}", cells.size(),
+                                   table.columns.size()));
+    std::vector<double> row;
+    for (const std::string& cell : cells) row.push_back(parseCell(cell, where, line));
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+std::string stoText(const TimeSeriesTable& table, const std::string& name) {
+  GF_CHECK(!table.columns.empty(), "stoText: a table without columns");
+  std::vector<std::string> columns;
+  std::vector<double> scale;
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    std::string column = table.columns[c];
+    double factor = 1.0;
+    if (c == 0) {
+      column = "time";
+    } else if (endsWith(column, "_rad_s")) {
+      column = column.substr(0, column.size() - 6) + "_deg_s";
+      factor = kDegreesPerRadian;
+    } else if (endsWith(column, "_rad")) {
+      column = column.substr(0, column.size() - 4) + "_deg";
+      factor = kDegreesPerRadian;
+    }
+    columns.push_back(column);
+    scale.push_back(factor);
+  }
+  std::string out = name + "\nversion=1\n";
+  out += fmt::format("nRows={}\nnColumns={}\ninDegrees=yes\nendheader\n", table.rows.size(),
+                     columns.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) out += (c ? "\t" : "") + columns[c];
+  out += '\n';
+  for (const auto& row : table.rows) {
+    GF_CHECK(row.size() == columns.size(), "stoText: a row of " << row.size() << " cells");
+    for (std::size_t c = 0; c < row.size(); ++c)
+      out += (c ? "\t" : "") + fmt::format("{:.10g}", row[c] * scale[c]);
+    out += '\n';
+  }
+  return out;
+}
+
+TimeSeriesTable parseSto(const std::string& text, const std::string& where, std::string* name) {
+  const std::vector<std::string> all = lines(text);
+  std::map<std::string, std::string> header;
+  std::size_t i = 0;
+  for (; i < all.size() && all[i] != "endheader"; ++i) {
+    if (i == 0) {
+      if (name) *name = all[i];
+      continue;
+    }
+    const auto eq = all[i].find('=');
+    if (eq != std::string::npos) header[all[i].substr(0, eq)] = all[i].substr(eq + 1);
+  }
+  if (i == all.size()) throw InputError(where, 0, 0, "no 'endheader' line");
+  for (const char* key : {"version", "nRows", "nColumns", "inDegrees"})
+    if (!header.count(key)) throw InputError(where, 0, 0, std::string("header lacks ") + key);
+  ++i;
+  if (i == all.size()) throw InputError(where, static_cast<int>(i), 0, "no column labels");
+  TimeSeriesTable table;
+  table.columns = split(all[i], '\t');
+  const long n_columns = std::atol(header["nColumns"].c_str());
+  if (static_cast<long>(table.columns.size()) != n_columns)
+    throw InputError(where, static_cast<int>(i + 1), 0,
+                     fmt::format("{} column labels, nColumns says {}", table.columns.size(),
+                                 n_columns));
+  for (++i; i < all.size(); ++i) {
+    if (all[i].empty()) continue;
+    const int line = static_cast<int>(i + 1);
+    const std::vector<std::string> cells = split(all[i], '\t');
+    if (static_cast<long>(cells.size()) != n_columns)
+      throw InputError(where, line, 0, fmt::format("{} cells, nColumns says {}", cells.size(), n_columns));
+    std::vector<double> row;
+    for (const std::string& cell : cells) row.push_back(parseCell(cell, where, line));
+    table.rows.push_back(std::move(row));
+  }
+  const long n_rows = std::atol(header["nRows"].c_str());
+  if (static_cast<long>(table.rows.size()) != n_rows)
+    throw InputError(where, 0, 0, fmt::format("{} rows, nRows says {}", table.rows.size(), n_rows));
+  return table;
+}
+
+std::vector<std::string> bestRunFolders(const std::string& results_dir) {
+  const fs::path root(results_dir);
+  if (!fs::is_directory(root)) throw InputError(results_dir + ": not a folder");
+  struct Best {
+    double fitness;
+    fs::path folder;
+  };
+  std::map<std::string, Best> best_by_phase;
+  auto consider = [&](const fs::path& folder) {
+    if (!fs::exists(folder / "best.json") || !fs::exists(folder / "timeseries.csv")) return;
+    const nlohmann::json best = nlohmann::json::parse(readFile(folder / "best.json"), nullptr, false);
+    if (best.is_discarded() || !best.contains("fitness") || !best["fitness"].is_number()) return;
+    const std::string phase = best.value("phase", "");
+    const double fitness = best["fitness"].get<double>();
+    auto it = best_by_phase.find(phase);
+    // Ties go to the first in path order (seed-1 before seed-2), so the choice is repeatable.
+    if (it == best_by_phase.end() || fitness > it->second.fitness ||
+        (fitness == it->second.fitness && folder < it->second.folder))
+      best_by_phase[phase] = {fitness, folder};
+  };
+  consider(root);
+  for (const auto& entry : fs::recursive_directory_iterator(root))
+    if (entry.is_directory()) consider(entry.path());
+  if (best_by_phase.empty())
+    throw InputError(results_dir + ": no run folder (best.json with timeseries.csv) in it");
+  std::vector<std::string> folders;
+  for (const auto& [phase, best] : best_by_phase) folders.push_back(best.folder.string());
+  return folders;
+}
+
+std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
+                                              const std::string& format) {
+  if (format != "csv" && format != "sto")
+    throw InputError("unknown export format '" + format + "'; valid formats: csv, sto");
+  std::vector<std::string> written;
+  for (const std::string& folder : bestRunFolders(results_dir)) {
+    const fs::path run(folder);
+    const nlohmann::json best = nlohmann::json::parse(readFile(run / "best.json"));
+    const std::string label = fmt::format("{}_{}_seed-{}", best.value("phase", "phase"),
+                                          best.value("optimizer", "optimizer"),
+                                          best.value("seed", 0));
+    const fs::path csv_path = run / "timeseries.csv";
+    const std::string csv = readFile(csv_path);
+    const fs::path out_dir = fs::path(results_dir) / "export";
+    fs::create_directories(out_dir);
+    // Optimizer names such as nlopt:LN_SBPLX carry a colon: keep file names portable.
+    std::string file = label;
+    for (char& ch : file)
+      if (ch == ':' || ch == '/') ch = '-';
+    const fs::path out = out_dir / (file + "." + format);
+    writeFileAtomically(out.string(),
+                        format == "sto"
+                            ? stoText(parseTimeSeriesCsv(csv, csv_path.string()), "gaitforge " + label)
+                            : csv);
+    written.push_back(out.string());
+  }
+  return written;
+}
+
+}  // namespace gaitforge
