@@ -297,9 +297,9 @@ TEST_F(CliTest, QuickBudgetRunOfTheTwoLinkStudy) {
   const auto lengths = series.numbers("spring_length_m");
   ASSERT_FALSE(lengths.empty());
   const double sampled_shortest = *std::min_element(lengths.begin(), lengths.end()) / 0.05;
-  // The metric is taken at every integrator step, the CSV only at 100 Hz.
+  // The metric is the shortest length over the integrator's steps; the CSV's 100 Hz rows are
+  // interpolated between steps, so the two agree closely but neither bounds the other.
   EXPECT_NEAR(sampled_shortest, shortest, 0.002);
-  EXPECT_GE(sampled_shortest, shortest - 1e-9);
 
   // study.toml is the study file as it was read.
   EXPECT_EQ(readFile(folder / "study.toml"), readFile(kStudy));

@@ -133,6 +133,7 @@ std::vector<double> cartPositions(const ForelimbCart& model, double duration) {
     explicit Sampler(const ForelimbCart& m) : m(m) {}
     std::vector<double> x;
     void onSample(const SimTK::State& s) override { x.push_back(m.cart.getBodyOriginLocation(s)[0]); }
+    bool wantsSamples() const override { return true; }
   } sampler(model);
   const SimulationStatus status = simulate(*model.mechanism, duration, settings, {&sampler});
   EXPECT_EQ(status.outcome, SimulationOutcome::Completed) << status.failure;

@@ -160,6 +160,8 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
     system.realize(seen, SimTK::Stage::Velocity);
     for (auto* o : observers) { o->onStep(seen); o->onSample(seen); }
 
+    bool sampling = false;
+    for (auto* o : observers) sampling = sampling || o->wantsSamples();
     const double sample_dt = 1.0 / settings.output_rate_hz;
     long next_sample = 1;
     auto sampleTime = [&](long k) { return t0 + std::min(duration, k * sample_dt); };
@@ -172,7 +174,8 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
         break;
       }
       // Samples strictly inside the step come from CVODE's interpolant.
-      while (next_sample * sample_dt < duration && sampleTime(next_sample) < t - 1e-12) {
+      while (sampling && next_sample * sample_dt < duration &&
+             sampleTime(next_sample) < t - 1e-12) {
         check(CVodeGetDky(run.cvode, sampleTime(next_sample), 0, run.y_sample), "CVodeGetDky");
         ode.setState(sampleTime(next_sample), run.y_sample, seen);
         system.realize(seen, SimTK::Stage::Velocity);

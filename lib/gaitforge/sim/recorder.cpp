@@ -47,9 +47,13 @@ double Recorder::damperPower(const SimTK::State& s) const {
   return power;
 }
 
-void Recorder::onStep(const SimTK::State& s) {
-  mechanism_.system.realize(s, SimTK::Stage::Acceleration);
+void Recorder::onStep(const SimTK::State& s) { accumulate(s); }
+
+void Recorder::accumulate(const SimTK::State& s) {
   const double t = s.getTime();
+  // Steps and samples arrive in time order; the state at t = 0 and at the end comes as both.
+  if (started_ && t <= last_time_) return;
+  mechanism_.system.realize(s, SimTK::Stage::Acceleration);
   // Each motor's power once: summed for the work, its magnitude for the joint's energy.
   double power = 0.0;
   std::size_t k = 0;
@@ -78,6 +82,9 @@ void Recorder::onStep(const SimTK::State& s) {
 }
 
 void Recorder::onSample(const SimTK::State& s) {
+  // The samples between steps also enter the work integrals: the trapezoid rule over steps
+  // alone is too coarse where the integrator takes long steps.
+  accumulate(s);
   const Mechanism& m = mechanism_;
   m.system.realize(s, SimTK::Stage::Acceleration);
   std::vector<double> row;

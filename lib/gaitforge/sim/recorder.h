@@ -23,6 +23,7 @@ class Recorder : public SimulationObserver {
 
   void onStep(const SimTK::State& s) override;
   void onSample(const SimTK::State& s) override;
+  bool wantsSamples() const override { return true; }
 
   const std::vector<std::string>& header() const { return header_; }
   const std::vector<std::vector<double>>& rows() const { return rows_; }
@@ -39,6 +40,8 @@ class Recorder : public SimulationObserver {
 
  private:
   double damperPower(const SimTK::State& s) const;
+  // Work and energy integrals (trapezoid rule) up to the state `s`.
+  void accumulate(const SimTK::State& s);
 
   const Mechanism& mechanism_;
   std::vector<std::string> header_;

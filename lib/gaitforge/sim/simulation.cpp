@@ -60,9 +60,13 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
     system.realize(s, SimTK::Stage::Velocity);
     for (auto* o : observers) { o->onStep(s); o->onSample(s); }
 
+    bool sampling = false;
+    for (auto* o : observers) sampling = sampling || o->wantsSamples();
     const double sample_dt = 1.0 / settings.output_rate_hz;
     long next_sample = 1;
-    auto sampleTime = [&](long k) { return std::min(duration, k * sample_dt); };
+    auto sampleTime = [&](long k) {
+      return sampling ? std::min(duration, k * sample_dt) : duration;
+    };
     while (true) {
       const double report_time = sampleTime(next_sample);
       const auto result = integ->stepTo(report_time, duration);
@@ -73,13 +77,19 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
         break;
       }
       system.realize(now, SimTK::Stage::Velocity);
+      const bool at_sample = result == SimTK::Integrator::ReachedReportTime ||
+                             std::abs(now.getTime() - report_time) < 1e-12;
+      // A report time inside a step returns an interpolated state: a sample, not a step. Only
+      // steps reach onStep, so the costs see the same states whether or not a run samples
+      // (an optimizer's evaluation and its recorded replay agree exactly). The end is always
+      // a step: the integrator lands on its final time.
+      const bool is_step = !at_sample || now.getTime() >= duration - 1e-12;
       bool stop = false;
       for (auto* o : observers) {
+        if (!is_step) continue;
         o->onStep(now);
         if (o->shouldTerminate(now)) stop = true;
       }
-      const bool at_sample = result == SimTK::Integrator::ReachedReportTime ||
-                             std::abs(now.getTime() - report_time) < 1e-12;
       if (at_sample) {
         for (auto* o : observers) o->onSample(now);
         ++next_sample;

@@ -28,8 +28,13 @@ class SimulationObserver {
   virtual ~SimulationObserver() = default;
   // After every internal step, and once at t = 0. State realized at least to Velocity.
   virtual void onStep(const SimTK::State&) {}
-  // At t = 0 and every 1/output_rate_hz s after it, and at the end time.
+  // At t = 0 and every 1/output_rate_hz s after it, and at the end time: only when some
+  // observer of the run wants samples (below).
   virtual void onSample(const SimTK::State&) {}
+  // Whether this observer needs onSample. A run none of whose observers does (an optimizer's
+  // evaluation) steps straight to the end: stopping at every report time cost Simbody's
+  // integrators most of their time on the two-link model (doc/performance.md).
+  virtual bool wantsSamples() const { return false; }
   // True ends the simulation now (checked after every step).
   virtual bool shouldTerminate(const SimTK::State&) { return false; }
 };
