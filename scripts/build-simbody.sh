@@ -28,7 +28,7 @@ fi
 
 work="$cache/simbody-src"
 rm -rf "$work" "$prefix"
-mkdir -p "$work/apt/lists/partial" "$work/src"
+mkdir -p "$work/apt/lists/partial" "$work/apt/cache/archives/partial" "$work/src"
 
 fail() {
   echo "build-simbody: $1; the build falls back to Debian's Simbody package (log: $work/log)" >&2
@@ -40,7 +40,8 @@ fail() {
 suite="$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")"
 echo "deb-src http://deb.debian.org/debian $suite main" > "$work/apt/sources.list"
 apt_opts=(-o Dir::Etc::SourceList="$work/apt/sources.list" -o Dir::Etc::SourceParts=/dev/null
-          -o Dir::State::Lists="$work/apt/lists" -o Debug::NoDropPrivs=true)
+          -o Dir::State::Lists="$work/apt/lists" -o Dir::Cache="$work/apt/cache"
+          -o Debug::NoDropPrivs=true)
 
 echo "build-simbody: fetching Debian's simbody source package" >&2
 {
