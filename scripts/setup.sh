@@ -14,6 +14,7 @@ packages=(
   libfmt-dev              # formatting
   nlohmann-json3-dev      # best.json
   libgtest-dev googletest # tests
+  gnuplot-nox fonts-dejavu-core libpng-dev  # gaitforge plot; the plot tests decode its PNGs
   liblapack-dev libblas-dev dpkg-dev xz-utils  # scripts/build-simbody.sh (Release Simbody)
 )
 

@@ -7,8 +7,10 @@ file(GLOB_RECURSE sim_tests CONFIGURE_DEPENDS
   model/*_test.cpp sim/*_test.cpp phase/*_test.cpp cost/*_test.cpp run/*_test.cpp
   simopt/*_test.cpp)
 
+# The plot tests decode the PNGs they check.
+find_package(PNG REQUIRED)
 add_executable(base_tests ${base_tests})
-target_link_libraries(base_tests PRIVATE gaitforge_base GTest::gtest_main)
+target_link_libraries(base_tests PRIVATE gaitforge_base GTest::gtest_main PNG::PNG)
 gtest_discover_tests(base_tests DISCOVERY_TIMEOUT 60)
 
 if(sim_tests)

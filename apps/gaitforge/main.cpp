@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/report/plots.h"
 #include "gaitforge/report/time_series_export.h"
 #include "gaitforge/run/compare.h"
 #include "gaitforge/run/evaluate.h"
@@ -82,6 +83,11 @@ int main(int argc, char** argv) {
                          "degrees)")
       ->check(CLI::IsMember({"csv", "sto"}));
 
+  std::string plot_dir;
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot", "draw the figures of a results folder (PNG beside their data, via gnuplot)");
+  plot_cmd->add_option("results", plot_dir, "results folder of a run or comparison")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -90,6 +96,10 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*plot_cmd) {
+      for (const auto& path : gaitforge::plotResults(plot_dir)) std::cout << path << "\n";
+      return 0;
+    }
     if (*export_cmd) {
       for (const auto& path : gaitforge::exportBestTimeSeries(export_dir, export_format))
         std::cout << path << "\n";

@@ -13,6 +13,7 @@
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/report/csv_table.h"
 
 namespace gaitforge {
 
@@ -35,16 +36,6 @@ std::vector<std::string> split(const std::string& line, char separator) {
   return cells;
 }
 
-double parseCell(const std::string& cell, const std::string& where, int line) {
-  const char* begin = cell.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(begin, &end);
-  if (cell.empty() || end == begin || *end != '\0')
-    throw InputError(where, line, 0, "'" + cell + "' is not a number");
-  return value;
-}
-
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -56,31 +47,16 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 TimeSeriesTable parseTimeSeriesCsv(const std::string& text, const std::string& where) {
-  const std::vector<std::string> all = lines(text);
-  if (all.empty() || all.front().empty()) throw InputError(where, 1, 0, "no header line");
+  const CsvTable csv = parseCsv(text, where);
   TimeSeriesTable table;
-  table.columns = split(all.front(), ',');
-  for (std::size_t i = 1; i < all.size(); ++i) {
-    if (all[i].empty()) continue;
-    const int line = static_cast<int>(i + 1);
-    const std::vector<std::string> cells = split(all[i], ',');
-    if (cells.size() != table.columns.size())
-      throw InputError(where, line, 0,
-                       fmt::format("{} cells where the header has {}", cells.size(),
-                                   table.columns.size()));
+  table.columns = csv.header;
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     std::vector<double> row;
-    for (const std::string& cell : cells) row.push_back(parseCell(cell, where, line));
+    for (const std::string& cell : csv.rows[r])
+      row.push_back(parseNumberCell(cell, where, static_cast<int>(r + 2)));
     table.rows.push_back(std::move(row));
   }
   return table;
@@ -150,7 +126,7 @@ TimeSeriesTable parseSto(const std::string& text, const std::string& where, std:
     if (static_cast<long>(cells.size()) != n_columns)
       throw InputError(where, line, 0, fmt::format("{} cells, nColumns says {}", cells.size(), n_columns));
     std::vector<double> row;
-    for (const std::string& cell : cells) row.push_back(parseCell(cell, where, line));
+    for (const std::string& cell : cells) row.push_back(parseNumberCell(cell, where, line));
     table.rows.push_back(std::move(row));
   }
   const long n_rows = std::atol(header["nRows"].c_str());
@@ -169,7 +145,7 @@ std::vector<std::string> bestRunFolders(const std::string& results_dir) {
   std::map<std::string, Best> best_by_phase;
   auto consider = [&](const fs::path& folder) {
     if (!fs::exists(folder / "best.json") || !fs::exists(folder / "timeseries.csv")) return;
-    const nlohmann::json best = nlohmann::json::parse(readFile(folder / "best.json"), nullptr, false);
+    const nlohmann::json best = nlohmann::json::parse(readTextFile((folder / "best.json").string()), nullptr, false);
     if (best.is_discarded() || !best.contains("fitness") || !best["fitness"].is_number()) return;
     const std::string phase = best.value("phase", "");
     const double fitness = best["fitness"].get<double>();
@@ -196,12 +172,12 @@ std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
   std::vector<std::string> written;
   for (const std::string& folder : bestRunFolders(results_dir)) {
     const fs::path run(folder);
-    const nlohmann::json best = nlohmann::json::parse(readFile(run / "best.json"));
+    const nlohmann::json best = nlohmann::json::parse(readTextFile((run / "best.json").string()));
     const std::string label = fmt::format("{}_{}_seed-{}", best.value("phase", "phase"),
                                           best.value("optimizer", "optimizer"),
                                           best.value("seed", 0));
     const fs::path csv_path = run / "timeseries.csv";
-    const std::string csv = readFile(csv_path);
+    const std::string csv = readTextFile(csv_path.string());
     const fs::path out_dir = fs::path(results_dir) / "export";
     fs::create_directories(out_dir);
     // Optimizer names such as nlopt:LN_SBPLX carry a colon: keep file names portable.

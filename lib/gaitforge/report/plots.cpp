@@ -1,0 +1,302 @@
+#include "gaitforge/report/plots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/error.h"
+#include "gaitforge/report/csv_table.h"
+#include "gaitforge/report/statistics.h"
+
+namespace gaitforge {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A gnuplot string literal of `text`, exactly.
+std::string literal(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// A gnuplot string for display: underscores would turn into subscripts, so they become spaces.
+std::string quoted(std::string text) {
+  std::replace(text.begin(), text.end(), '_', ' ');
+  return literal(text);
+}
+
+// Writes <png without .png>.gp and runs gnuplot on it; the script sets the terminal and output.
+void runGnuplot(const fs::path& png, const std::string& body, int width, int height) {
+  fs::path script = png;
+  script.replace_extension(".gp");
+  const std::string text =
+      fmt::format("set terminal pngcairo size {},{} font \"DejaVu Sans,10\"\nset output {}\n"
+                  "set datafile separator \",\"\nset datafile columnheaders\n"
+                  "set key outside right top\nset grid\n{}",
+                  width, height, literal(png.filename().string()), body);
+  writeFileAtomically(script.string(), text);
+  // Run in the figure's folder so the script's relative file names work when re-run there.
+  const std::string command = fmt::format("cd '{}' && gnuplot '{}' 2>&1",
+                                          png.parent_path().string(), script.filename().string());
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw Error("plot: cannot start gnuplot");
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  const int status = pclose(pipe);
+  if (status != 0) {
+    if (output.find("not found") != std::string::npos)
+      throw Error("plot: gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh "
+                  "installs it)");
+    throw Error("plot: gnuplot failed on " + script.string() + ":\n" + output);
+  }
+  if (!fs::exists(png) || fs::file_size(png) == 0)
+    throw Error("plot: gnuplot wrote no image " + png.string());
+}
+
+struct RunLabel {
+  std::string study, phase, optimizer;
+  long seed = 0;
+  std::string text() const {
+    return fmt::format("{}, phase {}, {}, seed {}", study, phase, optimizer, seed);
+  }
+};
+
+RunLabel runLabel(const fs::path& run) {
+  RunLabel label;
+  const nlohmann::json best =
+      fs::exists(run / "best.json")
+          ? nlohmann::json::parse(readTextFile((run / "best.json").string()), nullptr, false)
+          : nlohmann::json();
+  if (best.is_object()) {
+    label.phase = best.value("phase", "");
+    label.optimizer = best.value("optimizer", "");
+    label.seed = best.value("seed", 0L);
+  }
+  // The study's name from its copy: the line `name = "..."` of its [study] table (the first).
+  if (fs::exists(run / "study.toml")) {
+    const std::string toml = readTextFile((run / "study.toml").string());
+    const auto at = toml.find("\nname");
+    if (at != std::string::npos) {
+      const auto open = toml.find('"', at);
+      const auto close = open == std::string::npos ? open : toml.find('"', open + 1);
+      if (close != std::string::npos) label.study = toml.substr(open + 1, close - open - 1);
+    }
+  }
+  return label;
+}
+
+void plotFitness(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
+  const CsvTable history = readCsvFile((run / "history.csv").string());
+  if (!history.has("generation") || history.rows.empty()) return;
+  const fs::path png = run / "fitness.png";
+  const std::string body = fmt::format(
+      "set title {}\nset xlabel \"generation\"\nset ylabel \"fitness (maximized)\"\n"
+      "plot \"history.csv\" using (column(\"generation\")):(column(\"best\")) with "
+      "linespoints title \"best\", \\\n"
+      "     \"history.csv\" using (column(\"generation\")):(column(\"mean\")) with "
+      "linespoints title \"mean\"\n",
+      quoted("Fitness per generation: " + label.text()));
+  runGnuplot(png, body, 900, 500);
+  out.push_back(png.string());
+}
+
+// The joint mobilities of a time series: "<joint>_<axis>" with _angle_rad, _speed_rad_s,
+// _torque_Nm and _power_W columns, in column order.
+std::vector<std::string> mobilities(const CsvTable& series) {
+  std::vector<std::string> names;
+  for (const auto& h : series.header)
+    if (endsWith(h, "_angle_rad")) {
+      const std::string base = h.substr(0, h.size() - 10);
+      if (series.has(base + "_speed_rad_s") && series.has(base + "_torque_Nm") &&
+          series.has(base + "_power_W"))
+        names.push_back(base);
+    }
+  return names;
+}
+
+std::string linesOf(const std::vector<std::string>& mobility, const std::string& suffix) {
+  std::string plot = "plot ";
+  for (std::size_t i = 0; i < mobility.size(); ++i)
+    plot += fmt::format("{}\"timeseries.csv\" using (column(\"time_s\")):(column(\"{}{}\")) "
+                        "with lines lw 1.5 title {}",
+                        i ? ", \\\n     " : "", mobility[i], suffix, quoted(mobility[i]));
+  return plot + "\n";
+}
+
+void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
+  const CsvTable series = readCsvFile((run / "timeseries.csv").string());
+  if (!series.has("time_s") || series.rows.size() < 2) return;
+  const std::vector<std::string> mobility = mobilities(series);
+  if (!mobility.empty()) {
+    const fs::path png = run / "joints.png";
+    std::string body = fmt::format("set multiplot layout 3,1 title {}\nset xlabel \"time (s)\"\n",
+                                   quoted("Joints: " + label.text()));
+    body += "set ylabel \"angular velocity (rad/s)\"\n" + linesOf(mobility, "_speed_rad_s");
+    body += "set ylabel \"applied torque (N m)\"\n" + linesOf(mobility, "_torque_Nm");
+    body += "set ylabel \"power (W)\"\n" + linesOf(mobility, "_power_W");
+    body += "unset multiplot\n";
+    runGnuplot(png, body, 1000, 1100);
+    out.push_back(png.string());
+
+    const fs::path angles = run / "angles.png";
+    runGnuplot(angles,
+               fmt::format("set title {}\nset xlabel \"time (s)\"\nset ylabel \"angle (rad)\"\n",
+                           quoted("Joint angles: " + label.text())) +
+                   linesOf(mobility, "_angle_rad"),
+               1000, 500);
+    out.push_back(angles.string());
+  }
+  std::vector<std::string> feet;
+  for (const auto& h : series.header)
+    if (endsWith(h, "_contact")) feet.push_back(h);
+  if (!feet.empty()) {
+    // One bar per foot: drawn at height k where the foot touches the ground.
+    const fs::path png = run / "gait.png";
+    std::string body = fmt::format(
+        "set title {}\nset xlabel \"time (s)\"\nset ylabel \"foot\"\nset yrange [0.3:{}]\n"
+        "set ytics (",
+        quoted("Gait diagram (ground contact): " + label.text()), feet.size() + 0.7);
+    for (std::size_t k = 0; k < feet.size(); ++k)
+      body += fmt::format("{}{} {}", k ? ", " : "", quoted(feet[k].substr(0, feet[k].size() - 8)),
+                          k + 1);
+    body += ")\nunset key\nplot ";
+    for (std::size_t k = 0; k < feet.size(); ++k)
+      body += fmt::format("{}\"timeseries.csv\" using (column(\"time_s\")):(column(\"{}\") > 0.5 ? "
+                          "{} : 1/0) with points pt 5 ps 0.6",
+                          k ? ", \\\n     " : "", feet[k], k + 1);
+    runGnuplot(png, body + "\n", 1000, 120 + 60 * static_cast<int>(feet.size()));
+    out.push_back(png.string());
+  }
+}
+
+void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
+  const CsvTable convergence = readCsvFile((dir / "convergence.csv").string());
+  const CsvTable comparison = readCsvFile((dir / "comparison.csv").string());
+  // Best so far of every run, as a step function of evaluations.
+  struct Run {
+    std::vector<double> evaluations, best;
+  };
+  std::map<std::string, std::map<std::string, Run>> runs;  // optimizer -> "phase/seed" -> run
+  std::vector<std::string> optimizers;
+  const auto evals = convergence.numbers("evaluations");
+  const auto best = convergence.numbers("best_so_far");
+  const std::size_t c_phase = convergence.column("phase"), c_opt = convergence.column("optimizer"),
+                    c_seed = convergence.column("seed");
+  double max_evals = 1;
+  for (std::size_t r = 0; r < convergence.rows.size(); ++r) {
+    const auto& row = convergence.rows[r];
+    if (std::find(optimizers.begin(), optimizers.end(), row[c_opt]) == optimizers.end())
+      optimizers.push_back(row[c_opt]);
+    Run& run = runs[row[c_opt]][row[c_phase] + "/" + row[c_seed]];
+    run.evaluations.push_back(evals[r]);
+    run.best.push_back(best[r]);
+    max_evals = std::max(max_evals, evals[r]);
+  }
+  const std::vector<double> budget = comparison.numbers("evaluations");
+  for (double b : budget) max_evals = std::max(max_evals, b);
+
+  // Quartiles over the runs on 201 evaluation counts spaced evenly on a log scale, 1 to the
+  // budget: runs are told apart in their first hundred evaluations.
+  std::string csv = "optimizer,evaluations,q1,median,q3\n";
+  for (const auto& optimizer : optimizers) {
+    for (int k = 0; k <= 200; ++k) {
+      const double e = std::pow(max_evals, k / 200.0);
+      std::vector<double> at;
+      for (const auto& [key, run] : runs[optimizer]) {
+        double value = NAN;
+        for (std::size_t i = 0; i < run.evaluations.size() && run.evaluations[i] <= e; ++i)
+          value = run.best[i];
+        if (value == value) at.push_back(value);
+      }
+      if (at.empty()) continue;
+      const Quartiles q = quartiles(at);
+      csv += fmt::format("{},{},{:.10g},{:.10g},{:.10g}\n", optimizer, e, q.q1, q.median, q.q3);
+    }
+  }
+  writeFileAtomically((dir / "convergence_bands.csv").string(), csv);
+
+  // The study's name from any of its run folders' study.toml, else the folder's name.
+  std::string study = dir.filename().string();
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().filename() == "study.toml") {
+      const RunLabel label = runLabel(entry.path().parent_path());
+      if (!label.study.empty()) study = label.study;
+      break;
+    }
+  std::string body = fmt::format(
+      "set title {}\nset xlabel \"evaluations\"\nset logscale x\nset ylabel \"best fitness so far\"\n"
+      "set style fill transparent solid 0.2 noborder\nplot ",
+      quoted("Convergence (median and interquartile band over seeds): " + study));
+  for (std::size_t i = 0; i < optimizers.size(); ++i) {
+    // quoted() turns underscores into spaces for display; the filter needs the exact name.
+    const std::string exact = "\"" + optimizers[i] + "\"";
+    body += fmt::format(
+        "{}\"convergence_bands.csv\" using 2:(strcol(1) eq {} ? column(3) : 1/0):(strcol(1) eq "
+        "{} ? column(5) : 1/0) with filledcurves lc {} notitle, \\\n"
+        "     \"convergence_bands.csv\" using 2:(strcol(1) eq {} ? column(4) : 1/0) with lines "
+        "lw 2 lc {} title {}",
+        i ? ", \\\n     " : "", exact, exact, i + 1, exact, i + 1, quoted(optimizers[i]));
+  }
+  runGnuplot(dir / "convergence.png", body + "\n", 1000, 550);
+  out.push_back((dir / "convergence.png").string());
+
+  std::string box = fmt::format(
+      "set title {}\nset ylabel \"final best fitness\"\nset style fill solid 0.3\n"
+      "set style data boxplot\nset boxwidth 0.5\nunset key\nset offsets 0, 0, graph 0.05, graph 0.05\n"
+      "set xtics (",
+      quoted("Final fitness per optimizer: " + study));
+  for (std::size_t i = 0; i < optimizers.size(); ++i)
+    box += fmt::format("{}{} {}", i ? ", " : "", quoted(optimizers[i]), i + 1);
+  box += fmt::format(") rotate by -30\nset xrange [0.5:{}]\nplot ", optimizers.size() + 0.5);
+  for (std::size_t i = 0; i < optimizers.size(); ++i)
+    box += fmt::format("{}\"comparison.csv\" using ({}):(strcol(2) eq \"{}\" ? column(4) : 1/0) "
+                       "lc {}",
+                       i ? ", \\\n     " : "", i + 1, optimizers[i], i + 1);
+  runGnuplot(dir / "final_fitness.png", box + "\n", 900, 550);
+  out.push_back((dir / "final_fitness.png").string());
+}
+
+}  // namespace
+
+std::vector<std::string> plotResults(const std::string& results_dir) {
+  const fs::path root(results_dir);
+  if (!fs::is_directory(root)) throw InputError(results_dir + ": not a folder");
+  std::vector<std::string> written;
+  if (fs::exists(root / "convergence.csv") && fs::exists(root / "comparison.csv"))
+    plotComparison(root, written);
+  std::set<fs::path> run_folders;
+  if (fs::exists(root / "history.csv")) run_folders.insert(root);
+  for (const auto& entry : fs::recursive_directory_iterator(root))
+    if (entry.is_directory() && fs::exists(entry.path() / "history.csv") &&
+        fs::exists(entry.path() / "best.json"))
+      run_folders.insert(entry.path());
+  for (const fs::path& run : run_folders) {
+    const RunLabel label = runLabel(run);
+    plotFitness(run, label, written);
+    if (fs::exists(run / "timeseries.csv")) plotTimeSeries(run, label, written);
+  }
+  if (written.empty())
+    throw InputError(results_dir + ": nothing to plot (no run folder with history.csv, no "
+                                   "comparison with convergence.csv)");
+  return written;
+}
+
+}  // namespace gaitforge
