@@ -7,6 +7,7 @@
 #include "gaitforge/core/error.h"
 #include "gaitforge/model/forelimb_cart.h"
 #include "gaitforge/model/single_forelimb.h"
+#include "gaitforge/sim/recorder.h"
 #include "gaitforge/sim/simulation.h"
 
 namespace gaitforge {
@@ -41,6 +42,32 @@ TEST(SingleForelimb, RestGeometryMatchesHandComputedPositions) {
   expectNear(limb.forearmEnd(s), E, 1e-6);
   expectNear(limb.footCentre(s), foot, 1e-6);
   EXPECT_NEAR(limb.footCentre(s)[1] - spec.foot_radius, 0.0, 1e-6);  // resting on the ground
+}
+
+TEST(SingleForelimb, RecorderDrawsEachLinkFromJointToJoint) {
+  // The stick-figure columns: the humerus shape runs from the shoulder B to the elbow C.
+  SingleForelimb model = buildSingleForelimb(ForelimbSpec{});
+  const SimTK::State& s = model.mechanism->initialState();
+  Recorder recorder(*model.mechanism);
+  recorder.onSample(s);
+  std::string humerus;
+  for (const auto& shape : model.mechanism->shapes)
+    if (shape.name.find("humerus") != std::string::npos) humerus = shape.name;
+  ASSERT_FALSE(humerus.empty());
+  const Vec3 B = model.limb.jointB(s), C = model.limb.jointC(s);
+  auto at = [&](const std::string& end) {
+    return Vec3(recorder.channel(humerus + end + "_x_m")[0], recorder.channel(humerus + end + "_y_m")[0],
+                recorder.channel(humerus + end + "_z_m")[0]);
+  };
+  const Vec3 from = at("_from"), to = at("_to");
+  // Which end is "from" depends on the box's axis sign; the segment is B-C either way.
+  const bool forward = (from - B).norm() < (from - C).norm();
+  expectNear(forward ? from : to, B, 1e-9);
+  expectNear(forward ? to : from, C, 1e-9);
+  const Vec3 foot = model.limb.footCentre(s);
+  const std::string foot_name = model.mechanism->feet.at(0).name;
+  EXPECT_NEAR(recorder.channel(foot_name + "_x_m")[0], foot[0], 1e-12);
+  EXPECT_NEAR(recorder.channel(foot_name + "_y_m")[0], foot[1], 1e-12);
 }
 
 TEST(SingleForelimb, MassIsTheLimbsOwn) {

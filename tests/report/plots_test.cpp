@@ -70,14 +70,21 @@ class PlotFolder : public ::testing::Test {
     for (const char* j : {"left_elbow_pitch", "right_elbow_pitch"})
       series << ',' << j << "_angle_rad," << j << "_speed_rad_s," << j << "_torque_Nm," << j
              << "_power_W";
-    series << ",left_foot_contact,right_foot_contact\n";
+    series << ",left_foot_contact,right_foot_contact";
+    for (const char* end : {"_from", "_to"})
+      for (const char* axis : {"_x_m", "_y_m", "_z_m"}) series << ",left_forearm" << end << axis;
+    series << ",left_foot_x_m,left_foot_y_m,left_foot_z_m,com_x_m,com_z_m\n";
     for (int i = 0; i <= 100; ++i) {
       const double t = i / 100.0, w = 2 * M_PI;
       series << t;
       for (double phase : {0.0, M_PI})
         series << ',' << std::sin(w * t + phase) << ',' << w * std::cos(w * t + phase) << ','
                << 0.5 * std::sin(w * t) << ',' << 0.5 * std::sin(w * t) * w * std::cos(w * t + phase);
-      series << ',' << (std::sin(w * t) > 0) << ',' << (std::sin(w * t) <= 0) << '\n';
+      series << ',' << (std::sin(w * t) > 0) << ',' << (std::sin(w * t) <= 0);
+      // A forearm swinging about its elbow at (0.1 t, 0.2), the foot at its lower end.
+      const double fx = 0.1 * t + 0.1 * std::sin(w * t), fy = 0.2 - 0.1 * std::cos(w * t);
+      series << ',' << 0.1 * t << ",0.2,0," << fx << ',' << fy << ",0," << fx << ',' << fy
+             << ",0," << 0.1 * t << ',' << 0.01 * std::sin(w * t) << '\n';
     }
   }
   fs::path dir_;
@@ -89,7 +96,9 @@ TEST_F(PlotFolder, EveryFigureOfARunIsANonBlankImage) {
   const std::vector<std::string> written = plotResults(dir_.string());
   std::set<std::string> names;
   for (const auto& path : written) names.insert(fs::path(path).filename().string());
-  EXPECT_EQ(names, (std::set<std::string>{"fitness.png", "joints.png", "angles.png", "gait.png"}));
+  EXPECT_EQ(names, (std::set<std::string>{"fitness.png", "joints.png", "angles.png", "gait.png",
+                                          "motion.png", "path.png"}));
+  EXPECT_TRUE(fs::exists(run / "motion_sequence.csv"));
   for (const auto& path : written) {
     const Decoded image = decode(path);
     ASSERT_TRUE(image.ok) << path;

@@ -141,6 +141,11 @@ std::string linesOf(const std::vector<std::string>& mobility, const std::string&
   return plot + "\n";
 }
 
+void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLabel& label,
+                        std::vector<std::string>& out);
+void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label,
+              std::vector<std::string>& out);
+
 void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
   const CsvTable series = readCsvFile((run / "timeseries.csv").string());
   if (!series.has("time_s") || series.rows.size() < 2) return;
@@ -185,6 +190,84 @@ void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std:
     runGnuplot(png, body + "\n", 1000, 120 + 60 * static_cast<int>(feet.size()));
     out.push_back(png.string());
   }
+  plotMotionSequence(run, series, label, out);
+  plotPath(run, series, label, out);
+}
+
+// Side-view stick figures at 8 evenly spaced instants (as Figs. 3.9, 4.7, 6.12): every shape
+// as a segment along its long axis, every foot as a dot. Each figure is moved to start where
+// the previous one ended plus a gap, so they stand side by side; the time is written above.
+void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLabel& label,
+                        std::vector<std::string>& out) {
+  std::vector<std::string> shapes, feet;
+  for (const auto& h : series.header)
+    if (endsWith(h, "_from_x_m")) shapes.push_back(h.substr(0, h.size() - 9));
+  for (const auto& h : series.header)
+    if (endsWith(h, "_contact")) {
+      const std::string foot = h.substr(0, h.size() - 8);
+      if (series.has(foot + "_x_m") && series.has(foot + "_y_m")) feet.push_back(foot);
+    }
+  if (shapes.empty()) return;
+  const std::vector<double> time = series.numbers("time_s");
+  auto value = [&](std::size_t row, const std::string& name) {
+    return parseNumberCell(series.rows[row][series.column(name)], series.where,
+                           static_cast<int>(row + 2));
+  };
+  constexpr int kFrames = 8;
+  std::string csv = "frame,time_s,kind,x1,y1,x2,y2\n";
+  double shift = 0.0, top = 0.0;
+  std::string labels;
+  for (int k = 0; k < kFrames; ++k) {
+    const std::size_t row = static_cast<std::size_t>(
+        std::lround(static_cast<double>(k) * (time.size() - 1) / (kFrames - 1)));
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& shape : shapes)
+      for (const char* end : {"_from_x_m", "_to_x_m"}) {
+        lo = std::min(lo, value(row, shape + end));
+        hi = std::max(hi, value(row, shape + end));
+      }
+    const double dx = shift - lo;
+    for (const auto& shape : shapes) {
+      csv += fmt::format("{},{},segment,{:.6g},{:.6g},{:.6g},{:.6g}\n", k, time[row],
+                         value(row, shape + "_from_x_m") + dx, value(row, shape + "_from_y_m"),
+                         value(row, shape + "_to_x_m") + dx, value(row, shape + "_to_y_m"));
+      top = std::max({top, value(row, shape + "_from_y_m"), value(row, shape + "_to_y_m")});
+    }
+    for (const auto& foot : feet)
+      csv += fmt::format("{},{},foot,{:.6g},{:.6g},{:.6g},{:.6g}\n", k, time[row],
+                         value(row, foot + "_x_m") + dx, value(row, foot + "_y_m"),
+                         value(row, foot + "_x_m") + dx, value(row, foot + "_y_m"));
+    labels += fmt::format("set label {} \"{:.2f} s\" at {:.4g}, graph 0.95 center\n", k + 1,
+                          time[row], shift + (hi - lo) / 2);
+    shift += (hi - lo) + 0.05;
+  }
+  writeFileAtomically((run / "motion_sequence.csv").string(), csv);
+  const fs::path png = run / "motion.png";
+  const std::string body = fmt::format(
+      "set title {}\nset xlabel \"x (m), each figure moved next to the previous one\"\n"
+      "set ylabel \"height (m)\"\nset size ratio -1\nset yrange [-0.02:{:.3g}]\nunset key\n{}"
+      "plot \"motion_sequence.csv\" using 4:(strcol(3) eq \"segment\" ? column(5) : 1/0):($6-$4):($7-$5) "
+      "with vectors nohead lw 2 lc rgb \"#1f4e79\", \\\n"
+      "     \"motion_sequence.csv\" using 4:(strcol(3) eq \"foot\" ? column(5) : 1/0) with points "
+      "pt 7 ps 0.8 lc rgb \"#c0392b\", 0 with lines lc rgb \"#555555\"\n",
+      quoted("Motion sequence (side view): " + label.text()), 1.25 * top, labels);
+  runGnuplot(png, body, 1400, 380);
+  out.push_back(png.string());
+}
+
+// The top view of the path of the centre of mass (as Fig. 5.15).
+void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label,
+              std::vector<std::string>& out) {
+  if (!series.has("com_x_m") || !series.has("com_z_m")) return;
+  const fs::path png = run / "path.png";
+  runGnuplot(png,
+             fmt::format("set title {}\nset xlabel \"forward x (m)\"\nset ylabel \"lateral z (m)\"\n"
+                         "set size ratio -1\nunset key\n"
+                         "plot \"timeseries.csv\" using (column(\"com_x_m\")):(column(\"com_z_m\")) "
+                         "with lines lw 2\n",
+                         quoted("Path of the centre of mass (top view): " + label.text())),
+             900, 500);
+  out.push_back(png.string());
 }
 
 void plotComparison(const fs::path& dir, std::vector<std::string>& out) {

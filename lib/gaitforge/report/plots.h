@@ -16,8 +16,9 @@
 //   convergence.png       best so far against evaluations: median and interquartile band per
 //                         optimizer (data: convergence_bands.csv)
 //   final_fitness.png     final best fitness per optimizer as a box plot
-// Not drawn yet: the motion sequence (stick figures) and the torso path's top view, which
-// need body positions the time series does not record.
+//   motion.png    side-view stick figures at 8 evenly spaced instants, side by side (as Figs.
+//                 3.9, 4.7, 6.12; data: motion_sequence.csv), from the shapes' end points
+//   path.png      top view of the centre of mass's path (as Fig. 5.15)
 #include <string>
 #include <vector>
 

@@ -23,6 +23,13 @@ Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
     header_.push_back(foot.name + "_height_m");
     header_.push_back(foot.name + "_contact");
   }
+  // Where the model is, for stick figures: each shape's long axis (its two end points) and each
+  // foot's centre, in ground (x forward, y up).
+  for (const auto& shape : mechanism.shapes)
+    for (const char* end : {"_from", "_to"})
+      for (const char* axis : {"_x_m", "_y_m", "_z_m"}) header_.push_back(shape.name + end + axis);
+  for (const auto& foot : mechanism.feet)
+    for (const char* axis : {"_x_m", "_y_m", "_z_m"}) header_.push_back(foot.name + axis);
   for (const char* name : {"com_x_m", "com_y_m", "com_z_m", "kinetic_J", "gravity_J", "spring_J",
                            "contact_elastic_J", "dissipated_J", "work_J"})
     header_.push_back(name);
@@ -110,6 +117,21 @@ void Recorder::onSample(const SimTK::State& s) {
     const double height = foot.body.findStationLocationInGround(s, foot.p_BC)[1] - foot.radius;
     row.push_back(height);
     row.push_back(height < 0.0 ? 1.0 : 0.0);
+  }
+  for (const auto& shape : m.shapes) {
+    int axis = 0;  // the box's longest half extent
+    for (int k = 1; k < 3; ++k)
+      if (shape.half_extents[k] > shape.half_extents[axis]) axis = k;
+    SimTK::Vec3 half(0);
+    half[axis] = shape.half_extents[axis];
+    for (double sign : {-1.0, 1.0}) {
+      const SimTK::Vec3 p = shape.body.findStationLocationInGround(s, shape.X_BS * (sign * half));
+      row.insert(row.end(), {p[0], p[1], p[2]});
+    }
+  }
+  for (const auto& foot : m.feet) {
+    const SimTK::Vec3 p = foot.body.findStationLocationInGround(s, foot.p_BC);
+    row.insert(row.end(), {p[0], p[1], p[2]});
   }
   const SimTK::Vec3 com = m.matter.calcSystemMassCenterLocationInGround(s);
   const double gravity = m.gravity.calcPotentialEnergyContribution(s);
