@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev      # best.json
   libgtest-dev googletest # tests
   gnuplot-nox fonts-dejavu-core libpng-dev  # gaitforge plot; the plot tests decode its PNGs
+  xvfb libgl1-mesa-dri    # the replay test runs Simbody's visualizer on a virtual display
   liblapack-dev libblas-dev dpkg-dev xz-utils  # scripts/build-simbody.sh (Release Simbody)
 )
 

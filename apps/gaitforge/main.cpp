@@ -13,6 +13,7 @@
 #include "gaitforge/run/compare.h"
 #include "gaitforge/run/evaluate.h"
 #include "gaitforge/run/registry.h"
+#include "gaitforge/run/replay.h"
 #include "gaitforge/run/runner.h"
 #include "gaitforge/study/parser.h"
 
@@ -88,6 +89,15 @@ int main(int argc, char** argv) {
       "plot", "draw the figures of a results folder (PNG beside their data, via gnuplot)");
   plot_cmd->add_option("results", plot_dir, "results folder of a run or comparison")->required();
 
+  gaitforge::ReplayRequest replay_request;
+  CLI::App* replay_cmd = app.add_subcommand(
+      "replay", "show the best run of a results folder in Simbody's visualizer");
+  replay_cmd->add_option("results", replay_request.results_dir, "results folder")->required();
+  replay_cmd->add_option("--phase", replay_request.phase, "which phase's best run (default: first)");
+  replay_cmd->add_option("--speed", replay_request.speed,
+                         "simulated seconds per real second (default 1: real time)")
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -96,6 +106,10 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*replay_cmd) {
+      gaitforge::replayBestRun(replay_request, std::cerr);
+      return 0;
+    }
     if (*plot_cmd) {
       for (const auto& path : gaitforge::plotResults(plot_dir)) std::cout << path << "\n";
       return 0;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <optional>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -579,4 +580,95 @@ TEST_F(ThesisStudyTest, WalkingCase4QuickRunHasRollAndYaw) {
   const auto bests = runQuick("ch5_forelimbs_walk_case4.toml", {"walking"});
   expectWalkingQuickRun(bests);
   if (!bests.empty()) EXPECT_EQ(bests[0].at("genes").size(), 7u);
+}
+
+// --- replay: Simbody's visualizer ------------------------------------------------------------
+
+namespace {
+
+// A two-link run folder as `gaitforge run` leaves it, with given genes (no optimization).
+void writeTwoLinkRun(const fs::path& dir) {
+  const fs::path run = dir / "spring" / "ga" / "seed-1";
+  fs::create_directories(run);
+  writeFile(run / "study.toml", readFile(kStudy));
+  writeFile(run / "best.json",
+            R"({"phase": "spring", "optimizer": "ga", "seed": 1, "fitness": 0.5, "genes": {
+                "top_amplitude": 1.2, "top_frequency": 0.8, "top_phase": 0.3,
+                "bottom_amplitude": -0.9, "bottom_frequency": 0.8, "bottom_phase": 1.1}})");
+  writeFile(run / "timeseries.csv", "time_s\n0\n");
+}
+
+// Distinct pixel values (up to 1000) of an X window dump (XWD, as Xvfb -fbdir writes it).
+std::size_t xwdColours(const fs::path& path) {
+  const std::string d = readFile(path);
+  if (d.size() < 100) return 0;
+  auto field = [&](int i) {
+    const auto* p = reinterpret_cast<const unsigned char*>(d.data()) + 4 * i;
+    return static_cast<std::size_t>(p[0]) << 24 | p[1] << 16 | p[2] << 8 | p[3];
+  };
+  const std::size_t header = field(0), height = field(5), bytes_per_line = field(12),
+                    colours = field(19);
+  const std::size_t start = header + 12 * colours;
+  std::set<std::string> seen;
+  for (std::size_t i = start; i + 4 <= d.size() && i < start + bytes_per_line * height &&
+                              seen.size() < 1000;
+       i += 4 * 31)
+    seen.insert(d.substr(i, 4));
+  return seen.size();
+}
+
+}  // namespace
+
+TEST_F(CliTest, ReplayWithoutADisplaySaysSo) {
+  writeTwoLinkRun(dir_ / "results");
+  const char* saved = std::getenv("DISPLAY");
+  const std::string display = saved ? saved : "";
+  ::unsetenv("DISPLAY");
+  const Output result = run({"replay", (dir_ / "results").string()});
+  if (!display.empty()) ::setenv("DISPLAY", display.c_str(), 1);
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find("DISPLAY"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("xvfb-run"), std::string::npos) << result.err;
+}
+
+TEST_F(CliTest, ReplayUnderXvfbShowsTheModelAndExitsCleanly) {
+  const fs::path xvfb = "/usr/bin/Xvfb";
+  ASSERT_TRUE(fs::exists(xvfb)) << "Xvfb (Debian package xvfb) is needed; scripts/setup.sh installs it";
+  writeTwoLinkRun(dir_ / "results");
+  const fs::path fb = dir_ / "fb";
+  fs::create_directories(fb);
+  const std::string display = ":" + std::to_string(100 + ::getpid() % 400);
+  const pid_t server = ::fork();
+  ASSERT_GE(server, 0);
+  if (server == 0) {
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(null_fd, 1);
+    ::dup2(null_fd, 2);
+    ::execl(xvfb.c_str(), "Xvfb", display.c_str(), "-screen", "0", "640x480x24", "-fbdir",
+            fb.c_str(), "-nolisten", "tcp", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path screen = fb / "Xvfb_screen0";
+  for (int i = 0; i < 50 && !fs::exists(screen); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(fs::exists(screen));
+  const std::size_t blank = xwdColours(screen);
+
+  const char* saved = std::getenv("DISPLAY");
+  const std::string old_display = saved ? saved : "";
+  ::setenv("DISPLAY", display.c_str(), 1);
+  start({"replay", (dir_ / "results").string(), "--speed", "2"});  // 6 s simulated: 3 s
+  if (old_display.empty()) ::unsetenv("DISPLAY");
+  else ::setenv("DISPLAY", old_display.c_str(), 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  const std::size_t shown = xwdColours(screen);
+  const std::optional<int> status = waitForExit(std::chrono::seconds(60));
+  ::kill(server, SIGTERM);
+  ::waitpid(server, nullptr, 0);
+
+  ASSERT_TRUE(status.has_value()) << "replay did not end";
+  EXPECT_EQ(*status, 0) << readFile(errPath());
+  EXPECT_LE(blank, 2u);     // the empty screen
+  EXPECT_GT(shown, 20u);    // ground, sky and the model: not blank
+  EXPECT_NE(readFile(errPath()).find("replaying"), std::string::npos) << readFile(errPath());
 }

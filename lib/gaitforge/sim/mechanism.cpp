@@ -14,6 +14,8 @@ Mechanism::Mechanism()
       gravity(forces, matter, -SimTK::YAxis, kStandardGravity),
       tracker(system),
       contact(system, tracker) {
+  // Replays draw the shapes and feet themselves (run/replay.cpp), not Simbody's body frames.
+  matter.setShowDefaultGeometry(false);
   // Tracked dissipation lets tests close the energy balance: actuator work = change in
   // mechanical energy + what damping and contact dissipate.
   contact.setTrackDissipatedEnergy(true);
