@@ -84,7 +84,8 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch4_standing_sbplx", 0.9, 0},
                                            Stored{"ch5_walk_case1", 0.8, 0.08},
                                            Stored{"ch5_walk_case2", 0.75, 0.08},
-                                           Stored{"ch5_walk_case3", 0.8, 0.08}),
+                                           Stored{"ch5_walk_case3", 0.8, 0.08},
+                                           Stored{"ch5_walk_case4", 0.75, 0.08}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
