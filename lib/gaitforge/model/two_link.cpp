@@ -1,6 +1,7 @@
 #include "gaitforge/model/two_link.h"
 
 #include <cmath>
+#include <tuple>
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/model/suspended_foot.h"
@@ -79,6 +80,13 @@ std::unique_ptr<Mechanism> buildTwoLink(const TwoLinkSpec& spec) {
   // The ground: a half-space whose outward normal (-X of its frame) is turned to +Y.
   m->matter.Ground().updBody().addContactSurface(
       Transform(Rotation(-Pi / 2, ZAxis)), ContactSurface(ContactGeometry::HalfSpace(), material));
+
+  // Drawn (replays, stick figures) as boxes along the links; the two-link cost ignores them.
+  for (const auto& [name, body, length] :
+       {std::tuple<const char*, MobilizedBody, double>{"upper_link", upper, spec.upper_length},
+        {"lower_link", lower, spec.lower_length}})
+    m->shapes.push_back({name, body, Transform(Vec3(0, -length / 2, 0)),
+                         Vec3(spec.link_width / 2, length / 2, spec.link_width / 2), false});
 
   m->joints.push_back({"top", upper, addPrescribedSpeed(upper, 1), {"pitch"}});
   m->joints.push_back({"bottom", lower, addPrescribedSpeed(lower, 1), {"pitch"}});
