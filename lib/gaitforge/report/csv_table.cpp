@@ -10,18 +10,14 @@
 
 namespace gaitforge {
 
-namespace {
-
-std::vector<std::string> splitCells(const std::string& line) {
+std::vector<std::string> splitCells(const std::string& line, char separator) {
   std::vector<std::string> cells;
   std::string cell;
   std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.push_back("");
+  while (std::getline(in, cell, separator)) cells.push_back(cell);
+  if (!line.empty() && line.back() == separator) cells.push_back("");
   return cells;
 }
-
-}  // namespace
 
 std::size_t CsvTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < header.size(); ++i)

@@ -1,10 +1,8 @@
 #include "gaitforge/report/time_series_export.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -25,15 +23,6 @@ constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::vector<std::string> split(const std::string& line, char separator) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, separator)) cells.push_back(cell);
-  if (!line.empty() && line.back() == separator) cells.push_back("");
-  return cells;
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -113,7 +102,7 @@ TimeSeriesTable parseSto(const std::string& text, const std::string& where, std:
   ++i;
   if (i == all.size()) throw InputError(where, static_cast<int>(i), 0, "no column labels");
   TimeSeriesTable table;
-  table.columns = split(all[i], '\t');
+  table.columns = splitCells(all[i], '\t');
   const long n_columns = std::atol(header["nColumns"].c_str());
   if (static_cast<long>(table.columns.size()) != n_columns)
     throw InputError(where, static_cast<int>(i + 1), 0,
@@ -122,7 +111,7 @@ TimeSeriesTable parseSto(const std::string& text, const std::string& where, std:
   for (++i; i < all.size(); ++i) {
     if (all[i].empty()) continue;
     const int line = static_cast<int>(i + 1);
-    const std::vector<std::string> cells = split(all[i], '\t');
+    const std::vector<std::string> cells = splitCells(all[i], '\t');
     if (static_cast<long>(cells.size()) != n_columns)
       throw InputError(where, line, 0, fmt::format("{} cells, nColumns says {}", cells.size(), n_columns));
     std::vector<double> row;

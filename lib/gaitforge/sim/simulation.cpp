@@ -85,10 +85,11 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
       // a step: the integrator lands on its final time.
       const bool is_step = !at_sample || now.getTime() >= duration - 1e-12;
       bool stop = false;
-      for (auto* o : observers) {
-        if (!is_step) continue;
-        o->onStep(now);
-        if (o->shouldTerminate(now)) stop = true;
+      if (is_step) {
+        for (auto* o : observers) {
+          o->onStep(now);
+          if (o->shouldTerminate(now)) stop = true;
+        }
       }
       if (at_sample) {
         for (auto* o : observers) o->onSample(now);
