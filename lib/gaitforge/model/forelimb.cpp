@@ -76,10 +76,16 @@ double ForelimbSpec::limbMass() const {
   return scapula_mass + humerus_mass + forearm_mass + foot_mass;
 }
 
-double ForelimbSpec::restHeight() const {
-  return scapulaSagittal() * std::sin(slant_deg * kDegree) +
-         humerus_length * std::cos(humerus_rest_deg * kDegree) +
-         (forearm_length + spring_rest_length) * std::cos(forearm_rest_deg * kDegree) +
+LimbRestPosture ForelimbSpec::forelimbRestPosture() const {
+  return {slant_deg, humerus_rest_deg, -forearm_rest_deg};
+}
+
+double ForelimbSpec::restHeight() const { return restHeight(forelimbRestPosture()); }
+
+double ForelimbSpec::restHeight(const LimbRestPosture& posture) const {
+  return scapulaSagittal() * std::sin(posture.scapula_slant_deg * kDegree) +
+         humerus_length * std::cos(posture.humerus_deg * kDegree) +
+         (forearm_length + spring_rest_length) * std::cos(posture.forearm_deg * kDegree) +
          foot_radius;
 }
 
@@ -102,19 +108,28 @@ Vec3 Forelimb::footCentre(const State& s) const { return foot.getBodyOriginLocat
 
 Forelimb addForelimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int side,
                      const std::string& name, const ForelimbSpec& spec) {
+  return addLimb(m, parent, p_PA, side, name, spec, spec.forelimbRestPosture());
+}
+
+Forelimb addLimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int side,
+                 const std::string& name, const ForelimbSpec& spec,
+                 const LimbRestPosture& posture) {
   spec.validate();
-  GF_CHECK(side == 1 || side == -1, "forelimb: side must be +1 (right) or -1 (left)");
+  GF_CHECK(side == 1 || side == -1, "limb: side must be +1 (right) or -1 (left)");
   Forelimb limb;
   limb.name = name;
   limb.side = side;
-  const double theta = spec.slant_deg * kDegree;
-  const double a2 = spec.humerus_rest_deg * kDegree;
-  const double a3 = spec.forearm_rest_deg * kDegree;
+  // A unit vector in the sagittal plane, `deg` from the downward vertical, + forward.
+  auto direction = [](double deg) {
+    return Vec3(std::sin(deg * kDegree), -std::cos(deg * kDegree), 0);
+  };
   const double p = spec.scapulaSagittal();
   const double w = spec.link_width, d = spec.link_depth;
-  limb.p_scapula_B = Vec3(p * std::cos(theta), -p * std::sin(theta), side * spec.lateral_offset);
-  limb.p_humerus_C = spec.humerus_length * Vec3(std::sin(a2), -std::cos(a2), 0);
-  limb.p_forearm_E = spec.forearm_length * Vec3(-std::sin(a3), -std::cos(a3), 0);
+  const double slant = posture.scapula_slant_deg * kDegree;
+  limb.p_scapula_B =
+      Vec3(p * std::cos(slant), -p * std::sin(slant), side * spec.lateral_offset);
+  limb.p_humerus_C = spec.humerus_length * direction(posture.humerus_deg);
+  limb.p_forearm_E = spec.forearm_length * direction(posture.forearm_deg);
   const Rotation R_J = jointFrame(side);
 
   // Scapula-body joint A.

@@ -27,6 +27,18 @@ namespace gaitforge {
 
 enum class ScapulaJoint { Pitch, RollPitchYaw };
 
+// A limb's rest posture in its sagittal plane: each link's direction at joint angles 0. The
+// scapula (its sagittal projection, A -> B) by its slant below the horizontal, pointing
+// forward (above 90 degrees it points back); the other two by their angle from the downward
+// vertical, + forward (the link's end ahead of its start). The suspension runs along the
+// elbow-foot link. Forelimbs take theirs from ForelimbSpec (slant_deg, humerus_rest_deg,
+// forearm_rest_deg); hind limbs from model/hind_rest_posture.h.
+struct LimbRestPosture {
+  double scapula_slant_deg = 0.0;  // A -> B below the horizontal, forward
+  double humerus_deg = 0.0;        // B -> C from the downward vertical
+  double forearm_deg = 0.0;        // C -> the forearm's end from the downward vertical
+};
+
 struct ForelimbSpec {
   double scapula_length = 0.115;   // m, l: A to B in 3-D (the thesis's optimized value)
   double slant_deg = 54.7;         // theta: A->B below the horizontal in the sagittal plane
@@ -67,9 +79,13 @@ struct ForelimbSpec {
   // Length of the scapula's projection on the sagittal plane: sqrt(l^2 - d^2).
   double scapulaSagittal() const;
   double limbMass() const;
-  // Height of A above the ground at the rest posture with the foot just touching the ground
-  // and the spring at its rest length.
+  // The forelimb's rest posture: scapula forward at the slant, shoulder-elbow link forward by
+  // humerus_rest_deg, elbow-foot link back by forearm_rest_deg.
+  LimbRestPosture forelimbRestPosture() const;
+  // Height of A above the ground at a rest posture (the forelimb's by default) with the foot
+  // just touching the ground and the spring at its rest length.
   double restHeight() const;
+  double restHeight(const LimbRestPosture& posture) const;
   SimTK::ContactMaterial contactMaterial() const;
 };
 
@@ -93,7 +109,11 @@ struct Forelimb {
 
 // Adds a limb hanging from `parent` with A at `p_PA` (parent frame), its joints named
 // "<name>_scapula", "<name>_shoulder", "<name>_elbow", its spring "<name>_spring", its foot
-// "<name>_foot"; link boxes and the foot go into the mechanism's shapes.
+// "<name>_foot"; link boxes and the foot go into the mechanism's shapes. The limb rests in
+// `posture` (addForelimb: the spec's forelimb posture).
+Forelimb addLimb(Mechanism& m, SimTK::MobilizedBody& parent, const SimTK::Vec3& p_PA, int side,
+                 const std::string& name, const ForelimbSpec& spec,
+                 const LimbRestPosture& posture);
 Forelimb addForelimb(Mechanism& m, SimTK::MobilizedBody& parent, const SimTK::Vec3& p_PA,
                      int side, const std::string& name, const ForelimbSpec& spec);
 
