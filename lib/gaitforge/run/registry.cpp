@@ -7,6 +7,7 @@
 #include "gaitforge/opt/nlopt_optimizer.h"
 #include "gaitforge/phase/forelimb_cart.h"
 #include "gaitforge/phase/gene_slots.h"
+#include "gaitforge/phase/quadruped.h"
 #include "gaitforge/phase/single_forelimb_stand.h"
 #include "gaitforge/phase/two_link_spring.h"
 #include "gaitforge/run/phase_problem.h"
@@ -172,6 +173,68 @@ bool isCartModel(const std::string& model) {
   return model == "forelimb_cart" || model == "forelimb_cart_rpy";
 }
 
+const std::vector<std::pair<std::string, QuadrupedTask>>& quadrupedCosts() {
+  static const std::vector<std::pair<std::string, QuadrupedTask>> costs = {
+      {"stand_up", QuadrupedTask::Stand}, {"trot", QuadrupedTask::Trot}};
+  return costs;
+}
+
+void addQuadrupedModel(study::Catalog& c) {
+  const QuadrupedPhaseSettings d;
+  study::ModelInfo quadruped;
+  quadruped.name = "quadruped";
+  for (const auto& [cost, task] : quadrupedCosts())
+    quadruped.costs.push_back({cost, QuadrupedPhase::geneNames(task)});
+  // The forelimbs' standing pulses: no default makes sense but the forelimb study's result,
+  // which a study file states (studies/thesis/ch6_quadruped_stand.toml); 0 holds a joint.
+  const auto& pulses = QuadrupedPhase::frontPulseNames();
+  for (std::size_t i = 0; i < pulses.size(); ++i) {
+    quadruped.options.push_back(
+        pulses[i].back() == 'a'
+            ? numberOption(pulses[i], -20, 20, d.front_pulses[i],
+                           "rad/s, forelimb standing pulse amplitude (section 6.2.1)")
+            : numberOption(pulses[i], 0, 10, d.front_pulses[i],
+                           "s, forelimb standing pulse time (section 6.2.1)"));
+  }
+  quadruped.options.push_back(numberOption("standing_height", 0.05, 0.5, d.standing_height,
+                                           "m, target height of the scapula-body joints"));
+  quadruped.options.push_back(numberOption("frequency", 0.01, 10, d.frequency_hz,
+                                           "Hz of the trot's joint speeds (section 6.2.3: 0.8)"));
+  quadruped.options.push_back(numberOption("reference_speed", 0.001, 2, d.reference_speed,
+                                           "m/s, target forward speed (section 6.2.3: 0.15)"));
+  quadruped.options.push_back(numberOption("validation_duration", 0.1, 60,
+                                           d.validation_duration,
+                                           "s, the best trot's validation replay"));
+  quadruped.handover = true;
+  c.models.push_back(quadruped);
+}
+
+QuadrupedPhaseSettings quadrupedSettings(const study::PhaseSpec& spec) {
+  QuadrupedPhaseSettings settings;
+  bool known = false;
+  for (const auto& [cost, task] : quadrupedCosts()) {
+    if (cost == spec.cost) {
+      settings.task = task;
+      known = true;
+    }
+  }
+  GF_CHECK(known, "model '" << spec.model << "' has no cost '" << spec.cost << "'");
+  settings.duration = spec.duration;
+  settings.integrator = integratorSettings(spec.simulation);
+  auto value = [&](const std::string& name, double fallback) {
+    const auto it = spec.values.find(name);
+    return it == spec.values.end() ? fallback : it->second;
+  };
+  const auto& pulses = QuadrupedPhase::frontPulseNames();
+  for (std::size_t i = 0; i < pulses.size(); ++i)
+    settings.front_pulses[i] = value(pulses[i], settings.front_pulses[i]);
+  settings.standing_height = value("standing_height", settings.standing_height);
+  settings.frequency_hz = value("frequency", settings.frequency_hz);
+  settings.reference_speed = value("reference_speed", settings.reference_speed);
+  settings.validation_duration = value("validation_duration", settings.validation_duration);
+  return settings;
+}
+
 }  // namespace
 
 const study::Catalog& catalog() {
@@ -188,6 +251,7 @@ const study::Catalog& catalog() {
     analytic.analytic = true;
     c.models.push_back(analytic);
     addForelimbModels(c);
+    addQuadrupedModel(c);
     c.optimizers.push_back({"ga", gaSettingInfo()});
     c.optimizers.push_back({"cmaes", cmaesSettingInfo()});
     c.optimizers.push_back({"simbody-cmaes", simbodyCmaesSettingInfo()});
@@ -204,7 +268,7 @@ PhaseFactory phaseFactory(const study::PhaseSpec& spec,
   const IntegratorSettings settings = integratorSettings(spec.simulation);
   const std::vector<std::string> genes = geneNamesOf(spec);
   const double duration = spec.duration;
-  GF_CHECK(prelude.empty() || isCartModel(spec.model),
+  GF_CHECK(prelude.empty() || isCartModel(spec.model) || spec.model == "quadruped",
            "model '" << spec.model << "' cannot start from another phase's final state");
   if (spec.model == "two_link" && spec.cost == "min_spring_length") {
     return [=]() -> std::unique_ptr<Phase> {
@@ -236,6 +300,24 @@ PhaseFactory phaseFactory(const study::PhaseSpec& spec,
     }
     return [=]() -> std::unique_ptr<Phase> {
       return std::make_unique<ForelimbCartPhase>(cart, phase_settings, genes, steps);
+    };
+  }
+  if (spec.model == "quadruped") {
+    const QuadrupedPhaseSettings phase_settings = quadrupedSettings(spec);
+    std::vector<QuadrupedPrelude> steps;
+    for (const auto& step : prelude) {
+      GF_CHECK(step.spec.model == "quadruped",
+               "phase '" << spec.name << "' cannot start from phase '" << step.spec.name
+                         << "' of model '" << step.spec.model << "'");
+      QuadrupedPrelude p;
+      p.settings = quadrupedSettings(step.spec);
+      const GeneSlots slots(QuadrupedPhase::geneNames(p.settings.task), geneNamesOf(step.spec),
+                            step.spec.model);
+      p.genes = slots.canonical(step.genes);
+      steps.push_back(std::move(p));
+    }
+    return [=]() -> std::unique_ptr<Phase> {
+      return std::make_unique<QuadrupedPhase>(QuadrupedSpec{}, phase_settings, genes, steps);
     };
   }
   throw Error("no phase for model '" + spec.model + "' with cost '" + spec.cost + "'");

@@ -1,0 +1,290 @@
+#include "gaitforge/phase/quadruped.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/cost/standing.h"
+#include "gaitforge/cost/target_score.h"
+#include "gaitforge/cost/walking.h"
+#include "gaitforge/functions/fast_return.h"
+#include "gaitforge/functions/sine_speed.h"
+#include "gaitforge/functions/smooth_pulse.h"
+#include "gaitforge/report/gait_metrics.h"
+#include "gaitforge/sim/ground_touch.h"
+
+namespace gaitforge {
+
+namespace {
+constexpr double kTwoPi = 6.283185307179586;
+constexpr double kDegreesPerRadian = 57.29577951308232;  // 180 / pi
+// Gimbal mobilities of the scapula-body joint (model/forelimb.h): roll, yaw, pitch.
+constexpr int kRoll = 0, kYaw = 1, kPitch = 2;
+
+// Torso pitch (+ nose up) and roll (+ right side down), degrees. Stage::Position.
+std::pair<double, double> torsoAttitude(const SimTK::MobilizedBody& torso, const SimTK::State& s) {
+  const SimTK::Rotation& R = torso.getBodyRotation(s);
+  return {std::asin(std::clamp(R.x()[1], -1.0, 1.0)) * kDegreesPerRadian,
+          std::asin(std::clamp(-R.z()[1], -1.0, 1.0)) * kDegreesPerRadian};
+}
+
+// The torso's pitch and roll extremes over every step of a run.
+class AttitudeRange : public SimulationObserver {
+ public:
+  explicit AttitudeRange(const SimTK::MobilizedBody& torso) : torso_(torso) {}
+  void onStep(const SimTK::State& s) override {
+    const auto [pitch, roll] = torsoAttitude(torso_, s);
+    pitch_min = std::min(pitch_min, pitch);
+    pitch_max = std::max(pitch_max, pitch);
+    roll_min = std::min(roll_min, roll);
+    roll_max = std::max(roll_max, roll);
+  }
+  double pitch_min = 1e9, pitch_max = -1e9, roll_min = 1e9, roll_max = -1e9;
+
+ private:
+  SimTK::MobilizedBody torso_;
+};
+}  // namespace
+
+const std::vector<std::string>& QuadrupedPhase::frontPulseNames() {
+  static const std::vector<std::string> names = {
+      "front_scapula_a",  "front_scapula_t1",  "front_scapula_t2",
+      "front_shoulder_a", "front_shoulder_t1", "front_shoulder_t2",
+      "front_elbow_a",    "front_elbow_t1",    "front_elbow_t2"};
+  return names;
+}
+
+const std::vector<std::string>& QuadrupedPhase::geneNames(QuadrupedTask task) {
+  static const std::vector<std::string> stand = {
+      "hind_scapula_a",  "hind_scapula_t1",  "hind_scapula_t2",
+      "hind_shoulder_a", "hind_shoulder_t1", "hind_shoulder_t2",
+      "hind_elbow_a",    "hind_elbow_t1",    "hind_elbow_t2"};
+  static const std::vector<std::string> trot = {
+      "front_scapula_amplitude", "front_shoulder_amplitude", "front_elbow_amplitude",
+      "front_roll_amplitude",    "front_yaw_amplitude",      "hind_scapula_amplitude",
+      "hind_shoulder_amplitude", "hind_elbow_amplitude",     "hind_roll_amplitude",
+      "hind_yaw_amplitude"};
+  return task == QuadrupedTask::Stand ? stand : trot;
+}
+
+QuadrupedPhase::QuadrupedPhase(const QuadrupedSpec& spec, QuadrupedPhaseSettings settings,
+                               const std::vector<std::string>& gene_order,
+                               const std::vector<QuadrupedPrelude>& prelude)
+    : spec_(spec),
+      settings_(std::move(settings)),
+      model_(buildQuadruped(spec)),
+      slots_(geneNames(settings_.task), gene_order, "quadruped") {
+  start_ = model_.mechanism->initialState();
+  for (std::size_t i = 0; i < prelude.size(); ++i) {
+    const QuadrupedPrelude& step = prelude[i];
+    GF_CHECK(step.genes.size() == geneNames(step.settings.task).size(),
+             "quadruped: hand-over step " << i + 1 << " has " << step.genes.size()
+                                          << " genes, its task needs "
+                                          << geneNames(step.settings.task).size());
+    setJointFunctions(step.settings, step.genes);
+    SimTK::State end;
+    const SimulationStatus status =
+        simulateFromStart(step.settings.duration, step.settings.integrator, {}, &end);
+    GF_CHECK(!status.failed(), "quadruped: re-simulating hand-over step "
+                                   << i + 1 << " failed: " << status.failure);
+    start_ = end;
+    start_.setTime(0.0);
+  }
+}
+
+SimulationStatus QuadrupedPhase::simulateFromStart(
+    double duration, const IntegratorSettings& integrator,
+    const std::vector<SimulationObserver*>& observers, SimTK::State* end) {
+  Mechanism& m = *model_.mechanism;
+  m.setInitialState(start_);
+  return simulate(m, duration, integrator, observers, end);
+}
+
+void QuadrupedPhase::setJointFunctions(const QuadrupedPhaseSettings& settings,
+                                       const std::vector<double>& p) {
+  Mechanism& m = *model_.mechanism;
+  for (auto& joint : m.joints)
+    for (int i = 0; i < joint.motion->mobilities(); ++i) joint.motion->setFunction(i, nullptr);
+  const double omega = kTwoPi * settings.frequency_hz;
+  const double direction = settings.backward ? -1.0 : 1.0;
+  for (const Forelimb* limb : model_.limbs()) {
+    const bool front = limb == &model_.front_left || limb == &model_.front_right;
+    PrescribedSpeed* scapula = m.joints[limb->scapula_joint].motion;
+    PrescribedSpeed* shoulder = m.joints[limb->shoulder_joint].motion;
+    PrescribedSpeed* elbow = m.joints[limb->elbow_joint].motion;
+    if (settings.task == QuadrupedTask::Stand) {
+      const double* q = front ? settings.front_pulses.data() : p.data();
+      scapula->setFunction(kPitch, std::make_unique<SmoothPulse>(q[0], q[1], q[2]));
+      shoulder->setFunction(0, std::make_unique<SmoothPulse>(q[3], q[4], q[5]));
+      elbow->setFunction(0, std::make_unique<SmoothPulse>(q[6], q[7], q[8]));
+      continue;
+    }
+    // Trot: Table 6.1's support half first for front right and hind left; front left and
+    // hind right half a period later. The genes are magnitudes (the shoulder's signed).
+    const double* a = p.data() + (front ? 0 : 5);
+    const bool first_pair = limb == &model_.front_right || limb == &model_.hind_left;
+    const double phase = first_pair ? 0.0 : SimTK::Pi;
+    const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward
+    auto sine = [&](double amplitude) {
+      return std::make_unique<SineSpeed>(direction * amplitude, omega, phase);
+    };
+    scapula->setFunction(kPitch, sine(-a[0]));
+    shoulder->setFunction(0, sine(a[1]));
+    elbow->setFunction(0, std::make_unique<FastReturn>(direction * elbow_sign * a[2], omega, phase));
+    scapula->setFunction(kRoll, sine(a[3]));   // + : the foot swings inward
+    scapula->setFunction(kYaw, sine(-a[4]));   // - : yaw back
+  }
+}
+
+PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* recorder) {
+  PhaseOutcome outcome;
+  try {
+    const std::vector<double> p = slots_.canonical(genes);
+    setJointFunctions(settings_, p);
+    Mechanism& m = *model_.mechanism;
+    const SimTK::State& s0 = start_;
+    m.system.realize(s0, SimTK::Stage::Position);
+    const SimTK::Vec3 torso0 = model_.torso.getBodyOriginLocation(s0);
+
+    GroundTouchMonitor touch(m, recorder == nullptr);
+    AttitudeRange attitude(model_.torso);
+    std::vector<SimulationObserver*> observers = {&touch};
+    if (recorder) {
+      observers.push_back(&attitude);
+      observers.push_back(recorder);
+    }
+    SimTK::State final_state;
+    outcome.status =
+        simulateFromStart(settings_.duration, settings_.integrator, observers, &final_state);
+    if (outcome.status.failed()) {
+      outcome.evaluation = {failureFitness(), true};
+      return outcome;
+    }
+
+    const SimTK::State& scored = touch.touched() ? touch.touchState() : final_state;
+    m.system.realize(scored, SimTK::Stage::Velocity);
+    m.system.realize(final_state, SimTK::Stage::Velocity);
+    const double scored_time = std::max(scored.getTime(), 1e-9);
+    const double speed =
+        (model_.torso.getBodyOriginLocation(scored)[0] - torso0[0]) / scored_time;
+
+    double fitness = 0.0;
+    if (settings_.task == QuadrupedTask::Stand) {
+      const auto limbs = model_.limbs();
+      const StandingTerms terms = standingTerms(
+          scored, std::vector<const Forelimb*>(limbs.begin(), limbs.end()), spec_.limb,
+          model_.massCenter(scored));
+      const double level = targetScore(model_.frontHeight(scored) - model_.hindHeight(scored),
+                                       0.0, kLevelHeightScale);
+      fitness = (4 * terms.fitness() + level) / 5;
+      outcome.metrics = {{"scapula_stretch_term", terms.scapula_stretch},
+                         {"humerus_stretch_term", terms.humerus_stretch},
+                         {"stillness_term", terms.stillness},
+                         {"balance_term", terms.balance},
+                         {"level_term", level}};
+    } else {
+      const double height_term =
+          standingHeightScore(model_.standingHeight(scored), settings_.standing_height);
+      const double speed_term = forwardSpeedScore(speed, settings_.reference_speed);
+      fitness = (height_term + speed_term) / 2;
+      outcome.metrics = {{"height_term", height_term}, {"speed_term", speed_term}};
+    }
+    if (touch.touched()) {
+      fitness *= 0.5 * touch.touchTime() / settings_.duration;
+      outcome.note = touchNote(touch);
+    }
+    outcome.evaluation = {fitness, false};
+
+    const SimTK::Vec3 torso = model_.torso.getBodyOriginLocation(final_state);
+    const double T = std::max(final_state.getTime(), 1e-9);
+    const auto [pitch, roll] = torsoAttitude(model_.torso, final_state);
+    const SimTK::UnitVec3 ahead = model_.torso.getBodyRotation(final_state).x();
+    const std::vector<std::pair<std::string, double>> physical = {
+        {"standing_height_m", model_.standingHeight(final_state)},
+        {"front_height_m", model_.frontHeight(final_state)},
+        {"hind_height_m", model_.hindHeight(final_state)},
+        {"torso_pitch_deg", pitch},
+        {"torso_roll_deg", roll},
+        {"heading_deg", std::atan2(-ahead[2], ahead[0]) * kDegreesPerRadian},
+        {"forward_speed_m_s", (torso[0] - torso0[0]) / T},
+        {"forward_distance_m", torso[0] - torso0[0]},
+        {"lateral_drift_m", torso[2] - torso0[2]},
+        {"touched_ground", touch.touched() ? 1.0 : 0.0},
+        {"touch_time_s", touch.touchTime()},
+        {"simulated_s", outcome.status.end_time},
+        {"integrator_steps", static_cast<double>(outcome.status.steps)}};
+    outcome.metrics.insert(outcome.metrics.end(), physical.begin(), physical.end());
+    if (recorder) {
+      outcome.metrics.insert(outcome.metrics.end(),
+                             {{"torso_pitch_min_deg", attitude.pitch_min},
+                              {"torso_pitch_max_deg", attitude.pitch_max},
+                              {"torso_roll_min_deg", attitude.roll_min},
+                              {"torso_roll_max_deg", attitude.roll_max}});
+      addRecordedResults(outcome, *recorder, final_state);
+      if (settings_.task == QuadrupedTask::Trot) addReplayMetrics(p, outcome);
+    }
+  } catch (const std::exception& e) {
+    outcome = failedOutcome(failureFitness(), e.what());
+  }
+  return outcome;
+}
+
+void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome& outcome) {
+  Mechanism& m = *model_.mechanism;
+  m.system.realize(start_, SimTK::Stage::Position);
+  const double x0 = model_.torso.getBodyOriginLocation(start_)[0];
+  auto speedOf = [&](const SimTK::State& end) {
+    m.system.realize(end, SimTK::Stage::Position);
+    return (model_.torso.getBodyOriginLocation(end)[0] - x0) / std::max(end.getTime(), 1e-9);
+  };
+
+  // Validation: the same functions for validation_duration, recorded for the feet's contacts.
+  Recorder validation(m);
+  GroundTouchMonitor touch(m, false);
+  SimTK::State end;
+  SimulationStatus status = simulateFromStart(settings_.validation_duration,
+                                              settings_.integrator, {&touch, &validation}, &end);
+  if (status.failed()) {
+    outcome.note += (outcome.note.empty() ? "" : "; ") + std::string("validation replay failed: ") +
+                    status.failure;
+  } else {
+    m.system.realize(end, SimTK::Stage::Position);
+    const double lateral = model_.torso.getBodyOriginLocation(end)[2];
+    outcome.metrics.push_back({"validation_forward_speed_m_s", speedOf(end)});
+    outcome.metrics.push_back(
+        {"validation_lateral_drift_m", lateral - model_.torso.getBodyOriginLocation(start_)[2]});
+    outcome.metrics.push_back({"validation_touched_ground", touch.touched() ? 1.0 : 0.0});
+    QuadrupedContacts contacts;
+    contacts.front_left = validation.channel("front_left_foot_contact");
+    contacts.front_right = validation.channel("front_right_foot_contact");
+    contacts.hind_left = validation.channel("hind_left_foot_contact");
+    contacts.hind_right = validation.channel("hind_right_foot_contact");
+    const QuadrupedGaitMetrics gait = quadrupedGaitMetrics(
+        validation.channel("time_s"), contacts, 1.0 / settings_.frequency_hz);
+    outcome.metrics.insert(outcome.metrics.end(),
+                           {{"duty_front_left", gait.duty_front_left},
+                            {"duty_front_right", gait.duty_front_right},
+                            {"duty_hind_left", gait.duty_hind_left},
+                            {"duty_hind_right", gait.duty_hind_right},
+                            {"lag_front_left_hind_right", gait.fl_hr.lag},
+                            {"lag_front_right_hind_left", gait.fr_hl.lag},
+                            {"lag_front_left_right", gait.front.lag},
+                            {"lag_hind_left_right", gait.hind.lag},
+                            {"lag_diagonal_pairs", gait.diagonals.lag}});
+  }
+
+  // Backward: every joint reversed, as long as the optimized run.
+  QuadrupedPhaseSettings backward = settings_;
+  backward.backward = !settings_.backward;
+  setJointFunctions(backward, p);
+  status = simulateFromStart(settings_.duration, settings_.integrator, {}, &end);
+  if (status.failed())
+    outcome.note += (outcome.note.empty() ? "" : "; ") + std::string("backward replay failed: ") +
+                    status.failure;
+  else
+    outcome.metrics.push_back({"backward_forward_speed_m_s", speedOf(end)});
+  setJointFunctions(settings_, p);
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,93 @@
+#pragma once
+// The quadruped's phases (thesis sections 6.2-6.3), one class because they share the model and
+// the trot starts where standing ended:
+// - Stand (6.2.1-6.2.2): smooth speed pulses on the three pitch joints; the forelimbs run the
+//   forelimb standing solution (settings.front_pulses), the hind limbs the 9 genes, left and
+//   right alike; roll and yaw held still (see below). Fitness after the duration: the mean of
+//   five terms, the four of section 3.3 over the four limbs (cost/standing.h) and front and
+//   hind at the same height (1 at zero difference, 0 at kLevelHeightScale).
+// - Trot (6.2.3): 0.8 Hz speeds on all 20 joints, diagonal pairs together: front right and
+//   hind left run the functions from phase 0, front left and hind right half a period later.
+//   The directions of Table 6.1 fix each joint's sign (the "support" half of the cycle comes
+//   first): scapula pitch back, elbow pitch back in front and forward behind (the fast-return
+//   function), roll with the foot inward, yaw back. Only the shoulder's direction is "not
+//   determined": its gene is signed. 10 genes, front and hind amplitudes; left and right
+//   share them, mirrored by the joint frames. Fitness: mean of standing height (the four
+//   scapula-body joints against 0.24 m) and forward speed of the torso against 0.15 m/s.
+//   Backward (section 6.3): the same genes with every joint's direction reversed.
+//
+// Roll and yaw "act as passive joints" while standing (6.2.1). A Simbody Motion drives all
+// mobilities of its mobilizer, and the scapula-body joint is one Gimbal; leaving two of its
+// three free would take three pins and two massless bodies per limb, 1.7 times the cost per
+// realization (engine-notes), in every phase. Here they are held at their rest angle.
+//
+// A body other than a foot touching the ground is a fall, scored as on the cart: halved and
+// scaled by how long the run lasted. A recorded trot run (the best one, for best.json) also
+// simulates, from the same start, the validation replay (validation_duration, 6 s) and the
+// backward replay, and reports their speeds and the 6 s run's gait (report/gait_metrics.h).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "gaitforge/model/quadruped.h"
+#include "gaitforge/phase/gene_slots.h"
+#include "gaitforge/phase/phase.h"
+
+namespace gaitforge {
+
+enum class QuadrupedTask { Stand, Trot };
+
+constexpr double kLevelHeightScale = 0.05;  // m, front minus hind height scoring 0 (~10 deg)
+
+struct QuadrupedPhaseSettings {
+  QuadrupedTask task = QuadrupedTask::Stand;
+  double duration = 2.0;                 // s
+  IntegratorSettings integrator;
+  // The forelimbs' standing pulses (a, t1, t2 for scapula, shoulder, elbow), section 6.2.1.
+  // The default holds them still; a study states the forelimb study's solution.
+  std::array<double, 9> front_pulses{0, 0.5, 1.5, 0, 0.5, 1.5, 0, 0.5, 1.5};
+  double standing_height = 0.24;         // m
+  double frequency_hz = 0.8;
+  double reference_speed = 0.15;         // m/s
+  double validation_duration = 6.0;      // s, the trot's validation replay
+  bool backward = false;                 // every joint's direction reversed
+};
+
+struct QuadrupedPrelude {
+  QuadrupedPhaseSettings settings;
+  std::vector<double> genes;             // canonical order
+};
+
+class QuadrupedPhase : public Phase {
+ public:
+  static const std::vector<std::string>& geneNames(QuadrupedTask task);
+  // Names of the front_pulses options, in their order: front_scapula_a, ...
+  static const std::vector<std::string>& frontPulseNames();
+
+  QuadrupedPhase(const QuadrupedSpec& spec, QuadrupedPhaseSettings settings,
+                 const std::vector<std::string>& gene_order,
+                 const std::vector<QuadrupedPrelude>& prelude);
+
+  PhaseOutcome run(const std::vector<double>& genes, Recorder* recorder) override;
+  double failureFitness() const override { return 0.0; }
+  const Mechanism& mechanism() const override { return *model_.mechanism; }
+  const Quadruped& model() const { return model_; }
+  const SimTK::State& startState() const { return start_; }
+
+ private:
+  void setJointFunctions(const QuadrupedPhaseSettings& settings, const std::vector<double>& p);
+  // Simulates from start_ for `duration` with the functions set; fills `end`.
+  SimulationStatus simulateFromStart(double duration, const IntegratorSettings& integrator,
+                                     const std::vector<SimulationObserver*>& observers,
+                                     SimTK::State* end);
+  // The trot's replays, for a recorded run: validation speed and gait, backward speed.
+  void addReplayMetrics(const std::vector<double>& p, PhaseOutcome& outcome);
+
+  QuadrupedSpec spec_;
+  QuadrupedPhaseSettings settings_;
+  Quadruped model_;
+  GeneSlots slots_;
+  SimTK::State start_;
+};
+
+}  // namespace gaitforge

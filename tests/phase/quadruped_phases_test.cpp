@@ -1,0 +1,139 @@
+// The quadruped's phases: standing geometry, the trot's joint sequences (diagonal pairs,
+// Table 6.1's signs, backward = every joint reversed), the hand-over from standing, and the
+// replays a recorded trot adds.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/phase/quadruped.h"
+#include "gaitforge/sim/recorder.h"
+
+namespace gaitforge {
+namespace {
+
+double metric(const PhaseOutcome& outcome, const std::string& name) {
+  for (const auto& [key, value] : outcome.metrics)
+    if (key == name) return value;
+  throw std::runtime_error("no metric " + name);
+}
+
+const JointFunction& functionOf(const Phase& phase, const std::string& joint_name, int mobility) {
+  for (const DrivenJoint& joint : phase.mechanism().joints)
+    if (joint.name == joint_name) return *joint.motion->function(mobility);
+  throw std::runtime_error("no joint " + joint_name);
+}
+
+// The forelimbs lift the front by a pulse on the elbow (1.2 rad over about 1 s) while the
+// hind limbs hold still: the front rises, the hind stays at its rest height, and the torso
+// pitches by the angle the two heights make over its length.
+TEST(QuadrupedStandPhase, FrontPulsesRaiseTheFrontAndPitchTheTorso) {
+  QuadrupedPhaseSettings settings;
+  settings.front_pulses = {0, 0.5, 1.5, 0, 0.5, 1.5, 1.2, 0.3, 1.0};
+  QuadrupedPhase phase(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Stand),
+                       {});
+  const PhaseOutcome outcome = phase.run({0, 0.5, 1.5, 0, 0.5, 1.5, 0, 0.5, 1.5}, nullptr);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+  const double rest = ForelimbSpec{}.restHeight();
+  const double front = metric(outcome, "front_height_m"), hind = metric(outcome, "hind_height_m");
+  EXPECT_GT(front, rest + 0.03);
+  EXPECT_NEAR(hind, rest, 0.01);
+  EXPECT_NEAR(metric(outcome, "torso_pitch_deg"), std::asin((front - hind) / 0.3) * 180 / SimTK::Pi,
+              0.5);
+  // Fitness: the mean of the five terms.
+  const double sum = metric(outcome, "scapula_stretch_term") +
+                     metric(outcome, "humerus_stretch_term") + metric(outcome, "stillness_term") +
+                     metric(outcome, "balance_term") + metric(outcome, "level_term");
+  EXPECT_NEAR(outcome.evaluation.fitness, sum / 5, 1e-12);
+  EXPECT_NEAR(metric(outcome, "level_term"), std::max(0.0, 1 - (front - hind) / 0.05), 1e-9);
+}
+
+const std::vector<double> kTrotGenes = {0.8, -0.4, 1.5, 0.3, 0.2, 0.7, 0.5, 1.2, 0.25, 0.15};
+
+TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 0.01;
+  QuadrupedPhase trot(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+                      {});
+  trot.run(kTrotGenes, nullptr);
+  const double half = 0.5 / settings.frequency_hz;
+  const int roll = 0, yaw = 1, pitch = 2;
+  for (double t = 0.0; t < 3.0; t += 0.013) {
+    // A diagonal pair runs the same functions (front and hind amplitudes differ).
+    for (const char* joint : {"_scapula", "_shoulder", "_elbow"}) {
+      const int mobility = std::string(joint) == "_scapula" ? pitch : 0;
+      EXPECT_NEAR(functionOf(trot, std::string("front_left") + joint, mobility).value(t + half),
+                  functionOf(trot, std::string("front_right") + joint, mobility).value(t), 1e-9);
+      EXPECT_NEAR(functionOf(trot, std::string("hind_right") + joint, mobility).value(t + half),
+                  functionOf(trot, std::string("hind_left") + joint, mobility).value(t), 1e-9);
+    }
+  }
+  // Just after t = 0 front right and hind left are in support: scapulae pitch back, the
+  // front elbow back and the hind elbow forward, roll inward (+), yaw back (-); the shoulder
+  // follows its gene's sign (front -0.4, hind +0.5).
+  const double t = 0.05;
+  EXPECT_LT(functionOf(trot, "front_right_scapula", pitch).value(t), 0);
+  EXPECT_LT(functionOf(trot, "hind_left_scapula", pitch).value(t), 0);
+  EXPECT_LT(functionOf(trot, "front_right_elbow", 0).value(t), 0);
+  EXPECT_GT(functionOf(trot, "hind_left_elbow", 0).value(t), 0);
+  EXPECT_GT(functionOf(trot, "front_right_scapula", roll).value(t), 0);
+  EXPECT_LT(functionOf(trot, "front_right_scapula", yaw).value(t), 0);
+  EXPECT_LT(functionOf(trot, "front_right_shoulder", 0).value(t), 0);
+  EXPECT_GT(functionOf(trot, "hind_left_shoulder", 0).value(t), 0);
+  // The other pair is then in swing: the opposite.
+  EXPECT_GT(functionOf(trot, "front_left_scapula", pitch).value(t), 0);
+  EXPECT_LT(functionOf(trot, "hind_right_elbow", 0).value(t), 0);
+
+  // Backward: every joint's speed reversed.
+  settings.backward = true;
+  QuadrupedPhase back(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+                      {});
+  back.run(kTrotGenes, nullptr);
+  for (const DrivenJoint& joint : trot.mechanism().joints)
+    for (int i = 0; i < joint.motion->mobilities(); ++i)
+      for (double s = 0.0; s < 2.0; s += 0.05)
+        EXPECT_NEAR(functionOf(back, joint.name, i).value(s), -joint.motion->function(i)->value(s),
+                    1e-12)
+            << joint.name << " " << i;
+}
+
+TEST(QuadrupedTrotPhase, StartsWhereStandingEndedAndReportsItsReplays) {
+  QuadrupedPhaseSettings stand;
+  stand.front_pulses = {0, 0.5, 1.5, 0, 0.5, 1.5, 1.2, 0.3, 1.0};
+  const std::vector<double> stand_genes = {0, 0.5, 1.5, 0, 0.5, 1.5, 0, 0.5, 1.5};
+  QuadrupedPhase standing(QuadrupedSpec{}, stand,
+                          QuadrupedPhase::geneNames(QuadrupedTask::Stand), {});
+  Recorder recorder(standing.mechanism());
+  const PhaseOutcome stood = standing.run(stand_genes, &recorder);
+  ASSERT_TRUE(stood.final_state.has_value());
+
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 0.5;
+  settings.validation_duration = 1.3;  // one whole 1.25 s period for the gait metrics
+  QuadrupedPhase trot(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+                      {{stand, stand_genes}});
+  const SimTK::State& start = trot.startState();
+  EXPECT_EQ(start.getTime(), 0.0);
+  for (int i = 0; i < start.getNQ(); ++i)
+    EXPECT_NEAR(start.getQ()[i], stood.final_state->getQ()[i], 1e-12) << i;
+
+  Recorder trot_recorder(trot.mechanism());
+  const PhaseOutcome outcome = trot.run(kTrotGenes, &trot_recorder);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+  for (const char* key : {"validation_forward_speed_m_s", "backward_forward_speed_m_s"})
+    EXPECT_TRUE(std::isfinite(metric(outcome, key))) << key;
+  for (const char* foot : {"front_left", "front_right", "hind_left", "hind_right"}) {
+    const double duty = metric(outcome, std::string("duty_") + foot);
+    EXPECT_GE(duty, 0.0);
+    EXPECT_LE(duty, 1.0);
+  }
+  // The recorded run is the optimized one, unchanged by the replays after it.
+  const PhaseOutcome again = trot.run(kTrotGenes, nullptr);
+  EXPECT_EQ(again.evaluation.fitness, outcome.evaluation.fitness);
+}
+
+}  // namespace
+}  // namespace gaitforge
