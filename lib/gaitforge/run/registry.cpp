@@ -141,26 +141,31 @@ void addForelimbModels(study::Catalog& c) {
   }
 }
 
+// The task a phase's cost names, from a model's (cost, task) table.
+template <typename Task>
+Task taskOfCost(const std::vector<std::pair<std::string, Task>>& costs,
+                const study::PhaseSpec& spec) {
+  for (const auto& [cost, task] : costs)
+    if (cost == spec.cost) return task;
+  throw Error("model '" + spec.model + "' has no cost '" + spec.cost + "'");
+}
+
+// A number option of a phase, or `fallback` when the study does not set it.
+double optionValue(const study::PhaseSpec& spec, const std::string& name, double fallback) {
+  const auto it = spec.values.find(name);
+  return it == spec.values.end() ? fallback : it->second;
+}
+
 CartPhaseSettings cartSettings(const study::PhaseSpec& spec) {
   CartPhaseSettings settings;
-  bool known = false;
-  for (const auto& [cost, task] : cartCosts()) {
-    if (cost == spec.cost) {
-      settings.task = task;
-      known = true;
-    }
-  }
-  GF_CHECK(known, "model '" << spec.model << "' has no cost '" << spec.cost << "'");
+  settings.task = taskOfCost(cartCosts(), spec);
   settings.duration = spec.duration;
   settings.integrator = integratorSettings(spec.simulation);
   auto choice = [&](const char* name, const std::string& fallback) {
     const auto it = spec.choices.find(name);
     return it == spec.choices.end() ? fallback : it->second;
   };
-  auto value = [&](const char* name, double fallback) {
-    const auto it = spec.values.find(name);
-    return it == spec.values.end() ? fallback : it->second;
-  };
+  auto value = [&](const char* name, double fallback) { return optionValue(spec, name, fallback); };
   settings.wheels_driven = choice("wheels", "passive") == "driven";
   settings.wheel_speed = value("wheel_speed", settings.wheel_speed);
   settings.standing_height = value("standing_height", settings.standing_height);
@@ -211,19 +216,11 @@ void addQuadrupedModel(study::Catalog& c) {
 
 QuadrupedPhaseSettings quadrupedSettings(const study::PhaseSpec& spec) {
   QuadrupedPhaseSettings settings;
-  bool known = false;
-  for (const auto& [cost, task] : quadrupedCosts()) {
-    if (cost == spec.cost) {
-      settings.task = task;
-      known = true;
-    }
-  }
-  GF_CHECK(known, "model '" << spec.model << "' has no cost '" << spec.cost << "'");
+  settings.task = taskOfCost(quadrupedCosts(), spec);
   settings.duration = spec.duration;
   settings.integrator = integratorSettings(spec.simulation);
   auto value = [&](const std::string& name, double fallback) {
-    const auto it = spec.values.find(name);
-    return it == spec.values.end() ? fallback : it->second;
+    return optionValue(spec, name, fallback);
   };
   const auto& pulses = QuadrupedPhase::frontPulseNames();
   for (std::size_t i = 0; i < pulses.size(); ++i)
