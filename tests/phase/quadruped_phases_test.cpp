@@ -49,6 +49,25 @@ TEST(QuadrupedStandPhase, FrontPulsesRaiseTheFrontAndPitchTheTorso) {
   EXPECT_NEAR(metric(outcome, "level_term"), std::max(0.0, 1 - (front - hind) / 0.05), 1e-9);
 }
 
+TEST(QuadrupedStandPhase, ATorsoTiltedBeyondTheLimitIsAFall) {
+  // The same lift pitches the torso well past 5 degrees: with that limit the run is a fall,
+  // scored where it tilted, halved and scaled by how long it lasted.
+  QuadrupedPhaseSettings settings;
+  settings.front_pulses = {0, 0.5, 1.5, 0, 0.5, 1.5, 1.2, 0.3, 1.0};
+  settings.max_tilt_deg = 5.0;
+  QuadrupedPhase phase(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Stand),
+                       {});
+  const PhaseOutcome outcome = phase.run({0, 0.5, 1.5, 0, 0.5, 1.5, 0, 0.5, 1.5}, nullptr);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+  EXPECT_EQ(metric(outcome, "tilted"), 1.0);
+  const double t = metric(outcome, "tilt_time_s");
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 2.0);
+  EXPECT_NEAR(metric(outcome, "simulated_s"), t, 1e-12);  // the optimizer's run stops there
+  EXPECT_LE(outcome.evaluation.fitness, 0.5 * t / 2.0 + 1e-12);
+  EXPECT_NE(outcome.note.find("tilted beyond 5 degrees"), std::string::npos) << outcome.note;
+}
+
 const std::vector<double> kTrotGenes = {0.8, -0.4, 1.5, 0.3, 0.2, 0.7, 0.5, 1.2, 0.25, 0.15};
 
 TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
@@ -130,6 +149,15 @@ TEST(QuadrupedTrotPhase, StartsWhereStandingEndedAndReportsItsReplays) {
     EXPECT_GE(duty, 0.0);
     EXPECT_LE(duty, 1.0);
   }
+  // The height term scores each scapula-body joint against 0.24 m and averages the scores.
+  ASSERT_TRUE(outcome.final_state.has_value());
+  ASSERT_EQ(metric(outcome, "touched_ground"), 0.0);
+  trot.mechanism().system.realize(*outcome.final_state, SimTK::Stage::Position);
+  double height_term = 0.0;
+  for (const Forelimb* limb : trot.model().limbs())
+    height_term +=
+        std::max(0.0, 1 - std::abs(limb->jointA(*outcome.final_state)[1] - 0.24) / 0.24) / 4;
+  EXPECT_NEAR(metric(outcome, "height_term"), height_term, 1e-12);
   // The recorded run is the optimized one, unchanged by the replays after it.
   const PhaseOutcome again = trot.run(kTrotGenes, nullptr);
   EXPECT_EQ(again.evaluation.fitness, outcome.evaluation.fitness);

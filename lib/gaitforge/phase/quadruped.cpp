@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
+
+#include <fmt/format.h>
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/cost/standing.h"
@@ -44,6 +47,28 @@ class AttitudeRange : public SimulationObserver {
 
  private:
   SimTK::MobilizedBody torso_;
+};
+// The first instant the torso's pitch or roll exceeds a limit (0 = no limit): a fall for a
+// trot, though no body touched the ground yet.
+class TiltMonitor : public SimulationObserver {
+ public:
+  TiltMonitor(const SimTK::MobilizedBody& torso, double max_tilt_deg, bool stop_on_tilt)
+      : torso_(torso), max_tilt_deg_(max_tilt_deg), stop_(stop_on_tilt) {}
+  void onStep(const SimTK::State& s) override {
+    if (tilted() || max_tilt_deg_ <= 0) return;
+    const auto [pitch, roll] = torsoAttitude(torso_, s);
+    if (std::abs(pitch) > max_tilt_deg_ || std::abs(roll) > max_tilt_deg_) state_ = s;
+  }
+  bool shouldTerminate(const SimTK::State&) override { return stop_ && tilted(); }
+  bool tilted() const { return state_.has_value(); }
+  const SimTK::State& tiltState() const { return *state_; }
+  double tiltTime() const { return tilted() ? state_->getTime() : 0.0; }
+
+ private:
+  SimTK::MobilizedBody torso_;
+  double max_tilt_deg_;
+  bool stop_;
+  std::optional<SimTK::State> state_;
 };
 }  // namespace
 
@@ -148,8 +173,9 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
     const SimTK::Vec3 torso0 = model_.torso.getBodyOriginLocation(s0);
 
     GroundTouchMonitor touch(m, recorder == nullptr);
+    TiltMonitor tilt(model_.torso, settings_.max_tilt_deg, recorder == nullptr);
     AttitudeRange attitude(model_.torso);
-    std::vector<SimulationObserver*> observers = {&touch};
+    std::vector<SimulationObserver*> observers = {&touch, &tilt};
     if (recorder) {
       observers.push_back(&attitude);
       observers.push_back(recorder);
@@ -162,7 +188,12 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
       return outcome;
     }
 
-    const SimTK::State& scored = touch.touched() ? touch.touchState() : final_state;
+    // A fall is the earlier of a touch and a tilt; the run is scored there.
+    const bool fell = touch.touched() || tilt.tilted();
+    const bool tilt_first =
+        tilt.tilted() && (!touch.touched() || tilt.tiltTime() < touch.touchTime());
+    const SimTK::State& scored =
+        !fell ? final_state : (tilt_first ? tilt.tiltState() : touch.touchState());
     m.system.realize(scored, SimTK::Stage::Velocity);
     m.system.realize(final_state, SimTK::Stage::Velocity);
     const double scored_time = std::max(scored.getTime(), 1e-9);
@@ -184,15 +215,21 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
                          {"balance_term", terms.balance},
                          {"level_term", level}};
     } else {
-      const double height_term =
-          standingHeightScore(model_.standingHeight(scored), settings_.standing_height);
+      // Each scapula-body joint's height scored on its own, then averaged: the mean height
+      // would let a torso pitched 40 degrees nose down (front low, hind high) score as level
+      // (the GA found exactly that, doc/results.md).
+      double height_term = 0.0;
+      for (const Forelimb* limb : model_.limbs())
+        height_term += standingHeightScore(limb->jointA(scored)[1], settings_.standing_height) / 4;
       const double speed_term = forwardSpeedScore(speed, settings_.reference_speed);
       fitness = (height_term + speed_term) / 2;
       outcome.metrics = {{"height_term", height_term}, {"speed_term", speed_term}};
     }
-    if (touch.touched()) {
-      fitness *= 0.5 * touch.touchTime() / settings_.duration;
-      outcome.note = touchNote(touch);
+    if (fell) {
+      fitness *= 0.5 * scored.getTime() / settings_.duration;
+      outcome.note = tilt_first ? fmt::format("the torso tilted beyond {:g} degrees at {:.3f} s",
+                                              settings_.max_tilt_deg, tilt.tiltTime())
+                                : touchNote(touch);
     }
     outcome.evaluation = {fitness, false};
 
@@ -212,6 +249,8 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
         {"lateral_drift_m", torso[2] - torso0[2]},
         {"touched_ground", touch.touched() ? 1.0 : 0.0},
         {"touch_time_s", touch.touchTime()},
+        {"tilted", tilt.tilted() ? 1.0 : 0.0},
+        {"tilt_time_s", tilt.tiltTime()},
         {"simulated_s", outcome.status.end_time},
         {"integrator_steps", static_cast<double>(outcome.status.steps)}};
     outcome.metrics.insert(outcome.metrics.end(), physical.begin(), physical.end());
@@ -242,9 +281,10 @@ void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome
   // Validation: the same functions for validation_duration, recorded for the feet's contacts.
   Recorder validation(m);
   GroundTouchMonitor touch(m, false);
+  TiltMonitor tilt(model_.torso, settings_.max_tilt_deg, false);
   SimTK::State end;
-  SimulationStatus status = simulateFromStart(settings_.validation_duration,
-                                              settings_.integrator, {&touch, &validation}, &end);
+  SimulationStatus status = simulateFromStart(
+      settings_.validation_duration, settings_.integrator, {&touch, &tilt, &validation}, &end);
   if (status.failed()) {
     outcome.note += (outcome.note.empty() ? "" : "; ") + std::string("validation replay failed: ") +
                     status.failure;
@@ -255,6 +295,7 @@ void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome
     outcome.metrics.push_back(
         {"validation_lateral_drift_m", lateral - model_.torso.getBodyOriginLocation(start_)[2]});
     outcome.metrics.push_back({"validation_touched_ground", touch.touched() ? 1.0 : 0.0});
+    outcome.metrics.push_back({"validation_tilted", tilt.tilted() ? 1.0 : 0.0});
     QuadrupedContacts contacts;
     contacts.front_left = validation.channel("front_left_foot_contact");
     contacts.front_right = validation.channel("front_right_foot_contact");

@@ -12,8 +12,9 @@
 //   first): scapula pitch back, elbow pitch back in front and forward behind (the fast-return
 //   function), roll with the foot inward, yaw back. Only the shoulder's direction is "not
 //   determined": its gene is signed. 10 genes, front and hind amplitudes; left and right
-//   share them, mirrored by the joint frames. Fitness: mean of standing height (the four
-//   scapula-body joints against 0.24 m) and forward speed of the torso against 0.15 m/s.
+//   share them, mirrored by the joint frames. Fitness: mean of standing height (each of the
+//   four scapula-body joints scored against 0.24 m, the scores averaged) and forward speed of
+//   the torso against 0.15 m/s.
 //   Backward (section 6.3): the same genes with every joint's direction reversed.
 //
 // Roll and yaw "act as passive joints" while standing (6.2.1). A Simbody Motion drives all
@@ -22,7 +23,9 @@
 // realization (engine-notes), in every phase. Here they are held at their rest angle.
 //
 // A body other than a foot touching the ground is a fall, scored as on the cart: halved and
-// scaled by how long the run lasted. A recorded trot run (the best one, for best.json) also
+// scaled by how long the run lasted; so is a torso pitched or rolled beyond max_tilt_deg
+// (the trot's study sets 20 degrees: the GA's best trot without it rolled 29 degrees and
+// turned 65 degrees in 2 s, doc/results.md). A recorded trot run (the best one, for best.json) also
 // simulates, from the same start, the validation replay (validation_duration, 6 s) and the
 // backward replay, and reports their speeds and the 6 s run's gait (report/gait_metrics.h).
 #include <array>
@@ -50,6 +53,8 @@ struct QuadrupedPhaseSettings {
   double frequency_hz = 0.8;
   double reference_speed = 0.15;         // m/s
   double validation_duration = 6.0;      // s, the trot's validation replay
+  // Torso pitch or roll beyond this is a fall, scored as a touch (0 = no limit).
+  double max_tilt_deg = 0.0;
   bool backward = false;                 // every joint's direction reversed
 };
 

@@ -210,6 +210,8 @@ void addQuadrupedModel(study::Catalog& c) {
   quadruped.options.push_back(numberOption("validation_duration", 0.1, 60,
                                            d.validation_duration,
                                            "s, the best trot's validation replay"));
+  quadruped.options.push_back(numberOption("max_tilt_deg", 0, 90, d.max_tilt_deg,
+                                           "torso pitch or roll counted as a fall; 0 = none"));
   quadruped.handover = true;
   c.models.push_back(quadruped);
 }
@@ -229,6 +231,7 @@ QuadrupedPhaseSettings quadrupedSettings(const study::PhaseSpec& spec) {
   settings.frequency_hz = value("frequency", settings.frequency_hz);
   settings.reference_speed = value("reference_speed", settings.reference_speed);
   settings.validation_duration = value("validation_duration", settings.validation_duration);
+  settings.max_tilt_deg = value("max_tilt_deg", settings.max_tilt_deg);
   return settings;
 }
 
