@@ -493,7 +493,7 @@ TEST_F(CliTest, CompareRefusesAnUnknownNloptAlgorithmListingTheValidOnes) {
 
 }  // namespace
 
-// --- the forelimb studies of chapters 3-5 at the quick budget -----------------------------------
+// --- the thesis studies of chapters 3-6 at the quick budget -----------------------------------
 
 class ThesisStudyTest : public CliTest {
  protected:
@@ -535,8 +535,9 @@ TEST_F(ThesisStudyTest, SingleForelimbQuickRun) {
 TEST_F(ThesisStudyTest, ForelimbStandingAndIntermediateQuickRunHandsOver) {
   const auto bests = runQuick("ch4_forelimbs_stand.toml", {"standing", "intermediate"});
   ASSERT_EQ(bests.size(), 2u);
-  // The study's second optimizer ran both phases too.
+  // The study's other optimizers ran both phases too.
   EXPECT_TRUE(fs::exists(out() / "intermediate" / "nlopt_LN_SBPLX" / "seed-1" / "handover.json"));
+  EXPECT_TRUE(fs::exists(out() / "intermediate" / "cmaes" / "seed-1" / "handover.json"));
   for (const char* key : {"joint_A_height_m", "forward_speed_m_s", "lateral_drift_m",
                           "touched_ground", "left_elbow_pitch_energy_J"})
     EXPECT_TRUE(bests[1].at("metrics").contains(key)) << key;
@@ -580,6 +581,33 @@ TEST_F(ThesisStudyTest, WalkingCase4QuickRunHasRollAndYaw) {
   const auto bests = runQuick("ch5_forelimbs_walk_case4.toml", {"walking"});
   expectWalkingQuickRun(bests);
   if (!bests.empty()) EXPECT_EQ(bests[0].at("genes").size(), 7u);
+}
+
+// The quadruped: standing, then the trot from the stored chapter 6 standing hand-over.
+TEST_F(ThesisStudyTest, QuadrupedStandingQuickRun) {
+  const auto bests = runQuick("ch6_quadruped_stand.toml", {"standing"});
+  ASSERT_EQ(bests.size(), 1u);
+  EXPECT_EQ(bests[0].at("genes").size(), 9u);
+  for (const char* key : {"level_term", "front_height_m", "hind_height_m", "torso_pitch_deg",
+                          "torso_roll_max_deg", "touched_ground",
+                          "hind_left_elbow_pitch_energy_J"})
+    EXPECT_TRUE(bests[0].at("metrics").contains(key)) << key;
+}
+
+TEST_F(ThesisStudyTest, QuadrupedTrotQuickRunReportsGaitAndReplays) {
+  const auto bests = runQuick("ch6_quadruped_trot.toml", {"trot"});
+  ASSERT_EQ(bests.size(), 1u);
+  EXPECT_EQ(bests[0].at("genes").size(), 10u);
+  const json& metrics = bests[0].at("metrics");
+  for (const char* key : {"forward_speed_m_s", "validation_forward_speed_m_s",
+                          "backward_forward_speed_m_s", "duty_front_left", "duty_hind_right",
+                          "lag_diagonal_pairs", "lag_front_left_hind_right", "lateral_drift_m",
+                          "torso_roll_min_deg", "torso_pitch_max_deg", "touched_ground"})
+    EXPECT_TRUE(metrics.contains(key)) << key;
+  const std::string timeseries =
+      readFile(out() / "trot" / "ga" / "seed-1" / "timeseries.csv");
+  for (const char* foot : {"front_left", "front_right", "hind_left", "hind_right"})
+    EXPECT_NE(timeseries.find(std::string(foot) + "_foot_contact"), std::string::npos) << foot;
 }
 
 // --- replay: Simbody's visualizer ------------------------------------------------------------

@@ -58,9 +58,11 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
 
   const double fitness = best.at("fitness").get<double>();
   EXPECT_NEAR(outcome.evaluation.fitness, fitness, 1e-6);
-  for (const char* key : {"joint_A_height_m", "forward_speed_m_s", "lateral_drift_m",
-                          "touched_ground"}) {
-    if (!best.at("metrics").contains(key)) continue;
+  for (const char* key : {"joint_A_height_m", "standing_height_m", "torso_pitch_deg",
+                          "forward_speed_m_s", "lateral_drift_m", "touched_ground",
+                          "validation_forward_speed_m_s", "backward_forward_speed_m_s",
+                          "lag_diagonal_pairs"}) {
+    if (!best.at("metrics").contains(key) || best["metrics"][key].is_null()) continue;
     EXPECT_NEAR(metric(outcome.metrics, key), best["metrics"][key].get<double>(), 1e-6) << key;
   }
   // The final state is the one the hand-over recorded.
@@ -87,7 +89,8 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch5_walk_case1", 0.8, 0.08},
                                            Stored{"ch5_walk_case2", 0.75, 0.08},
                                            Stored{"ch5_walk_case3", 0.8, 0.08},
-                                           Stored{"ch5_walk_case4", 0.75, 0.08}),
+                                           Stored{"ch5_walk_case4", 0.75, 0.08},
+                                           Stored{"ch6_standing", 0.8, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
