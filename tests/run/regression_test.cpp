@@ -90,7 +90,9 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch5_walk_case2", 0.75, 0.08},
                                            Stored{"ch5_walk_case3", 0.8, 0.08},
                                            Stored{"ch5_walk_case4", 0.75, 0.08},
-                                           Stored{"ch6_standing", 0.8, 0}),
+                                           Stored{"ch6_standing", 0.8, 0},
+                                           // 0.083 m/s: the thesis's trot speed
+                                           Stored{"ch6_trot", 0.85, 0.083}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
