@@ -255,17 +255,26 @@ void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLa
   out.push_back(png.string());
 }
 
-// The top view of the path of the centre of mass (as Fig. 5.15).
+// The top view of the torso's path (as Fig. 5.15): the middle of the drawn "torso" shape
+// (the quadruped's body, the cart model's beam to the girdle), or the centre of mass for a
+// model without one.
 void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label,
               std::vector<std::string>& out) {
-  if (!series.has("com_x_m") || !series.has("com_z_m")) return;
+  const bool torso = series.has("torso_from_x_m") && series.has("torso_to_x_m") &&
+                     series.has("torso_from_z_m") && series.has("torso_to_z_m");
+  if (!torso && (!series.has("com_x_m") || !series.has("com_z_m"))) return;
+  const std::string x = torso ? "((column(\"torso_from_x_m\") + column(\"torso_to_x_m\")) / 2)"
+                              : "(column(\"com_x_m\"))";
+  const std::string z = torso ? "((column(\"torso_from_z_m\") + column(\"torso_to_z_m\")) / 2)"
+                              : "(column(\"com_z_m\"))";
   const fs::path png = run / "path.png";
   runGnuplot(png,
              fmt::format("set title {}\nset xlabel \"forward x (m)\"\nset ylabel \"lateral z (m)\"\n"
                          "set size ratio -1\nunset key\n"
-                         "plot \"timeseries.csv\" using (column(\"com_x_m\")):(column(\"com_z_m\")) "
-                         "with lines lw 2\n",
-                         quoted("Path of the centre of mass (top view): " + label.text())),
+                         "plot \"timeseries.csv\" using {}:{} with lines lw 2\n",
+                         quoted(std::string(torso ? "Path of the torso" : "Path of the centre of mass") +
+                                " (top view): " + label.text()),
+                         x, z),
              900, 500);
   out.push_back(png.string());
 }
