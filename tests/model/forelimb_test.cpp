@@ -68,6 +68,14 @@ TEST(SingleForelimb, RecorderDrawsEachLinkFromJointToJoint) {
   const std::string foot_name = model.mechanism->feet.at(0).name;
   EXPECT_NEAR(recorder.channel(foot_name + "_x_m")[0], foot[0], 1e-12);
   EXPECT_NEAR(recorder.channel(foot_name + "_y_m")[0], foot[1], 1e-12);
+  // The suspension runs from the forearm's end E to the foot's centre.
+  const std::string spring = model.mechanism->springs.at(0).name;
+  auto point = [&](const std::string& prefix) {
+    return Vec3(recorder.channel(prefix + "_x_m")[0], recorder.channel(prefix + "_y_m")[0],
+                recorder.channel(prefix + "_z_m")[0]);
+  };
+  expectNear(point(spring + "_top"), model.limb.forearmEnd(s), 1e-9);
+  expectNear(point(spring + "_bottom"), foot, 1e-9);
 }
 
 TEST(SingleForelimb, MassIsTheLimbsOwn) {

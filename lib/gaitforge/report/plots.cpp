@@ -195,13 +195,15 @@ void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std:
 }
 
 // Side-view stick figures at 8 evenly spaced instants (as Figs. 3.9, 4.7, 6.12): every shape
-// as a segment along its long axis, every foot as a dot. Each figure is moved to start where
+// as a segment along its long axis, every suspension as a thin segment, every foot as a dot. Each figure is moved to start where
 // the previous one ended plus a gap, so they stand side by side; the time is written above.
 void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLabel& label,
                         std::vector<std::string>& out) {
-  std::vector<std::string> shapes, feet;
-  for (const auto& h : series.header)
+  std::vector<std::string> shapes, springs, feet;
+  for (const auto& h : series.header) {
     if (endsWith(h, "_from_x_m")) shapes.push_back(h.substr(0, h.size() - 9));
+    if (endsWith(h, "_top_x_m")) springs.push_back(h.substr(0, h.size() - 8));
+  }
   for (const auto& h : series.header)
     if (endsWith(h, "_contact")) {
       const std::string foot = h.substr(0, h.size() - 8);
@@ -233,6 +235,11 @@ void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLa
                          value(row, shape + "_to_x_m") + dx, value(row, shape + "_to_y_m"));
       top = std::max({top, value(row, shape + "_from_y_m"), value(row, shape + "_to_y_m")});
     }
+    for (const auto& spring : springs)
+      csv += fmt::format("{},{},spring,{:.6g},{:.6g},{:.6g},{:.6g}\n", k, time[row],
+                         value(row, spring + "_top_x_m") + dx, value(row, spring + "_top_y_m"),
+                         value(row, spring + "_bottom_x_m") + dx,
+                         value(row, spring + "_bottom_y_m"));
     for (const auto& foot : feet)
       csv += fmt::format("{},{},foot,{:.6g},{:.6g},{:.6g},{:.6g}\n", k, time[row],
                          value(row, foot + "_x_m") + dx, value(row, foot + "_y_m"),
@@ -248,6 +255,8 @@ void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLa
       "set ylabel \"height (m)\"\nset size ratio -1\nset yrange [-0.02:{:.3g}]\nunset key\n{}"
       "plot \"motion_sequence.csv\" using 4:(strcol(3) eq \"segment\" ? column(5) : 1/0):($6-$4):($7-$5) "
       "with vectors nohead lw 2 lc rgb \"#1f4e79\", \\\n"
+      "     \"motion_sequence.csv\" using 4:(strcol(3) eq \"spring\" ? column(5) : 1/0):($6-$4):($7-$5) "
+      "with vectors nohead lw 1 lc rgb \"#7f8c8d\", \\\n"
       "     \"motion_sequence.csv\" using 4:(strcol(3) eq \"foot\" ? column(5) : 1/0) with points "
       "pt 7 ps 0.8 lc rgb \"#c0392b\", 0 with lines lc rgb \"#555555\"\n",
       quoted("Motion sequence (side view): " + label.text()), 1.25 * top, labels);

@@ -30,6 +30,10 @@ Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
       for (const char* axis : {"_x_m", "_y_m", "_z_m"}) header_.push_back(shape.name + end + axis);
   for (const auto& foot : mechanism.feet)
     for (const char* axis : {"_x_m", "_y_m", "_z_m"}) header_.push_back(foot.name + axis);
+  // Each suspension from its top (where its link ends) to the foot it carries.
+  for (const auto& spring : mechanism.springs)
+    for (const char* end : {"_top", "_bottom"})
+      for (const char* axis : {"_x_m", "_y_m", "_z_m"}) header_.push_back(spring.name + end + axis);
   for (const char* name : {"com_x_m", "com_y_m", "com_z_m", "kinetic_J", "gravity_J", "spring_J",
                            "contact_elastic_J", "dissipated_J", "work_J"})
     header_.push_back(name);
@@ -132,6 +136,14 @@ void Recorder::onSample(const SimTK::State& s) {
   for (const auto& foot : m.feet) {
     const SimTK::Vec3 p = foot.body.findStationLocationInGround(s, foot.p_BC);
     row.insert(row.end(), {p[0], p[1], p[2]});
+  }
+  for (const auto& spring : m.springs) {
+    // The slider's inboard frame sits at the rest length along its X axis from the top.
+    const SimTK::Transform& X_PF = spring.slider.getInboardFrame(s);
+    const SimTK::Vec3 top = spring.slider.getParentMobilizedBody().findStationLocationInGround(
+        s, X_PF.p() - spring.rest_length * SimTK::Vec3(X_PF.R().x()));
+    const SimTK::Vec3 bottom = spring.slider.getBodyOriginLocation(s);
+    row.insert(row.end(), {top[0], top[1], top[2], bottom[0], bottom[1], bottom[2]});
   }
   const SimTK::Vec3 com = m.matter.calcSystemMassCenterLocationInGround(s);
   const double gravity = m.gravity.calcPotentialEnergyContribution(s);
