@@ -9,15 +9,12 @@
 #include "gaitforge/model/single_forelimb.h"
 #include "gaitforge/sim/recorder.h"
 #include "gaitforge/sim/simulation.h"
+#include "expect_vec3.h"
 
 namespace gaitforge {
 namespace {
 
 using SimTK::Vec3;
-
-void expectNear(const Vec3& actual, const Vec3& expected, double tolerance) {
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(actual[i], expected[i], tolerance) << "component " << i;
-}
 
 // By hand, defaults: l = 0.115, d = 0.06 -> sagittal p = sqrt(0.115^2 - 0.06^2) = 0.0981071;
 // theta = 54.7 deg (cos 0.5778576, sin 0.8161376); links 0.1 m at 70 deg from the vertical

@@ -8,15 +8,12 @@
 #include "gaitforge/functions/sine_speed.h"
 #include "gaitforge/model/quadruped.h"
 #include "gaitforge/sim/simulation.h"
+#include "expect_vec3.h"
 
 namespace gaitforge {
 namespace {
 
 using SimTK::Vec3;
-
-void expectNear(const Vec3& actual, const Vec3& expected, double tolerance) {
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(actual[i], expected[i], tolerance) << "component " << i;
-}
 
 // By hand from the defaults (doc/models.md): p = sqrt(0.115^2 - 0.06^2) = 0.0981071 and the
 // forelimbs' rest height h = 0.1703133 (tests/model/forelimb_test.cpp).
