@@ -14,6 +14,7 @@
 #include "gaitforge/functions/fast_return.h"
 #include "gaitforge/functions/sine_speed.h"
 #include "gaitforge/functions/smooth_pulse.h"
+#include "gaitforge/phase/single_forelimb_stand.h"  // standingPulseGeneNames
 #include "gaitforge/report/gait_metrics.h"
 #include "gaitforge/sim/ground_touch.h"
 
@@ -72,19 +73,22 @@ class TiltMonitor : public SimulationObserver {
 };
 }  // namespace
 
+namespace {
+// The standing pulse genes of one limb (standingPulseGeneNames), each name prefixed.
+std::vector<std::string> prefixedPulseNames(const std::string& prefix) {
+  std::vector<std::string> names;
+  for (const auto& name : standingPulseGeneNames()) names.push_back(prefix + name);
+  return names;
+}
+}  // namespace
+
 const std::vector<std::string>& QuadrupedPhase::frontPulseNames() {
-  static const std::vector<std::string> names = {
-      "front_scapula_a",  "front_scapula_t1",  "front_scapula_t2",
-      "front_shoulder_a", "front_shoulder_t1", "front_shoulder_t2",
-      "front_elbow_a",    "front_elbow_t1",    "front_elbow_t2"};
+  static const std::vector<std::string> names = prefixedPulseNames("front_");
   return names;
 }
 
 const std::vector<std::string>& QuadrupedPhase::geneNames(QuadrupedTask task) {
-  static const std::vector<std::string> stand = {
-      "hind_scapula_a",  "hind_scapula_t1",  "hind_scapula_t2",
-      "hind_shoulder_a", "hind_shoulder_t1", "hind_shoulder_t2",
-      "hind_elbow_a",    "hind_elbow_t1",    "hind_elbow_t2"};
+  static const std::vector<std::string> stand = prefixedPulseNames("hind_");
   static const std::vector<std::string> trot = {
       "front_scapula_amplitude", "front_shoulder_amplitude", "front_elbow_amplitude",
       "front_roll_amplitude",    "front_yaw_amplitude",      "hind_scapula_amplitude",
