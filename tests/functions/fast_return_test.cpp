@@ -21,11 +21,12 @@ struct FastParams {
   double amplitude, omega, phase, skew;
 };
 
-// Mixed signs, slow and fast, mild and strong skew.
+// Mixed signs, slow and fast, mild and strong skew, and a negative (time-reversed) skew.
 const std::vector<FastParams> kParamSets = {{1.0, 1.0, 0.0, 0.5},
                                             {2.5, 3.0, 0.4, 0.3},
                                             {-0.7, 12.0, -1.2, 0.9},
-                                            {0.3, -0.5, 2.0, 0.6}};
+                                            {0.3, -0.5, 2.0, 0.6},
+                                            {1.4, 5.0, 0.7, -0.5}};
 
 using test_support::simpson;
 
@@ -210,10 +211,36 @@ TEST(FastReturn, CloneGivesEqualValues) {
   EXPECT_NE(copy->value(0.13), 0.0);
 }
 
+// Played backward in time, -y(-t), the function is the one with phase and skew negated: the
+// quadruped's backward replay relies on it (phase/quadruped.h).
+TEST(FastReturn, NegatedPhaseAndSkewIsTheTimeReversal) {
+  for (const auto& p : kParamSets) {
+    const FastReturn f(p.amplitude, p.omega, p.phase, p.skew);
+    const FastReturn reversed(p.amplitude, p.omega, -p.phase, -p.skew);
+    const double scale = std::abs(p.amplitude) * (1 + std::abs(p.omega));
+    for (double t : {-0.9, -0.2, 0.0, 0.31, 1.7, 4.4}) {
+      EXPECT_NEAR(reversed.value(t), -f.value(-t), 1e-13 * scale) << "skew " << p.skew;
+      EXPECT_NEAR(reversed.derivative(t), f.derivative(-t), 1e-12 * scale * std::abs(p.omega));
+      // The reversed angle retraces the original's: its integral from 0 is F(-t).
+      EXPECT_NEAR(reversed.integral(t), f.integral(-t), 1e-12 * scale * (1 + std::abs(t)));
+    }
+  }
+}
+
+TEST(FastReturn, PhaseWhereInvertsTheWarp) {
+  for (double k : {-0.9, -0.5, 0.0, 0.3, 0.5, 0.95})
+    for (double theta : {-2.0, 0.0, 0.5 * kPi, kPi, 5.0}) {
+      const double x = FastReturn::phaseWhere(theta, k);
+      EXPECT_NEAR(warpedPhase(x, k), theta, 1e-13) << "k " << k << " theta " << theta;
+    }
+  EXPECT_EQ(FastReturn::phaseWhere(kPi, 0.5) / (2 * kPi), FastReturn::halfCycleFraction(0.5));
+  EXPECT_THROW(FastReturn::phaseWhere(1.0, 1.0), Error);
+}
+
 TEST(FastReturn, InvalidParametersThrow) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(FastReturn(1, 1, 0, -0.01), Error);
+  EXPECT_THROW(FastReturn(1, 1, 0, -1.0), Error);
   EXPECT_THROW(FastReturn(1, 1, 0, 1.0), Error);  // theta' would reach 0
   EXPECT_THROW(FastReturn(1, 1, 0, 1.5), Error);
   EXPECT_THROW(FastReturn(1, 1, 0, nan), Error);
@@ -222,6 +249,7 @@ TEST(FastReturn, InvalidParametersThrow) {
   EXPECT_THROW(FastReturn::halfCycleFraction(1.0), Error);
   EXPECT_THROW(FastReturn::halfCycleFraction(-0.5), Error);
   EXPECT_NO_THROW(FastReturn(1, 1, 0, 0.0));
+  EXPECT_NO_THROW(FastReturn(1, 1, 0, -0.999));
   EXPECT_NO_THROW(FastReturn(1, 1, 0, 0.999));
 }
 

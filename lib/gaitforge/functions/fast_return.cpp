@@ -1,5 +1,6 @@
 #include "gaitforge/functions/fast_return.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gaitforge/core/error.h"
@@ -28,7 +29,8 @@ FastReturn::FastReturn(double amplitude, double omega, double phase, double skew
   GF_CHECK(std::isfinite(amplitude) && std::isfinite(omega) && std::isfinite(phase),
            "FastReturn parameters must be finite, got amplitude " << amplitude
                << ", omega " << omega << ", phase " << phase);
-  checkSkew(skew);
+  // A negative skew is the time-reversed function (slow first half, fast return).
+  GF_CHECK(skew > -1 && skew < 1, "FastReturn skew must be in (-1, 1), got " << skew);
 }
 
 double FastReturn::value(double t) const {
@@ -64,20 +66,26 @@ std::unique_ptr<JointFunction> FastReturn::clone() const {
 
 double FastReturn::halfCycleFraction(double skew) {
   checkSkew(skew);
-  // theta is increasing with theta(0) = 0 and theta(pi) = pi + 2 k >= pi, so the root of
-  // theta(x) = pi is bracketed by [0, pi].
-  double lo = 0;
-  double hi = kPi;
+  return phaseWhere(kPi, skew) / (2 * kPi);
+}
+
+double FastReturn::phaseWhere(double theta, double skew) {
+  GF_CHECK(skew > -1 && skew < 1, "FastReturn skew must be in (-1, 1), got " << skew);
+  GF_CHECK(std::isfinite(theta), "FastReturn::phaseWhere needs a finite theta, got " << theta);
+  // theta(x) - x = k (1 - cos x) lies between 0 and 2 k, and theta is increasing (|k| < 1),
+  // so the root is bracketed by theta - 2 k and theta.
+  double lo = std::min(theta, theta - 2 * skew);
+  double hi = std::max(theta, theta - 2 * skew);
   for (int i = 0; i < 200 && hi - lo > 0; ++i) {
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;  // interval down to adjacent doubles
-    if (mid + skew * (1 - std::cos(mid)) < kPi) {
+    if (mid + skew * (1 - std::cos(mid)) < theta) {
       lo = mid;
     } else {
       hi = mid;
     }
   }
-  return 0.5 * (lo + hi) / (2 * kPi);
+  return 0.5 * (lo + hi);
 }
 
 }  // namespace gaitforge

@@ -3,7 +3,7 @@
 // frequency and spends the time saved on the return half (thesis Fig. 5.1, used for the
 // elbows). The figure is not available, so the shape is our own choice:
 //
-//   x = omega t + phase,  theta(x) = x + k (1 - cos x)   (k = skew, 0 <= k < 1)
+//   x = omega t + phase,  theta(x) = x + k (1 - cos x)   (k = skew, |k| < 1)
 //   y = A theta'(x) sin(theta(x)) = A (1 + k sin x) sin(x + k (1 - cos x))
 //
 // i.e. a sine of a warped phase, scaled by the warp's rate. Why this shape:
@@ -26,7 +26,9 @@ namespace gaitforge {
 
 class FastReturn : public JointFunction {
  public:
-  // skew must be in [0, 1): at 1 the warp's rate theta' reaches 0 and the phase would stall.
+  // skew must be in (-1, 1): at +-1 the warp's rate theta' reaches 0 and the phase would
+  // stall. A negative skew gives the time-reversed function: -y(-t) with (A, w, p, k) equals
+  // y(t) with (A, w, -p, -k), slow first half and fast return.
   FastReturn(double amplitude, double omega, double phase, double skew = 0.5);
 
   double value(double t) const override;
@@ -42,6 +44,9 @@ class FastReturn : public JointFunction {
   // x_h / (2 pi), where theta(x_h) = pi: the fraction of the period the first half cycle
   // takes (0.5 for a sine, smaller as skew grows). Found by bisection; skew in [0, 1).
   static double halfCycleFraction(double skew);
+  // The phase x with theta(x) = theta, for skew in (-1, 1) (bisection). With
+  // phase = phaseWhere(pi / 2, k) the angle starts in the middle of its range.
+  static double phaseWhere(double theta, double skew);
 
  private:
   double amplitude_;
