@@ -403,5 +403,31 @@ TEST(GaitMetricsQuadruped, SyntheticPaceHasNoDiagonalPairs) {
   EXPECT_LT(m.diagonals.amplitude_a, kMinPhaseLagAmplitude);
 }
 
+TEST(GaitMetricsTrotPattern, IdealTrotScoresTheSineOfItsDuty) {
+  // Pairs antiphase with duty d: (fl - fr + 1) / 2 has amplitude (2 / pi) sin(pi d), so the
+  // score is sin(pi d): 0.951 at the synthetic gait's 0.6.
+  const std::vector<double> times = uniformTimes(10.0, 0.001);
+  const QuadrupedContacts trot = syntheticGait(times, 0.0, 0.5, 0.5, 0.0, 0.0);
+  EXPECT_NEAR(trotPatternScore(times, trot, kPeriod, kPeriod), std::sin(0.6 * kPi), 2e-3);
+  // The first period (all four down) lowers it.
+  EXPECT_LT(trotPatternScore(times, trot, kPeriod), std::sin(0.6 * kPi) - 0.02);
+}
+
+TEST(GaitMetricsTrotPattern, OtherGaitsAndStandingScoreNothing) {
+  const std::vector<double> times = uniformTimes(10.0, 0.001);
+  const QuadrupedContacts pace = syntheticGait(times, 0.0, 0.5, 0.0, 0.5, 0.0);
+  const QuadrupedContacts bound = syntheticGait(times, 0.0, 0.0, 0.5, 0.5, 0.0);
+  const QuadrupedContacts pronk = syntheticGait(times, 0.0, 0.0, 0.0, 0.0, 0.0);
+  const std::vector<double> down(times.size(), 1.0);
+  EXPECT_LT(trotPatternScore(times, pace, kPeriod, kPeriod), 1e-3);
+  EXPECT_LT(trotPatternScore(times, bound, kPeriod, kPeriod), 1e-3);
+  EXPECT_LT(trotPatternScore(times, pronk, kPeriod, kPeriod), 1e-3);
+  EXPECT_EQ(trotPatternScore(times, {down, down, down, down}, kPeriod), 0.0);
+  // Half a trot: one diagonal pair steps, the other stays down: half the score.
+  const QuadrupedContacts half = {syntheticGait(times, 0.0, 0.5, 0.5, 0.0, 0.0).front_left, down, down,
+                                  syntheticGait(times, 0.0, 0.5, 0.5, 0.0, 0.0).hind_right};
+  EXPECT_NEAR(trotPatternScore(times, half, kPeriod, kPeriod), 0.5 * std::sin(0.6 * kPi), 2e-3);
+}
+
 }  // namespace
 }  // namespace gaitforge

@@ -196,4 +196,19 @@ QuadrupedGaitMetrics quadrupedGaitMetrics(const std::vector<double>& times,
   return m;
 }
 
+double trotPatternScore(const std::vector<double>& times, const QuadrupedContacts& contacts,
+                        double period_s, double start_s) {
+  const char* what = "trotPatternScore";
+  checkContact(times, contacts.front_left, what, "front_left");
+  checkContact(times, contacts.front_right, what, "front_right");
+  checkContact(times, contacts.hind_left, what, "hind_left");
+  checkContact(times, contacts.hind_right, what, "hind_right");
+  std::vector<double> pairs(times.size());
+  for (std::size_t i = 0; i < times.size(); ++i)
+    pairs[i] = 0.25 * (contacts.front_left[i] + contacts.hind_right[i] - contacts.front_right[i] -
+                       contacts.hind_left[i] + 2.0);
+  constexpr double kSquareWaveAmplitude = 0.6366197723675814;  // 2 / pi
+  return contactHarmonic(times, pairs, period_s, start_s).amplitude / kSquareWaveAmplitude;
+}
+
 }  // namespace gaitforge

@@ -114,4 +114,15 @@ QuadrupedGaitMetrics quadrupedGaitMetrics(const std::vector<double>& times,
                                           double start_s = 0.0,
                                           double min_amplitude = kMinPhaseLagAmplitude);
 
+// How much of a trot the four contact signals hold, in [0, 1]: the first-harmonic amplitude
+// (ContactHarmonic) of the series (fl + hr - fr - hl + 2) / 4, which is 1 while only one
+// diagonal pair is down, 0 while only the other is, and 1/2 when all four feet (or none) are,
+// divided by 2 / pi, a square wave's amplitude at duty 0.5. So 1 for an ideal trot (each pair
+// down half the cycle, the pairs alternating), less as the diagonal feet drift apart or the
+// pairs' stances overlap, and 0 for standing still, a pace, a bound or a pronk, whose diagonal
+// feet cancel. Linear in the four feet's harmonics: |F_fl + F_hr - F_fr - F_hl| / (4 * 2/pi).
+// Throws Error as quadrupedGaitMetrics() does.
+double trotPatternScore(const std::vector<double>& times, const QuadrupedContacts& contacts,
+                        double period_s, double start_s = 0.0);
+
 }  // namespace gaitforge
