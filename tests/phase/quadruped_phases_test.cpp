@@ -1,12 +1,16 @@
 // The quadruped's phases: standing geometry, the trot's joint sequences (diagonal pairs,
 // Table 6.1's signs, backward = every joint reversed), the hand-over from standing, and the
 // replays a recorded trot adds.
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "gaitforge/cost/walking.h"
 #include "gaitforge/phase/quadruped.h"
 #include "gaitforge/sim/recorder.h"
 
@@ -105,17 +109,117 @@ TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
   EXPECT_GT(functionOf(trot, "front_left_scapula", pitch).value(t), 0);
   EXPECT_LT(functionOf(trot, "hind_right_elbow", 0).value(t), 0);
 
-  // Backward: every joint's speed reversed.
-  settings.backward = true;
-  QuadrupedPhase back(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+  // Backward: every joint's motion played in reverse time, u_b(t) = -u(-t), so each angle
+  // retraces its path, q_b(t) - q_b(0) = q(-t) - q(0). Negated: every speed's sign flipped.
+  QuadrupedPhaseSettings reversed = settings, negated = settings;
+  reversed.backward = true;
+  negated.negated = true;
+  QuadrupedPhase back(QuadrupedSpec{}, reversed, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
                       {});
+  QuadrupedPhase flipped(QuadrupedSpec{}, negated,
+                         QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
   back.run(kTrotGenes, nullptr);
+  flipped.run(kTrotGenes, nullptr);
   for (const DrivenJoint& joint : trot.mechanism().joints)
     for (int i = 0; i < joint.motion->mobilities(); ++i)
-      for (double s = 0.0; s < 2.0; s += 0.05)
-        EXPECT_NEAR(functionOf(back, joint.name, i).value(s), -joint.motion->function(i)->value(s),
-                    1e-12)
+      for (double s = 0.0; s < 2.0; s += 0.05) {
+        const JointFunction& u = *joint.motion->function(i);
+        EXPECT_NEAR(functionOf(back, joint.name, i).value(s), -u.value(-s), 1e-12)
             << joint.name << " " << i;
+        EXPECT_NEAR(functionOf(back, joint.name, i).integral(s), u.integral(-s), 1e-12)
+            << joint.name << " " << i;
+        EXPECT_NEAR(functionOf(flipped, joint.name, i).value(s), -u.value(s), 1e-12)
+            << joint.name << " " << i;
+      }
+}
+
+// mid_range start: each angle starts in the middle of its swing, so over a period it reaches
+// as far on either side of the standing posture. The elbow's lead shifts its function earlier
+// in time by lead / omega against the same function without it.
+TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 0.01;
+  settings.mid_range_start = true;
+  QuadrupedPhase centred(QuadrupedSpec{}, settings,
+                         QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhaseSettings led = settings;
+  led.elbow_phase_deg = 90.0;
+  QuadrupedPhase leading(QuadrupedSpec{}, led, QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  centred.run(kTrotGenes, nullptr);
+  leading.run(kTrotGenes, nullptr);
+  const double period = 1.0 / settings.frequency_hz;
+  const int pitch = 2;
+  for (const char* limb : {"front_left", "front_right", "hind_left", "hind_right"}) {
+    for (const auto& [joint, mobility] :
+         std::vector<std::pair<std::string, int>>{{"_scapula", pitch}, {"_shoulder", 0},
+                                                  {"_elbow", 0}}) {
+      const JointFunction& u = functionOf(centred, limb + joint, mobility);
+      double lowest = 0, highest = 0;
+      for (int i = 0; i <= 2000; ++i) {
+        const double angle = u.integral(i * period / 2000);
+        lowest = std::min(lowest, angle);
+        highest = std::max(highest, angle);
+      }
+      EXPECT_GT(highest, 0.01) << limb << joint;
+      // The skewed elbow of the second pair runs half a period after the first's, so only
+      // the first pair's elbow starts mid-swing (phase/quadruped.h).
+      const bool second_pair_elbow =
+          joint == "_elbow" && (std::string(limb) == "front_left" || std::string(limb) == "hind_right");
+      if (!second_pair_elbow) EXPECT_NEAR(highest, -lowest, 1e-6) << limb << joint;
+    }
+    const JointFunction& elbow = functionOf(centred, std::string(limb) + "_elbow", 0);
+    const JointFunction& early = functionOf(leading, std::string(limb) + "_elbow", 0);
+    for (double t = 0.0; t < 1.5; t += 0.1)
+      EXPECT_NEAR(early.value(t), elbow.value(t + period / 4), 1e-12) << limb;
+    // The other joints do not move with it.
+    EXPECT_EQ(functionOf(leading, std::string(limb) + "_shoulder", 0).value(0.3),
+              functionOf(centred, std::string(limb) + "_shoulder", 0).value(0.3));
+  }
+}
+
+// The optional terms: a weighted mean of height, speed, the contact pattern over the last
+// whole period and the time-reversed replay's backward speed.
+TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 1.4;  // one whole 1.25 s period
+  settings.mid_range_start = true;
+  const std::vector<double> gentle = {0.2, 0.2, 0.3, 0.05, 0.05, 0.2, 0.2, 0.3, 0.05, 0.05};
+  QuadrupedPhase plain(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+                       {});
+  settings.pattern_weight = 2.0;
+  settings.backward_weight = 0.5;
+  QuadrupedPhase weighted(QuadrupedSpec{}, settings,
+                          QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome a = plain.run(gentle, nullptr);
+  const PhaseOutcome b = weighted.run(gentle, nullptr);
+  ASSERT_FALSE(b.evaluation.failed) << b.status.failure;
+  ASSERT_EQ(metric(b, "touched_ground"), 0.0) << b.note;
+  EXPECT_NEAR(a.evaluation.fitness, (metric(a, "height_term") + metric(a, "speed_term")) / 2,
+              1e-12);
+  const double pattern = metric(b, "pattern_term"), backward = metric(b, "backward_term");
+  EXPECT_GE(pattern, 0.0);
+  EXPECT_LE(pattern, 1.0);
+  EXPECT_GE(backward, 0.0);
+  EXPECT_LE(backward, 1.0);
+  EXPECT_NEAR(b.evaluation.fitness,
+              (metric(b, "height_term") + metric(b, "speed_term") + 2.0 * pattern +
+               0.5 * backward) / 4.5,
+              1e-12);
+  // The extra terms do not change the forward run.
+  EXPECT_EQ(metric(a, "forward_speed_m_s"), metric(b, "forward_speed_m_s"));
+  // The backward term scores the time-reversed run's speed, which a recorded run reports.
+  QuadrupedPhaseSettings recorded_settings = settings;
+  recorded_settings.validation_duration = 1.3;
+  QuadrupedPhase recorded_phase(QuadrupedSpec{}, recorded_settings,
+                                QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  Recorder recorder(recorded_phase.mechanism());
+  const PhaseOutcome r = recorded_phase.run(gentle, &recorder);
+  const double v = metric(r, "backward_forward_speed_m_s");
+  // The same simulation, when neither falls.
+  EXPECT_NEAR(backward, forwardSpeedScore(-v, settings.reference_speed), 1e-9)
+      << "backward speed " << v;
 }
 
 TEST(QuadrupedTrotPhase, StartsWhereStandingEndedAndReportsItsReplays) {

@@ -25,6 +25,7 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr double kDegreesPerRadian = 57.29577951308232;  // 180 / pi
 // Gimbal mobilities of the scapula-body joint (model/forelimb.h): roll, yaw, pitch.
 constexpr int kRoll = 0, kYaw = 1, kPitch = 2;
+constexpr double kElbowSkew = 0.5;  // FastReturn's default skew (functions/fast_return.h)
 
 // Torso pitch (+ nose up) and roll (+ right side down), degrees. Stage::Position.
 std::pair<double, double> torsoAttitude(const SimTK::MobilizedBody& torso, const SimTK::State& s) {
@@ -70,6 +71,62 @@ class TiltMonitor : public SimulationObserver {
   double max_tilt_deg_;
   bool stop_;
   std::optional<SimTK::State> state_;
+};
+
+// A fall is the earlier of a touch and a tilt; a run is scored there, or at its end.
+struct ScoredAt {
+  bool fell;
+  bool tilt_first;
+  const SimTK::State* state;
+};
+ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
+                  const SimTK::State& end) {
+  const bool fell = touch.touched() || tilt.tilted();
+  const bool tilt_first =
+      tilt.tilted() && (!touch.touched() || tilt.tiltTime() < touch.touchTime());
+  return {fell, tilt_first,
+          !fell ? &end : (tilt_first ? &tilt.tiltState() : &touch.touchState())};
+}
+
+// Each foot's contact after every step, as the Recorder's <foot>_contact (the sphere's lowest
+// point below the ground): the trot's pattern term needs it on the optimizer's runs, which
+// have no recorder.
+class FootContactTrace : public SimulationObserver {
+ public:
+  explicit FootContactTrace(const Mechanism& m) {
+    const char* names[4] = {"front_left_foot", "front_right_foot", "hind_left_foot",
+                            "hind_right_foot"};
+    for (int k = 0; k < 4; ++k) {
+      const auto it = std::find_if(m.feet.begin(), m.feet.end(),
+                                   [&](const Foot& f) { return f.name == names[k]; });
+      GF_CHECK(it != m.feet.end(), "quadruped: no foot named " << names[k]);
+      feet_[k] = &*it;
+    }
+  }
+  void onStep(const SimTK::State& s) override {
+    if (!times.empty() && s.getTime() <= times.back()) return;  // t = 0 comes twice
+    times.push_back(s.getTime());
+    std::vector<double>* series[4] = {&contacts.front_left, &contacts.front_right,
+                                      &contacts.hind_left, &contacts.hind_right};
+    for (int k = 0; k < 4; ++k) {
+      const Foot& f = *feet_[k];
+      series[k]->push_back(f.body.findStationLocationInGround(s, f.p_BC)[1] < f.radius ? 1.0
+                                                                                       : 0.0);
+    }
+  }
+  // Drops the samples after time t.
+  void truncateAfter(double t) {
+    const auto n = static_cast<std::size_t>(
+        std::upper_bound(times.begin(), times.end(), t) - times.begin());
+    for (std::vector<double>* v : {&times, &contacts.front_left, &contacts.front_right,
+                                   &contacts.hind_left, &contacts.hind_right})
+      v->resize(n);
+  }
+  std::vector<double> times;
+  QuadrupedContacts contacts;
+
+ private:
+  const Foot* feet_[4] = {};
 };
 }  // namespace
 
@@ -136,7 +193,11 @@ void QuadrupedPhase::setJointFunctions(const QuadrupedPhaseSettings& settings,
   for (auto& joint : m.joints)
     for (int i = 0; i < joint.motion->mobilities(); ++i) joint.motion->setFunction(i, nullptr);
   const double omega = kTwoPi * settings.frequency_hz;
-  const double direction = settings.backward ? -1.0 : 1.0;
+  const double direction = settings.negated ? -1.0 : 1.0;
+  // Reverse time, -u(-t): SineSpeed(A, w, p) becomes SineSpeed(A, w, -p) and FastReturn's
+  // skew changes sign too (functions/fast_return.h).
+  const double time_sign = settings.backward ? -1.0 : 1.0;
+  const double elbow_lead = settings.elbow_phase_deg / kDegreesPerRadian;
   for (const Forelimb* limb : model_.limbs()) {
     const bool front = limb == &model_.front_left || limb == &model_.front_right;
     PrescribedSpeed* scapula = m.joints[limb->scapula_joint].motion;
@@ -155,12 +216,20 @@ void QuadrupedPhase::setJointFunctions(const QuadrupedPhaseSettings& settings,
     const bool first_pair = limb == &model_.front_right || limb == &model_.hind_left;
     const double phase = first_pair ? 0.0 : SimTK::Pi;
     const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward
+    // The phase at which an angle is in the middle of its swing: a sine's pi / 2, the
+    // fast-return's warped phase at pi / 2.
+    const double sine_start = settings.mid_range_start ? SimTK::Pi / 2 : 0.0;
+    const double elbow_start =
+        settings.mid_range_start ? FastReturn::phaseWhere(SimTK::Pi / 2, kElbowSkew) : 0.0;
     auto sine = [&](double amplitude) {
-      return std::make_unique<SineSpeed>(direction * amplitude, omega, phase);
+      return std::make_unique<SineSpeed>(direction * amplitude, omega,
+                                         time_sign * (phase + sine_start));
     };
     scapula->setFunction(kPitch, sine(-a[0]));
     shoulder->setFunction(0, sine(a[1]));
-    elbow->setFunction(0, std::make_unique<FastReturn>(direction * elbow_sign * a[2], omega, phase));
+    elbow->setFunction(0, std::make_unique<FastReturn>(direction * elbow_sign * a[2], omega,
+                                                       time_sign * (phase + elbow_start + elbow_lead),
+                                                       time_sign * kElbowSkew));
     scapula->setFunction(kRoll, sine(a[3]));   // + : the foot swings inward
     scapula->setFunction(kYaw, sine(-a[4]));   // - : yaw back
   }
@@ -179,7 +248,11 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
     GroundTouchMonitor touch(m, recorder == nullptr);
     TiltMonitor tilt(model_.torso, settings_.max_tilt_deg, recorder == nullptr);
     AttitudeRange attitude(model_.torso);
+    FootContactTrace feet(m);
     std::vector<SimulationObserver*> observers = {&touch, &tilt};
+    const bool scores_pattern =
+        settings_.task == QuadrupedTask::Trot && settings_.pattern_weight > 0;
+    if (scores_pattern) observers.push_back(&feet);
     if (recorder) {
       observers.push_back(&attitude);
       observers.push_back(recorder);
@@ -192,12 +265,9 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
       return outcome;
     }
 
-    // A fall is the earlier of a touch and a tilt; the run is scored there.
-    const bool fell = touch.touched() || tilt.tilted();
-    const bool tilt_first =
-        tilt.tilted() && (!touch.touched() || tilt.tiltTime() < touch.touchTime());
-    const SimTK::State& scored =
-        !fell ? final_state : (tilt_first ? tilt.tiltState() : touch.touchState());
+    const ScoredAt at = scoredAt(touch, tilt, final_state);
+    const bool fell = at.fell, tilt_first = at.tilt_first;
+    const SimTK::State& scored = *at.state;
     m.system.realize(scored, SimTK::Stage::Velocity);
     m.system.realize(final_state, SimTK::Stage::Velocity);
     const double scored_time = std::max(scored.getTime(), 1e-9);
@@ -226,8 +296,32 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
       for (const Forelimb* limb : model_.limbs())
         height_term += standingHeightScore(limb->jointA(scored)[1], settings_.standing_height) / 4;
       const double speed_term = forwardSpeedScore(speed, settings_.reference_speed);
-      fitness = (height_term + speed_term) / 2;
       outcome.metrics = {{"height_term", height_term}, {"speed_term", speed_term}};
+      // Optional terms beside the thesis's two (QuadrupedPhaseSettings), a weighted mean.
+      double sum = height_term + speed_term, weights = 2.0;
+      if (scores_pattern) {
+        // Over the last whole period before the scored instant; none fits in a run that
+        // fell within its first period, which scores 0.
+        const double period = 1.0 / settings_.frequency_hz;
+        feet.truncateAfter(scored.getTime());  // a recorded run went on past a fall
+        const double pattern =
+            scored.getTime() > period + 1e-6
+                ? trotPatternScore(feet.times, feet.contacts, period,
+                                   scored.getTime() - period - 1e-9)
+                : 0.0;
+        outcome.metrics.push_back({"pattern_term", pattern});
+        sum += settings_.pattern_weight * pattern;
+        weights += settings_.pattern_weight;
+      }
+      if (settings_.backward_weight > 0) {
+        // The same genes reversed in time should walk backward; a run that fell forward
+        // already scores as a fall and skips it.
+        const double backward = fell ? 0.0 : backwardTerm(p);
+        outcome.metrics.push_back({"backward_term", backward});
+        sum += settings_.backward_weight * backward;
+        weights += settings_.backward_weight;
+      }
+      fitness = sum / weights;
     }
     if (fell) {
       fitness *= 0.5 * scored.getTime() / settings_.duration;
@@ -271,6 +365,29 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
     outcome = failedOutcome(failureFitness(), e.what());
   }
   return outcome;
+}
+
+double QuadrupedPhase::backwardTerm(const std::vector<double>& p) {
+  QuadrupedPhaseSettings backward = settings_;
+  backward.backward = true;
+  setJointFunctions(backward, p);
+  Mechanism& m = *model_.mechanism;
+  GroundTouchMonitor touch(m, true);
+  TiltMonitor tilt(model_.torso, settings_.max_tilt_deg, true);
+  SimTK::State end;
+  const SimulationStatus status =
+      simulateFromStart(settings_.duration, settings_.integrator, {&touch, &tilt}, &end);
+  setJointFunctions(settings_, p);
+  if (status.failed()) return 0.0;
+  const ScoredAt at = scoredAt(touch, tilt, end);
+  const SimTK::State& scored = *at.state;
+  m.system.realize(start_, SimTK::Stage::Position);
+  const double x0 = model_.torso.getBodyOriginLocation(start_)[0];
+  m.system.realize(scored, SimTK::Stage::Position);
+  const double t = std::max(scored.getTime(), 1e-9);
+  const double speed = (model_.torso.getBodyOriginLocation(scored)[0] - x0) / t;
+  const double term = forwardSpeedScore(-speed, settings_.reference_speed);
+  return at.fell ? term * 0.5 * t / settings_.duration : term;
 }
 
 void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome& outcome) {
@@ -319,16 +436,20 @@ void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome
                             {"lag_diagonal_pairs", gait.diagonals.lag}});
   }
 
-  // Backward: every joint reversed, as long as the optimized run.
-  QuadrupedPhaseSettings backward = settings_;
-  backward.backward = !settings_.backward;
-  setJointFunctions(backward, p);
-  status = simulateFromStart(settings_.duration, settings_.integrator, {}, &end);
-  if (status.failed())
-    outcome.note += (outcome.note.empty() ? "" : "; ") + std::string("backward replay failed: ") +
-                    status.failure;
-  else
-    outcome.metrics.push_back({"backward_forward_speed_m_s", speedOf(end)});
+  // Backward, as long as the optimized run: every joint's motion reversed in time, and, for
+  // comparison, every speed's sign flipped (QuadrupedPhaseSettings).
+  for (const bool time_reversed : {true, false}) {
+    QuadrupedPhaseSettings backward = settings_;
+    (time_reversed ? backward.backward : backward.negated) = true;
+    setJointFunctions(backward, p);
+    status = simulateFromStart(settings_.duration, settings_.integrator, {}, &end);
+    const std::string name = time_reversed ? "backward" : "negated";
+    if (status.failed())
+      outcome.note += (outcome.note.empty() ? "" : "; ") + name + " replay failed: " +
+                      status.failure;
+    else
+      outcome.metrics.push_back({name + "_forward_speed_m_s", speedOf(end)});
+  }
   setJointFunctions(settings_, p);
 }
 

@@ -15,7 +15,12 @@
 //   share them, mirrored by the joint frames. Fitness: mean of standing height (each of the
 //   four scapula-body joints scored against 0.24 m, the scores averaged) and forward speed of
 //   the torso against 0.15 m/s.
-//   Backward (section 6.3): the same genes with every joint's direction reversed.
+//   Options beyond the thesis (doc/models.md says why): each angle may start mid-swing
+//   (mid_range_start), the elbows may lead (elbow_phase_deg), and the fitness may add the
+//   diagonal pairs' contact pattern (pattern_weight) and the backward replay's speed
+//   (backward_weight).
+//   Backward (section 6.3): the same genes with every joint's motion reversed in time; the
+//   literal sign flip of every speed is reported beside it.
 //
 // Roll and yaw "act as passive joints" while standing (6.2.1). A Simbody Motion drives all
 // mobilities of its mobilizer, and the scapula-body joint is one Gimbal; leaving two of its
@@ -55,7 +60,26 @@ struct QuadrupedPhaseSettings {
   double validation_duration = 6.0;      // s, the trot's validation replay
   // Torso pitch or roll beyond this is a fall, scored as a touch (0 = no limit).
   double max_tilt_deg = 0.0;
-  bool backward = false;                 // every joint's direction reversed
+  // The elbow's speed function runs this far ahead of its limb's other joints (0 = the
+  // thesis's 0 / 180 degree sequences; doc/models.md explains why a trot needs about 90).
+  double elbow_phase_deg = 0.0;
+  // false (the thesis): each speed starts its cycle at phase 0, so every angle swings to one
+  // side of the standing posture and back; true: each starts a quarter cycle later, in the
+  // middle of its swing, so the angles oscillate about the standing posture.
+  bool mid_range_start = false;
+  // Weight of the trot's contact-pattern term (report/gait_metrics.h trotPatternScore, over
+  // the run's last whole period) beside height and speed, each of weight 1; 0 = the thesis's
+  // two terms only.
+  double pattern_weight = 0.0;
+  // Weight of a backward term: the speed of the time-reversed replay (below) scored against
+  // -reference_speed as the forward speed is, a fall scaled as a fall; 0 = not scored (each
+  // evaluation then simulates once, not twice).
+  double backward_weight = 0.0;
+  // Backward replays (section 6.3). backward: every joint's motion played in reverse time,
+  // u_b(t) = -u(-t), so each joint retraces its path the other way; negated: the literal
+  // reading, every speed's sign flipped, u_b(t) = -u(t).
+  bool backward = false;
+  bool negated = false;
 };
 
 struct QuadrupedPrelude {
@@ -85,6 +109,8 @@ class QuadrupedPhase : public Phase {
   SimulationStatus simulateFromStart(double duration, const IntegratorSettings& integrator,
                                      const std::vector<SimulationObserver*>& observers,
                                      SimTK::State* end);
+  // The backward term of the trot's fitness (QuadrupedPhaseSettings::backward_weight).
+  double backwardTerm(const std::vector<double>& p);
   // The trot's replays, for a recorded run: validation speed and gait, backward speed.
   void addReplayMetrics(const std::vector<double>& p, PhaseOutcome& outcome);
 

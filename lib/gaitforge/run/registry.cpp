@@ -156,17 +156,19 @@ double optionValue(const study::PhaseSpec& spec, const std::string& name, double
   return it == spec.values.end() ? fallback : it->second;
 }
 
+std::string choiceValue(const study::PhaseSpec& spec, const std::string& name,
+                        const std::string& fallback) {
+  const auto it = spec.choices.find(name);
+  return it == spec.choices.end() ? fallback : it->second;
+}
+
 CartPhaseSettings cartSettings(const study::PhaseSpec& spec) {
   CartPhaseSettings settings;
   settings.task = taskOfCost(cartCosts(), spec);
   settings.duration = spec.duration;
   settings.integrator = integratorSettings(spec.simulation);
-  auto choice = [&](const char* name, const std::string& fallback) {
-    const auto it = spec.choices.find(name);
-    return it == spec.choices.end() ? fallback : it->second;
-  };
   auto value = [&](const char* name, double fallback) { return optionValue(spec, name, fallback); };
-  settings.wheels_driven = choice("wheels", "passive") == "driven";
+  settings.wheels_driven = choiceValue(spec, "wheels", "passive") == "driven";
   settings.wheel_speed = value("wheel_speed", settings.wheel_speed);
   settings.standing_height = value("standing_height", settings.standing_height);
   settings.frequency_hz = value("frequency", settings.frequency_hz);
@@ -212,6 +214,19 @@ void addQuadrupedModel(study::Catalog& c) {
                                            "s, the best trot's validation replay"));
   quadruped.options.push_back(numberOption("max_tilt_deg", 0, 90, d.max_tilt_deg,
                                            "torso pitch or roll counted as a fall; 0 = none"));
+  quadruped.options.push_back(numberOption("elbow_phase_deg", -180, 180, d.elbow_phase_deg,
+                                           "degrees the elbows' speeds lead the other joints; "
+                                           "0 = Table 6.1's 0/180 sequences"));
+  quadruped.options.push_back(numberOption("pattern_weight", 0, 10, d.pattern_weight,
+                                           "weight of the trot contact-pattern term beside "
+                                           "height and speed (1 each); 0 = the thesis's cost"));
+  quadruped.options.push_back(numberOption("backward_weight", 0, 10, d.backward_weight,
+                                           "weight of the trot's time-reversed replay speed "
+                                           "(against -reference_speed); 0 = not scored"));
+  quadruped.options.push_back(choiceOption(
+      "joint_start", {"rest", "mid_range"}, "rest",
+      "each trot speed starts at phase 0 (rest, the thesis: angles swing to one side of the "
+      "standing posture) or a quarter cycle on (mid_range: angles oscillate about it)"));
   quadruped.handover = true;
   c.models.push_back(quadruped);
 }
@@ -232,6 +247,10 @@ QuadrupedPhaseSettings quadrupedSettings(const study::PhaseSpec& spec) {
   settings.reference_speed = value("reference_speed", settings.reference_speed);
   settings.validation_duration = value("validation_duration", settings.validation_duration);
   settings.max_tilt_deg = value("max_tilt_deg", settings.max_tilt_deg);
+  settings.elbow_phase_deg = value("elbow_phase_deg", settings.elbow_phase_deg);
+  settings.pattern_weight = value("pattern_weight", settings.pattern_weight);
+  settings.backward_weight = value("backward_weight", settings.backward_weight);
+  settings.mid_range_start = choiceValue(spec, "joint_start", "rest") == "mid_range";
   return settings;
 }
 
