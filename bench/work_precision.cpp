@@ -73,6 +73,7 @@ struct Run {
   bool failed = false;
   double ms = 0.0;
   long steps = 0;
+  long rejected = 0;  // steps redone smaller after the error test failed
 };
 
 // Every vector once under one setting, single-threaded, each timed on its own.
@@ -89,7 +90,7 @@ std::vector<Run> runAll(study::PhaseSpec phase, const Setting& setting,
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     runs.push_back({outcome.evaluation.fitness, outcome.evaluation.countsAsFailed(),
-                    1000.0 * seconds, outcome.status.steps});
+                    1000.0 * seconds, outcome.status.steps, outcome.status.rejected_steps});
   }
   return runs;
 }
@@ -150,27 +151,28 @@ int main(int argc, char** argv) try {
   std::ofstream csv;
   if (!csv_path.empty()) {
     csv.open(csv_path);
-    csv << "setting,vector,fitness,reference_fitness,failed,ms,steps\n";
+    csv << "setting,vector,fitness,reference_fitness,failed,ms,steps,rejected\n";
   }
   auto writeRows = [&](const Setting& s, const std::vector<Run>& runs) {
     if (!csv) return;
     for (std::size_t v = 0; v < runs.size(); ++v)
       csv << s.label() << ',' << names[v] << ',' << fmt::format("{:.17g}", runs[v].fitness) << ','
           << fmt::format("{:.17g}", ref[v].fitness) << ',' << (runs[v].failed ? 1 : 0) << ','
-          << runs[v].ms << ',' << runs[v].steps << '\n';
+          << runs[v].ms << ',' << runs[v].steps << ',' << runs[v].rejected << '\n';
   };
   writeRows(reference, ref);
 
-  std::printf("%-26s %10s %8s %12s %12s %9s %7s  %s\n", "setting", "ms/eval", "steps",
-              "max|dfit|", "best |dfit|", "spearman", "failed", "acceptable");
+  std::printf("%-26s %10s %8s %8s %12s %12s %9s %7s  %s\n", "setting", "ms/eval", "steps",
+              "rejected", "max|dfit|", "best |dfit|", "spearman", "failed", "acceptable");
   auto medianOf = [](const std::vector<Run>& runs, auto field) {
     std::vector<double> v;
     for (const Run& r : runs) v.push_back(field(r));
     return median(v);
   };
-  std::printf("%-26s %10.1f %8.0f %12s %12s %9s %7s  reference\n", reference.label().c_str(),
-              medianOf(ref, [](const Run& r) { return r.ms; }),
-              medianOf(ref, [](const Run& r) { return double(r.steps); }), "-", "-", "-", "-");
+  std::printf("%-26s %10.1f %8.0f %8.0f %12s %12s %9s %7s  reference\n",
+              reference.label().c_str(), medianOf(ref, [](const Run& r) { return r.ms; }),
+              medianOf(ref, [](const Run& r) { return double(r.steps); }),
+              medianOf(ref, [](const Run& r) { return double(r.rejected); }), "-", "-", "-", "-");
   std::string fastest;
   double fastest_ms = INFINITY;
   for (const Setting& s : settings) {
@@ -197,8 +199,9 @@ int main(int argc, char** argv) try {
       fastest_ms = ms;
       fastest = s.label();
     }
-    std::printf("%-26s %10.1f %8.0f %12.2e %12.2e %9.4f %7d  %s\n", s.label().c_str(), ms,
-                medianOf(runs, [](const Run& r) { return double(r.steps); }), worst,
+    std::printf("%-26s %10.1f %8.0f %8.0f %12.2e %12.2e %9.4f %7d  %s\n", s.label().c_str(), ms,
+                medianOf(runs, [](const Run& r) { return double(r.steps); }),
+                medianOf(runs, [](const Run& r) { return double(r.rejected); }), worst,
                 best_files.empty() ? NAN : best_vectors, rho, failed, ok ? "yes" : "no");
     std::fflush(stdout);
   }

@@ -205,6 +205,9 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
     long steps = 0;
     CVodeGetNumSteps(run.cvode, &steps);
     status.steps = steps;
+    long error_test_failures = 0;
+    CVodeGetNumErrTestFails(run.cvode, &error_test_failures);
+    status.rejected_steps = error_test_failures;
     status.end_time = t - t0;
     if (final_state) {
       mechanism.matter.convertToQuaternions(seen, *final_state);

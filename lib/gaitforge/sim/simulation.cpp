@@ -108,6 +108,7 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
     }
     status.end_time = integ->getTime();
     status.steps = integ->getNumStepsTaken();
+    status.rejected_steps = integ->getNumErrorTestFailures();
     if (final_state) *final_state = integ->getState();
   } catch (const std::exception& e) {
     status.outcome = SimulationOutcome::Failed;

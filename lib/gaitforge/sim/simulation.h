@@ -45,6 +45,7 @@ struct SimulationStatus {
   SimulationOutcome outcome = SimulationOutcome::Completed;
   double end_time = 0.0;      // simulated time reached
   long steps = 0;             // internal integrator steps taken (0 when it threw)
+  long rejected_steps = 0;    // steps tried and rejected by the error test (redone smaller)
   std::string failure;        // why it failed (empty unless Failed)
   bool failed() const { return outcome == SimulationOutcome::Failed; }
 };
