@@ -111,9 +111,8 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch5_walk_case3", 0.8, 0.08},
                                            Stored{"ch5_walk_case4", 0.75, 0.08},
                                            Stored{"ch6_standing", 0.8, 0},
-                                           // 0.081 m/s over 4 s, short of the thesis's
-                                           // 0.083 over 2 s (doc/results.md)
-                                           Stored{"ch6_trot", 0.68, 0.08, true}),
+                                           // 0.083 m/s: the thesis's trot speed
+                                           Stored{"ch6_trot", 0.7, 0.083, true}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
