@@ -222,6 +222,23 @@ TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
       << "backward speed " << v;
 }
 
+// A validation replay shorter than one cycle has no gait to time: the recorded run still
+// succeeds, with its speeds and without duty factors and lags.
+TEST(QuadrupedTrotPhase, ValidationShorterThanACycleSkipsTheGaitMetrics) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 0.2;
+  settings.validation_duration = 0.5;  // the cycle is 1.25 s
+  QuadrupedPhase trot(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+                      {});
+  Recorder recorder(trot.mechanism());
+  const PhaseOutcome outcome = trot.run(kTrotGenes, &recorder);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+  EXPECT_TRUE(std::isfinite(metric(outcome, "validation_forward_speed_m_s")));
+  EXPECT_TRUE(std::isfinite(metric(outcome, "backward_forward_speed_m_s")));
+  for (const auto& [key, value] : outcome.metrics) EXPECT_NE(key, "duty_front_left");
+}
+
 TEST(QuadrupedTrotPhase, StartsWhereStandingEndedAndReportsItsReplays) {
   QuadrupedPhaseSettings stand;
   stand.front_pulses = {0, 0.5, 1.5, 0, 0.5, 1.5, 1.2, 0.3, 1.0};

@@ -417,6 +417,9 @@ void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome
         {"validation_lateral_drift_m", lateral - model_.torso.getBodyOriginLocation(start_)[2]});
     outcome.metrics.push_back({"validation_touched_ground", touch.touched() ? 1.0 : 0.0});
     outcome.metrics.push_back({"validation_tilted", tilt.tilted() ? 1.0 : 0.0});
+  }
+  // The gait needs at least one whole cycle of the validation run.
+  if (!status.failed() && settings_.validation_duration * settings_.frequency_hz >= 1.0) {
     QuadrupedContacts contacts;
     contacts.front_left = validation.channel("front_left_foot_contact");
     contacts.front_right = validation.channel("front_right_foot_contact");
