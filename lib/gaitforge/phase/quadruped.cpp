@@ -88,8 +88,8 @@ ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
           !fell ? &end : (tilt_first ? &tilt.tiltState() : &touch.touchState())};
 }
 
-// Each foot's contact after every step, as the Recorder's <foot>_contact (the sphere's lowest
-// point below the ground): the trot's pattern term needs it on the optimizer's runs, which
+// Each foot's contact after every step (Foot::touchesGround, as the Recorder's
+// <foot>_contact): the trot's pattern term needs it on the optimizer's runs, which
 // have no recorder.
 class FootContactTrace : public SimulationObserver {
  public:
@@ -108,11 +108,7 @@ class FootContactTrace : public SimulationObserver {
     times.push_back(s.getTime());
     std::vector<double>* series[4] = {&contacts.front_left, &contacts.front_right,
                                       &contacts.hind_left, &contacts.hind_right};
-    for (int k = 0; k < 4; ++k) {
-      const Foot& f = *feet_[k];
-      series[k]->push_back(f.body.findStationLocationInGround(s, f.p_BC)[1] < f.radius ? 1.0
-                                                                                       : 0.0);
-    }
+    for (int k = 0; k < 4; ++k) series[k]->push_back(feet_[k]->touchesGround(s) ? 1.0 : 0.0);
   }
   // Drops the samples after time t.
   void truncateAfter(double t) {

@@ -46,6 +46,13 @@ struct Foot {
   SimTK::MobilizedBody body;
   SimTK::Vec3 p_BC;                      // sphere centre in the body frame
   double radius = 0.0;
+
+  // The sphere's lowest point above the ground plane y = 0 (negative while it presses in).
+  double heightAboveGround(const SimTK::State& s) const {
+    return body.findStationLocationInGround(s, p_BC)[1] - radius;
+  }
+  // In contact: the sphere reaches into the ground (the Recorder's <foot>_contact).
+  bool touchesGround(const SimTK::State& s) const { return heightAboveGround(s) < 0.0; }
 };
 
 class Mechanism {

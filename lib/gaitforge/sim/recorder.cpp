@@ -118,9 +118,8 @@ void Recorder::onSample(const SimTK::State& s) {
                      spring.stop.calcPotentialEnergyContribution(s);
   }
   for (const auto& foot : m.feet) {
-    const double height = foot.body.findStationLocationInGround(s, foot.p_BC)[1] - foot.radius;
-    row.push_back(height);
-    row.push_back(height < 0.0 ? 1.0 : 0.0);
+    row.push_back(foot.heightAboveGround(s));
+    row.push_back(foot.touchesGround(s) ? 1.0 : 0.0);
   }
   for (const auto& shape : m.shapes) {
     int axis = 0;  // the box's longest half extent
