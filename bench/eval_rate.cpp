@@ -17,20 +17,13 @@
 
 #include "gaitforge/core/rng.h"
 #include "gaitforge/opt/ga.h"
+#include "gaitforge/report/statistics.h"
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/phase_problem.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/study/parser.h"
 
 using namespace gaitforge;
-
-namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   std::string study_path = "studies/thesis/ch2_two_link.toml";

@@ -9,10 +9,9 @@
 #include "gaitforge/core/error.h"
 #include "gaitforge/report/csv_table.h"
 #include "gaitforge/report/time_series_export.h"
-#include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
+#include "gaitforge/run/stored_run.h"
 #include "gaitforge/sim/recorder.h"
-#include "gaitforge/study/parser.h"
 
 namespace gaitforge {
 
@@ -76,30 +75,11 @@ void replayBestRun(const ReplayRequest& request, std::ostream& log) {
   if (run.empty()) throw InputError("replay: no run of phase '" + request.phase + "' in " +
                                     request.results_dir);
 
-  study::PhaseSpec spec;
-  std::vector<double> genes;
-  std::vector<HandoverStep> prelude;
-  if (fs::exists(run / "handover.json")) {
-    const Handover handover = readHandoverFile((run / "handover.json").string());
-    prelude = handover.steps;
-    spec = prelude.back().spec;
-    genes = prelude.back().genes;
-    prelude.pop_back();
-  } else {
-    const auto best = nlohmann::json::parse(readTextFile((run / "best.json").string()));
-    const study::StudySpec study = study::parseStudyFile((run / "study.toml").string(), catalog());
-    bool found = false;
-    for (const auto& p : study.phases)
-      if (p.name == best.value("phase", "")) {
-        spec = p;
-        found = true;
-      }
-    if (!found) throw InputError("replay: " + run.string() + ": its study has no phase '" +
-                                 best.value("phase", "") + "'");
-    for (const Gene& g : spec.genes) genes.push_back(best.at("genes").at(g.name).get<double>());
-  }
+  const StoredRun stored = loadStoredRun(run.string());
+  const study::PhaseSpec& spec = stored.spec;
+  const std::vector<double>& genes = stored.genes;
 
-  const std::unique_ptr<Phase> phase = phaseFactory(spec, prelude)();
+  const std::unique_ptr<Phase> phase = phaseFactory(spec, stored.prelude)();
   const Mechanism& mechanism = phase->prepare(genes);
   PhaseOutcome outcome;
   try {
