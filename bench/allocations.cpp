@@ -9,15 +9,13 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <new>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
+#include "gaitforge/run/stored_run.h"
 #include "gaitforge/study/parser.h"
 
 namespace {
@@ -46,10 +44,7 @@ int main(int argc, char** argv) {
   }
   const auto spec = study::parseStudyFile(argv[1], catalog());
   const study::PhaseSpec& phase = spec.phases.front();
-  std::ifstream in(argv[2]);
-  const nlohmann::json best = nlohmann::json::parse(in);
-  std::vector<double> genes;
-  for (const Gene& g : phase.genes) genes.push_back(best.at("genes").at(g.name).get<double>());
+  const std::vector<double> genes = bestGenes(argv[2], phase.genes);
 
   const std::vector<HandoverStep> prelude =
       phase.start_file.empty() ? std::vector<HandoverStep>{}

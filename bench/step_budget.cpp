@@ -13,14 +13,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "gaitforge/phase/quadruped.h"
+#include "gaitforge/run/stored_run.h"
 #include "gaitforge/sim/recorder.h"
 
 using namespace gaitforge;
@@ -37,11 +35,8 @@ int main(int argc, char** argv) try {
     else if (flag == "--accuracy") accuracy = std::atof(argv[i + 1]);
     else throw std::runtime_error("unknown flag " + flag);
   }
-  std::ifstream in(argv[1]);
-  const nlohmann::json best = nlohmann::json::parse(in);
-  std::vector<double> genes;
-  for (const std::string& name : QuadrupedPhase::geneNames(QuadrupedTask::Trot))
-    genes.push_back(best.at("genes").at(name).get<double>());
+  const std::vector<double> genes =
+      bestGenes(argv[1], QuadrupedPhase::geneNames(QuadrupedTask::Trot));
 
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;

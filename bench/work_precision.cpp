@@ -25,7 +25,6 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/rng.h"
@@ -33,6 +32,7 @@
 #include "gaitforge/report/statistics.h"
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
+#include "gaitforge/run/stored_run.h"
 #include "gaitforge/study/parser.h"
 
 using namespace gaitforge;
@@ -125,11 +125,7 @@ int main(int argc, char** argv) try {
   std::vector<std::vector<double>> vectors;
   std::vector<std::string> names;
   for (const auto& file : best_files) {
-    std::ifstream in(file);
-    const nlohmann::json best = nlohmann::json::parse(in);
-    std::vector<double> genes;
-    for (const Gene& g : phase.genes) genes.push_back(best.at("genes").at(g.name).get<double>());
-    vectors.push_back(genes);
+    vectors.push_back(bestGenes(file, phase.genes));
     names.push_back(file);
   }
   Rng rng(1);

@@ -85,5 +85,17 @@ TEST_F(StoredRunFolderTest, UnknownPhaseAndMissingSourceAreRefusedByName) {
   }
 }
 
+TEST_F(StoredRunFolderTest, BestGenesNamesTheGeneABestFileLacks) {
+  std::ofstream(dir_ / "best.json") << nlohmann::json{{"genes", {{"a", 1.5}, {"b", -2.0}}}};
+  const std::string best = (dir_ / "best.json").string();
+  EXPECT_EQ(bestGenes(best, std::vector<std::string>{"b", "a"}), (std::vector<double>{-2.0, 1.5}));
+  try {
+    bestGenes(best, std::vector<std::string>{"a", "c"});
+    FAIL() << "a missing gene was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'c'"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gaitforge

@@ -27,6 +27,23 @@ StoredRun fromHandover(const std::string& path) {
 
 }  // namespace
 
+std::vector<double> bestGenes(const std::string& best_json, const std::vector<std::string>& names) {
+  const auto best = nlohmann::json::parse(readTextFile(best_json));
+  std::vector<double> values;
+  for (const std::string& name : names) {
+    if (!best.contains("genes") || !best["genes"].contains(name) || !best["genes"][name].is_number())
+      throw InputError(best_json + ": no number for gene '" + name + "' under \"genes\"");
+    values.push_back(best["genes"][name].get<double>());
+  }
+  return values;
+}
+
+std::vector<double> bestGenes(const std::string& best_json, const std::vector<Gene>& genes) {
+  std::vector<std::string> names;
+  for (const Gene& g : genes) names.push_back(g.name);
+  return bestGenes(best_json, names);
+}
+
 StoredRun loadStoredRun(const std::string& source) {
   const fs::path path(source);
   if (fs::is_regular_file(path)) return fromHandover(source);
@@ -34,7 +51,8 @@ StoredRun loadStoredRun(const std::string& source) {
     throw InputError(source + ": neither a handover.json file nor a run folder with best.json");
   if (fs::exists(path / "handover.json")) return fromHandover((path / "handover.json").string());
 
-  const auto best = nlohmann::json::parse(readTextFile((path / "best.json").string()));
+  const std::string best_json = (path / "best.json").string();
+  const auto best = nlohmann::json::parse(readTextFile(best_json));
   const study::StudySpec study = study::parseStudyFile((path / "study.toml").string(), catalog());
   const std::string name = best.value("phase", "");
   StoredRun run;
@@ -45,7 +63,7 @@ StoredRun loadStoredRun(const std::string& source) {
       found = true;
     }
   if (!found) throw InputError(source + ": its study has no phase '" + name + "'");
-  for (const Gene& g : run.spec.genes) run.genes.push_back(best.at("genes").at(g.name).get<double>());
+  run.genes = bestGenes(best_json, run.spec.genes);
   return run;
 }
 

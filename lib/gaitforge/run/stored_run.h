@@ -18,6 +18,11 @@ struct StoredRun {
   std::vector<HandoverStep> prelude;  // the phases before it, oldest first
 };
 
+// The genes a best.json file records ("genes": name -> value), in the order given. Throws
+// InputError naming the file and the first gene it lacks.
+std::vector<double> bestGenes(const std::string& best_json, const std::vector<std::string>& names);
+std::vector<double> bestGenes(const std::string& best_json, const std::vector<Gene>& genes);
+
 // Throws InputError naming the source when it is neither a run folder nor a handover file, or
 // when the folder's study has no phase of best.json's name.
 StoredRun loadStoredRun(const std::string& source);
