@@ -4,104 +4,20 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <locale>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/study/checked_toml.h"
 
 namespace gaitforge::study {
 namespace {
-
-// Shortest text that reads back as the same double, so messages say "min (2)" and "0.1" rather
-// than "2.000000" or "0.10000000000000001".
-std::string formatNumber(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  // Whole numbers as written in a study (100000, not 1e+05), up to where doubles stay exact.
-  if (std::floor(x) == x && std::fabs(x) < 1e15) {
-    return std::to_string(static_cast<long long>(x));
-  }
-  std::string text;
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::ostringstream out;
-    out.imbue(std::locale::classic());
-    out.precision(precision);
-    out << x;
-    text = out.str();
-    std::istringstream in(text);
-    in.imbue(std::locale::classic());
-    double back = 0.0;
-    in >> back;
-    if (back == x) break;
-  }
-  return text;
-}
-
-std::string joinNames(const std::vector<std::string>& names) {
-  if (names.empty()) return "(none)";
-  std::string out;
-  for (const auto& name : names) {
-    if (!out.empty()) out += ", ";
-    out += name;
-  }
-  return out;
-}
-
-bool isNameChar(char c) {
-  // Explicit ASCII ranges: std::isalnum depends on the locale, and phase names become folders.
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '-';
-}
-
-bool isBareKey(const std::string& key) {
-  if (key.empty()) return false;
-  for (char c : key) {
-    if (!isNameChar(c)) return false;
-  }
-  return true;
-}
-
-// Keys in paths are written as in TOML, so that a quoted key such as "a.b" stays one key.
-std::string child(const std::string& path, const std::string& key) {
-  std::string written = key;
-  if (!isBareKey(key)) {
-    written = "\"";
-    for (char c : key) {
-      if (c == '"' || c == '\\') written += '\\';
-      written += c;
-    }
-    written += '"';
-  }
-  return path.empty() ? written : path + "." + written;
-}
-
-std::string item(const std::string& path, std::size_t index) {
-  return path + "[" + std::to_string(index) + "]";
-}
-
-std::string typeName(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
-  }
-}
 
 template <typename Info>
 std::vector<std::string> namesOf(const std::vector<Info>& infos) {
@@ -112,12 +28,12 @@ std::vector<std::string> namesOf(const std::vector<Info>& infos) {
 
 // Reads one parsed TOML document into a StudySpec. Each method reads one table and throws the
 // first problem it finds, at the position of the node that has it.
-class StudyReader {
+class StudyReader : private CheckedToml {
  public:
   // base_dir: the folder relative paths in the study are resolved from ("" for a study given
   // as text, whose paths are taken as written).
   StudyReader(std::string file, std::filesystem::path base_dir, const Catalog& catalog)
-      : file_(std::move(file)), base_dir_(std::move(base_dir)), catalog_(catalog) {}
+      : CheckedToml(std::move(file)), base_dir_(std::move(base_dir)), catalog_(catalog) {}
 
   StudySpec read(const toml::table& root) {
     StudySpec spec;
@@ -131,116 +47,6 @@ class StudyReader {
   }
 
  private:
-  [[noreturn]] void fail(const toml::source_region& where, const std::string& message) const {
-    throw InputError(file_, static_cast<int>(where.begin.line),
-                     static_cast<int>(where.begin.column), message);
-  }
-  [[noreturn]] void fail(const toml::node& node, const std::string& message) const {
-    fail(node.source(), message);
-  }
-
-  SourceLocation locate(const toml::node& node) const {
-    return {file_, static_cast<int>(node.source().begin.line),
-            static_cast<int>(node.source().begin.column)};
-  }
-
-  // A misspelt key would otherwise be silently ignored and its default used: refuse it. The
-  // first unknown key in the file is reported (the table itself is ordered by name). listing
-  // replaces the default "; valid keys: ..." where the keys are better named otherwise.
-  void checkKeys(const toml::table& table, const std::string& path, const std::string& where,
-                 const std::vector<std::string>& valid, const std::string& listing = "") const {
-    const toml::key* first = nullptr;
-    for (auto&& [key, value] : table) {
-      (void)value;
-      bool known = false;
-      for (const auto& name : valid) known = known || key.str() == name;
-      if (known) continue;
-      const auto& at = key.source().begin;
-      if (first == nullptr || at.line < first->source().begin.line ||
-          (at.line == first->source().begin.line && at.column < first->source().begin.column)) {
-        first = &key;
-      }
-    }
-    if (first != nullptr) {
-      fail(first->source(), "unknown key " + child(path, std::string(first->str())) + " " +
-                                where +
-                                (listing.empty() ? "; valid keys: " + joinNames(valid) : listing));
-    }
-  }
-
-  const toml::node& required(const toml::table& table, const std::string& path,
-                             const std::string& key, const std::string& where,
-                             const std::string& hint = "") const {
-    const toml::node* node = table.get(key);
-    if (node == nullptr) {
-      fail(table, "missing required key " + child(path, key) + " " + where + hint);
-    }
-    return *node;
-  }
-
-  std::string asString(const toml::node& node, const std::string& path) const {
-    if (!node.is_string()) fail(node, path + " must be a string, got " + typeName(node));
-    return node.as_string()->get();
-  }
-
-  // Integers are numbers too: "duration = 6" means 6 seconds.
-  double asNumber(const toml::node& node, const std::string& path) const {
-    if (node.is_integer()) return static_cast<double>(node.as_integer()->get());
-    if (!node.is_floating_point()) {
-      fail(node, path + " must be a number, got " + typeName(node));
-    }
-    const double value = node.as_floating_point()->get();
-    if (!std::isfinite(value)) {
-      fail(node, path + " must be a finite number, got " + formatNumber(value));
-    }
-    return value;
-  }
-
-  // A float without a fraction (500.0) is accepted as the integer it names; 2.5 is refused.
-  std::int64_t asInteger(const toml::node& node, const std::string& path) const {
-    if (node.is_integer()) return node.as_integer()->get();
-    if (!node.is_floating_point()) {
-      fail(node, path + " must be an integer, got " + typeName(node));
-    }
-    const double value = node.as_floating_point()->get();
-    // 2^63 is exact in a double; everything in [-2^63, 2^63) converts without overflow.
-    constexpr double kLimit = 9223372036854775808.0;
-    if (!std::isfinite(value) || std::floor(value) != value || value < -kLimit ||
-        value >= kLimit) {
-      fail(node, path + " must be an integer, got " + formatNumber(value));
-    }
-    return static_cast<std::int64_t>(value);
-  }
-
-  const toml::table& asTable(const toml::node& node, const std::string& path) const {
-    if (!node.is_table()) fail(node, path + " must be a table, got " + typeName(node));
-    return *node.as_table();
-  }
-
-  const toml::array& asArray(const toml::node& node, const std::string& path) const {
-    if (!node.is_array()) fail(node, path + " must be an array, got " + typeName(node));
-    return *node.as_array();
-  }
-
-  // [[header]] sections, or an array of inline tables, which TOML treats alike.
-  std::vector<const toml::table*> asTables(const toml::node& node, const std::string& path,
-                                           const std::string& header) const {
-    if (!node.is_array()) {
-      fail(node, path + " must be an array of tables (written " + header + "), got " +
-                     typeName(node));
-    }
-    std::vector<const toml::table*> tables;
-    const toml::array& array = *node.as_array();
-    for (std::size_t i = 0; i < array.size(); ++i) {
-      const toml::node& element = *array.get(i);
-      if (!element.is_table()) {
-        fail(element, item(path, i) + " must be a table, got " + typeName(element));
-      }
-      tables.push_back(element.as_table());
-    }
-    return tables;
-  }
-
   void readStudy(const toml::table& root, StudySpec& spec) const {
     const std::vector<std::string> keys = {"name", "description", "seeds", "target_fitness"};
     const toml::node* node = root.get("study");
@@ -747,7 +553,6 @@ class StudyReader {
     return optimizer;
   }
 
-  std::string file_;
   std::filesystem::path base_dir_;
   const Catalog& catalog_;
 };
