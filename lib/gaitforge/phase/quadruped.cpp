@@ -266,9 +266,7 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
     const SimTK::State& scored = *at.state;
     m.system.realize(scored, SimTK::Stage::Velocity);
     m.system.realize(final_state, SimTK::Stage::Velocity);
-    const double scored_time = std::max(scored.getTime(), 1e-9);
-    const double speed =
-        (model_.torso.getBodyOriginLocation(scored)[0] - torso0[0]) / scored_time;
+    const double speed = speedFromStart(scored);
 
     double fitness = 0.0;
     if (settings_.task == QuadrupedTask::Stand) {
@@ -376,24 +374,20 @@ double QuadrupedPhase::backwardTerm(const std::vector<double>& p) {
   setJointFunctions(settings_, p);
   if (status.failed()) return 0.0;
   const ScoredAt at = scoredAt(touch, tilt, end);
-  const SimTK::State& scored = *at.state;
-  m.system.realize(start_, SimTK::Stage::Position);
+  const double term = forwardSpeedScore(-speedFromStart(*at.state), settings_.reference_speed);
+  return at.fell ? term * 0.5 * at.state->getTime() / settings_.duration : term;
+}
+
+double QuadrupedPhase::speedFromStart(const SimTK::State& s) const {
+  const SimTK::MultibodySystem& system = model_.mechanism->system;
+  system.realize(start_, SimTK::Stage::Position);
   const double x0 = model_.torso.getBodyOriginLocation(start_)[0];
-  m.system.realize(scored, SimTK::Stage::Position);
-  const double t = std::max(scored.getTime(), 1e-9);
-  const double speed = (model_.torso.getBodyOriginLocation(scored)[0] - x0) / t;
-  const double term = forwardSpeedScore(-speed, settings_.reference_speed);
-  return at.fell ? term * 0.5 * t / settings_.duration : term;
+  system.realize(s, SimTK::Stage::Position);
+  return (model_.torso.getBodyOriginLocation(s)[0] - x0) / std::max(s.getTime(), 1e-9);
 }
 
 void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome& outcome) {
   Mechanism& m = *model_.mechanism;
-  m.system.realize(start_, SimTK::Stage::Position);
-  const double x0 = model_.torso.getBodyOriginLocation(start_)[0];
-  auto speedOf = [&](const SimTK::State& end) {
-    m.system.realize(end, SimTK::Stage::Position);
-    return (model_.torso.getBodyOriginLocation(end)[0] - x0) / std::max(end.getTime(), 1e-9);
-  };
 
   // Validation: the same functions for validation_duration, recorded for the feet's contacts.
   Recorder validation(m);
@@ -408,7 +402,7 @@ void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome
   } else {
     m.system.realize(end, SimTK::Stage::Position);
     const double lateral = model_.torso.getBodyOriginLocation(end)[2];
-    outcome.metrics.push_back({"validation_forward_speed_m_s", speedOf(end)});
+    outcome.metrics.push_back({"validation_forward_speed_m_s", speedFromStart(end)});
     outcome.metrics.push_back(
         {"validation_lateral_drift_m", lateral - model_.torso.getBodyOriginLocation(start_)[2]});
     outcome.metrics.push_back({"validation_touched_ground", touch.touched() ? 1.0 : 0.0});
@@ -447,7 +441,7 @@ void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome
       outcome.note += (outcome.note.empty() ? "" : "; ") + name + " replay failed: " +
                       status.failure;
     else
-      outcome.metrics.push_back({name + "_forward_speed_m_s", speedOf(end)});
+      outcome.metrics.push_back({name + "_forward_speed_m_s", speedFromStart(end)});
   }
   setJointFunctions(settings_, p);
 }

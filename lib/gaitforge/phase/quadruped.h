@@ -111,6 +111,8 @@ class QuadrupedPhase : public Phase {
                                      SimTK::State* end);
   // The backward term of the trot's fitness (QuadrupedPhaseSettings::backward_weight).
   double backwardTerm(const std::vector<double>& p);
+  // The torso's mean forward speed from the start state to `s` (realized here to Position).
+  double speedFromStart(const SimTK::State& s) const;
   // The trot's replays, for a recorded run: validation speed and gait, backward speed.
   void addReplayMetrics(const std::vector<double>& p, PhaseOutcome& outcome);
 
