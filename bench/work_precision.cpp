@@ -14,6 +14,11 @@
 // 1 % of the fitness range (R, default 1: the thesis's costs all lie in [0, 1]) and its
 // Spearman rank correlation with the reference is at least 0.95. The fastest acceptable
 // setting is marked. Figures, not a test: record them in doc/performance.md.
+//
+// Passing here is half the rule. An optimizer pushes its best to where the cost is most
+// sensitive (the two-link's optimum is on the edge of a drop to 0), which fixed vectors do not
+// probe: before a study adopts a setting, run the study with it and pass that run's best
+// back in with --best; it must pass too.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -203,6 +208,9 @@ int main(int argc, char** argv) try {
   }
   std::printf("fastest acceptable: %s (%.1f ms per evaluation)\n",
               fastest.empty() ? "none" : fastest.c_str(), fastest_ms);
+  if (!fastest.empty())
+    std::printf("on these vectors only: run the study with it and pass its best back with "
+                "--best before adopting it\n");
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "bench_work_precision: %s\n", e.what());
