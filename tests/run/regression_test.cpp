@@ -28,6 +28,9 @@ struct Stored {
   double min_fitness;       // a floor: the requirement where the result meets it
   double min_speed;         // m/s over the phase (walking), else 0
   bool trots = false;       // its 6 s validation replay's feet are timed as a trot's
+  // Its fitness at the tight reference integration when that is known to differ from the
+  // stored one by more than the work-precision rule's 1 % (NaN: it does not).
+  double known_reference_fitness = NAN;
 };
 
 class Regression : public ::testing::TestWithParam<Stored> {};
@@ -98,6 +101,34 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
   }
 }
 
+// The second half of the work-precision rule (doc/performance.md, "Per-study defaults"): an
+// optimizer's best, found at its study's integration setting, must score the same within 1 %
+// of the fitness range at the tight reference, RungeKuttaMerson 1e-7, or it owes its fitness
+// to integration error. Only the last phase is re-integrated; its start stays the recorded one.
+TEST_P(Regression, StoredBestScoresTheSameAtTheReferenceIntegration) {
+  const Stored& stored = GetParam();
+  const Handover handover =
+      readHandoverFile((kData / (std::string(stored.name) + ".handover.json")).string());
+  std::ifstream in(kData / (std::string(stored.name) + ".best.json"));
+  const double fitness = nlohmann::json::parse(in).at("fitness").get<double>();
+
+  std::vector<HandoverStep> prelude = handover.steps;
+  HandoverStep last = prelude.back();
+  prelude.pop_back();
+  last.spec.simulation.integrator = "RungeKuttaMerson";
+  last.spec.simulation.accuracy = 1e-7;
+  std::unique_ptr<Phase> phase = phaseFactory(last.spec, prelude)();
+  const PhaseOutcome outcome = phase->run(last.genes, nullptr);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+  if (std::isnan(stored.known_reference_fitness)) {
+    EXPECT_NEAR(outcome.evaluation.fitness, fitness, 0.01);
+  } else {
+    // The documented exception (doc/results.md), held to its documented figure.
+    EXPECT_NEAR(outcome.evaluation.fitness, stored.known_reference_fitness, 0.001);
+    EXPECT_GT(std::abs(outcome.evaluation.fitness - fitness), 0.01);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                          ::testing::Values(Stored{"ch3_standing", 0.8, 0},
                                            // 0.837: short of the 0.9 (doc/results.md)
@@ -107,7 +138,8 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch4_standing_cmaes", 0.9, 0},
                                            Stored{"ch4_intermediate_cmaes", 0.9, 0},
                                            Stored{"ch5_walk_case1", 0.8, 0.08},
-                                           Stored{"ch5_walk_case2", 0.75, 0.08},
+                                           // 0.756 at the reference (doc/results.md)
+                                           Stored{"ch5_walk_case2", 0.75, 0.08, false, 0.756},
                                            Stored{"ch5_walk_case3", 0.8, 0.08},
                                            Stored{"ch5_walk_case4", 0.75, 0.08},
                                            Stored{"ch6_standing", 0.8, 0},
