@@ -14,6 +14,7 @@
 #include "gaitforge/report/gait_metrics.h"
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
+#include "gaitforge/run/stored_run.h"
 #include "gaitforge/sim/recorder.h"
 
 namespace gaitforge {
@@ -107,18 +108,14 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
 // to integration error. Only the last phase is re-integrated; its start stays the recorded one.
 TEST_P(Regression, StoredBestScoresTheSameAtTheReferenceIntegration) {
   const Stored& stored = GetParam();
-  const Handover handover =
-      readHandoverFile((kData / (std::string(stored.name) + ".handover.json")).string());
+  StoredRun run = loadStoredRun((kData / (std::string(stored.name) + ".handover.json")).string());
   std::ifstream in(kData / (std::string(stored.name) + ".best.json"));
   const double fitness = nlohmann::json::parse(in).at("fitness").get<double>();
 
-  std::vector<HandoverStep> prelude = handover.steps;
-  HandoverStep last = prelude.back();
-  prelude.pop_back();
-  last.spec.simulation.integrator = "RungeKuttaMerson";
-  last.spec.simulation.accuracy = 1e-7;
-  std::unique_ptr<Phase> phase = phaseFactory(last.spec, prelude)();
-  const PhaseOutcome outcome = phase->run(last.genes, nullptr);
+  run.spec.simulation.integrator = "RungeKuttaMerson";
+  run.spec.simulation.accuracy = 1e-7;
+  std::unique_ptr<Phase> phase = phaseFactory(run.spec, run.prelude)();
+  const PhaseOutcome outcome = phase->run(run.genes, nullptr);
   ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
   if (std::isnan(stored.known_reference_fitness)) {
     EXPECT_NEAR(outcome.evaluation.fitness, fitness, 0.01);

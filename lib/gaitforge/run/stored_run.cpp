@@ -25,23 +25,32 @@ StoredRun fromHandover(const std::string& path) {
   return run;
 }
 
-}  // namespace
-
-std::vector<double> bestGenes(const std::string& best_json, const std::vector<std::string>& names) {
-  const auto best = nlohmann::json::parse(readTextFile(best_json));
+// The genes of a parsed best.json; `file` names it in the error.
+std::vector<double> genesOf(const nlohmann::json& best, const std::vector<std::string>& names,
+                            const std::string& file) {
   std::vector<double> values;
   for (const std::string& name : names) {
     if (!best.contains("genes") || !best["genes"].contains(name) || !best["genes"][name].is_number())
-      throw InputError(best_json + ": no number for gene '" + name + "' under \"genes\"");
+      throw InputError(file + ": no number for gene '" + name + "' under \"genes\"");
     values.push_back(best["genes"][name].get<double>());
   }
   return values;
 }
 
-std::vector<double> bestGenes(const std::string& best_json, const std::vector<Gene>& genes) {
+std::vector<std::string> namesOf(const std::vector<Gene>& genes) {
   std::vector<std::string> names;
   for (const Gene& g : genes) names.push_back(g.name);
-  return bestGenes(best_json, names);
+  return names;
+}
+
+}  // namespace
+
+std::vector<double> bestGenes(const std::string& best_json, const std::vector<std::string>& names) {
+  return genesOf(nlohmann::json::parse(readTextFile(best_json)), names, best_json);
+}
+
+std::vector<double> bestGenes(const std::string& best_json, const std::vector<Gene>& genes) {
+  return bestGenes(best_json, namesOf(genes));
 }
 
 StoredRun loadStoredRun(const std::string& source) {
@@ -63,7 +72,7 @@ StoredRun loadStoredRun(const std::string& source) {
       found = true;
     }
   if (!found) throw InputError(source + ": its study has no phase '" + name + "'");
-  run.genes = bestGenes(best_json, run.spec.genes);
+  run.genes = genesOf(best, namesOf(run.spec.genes), best_json);
   return run;
 }
 
