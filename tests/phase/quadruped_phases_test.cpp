@@ -111,15 +111,20 @@ TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
 
   // Backward: every joint's motion played in reverse time, u_b(t) = -u(-t), so each angle
   // retraces its path, q_b(t) - q_b(0) = q(-t) - q(0). Negated: every speed's sign flipped.
-  QuadrupedPhaseSettings reversed = settings, negated = settings;
-  reversed.backward = true;
-  negated.negated = true;
+  // Mirrored: the front-back mirror image, every speed's sign flipped but roll's.
+  QuadrupedPhaseSettings reversed = settings, negated = settings, mirrored = settings;
+  reversed.motion = QuadrupedPhaseSettings::Motion::TimeReversed;
+  negated.motion = QuadrupedPhaseSettings::Motion::Negated;
+  mirrored.motion = QuadrupedPhaseSettings::Motion::Mirrored;
   QuadrupedPhase back(QuadrupedSpec{}, reversed, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
                       {});
   QuadrupedPhase flipped(QuadrupedSpec{}, negated,
                          QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase mirror(QuadrupedSpec{}, mirrored,
+                        QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
   back.run(kTrotGenes, nullptr);
   flipped.run(kTrotGenes, nullptr);
+  mirror.run(kTrotGenes, nullptr);
   for (const DrivenJoint& joint : trot.mechanism().joints)
     for (int i = 0; i < joint.motion->mobilities(); ++i)
       for (double s = 0.0; s < 2.0; s += 0.05) {
@@ -129,6 +134,10 @@ TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
         EXPECT_NEAR(functionOf(back, joint.name, i).integral(s), u.integral(-s), 1e-12)
             << joint.name << " " << i;
         EXPECT_NEAR(functionOf(flipped, joint.name, i).value(s), -u.value(s), 1e-12)
+            << joint.name << " " << i;
+        const bool is_roll = joint.name.find("_scapula") != std::string::npos && i == roll;
+        EXPECT_NEAR(functionOf(mirror, joint.name, i).value(s), (is_roll ? 1 : -1) * u.value(s),
+                    1e-12)
             << joint.name << " " << i;
       }
 }

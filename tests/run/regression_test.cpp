@@ -67,7 +67,8 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
   for (const char* key : {"joint_A_height_m", "standing_height_m", "torso_pitch_deg",
                           "forward_speed_m_s", "lateral_drift_m", "touched_ground",
                           "validation_forward_speed_m_s", "backward_forward_speed_m_s",
-                          "negated_forward_speed_m_s", "pattern_term", "lag_diagonal_pairs",
+                          "negated_forward_speed_m_s", "mirrored_forward_speed_m_s",
+                          "pattern_term", "lag_diagonal_pairs",
                           "lag_front_left_hind_right", "lag_front_right_hind_left",
                           "lag_front_left_right", "lag_hind_left_right"}) {
     if (!best.at("metrics").contains(key) || best["metrics"][key].is_null()) continue;

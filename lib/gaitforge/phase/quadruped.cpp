@@ -189,10 +189,13 @@ void QuadrupedPhase::setJointFunctions(const QuadrupedPhaseSettings& settings,
   for (auto& joint : m.joints)
     for (int i = 0; i < joint.motion->mobilities(); ++i) joint.motion->setFunction(i, nullptr);
   const double omega = kTwoPi * settings.frequency_hz;
-  const double direction = settings.negated ? -1.0 : 1.0;
+  using Motion = QuadrupedPhaseSettings::Motion;
+  const double direction = settings.motion == Motion::Negated ? -1.0 : 1.0;
   // Reverse time, -u(-t): SineSpeed(A, w, p) becomes SineSpeed(A, w, -p) and FastReturn's
   // skew changes sign too (functions/fast_return.h).
-  const double time_sign = settings.backward ? -1.0 : 1.0;
+  const double time_sign = settings.motion == Motion::TimeReversed ? -1.0 : 1.0;
+  // The front-back mirror reverses the pitch joints and yaw, not roll.
+  const double mirror = settings.motion == Motion::Mirrored ? -1.0 : 1.0;
   const double elbow_lead = settings.elbow_phase_deg / kDegreesPerRadian;
   for (const Forelimb* limb : model_.limbs()) {
     const bool front = limb == &model_.front_left || limb == &model_.front_right;
@@ -221,13 +224,13 @@ void QuadrupedPhase::setJointFunctions(const QuadrupedPhaseSettings& settings,
       return std::make_unique<SineSpeed>(direction * amplitude, omega,
                                          time_sign * (phase + sine_start));
     };
-    scapula->setFunction(kPitch, sine(-a[0]));
-    shoulder->setFunction(0, sine(a[1]));
-    elbow->setFunction(0, std::make_unique<FastReturn>(direction * elbow_sign * a[2], omega,
+    scapula->setFunction(kPitch, sine(-mirror * a[0]));
+    shoulder->setFunction(0, sine(mirror * a[1]));
+    elbow->setFunction(0, std::make_unique<FastReturn>(mirror * direction * elbow_sign * a[2], omega,
                                                        time_sign * (phase + elbow_start + elbow_lead),
                                                        time_sign * kElbowSkew));
     scapula->setFunction(kRoll, sine(a[3]));   // + : the foot swings inward
-    scapula->setFunction(kYaw, sine(-a[4]));   // - : yaw back
+    scapula->setFunction(kYaw, sine(-mirror * a[4]));   // - : yaw back
   }
 }
 
@@ -363,7 +366,7 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
 
 double QuadrupedPhase::backwardTerm(const std::vector<double>& p) {
   QuadrupedPhaseSettings backward = settings_;
-  backward.backward = true;
+  backward.motion = settings_.backward_reading;
   setJointFunctions(backward, p);
   Mechanism& m = *model_.mechanism;
   GroundTouchMonitor touch(m, true);
@@ -429,14 +432,16 @@ void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome
                             {"lag_diagonal_pairs", gait.diagonals.lag}});
   }
 
-  // Backward, as long as the optimized run: every joint's motion reversed in time, and, for
-  // comparison, every speed's sign flipped (QuadrupedPhaseSettings).
-  for (const bool time_reversed : {true, false}) {
+  // Backward, as long as the optimized run, in each reading (QuadrupedPhaseSettings::Motion).
+  using Motion = QuadrupedPhaseSettings::Motion;
+  for (const auto& [motion, name] :
+       std::vector<std::pair<Motion, std::string>>{{Motion::TimeReversed, "backward"},
+                                                   {Motion::Negated, "negated"},
+                                                   {Motion::Mirrored, "mirrored"}}) {
     QuadrupedPhaseSettings backward = settings_;
-    (time_reversed ? backward.backward : backward.negated) = true;
+    backward.motion = motion;
     setJointFunctions(backward, p);
     status = simulateFromStart(settings_.duration, settings_.integrator, {}, &end);
-    const std::string name = time_reversed ? "backward" : "negated";
     if (status.failed())
       outcome.note += (outcome.note.empty() ? "" : "; ") + name + " replay failed: " +
                       status.failure;

@@ -19,8 +19,8 @@
 //   (mid_range_start), the elbows may lead (elbow_phase_deg), and the fitness may add the
 //   diagonal pairs' contact pattern (pattern_weight) and the backward replay's speed
 //   (backward_weight).
-//   Backward (section 6.3): the same genes with every joint's motion reversed in time; the
-//   literal sign flip of every speed is reported beside it.
+//   Backward (section 6.3): the same genes with the joints' motion reversed, in three
+//   readings (QuadrupedPhaseSettings::Motion), each replayed and reported.
 //
 // Roll and yaw "act as passive joints" while standing (6.2.1). A Simbody Motion drives all
 // mobilities of its mobilizer, and the scapula-body joint is one Gimbal; leaving two of its
@@ -71,15 +71,22 @@ struct QuadrupedPhaseSettings {
   // the run's last whole period) beside height and speed, each of weight 1; 0 = the thesis's
   // two terms only.
   double pattern_weight = 0.0;
-  // Weight of a backward term: the speed of the time-reversed replay (below) scored against
-  // -reference_speed as the forward speed is, a fall scaled as a fall; 0 = not scored (each
-  // evaluation then simulates once, not twice).
+  // Weight of a backward term: the speed of the backward replay in backward_reading (below)
+  // scored against -reference_speed as the forward speed is, a fall scaled as a fall; 0 = not
+  // scored (each evaluation then simulates once, not twice).
   double backward_weight = 0.0;
-  // Backward replays (section 6.3). backward: every joint's motion played in reverse time,
-  // u_b(t) = -u(-t), so each joint retraces its path the other way; negated: the literal
-  // reading, every speed's sign flipped, u_b(t) = -u(t).
-  bool backward = false;
-  bool negated = false;
+  // How the joints move (section 6.3's "reversing the direction of the joint motion", read
+  // three ways; doc/models.md):
+  // - TimeReversed: every joint's motion played in reverse time, u_b(t) = -u(-t), so each
+  //   joint retraces its path the other way;
+  // - Negated: every speed's sign flipped, u_b(t) = -u(t);
+  // - Mirrored: each joint moves as its front-back mirror image would: the pitch joints
+  //   (scapula pitch, shoulder, elbow) and yaw reversed, roll kept (a reflection through the
+  //   transverse plane reverses rotations about the lateral and vertical axes, not about
+  //   the fore-aft one).
+  enum class Motion { Forward, TimeReversed, Negated, Mirrored };
+  Motion motion = Motion::Forward;
+  Motion backward_reading = Motion::TimeReversed;  // the backward term's replay
 };
 
 struct QuadrupedPrelude {

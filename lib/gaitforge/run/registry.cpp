@@ -221,8 +221,12 @@ void addQuadrupedModel(study::Catalog& c) {
                                            "weight of the trot contact-pattern term beside "
                                            "height and speed (1 each); 0 = the thesis's cost"));
   quadruped.options.push_back(numberOption("backward_weight", 0, 10, d.backward_weight,
-                                           "weight of the trot's time-reversed replay speed "
+                                           "weight of the trot's backward replay speed "
                                            "(against -reference_speed); 0 = not scored"));
+  quadruped.options.push_back(choiceOption(
+      "backward_reading", {"time_reversed", "mirrored"}, "time_reversed",
+      "the backward replay the backward term scores: every joint's motion reversed in time, "
+      "or each joint moving as its front-back mirror image (pitch and yaw reversed)"));
   quadruped.options.push_back(choiceOption(
       "joint_start", {"rest", "mid_range"}, "rest",
       "each trot speed starts at phase 0 (rest, the thesis: angles swing to one side of the "
@@ -251,6 +255,10 @@ QuadrupedPhaseSettings quadrupedSettings(const study::PhaseSpec& spec) {
   settings.pattern_weight = value("pattern_weight", settings.pattern_weight);
   settings.backward_weight = value("backward_weight", settings.backward_weight);
   settings.mid_range_start = choiceValue(spec, "joint_start", "rest") == "mid_range";
+  settings.backward_reading =
+      choiceValue(spec, "backward_reading", "time_reversed") == "mirrored"
+          ? QuadrupedPhaseSettings::Motion::Mirrored
+          : QuadrupedPhaseSettings::Motion::TimeReversed;
   return settings;
 }
 
