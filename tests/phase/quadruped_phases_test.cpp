@@ -188,7 +188,7 @@ TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
 }
 
 // The optional terms: a weighted mean of height, speed, the contact pattern over the last
-// whole period and the time-reversed replay's backward speed.
+// whole period and a backward replay's speed (time-reversed or mirrored).
 TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;
@@ -229,6 +229,22 @@ TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
   // The same simulation, when neither falls.
   EXPECT_NEAR(backward, forwardSpeedScore(-v, settings.reference_speed), 1e-9)
       << "backward speed " << v;
+
+  // backward_reading = mirrored: the term scores the mirrored replay instead.
+  recorded_settings.backward_reading = QuadrupedPhaseSettings::Motion::Mirrored;
+  QuadrupedPhase mirrored_phase(QuadrupedSpec{}, recorded_settings,
+                                QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  Recorder mirrored_recorder(mirrored_phase.mechanism());
+  const PhaseOutcome m = mirrored_phase.run(gentle, &mirrored_recorder);
+  ASSERT_FALSE(m.evaluation.failed) << m.status.failure;
+  const double v_mirrored = metric(m, "mirrored_forward_speed_m_s");
+  EXPECT_GT(std::abs(v_mirrored - v), 1e-4);  // a different replay from the time-reversed one
+  // These genes go a little backward mirrored (about -0.004 m/s) and not time-reversed (about
+  // +0.002), so the term tells the two readings apart.
+  EXPECT_GT(metric(m, "backward_term"), 0.0);
+  EXPECT_NEAR(metric(m, "backward_term"), forwardSpeedScore(-v_mirrored, settings.reference_speed),
+              1e-9)
+      << "mirrored speed " << v_mirrored;
 }
 
 // A validation replay shorter than one cycle has no gait to time: the recorded run still

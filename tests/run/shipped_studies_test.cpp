@@ -1,0 +1,39 @@
+// Every study file shipped under studies/ parses against the real catalog: a wrong key, type,
+// range, gene or start_file in one of them is caught here instead of by a user's first run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/study/parser.h"
+
+namespace gaitforge {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ShippedStudies, EveryStudyFileParses) {
+  const fs::path root = fs::path(GAITFORGE_SOURCE_DIR) / "studies";
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(root))
+    if (entry.is_regular_file() && entry.path().extension() == ".toml")
+      files.push_back(entry.path());
+  // The thesis's nine studies and the comparisons at least.
+  EXPECT_GE(files.size(), 12u);
+  for (const fs::path& file : files) {
+    try {
+      const study::StudySpec spec = study::parseStudyFile(file.string(), catalog());
+      EXPECT_FALSE(spec.phases.empty()) << file;
+      EXPECT_FALSE(spec.optimizers.empty()) << file;
+      EXPECT_FALSE(spec.seeds.empty()) << file;
+    } catch (const InputError& error) {
+      ADD_FAILURE() << error.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gaitforge
