@@ -32,6 +32,9 @@ struct Stored {
   // Its fitness at the tight reference integration when that is known to differ from the
   // stored one by more than the work-precision rule's 1 % (NaN: it does not).
   double known_reference_fitness = NAN;
+  // m/s, negative: its mirrored replay (section 6.3's backward walk) goes backward at least
+  // this fast, and its 6 s validation forward with only the feet down (NaN: not checked).
+  double max_mirrored_speed = NAN;
 };
 
 class Regression : public ::testing::TestWithParam<Stored> {};
@@ -68,7 +71,7 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
                           "forward_speed_m_s", "lateral_drift_m", "touched_ground",
                           "validation_forward_speed_m_s", "backward_forward_speed_m_s",
                           "negated_forward_speed_m_s", "mirrored_forward_speed_m_s",
-                          "pattern_term", "lag_diagonal_pairs",
+                          "pattern_term", "backward_term", "lag_diagonal_pairs",
                           "lag_front_left_hind_right", "lag_front_right_hind_left",
                           "lag_front_left_right", "lag_hind_left_right"}) {
     if (!best.at("metrics").contains(key) || best["metrics"][key].is_null()) continue;
@@ -99,6 +102,11 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
     }
     EXPECT_EQ(metric(outcome.metrics, "validation_touched_ground"), 0.0);
     EXPECT_EQ(metric(outcome.metrics, "validation_tilted"), 0.0);
+    EXPECT_GT(metric(outcome.metrics, "validation_forward_speed_m_s"), 0.0);
+  }
+  if (!std::isnan(stored.max_mirrored_speed)) {
+    EXPECT_LE(metric(outcome.metrics, "mirrored_forward_speed_m_s"), stored.max_mirrored_speed);
+    EXPECT_EQ(metric(outcome.metrics, "validation_touched_ground"), 0.0);
     EXPECT_GT(metric(outcome.metrics, "validation_forward_speed_m_s"), 0.0);
   }
 }
@@ -142,7 +150,12 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch5_walk_case4", 0.75, 0.08},
                                            Stored{"ch6_standing", 0.8, 0},
                                            // 0.083 m/s: the thesis's trot speed
-                                           Stored{"ch6_trot", 0.7, 0.083, true}),
+                                           Stored{"ch6_trot", 0.7, 0.083, true},
+                                           // walks both ways; one diagonal pair's feet
+                                           // 0.13 of a cycle apart, so no trot by the 1/8
+                                           // rule (doc/results.md)
+                                           Stored{"ch6_trot_backward", 0.65, 0.083, false,
+                                                  NAN, -0.05}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
