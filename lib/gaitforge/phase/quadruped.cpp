@@ -226,11 +226,12 @@ void QuadrupedPhase::setJointFunctions(const QuadrupedPhaseSettings& settings,
     };
     scapula->setFunction(kPitch, sine(-mirror * a[0]));
     shoulder->setFunction(0, sine(mirror * a[1]));
-    elbow->setFunction(0, std::make_unique<FastReturn>(mirror * direction * elbow_sign * a[2], omega,
-                                                       time_sign * (phase + elbow_start + elbow_lead),
-                                                       time_sign * kElbowSkew));
+    elbow->setFunction(0, std::make_unique<FastReturn>(
+                              mirror * direction * elbow_sign * a[2], omega,
+                              time_sign * (phase + elbow_start + elbow_lead),
+                              time_sign * kElbowSkew));
     scapula->setFunction(kRoll, sine(a[3]));   // + : the foot swings inward
-    scapula->setFunction(kYaw, sine(-mirror * a[4]));   // - : yaw back
+    scapula->setFunction(kYaw, sine(-mirror * a[4]));  // - : yaw back
   }
 }
 
