@@ -105,9 +105,10 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
     EXPECT_GT(metric(outcome.metrics, "validation_forward_speed_m_s"), 0.0);
   }
   if (!std::isnan(stored.max_mirrored_speed)) {
+    // Backward, and upright while doing it: only the feet touch, the torso within max_tilt.
     EXPECT_LE(metric(outcome.metrics, "mirrored_forward_speed_m_s"), stored.max_mirrored_speed);
-    EXPECT_EQ(metric(outcome.metrics, "validation_touched_ground"), 0.0);
-    EXPECT_GT(metric(outcome.metrics, "validation_forward_speed_m_s"), 0.0);
+    EXPECT_EQ(metric(outcome.metrics, "mirrored_touched_ground"), 0.0);
+    EXPECT_EQ(metric(outcome.metrics, "mirrored_tilted"), 0.0);
   }
 }
 

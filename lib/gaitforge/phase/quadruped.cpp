@@ -442,12 +442,21 @@ void QuadrupedPhase::addReplayMetrics(const std::vector<double>& p, PhaseOutcome
     QuadrupedPhaseSettings backward = settings_;
     backward.motion = motion;
     setJointFunctions(backward, p);
-    status = simulateFromStart(settings_.duration, settings_.integrator, {}, &end);
-    if (status.failed())
+    // Watched, not stopped: the speed is over the whole run, and a backward speed earned while
+    // lying on the ground or tipped over is flagged beside it.
+    GroundTouchMonitor backward_touch(m, false);
+    TiltMonitor backward_tilt(model_.torso, settings_.max_tilt_deg, false);
+    status = simulateFromStart(settings_.duration, settings_.integrator,
+                               {&backward_touch, &backward_tilt}, &end);
+    if (status.failed()) {
       outcome.note += (outcome.note.empty() ? "" : "; ") + name + " replay failed: " +
                       status.failure;
-    else
-      outcome.metrics.push_back({name + "_forward_speed_m_s", speedFromStart(end)});
+    } else {
+      outcome.metrics.insert(outcome.metrics.end(),
+                             {{name + "_forward_speed_m_s", speedFromStart(end)},
+                              {name + "_touched_ground", backward_touch.touched() ? 1.0 : 0.0},
+                              {name + "_tilted", backward_tilt.tilted() ? 1.0 : 0.0}});
+    }
   }
   setJointFunctions(settings_, p);
 }
