@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
 
 namespace gaitforge {
 
@@ -75,14 +76,6 @@ CsvTable parseCsv(const std::string& text, const std::string& where) {
   }
   if (number == 0) throw InputError(where, 1, 0, "no header line");
   return table;
-}
-
-std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 CsvTable readCsvFile(const std::string& path) { return parseCsv(readTextFile(path), path); }

@@ -23,8 +23,6 @@ struct CsvTable {
 CsvTable parseCsv(const std::string& text, const std::string& where);
 // Reads and parses a file; throws InputError when it cannot be read.
 CsvTable readCsvFile(const std::string& path);
-// A file's whole content; throws InputError when it cannot be read.
-std::string readTextFile(const std::string& path);
 // The cells of one line split at `separator` (a trailing separator makes an empty last cell).
 std::vector<std::string> splitCells(const std::string& line, char separator = ',');
 // One CSV cell as a number; throws InputError naming `where` and `line`.

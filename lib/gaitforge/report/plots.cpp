@@ -13,6 +13,7 @@
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
 #include "gaitforge/report/csv_table.h"
 #include "gaitforge/report/statistics.h"
 

@@ -11,6 +11,7 @@
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
 #include "gaitforge/report/csv_table.h"
 
 namespace gaitforge {

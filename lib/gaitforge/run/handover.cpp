@@ -1,9 +1,7 @@
 #include "gaitforge/run/handover.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
 
 namespace gaitforge {
 
@@ -103,13 +101,10 @@ Handover handoverFromJson(const nlohmann::json& j, const std::string& where) {
 }
 
 Handover readHandoverFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the hand-over file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = readTextFile(path, "hand-over file");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitforge/core/error.h"
-#include "gaitforge/report/csv_table.h"
+#include "gaitforge/core/text_file.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/study/parser.h"
 

@@ -3,10 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -14,6 +11,7 @@
 #include <vector>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
 #include "gaitforge/study/checked_toml.h"
 
 namespace gaitforge::study {
@@ -580,22 +578,7 @@ StudySpec parseStudyText(const std::string& text, const std::string& file_name,
 }
 
 StudySpec parseStudyFile(const std::string& path, const Catalog& catalog) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
-    throw InputError(path, 0, 0, std::string("cannot read study file: ") + std::strerror(errno));
-  }
-  std::string text;
-  char buffer[65536];
-  std::size_t count = 0;
-  while ((count = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, count);
-  // A directory opens fine on Linux and only fails on read (EISDIR).
-  const bool failed = std::ferror(file) != 0;
-  const int read_errno = errno;
-  std::fclose(file);
-  if (failed) {
-    throw InputError(path, 0, 0,
-                     std::string("cannot read study file: ") + std::strerror(read_errno));
-  }
+  const std::string text = readTextFile(path, "study file");
   StudySpec spec = parseText(text, path, std::filesystem::path(path).parent_path(), catalog);
   spec.path = path;
   return spec;
