@@ -33,7 +33,7 @@ struct Stored {
   // stored one by more than the work-precision rule's 1 % (NaN: it does not).
   double known_reference_fitness = NAN;
   // m/s, negative: its mirrored replay (section 6.3's backward walk) goes backward at least
-  // this fast, and its 6 s validation forward with only the feet down (NaN: not checked).
+  // this fast, upright and with only the feet down (NaN: not checked).
   double max_mirrored_speed = NAN;
 };
 

@@ -1,7 +1,6 @@
 #include "gaitforge/report/csv_table.h"
 
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
