@@ -245,6 +245,16 @@ TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
   EXPECT_NEAR(metric(m, "backward_term"), forwardSpeedScore(-v_mirrored, settings.reference_speed),
               1e-9)
       << "mirrored speed " << v_mirrored;
+
+  // backward_required_speed: the same replay scored as a requirement, which these genes
+  // exceed twice over: full, where -reference_speed as target gives about 0.03.
+  recorded_settings.backward_required_speed = std::abs(v_mirrored) / 2;
+  QuadrupedPhase required_phase(QuadrupedSpec{}, recorded_settings,
+                                QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome q = required_phase.run(gentle, nullptr);
+  EXPECT_NEAR(metric(q, "backward_term"),
+              requiredSpeedScore(-v_mirrored, recorded_settings.backward_required_speed), 1e-9);
+  EXPECT_EQ(metric(q, "backward_term"), 1.0);
 }
 
 // A validation replay shorter than one cycle has no gait to time: the recorded run still

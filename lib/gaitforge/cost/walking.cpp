@@ -1,5 +1,8 @@
 #include "gaitforge/cost/walking.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "gaitforge/cost/target_score.h"
 
 namespace gaitforge {
@@ -15,6 +18,11 @@ double liftedFootScore(double foot_height, double standing_height) {
 
 double forwardSpeedScore(double speed, double reference_speed) {
   return targetScore(speed, reference_speed, reference_speed);
+}
+
+double requiredSpeedScore(double speed, double required_speed) {
+  if (!std::isfinite(speed)) return 0.0;
+  return std::clamp(speed / required_speed, 0.0, 1.0);
 }
 
 }  // namespace gaitforge

@@ -378,7 +378,11 @@ double QuadrupedPhase::backwardTerm(const std::vector<double>& p) {
   setJointFunctions(settings_, p);
   if (status.failed()) return 0.0;
   const ScoredAt at = scoredAt(touch, tilt, end);
-  const double term = forwardSpeedScore(-speedFromStart(*at.state), settings_.reference_speed);
+  const double backward_speed = -speedFromStart(*at.state);
+  const double term =
+      settings_.backward_required_speed > 0
+          ? requiredSpeedScore(backward_speed, settings_.backward_required_speed)
+          : forwardSpeedScore(backward_speed, settings_.reference_speed);
   return at.fell ? term * 0.5 * at.state->getTime() / settings_.duration : term;
 }
 

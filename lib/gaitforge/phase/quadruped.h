@@ -75,6 +75,10 @@ struct QuadrupedPhaseSettings {
   // scored against -reference_speed as the forward speed is, a fall scaled as a fall; 0 = not
   // scored (each evaluation then simulates once, not twice).
   double backward_weight = 0.0;
+  // > 0: the backward term is a requirement instead (cost/walking.h requiredSpeedScore): 1 once
+  // the replay goes backward this fast (m/s), so beyond it the search weighs only the forward
+  // trot; 0 = scored against -reference_speed.
+  double backward_required_speed = 0.0;
   // How the joints move (section 6.3's "reversing the direction of the joint motion", read
   // three ways; doc/models.md):
   // - TimeReversed: every joint's motion played in reverse time, u_b(t) = -u(-t), so each

@@ -223,6 +223,10 @@ void addQuadrupedModel(study::Catalog& c) {
   quadruped.options.push_back(numberOption("backward_weight", 0, 10, d.backward_weight,
                                            "weight of the trot's backward replay speed "
                                            "(against -reference_speed); 0 = not scored"));
+  quadruped.options.push_back(numberOption(
+      "backward_required_speed", 0, 2, d.backward_required_speed,
+      "m/s; > 0: the backward term is full once the replay goes backward this fast (a "
+      "requirement, not a target); 0 = scored against -reference_speed"));
   quadruped.options.push_back(choiceOption(
       "backward_reading", {"time_reversed", "mirrored"}, "time_reversed",
       "the backward replay the backward term scores: every joint's motion reversed in time, "
@@ -254,6 +258,8 @@ QuadrupedPhaseSettings quadrupedSettings(const study::PhaseSpec& spec) {
   settings.elbow_phase_deg = value("elbow_phase_deg", settings.elbow_phase_deg);
   settings.pattern_weight = value("pattern_weight", settings.pattern_weight);
   settings.backward_weight = value("backward_weight", settings.backward_weight);
+  settings.backward_required_speed =
+      value("backward_required_speed", settings.backward_required_speed);
   settings.mid_range_start = choiceValue(spec, "joint_start", "rest") == "mid_range";
   settings.backward_reading =
       choiceValue(spec, "backward_reading", "time_reversed") == "mirrored"
