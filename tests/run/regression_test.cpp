@@ -152,10 +152,9 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch6_standing", 0.8, 0},
                                            // 0.083 m/s: the thesis's trot speed
                                            Stored{"ch6_trot", 0.7, 0.083, true},
-                                           // walks both ways; one diagonal pair's feet
-                                           // 0.13 of a cycle apart, so no trot by the 1/8
-                                           // rule (doc/results.md)
-                                           Stored{"ch6_trot_backward", 0.65, 0.083, false,
+                                           // trots, and walks backward mirrored
+                                           // (doc/results.md)
+                                           Stored{"ch6_trot_backward", 0.71, 0.083, true,
                                                   NAN, -0.05}),
                          [](const auto& info) { return std::string(info.param.name); });
 
