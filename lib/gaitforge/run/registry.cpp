@@ -222,7 +222,8 @@ void addQuadrupedModel(study::Catalog& c) {
                                            "height and speed (1 each); 0 = the thesis's cost"));
   quadruped.options.push_back(numberOption("backward_weight", 0, 10, d.backward_weight,
                                            "weight of the trot's backward replay speed "
-                                           "(against -reference_speed); 0 = not scored"));
+                                           "(against -reference_speed, or as "
+                                           "backward_required_speed); 0 = not scored"));
   quadruped.options.push_back(numberOption(
       "backward_required_speed", 0, 2, d.backward_required_speed,
       "m/s; > 0: the backward term is full once the replay goes backward this fast (a "
