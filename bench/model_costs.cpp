@@ -78,8 +78,9 @@ int main(int argc, char** argv) try {
     // The source's tail: a run folder's phase/optimizer/seed-N, a handover file's name.
     const std::string name = source.size() > 38 ? "..." + source.substr(source.size() - 35) : source;
     char integrator[64];
-    std::snprintf(integrator, sizeof integrator, "%s %g", run.spec.simulation.integrator.c_str(),
-                  run.spec.simulation.accuracy);
+    const IntegratorSettings settings = integratorOf(run.spec);
+    std::snprintf(integrator, sizeof integrator, "%s %g",
+                  integratorName(settings.integrator).c_str(), settings.accuracy);
     std::printf("%-38s %-12s %6.2f %-22s %7ld %9ld %9.1f %9.1f%s\n", name.c_str(),
                 run.spec.name.c_str(), outcome.status.end_time, integrator, outcome.status.steps,
                 realizations, t, t / std::max(outcome.status.end_time, 1e-9),

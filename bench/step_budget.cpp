@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitforge/phase/quadruped.h"
+#include "gaitforge/phase/quadruped/phase.h"
 #include "gaitforge/run/stored_run.h"
 #include "gaitforge/sim/recorder.h"
 
@@ -36,7 +36,7 @@ int main(int argc, char** argv) try {
     else throw std::runtime_error("unknown flag " + flag);
   }
   const std::vector<double> genes =
-      bestGenes(argv[1], QuadrupedPhase::geneNames(QuadrupedTask::Trot));
+      bestGenes(argv[1], quadrupedGeneNames(QuadrupedTask::Trot));
 
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;
@@ -65,9 +65,9 @@ int main(int argc, char** argv) try {
   std::printf("%-42s %8s %9s %8s %8s %9s\n", "variant", "steps", "rejected", "ms", "fitness",
               "speed");
   for (const auto& [label, change] : variants) {
-    QuadrupedSpec spec;
-    change(spec.limb);
-    QuadrupedPhase phase(spec, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+    QuadrupedPhaseSettings variant = settings;
+    change(variant.model.limb);
+    QuadrupedPhase phase(variant, quadrupedGeneNames(QuadrupedTask::Trot), {});
     Recorder recorder(phase.prepare(genes));
     const auto start = std::chrono::steady_clock::now();
     const PhaseOutcome outcome = phase.run(genes, &recorder);

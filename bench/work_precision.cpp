@@ -85,8 +85,8 @@ struct Run {
 std::vector<Run> runAll(study::PhaseSpec phase, const Setting& setting,
                         const std::vector<HandoverStep>& prelude,
                         const std::vector<std::vector<double>>& vectors) {
-  phase.simulation.integrator = setting.integrator;
-  phase.simulation.accuracy = setting.accuracy;
+  phase.simulation.choices["integrator"] = setting.integrator;
+  phase.simulation.numbers["accuracy"] = setting.accuracy;
   const std::unique_ptr<Phase> worker = phaseFactory(phase, prelude)();
   std::vector<Run> runs;
   for (const auto& genes : vectors) {

@@ -2,14 +2,15 @@
 # study-file parsing). Keeping it Simbody-free lets optimizers be tested on analytic
 # functions in milliseconds.
 file(GLOB_RECURSE base_sources CONFIGURE_DEPENDS
-  gaitforge/core/*.cpp gaitforge/functions/*.cpp gaitforge/opt/*.cpp gaitforge/study/*.cpp
-  gaitforge/report/*.cpp)
+  gaitforge/core/*.cpp gaitforge/functions/*.cpp gaitforge/opt/*.cpp gaitforge/settings/*.cpp
+  gaitforge/study/*.cpp gaitforge/report/*.cpp)
 add_library(gaitforge_base STATIC ${base_sources})
 target_include_directories(gaitforge_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gaitforge_base PRIVATE -Wall -Wextra)
+# nlohmann_json is public: best.json's reader (report/best_run.h) speaks JSON in its header.
 target_link_libraries(gaitforge_base PUBLIC Threads::Threads fmt::fmt
-  NLopt::nlopt_cxx
-  PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen nlohmann_json::nlohmann_json)
+  NLopt::nlopt_cxx nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen)
 
 # gaitforge_sim: models, simulation, costs, the phase runner: everything on Simbody.
 file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS

@@ -2,7 +2,8 @@
 # Base tests link only the Simbody-free library; the rest link gaitforge_sim.
 include(GoogleTest)
 file(GLOB_RECURSE base_tests CONFIGURE_DEPENDS
-  core/*_test.cpp functions/*_test.cpp opt/*_test.cpp study/*_test.cpp report/*_test.cpp)
+  core/*_test.cpp functions/*_test.cpp opt/*_test.cpp settings/*_test.cpp study/*_test.cpp
+  report/*_test.cpp)
 file(GLOB_RECURSE sim_tests CONFIGURE_DEPENDS
   model/*_test.cpp sim/*_test.cpp phase/*_test.cpp cost/*_test.cpp run/*_test.cpp
   simopt/*_test.cpp)

@@ -15,6 +15,7 @@
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/replay.h"
 #include "gaitforge/run/runner.h"
+#include "gaitforge/study/catalog_markdown.h"
 #include "gaitforge/study/parser.h"
 
 namespace {
@@ -98,6 +99,9 @@ int main(int argc, char** argv) {
                          "simulated seconds per real second (default 1: real time)")
       ->check(CLI::PositiveNumber);
 
+  CLI::App* catalog_cmd = app.add_subcommand(
+      "catalog", "print every model, cost, gene, option and optimizer setting a study can name");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -106,6 +110,10 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*catalog_cmd) {
+      std::cout << gaitforge::study::catalogMarkdown(gaitforge::catalog());
+      return 0;
+    }
     if (*replay_cmd) {
       gaitforge::replayBestRun(replay_request, std::cerr);
       return 0;

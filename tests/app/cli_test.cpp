@@ -420,6 +420,21 @@ TEST_F(CliTest, VersionNamesTheSimbodyTheProgramUses) {
   EXPECT_TRUE(names_one) << result.out;
 }
 
+// The catalog the program checks studies against, printed from its settings tables.
+TEST_F(CliTest, CatalogListsTheRealModelsOptionsAndOptimizerSettings) {
+  const Output result = run({"catalog"});
+  EXPECT_EQ(result.status, 0) << result.err;
+  for (const char* line :
+       {"### `quadruped`", "| `trot` | `front_scapula_amplitude`,",
+        "| `max_tilt_deg` | number | `0` | between 0 and 90 | degrees |",
+        "| `joint_start` | choice | `rest` | `rest`, `mid_range` |",
+        "| `integrator` | choice | `RungeKuttaMerson` |",
+        "| `population` | integer | `100` | between 2 and 100000 |",
+        "`nlopt:LN_SBPLX`"})
+    EXPECT_NE(result.out.find(line), std::string::npos) << line << "\n" << result.out;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
 TEST_F(CliTest, UnknownBudgetIsRefused) {
   const Output result =
       run({"run", kStudy.string(), "--out", out().string(), "--budget", "medium"});

@@ -102,19 +102,25 @@ TEST(CmaesSettings, Validation) {
   EXPECT_THROW(Cmaes({0, 0.3, -1}), Error);
 }
 
-TEST(CmaesSettings, FromMap) {
-  const CmaesSettings defaults = cmaesSettingsFromMap({});
+TEST(CmaesSettings, ReadFromStudyValues) {
+  auto read = [](std::map<std::string, double> numbers) {
+    return cmaesSettingsTable().read({std::move(numbers), {}});
+  };
+  const CmaesSettings defaults = read({});
   EXPECT_EQ(defaults.population, 0);
   EXPECT_EQ(defaults.initial_step, 0.3);
   EXPECT_EQ(defaults.restarts, 0);
-  const CmaesSettings s =
-      cmaesSettingsFromMap({{"population", 12}, {"initial_step", 0.5}, {"restarts", 3}});
+  const CmaesSettings s = read({{"population", 12}, {"initial_step", 0.5}, {"restarts", 3}});
   EXPECT_EQ(s.population, 12);
   EXPECT_EQ(s.initial_step, 0.5);
   EXPECT_EQ(s.restarts, 3);
-  EXPECT_THROW(cmaesSettingsFromMap({{"population", 12.5}}), Error);
-  EXPECT_THROW(cmaesSettingsFromMap({{"restarts", 1e12}}), Error);
-  EXPECT_THROW(cmaesSettingsFromMap({{"sigma", 0.3}}), Error);
+  EXPECT_THROW(read({{"population", 12.5}}), Error);
+  EXPECT_THROW(read({{"restarts", 1e12}}), Error);
+  EXPECT_THROW(read({{"sigma", 0.3}}), Error);
+  // The rule between settings: one parent cannot recombine.
+  const auto broken = cmaesSettingsTable().schema().checkRules({{{"population", 1}}, {}});
+  ASSERT_TRUE(broken.has_value());
+  EXPECT_EQ(broken->key, "population");
 }
 
 TEST(CmaesParts, DefaultPopulation) {

@@ -353,9 +353,12 @@ TEST(GeneticAlgorithm, NameAndSettingsValidation) {
   EXPECT_NO_THROW(GeneticAlgorithm(bad([](GaSettings& s) { s.generations = 0; })));
 }
 
-TEST(GeneticAlgorithm, SettingsFromMap) {
-  const GaSettings s = gaSettingsFromMap({{"population", 40}, {"mutation_rate", 0.1},
-                                          {"elites", 2}, {"swap_probability", 0.3}});
+TEST(GeneticAlgorithm, SettingsReadFromStudyValues) {
+  auto read = [](std::map<std::string, double> numbers) {
+    return gaSettingsTable().read({std::move(numbers), {}});
+  };
+  const GaSettings s =
+      read({{"population", 40}, {"mutation_rate", 0.1}, {"elites", 2}, {"swap_probability", 0.3}});
   EXPECT_EQ(s.population, 40);
   EXPECT_EQ(s.elites, 2);
   EXPECT_EQ(s.mutation_rate, 0.1);
@@ -364,13 +367,17 @@ TEST(GeneticAlgorithm, SettingsFromMap) {
   EXPECT_EQ(s.generations, defaults.generations);
   EXPECT_EQ(s.crossover_rate, defaults.crossover_rate);
   EXPECT_EQ(s.mutation_step, defaults.mutation_step);
-  const GaSettings all = gaSettingsFromMap({{"generations", 0}, {"crossover_rate", 0.7},
-                                            {"mutation_step", 0.5}});
+  const GaSettings all = read({{"generations", 0}, {"crossover_rate", 0.7}, {"mutation_step", 0.5}});
   EXPECT_EQ(all.generations, 0);
   EXPECT_EQ(all.crossover_rate, 0.7);
   EXPECT_EQ(all.mutation_step, 0.5);
-  EXPECT_THROW(gaSettingsFromMap({{"populaton", 40}}), Error);
-  EXPECT_THROW(gaSettingsFromMap({{"population", 40.5}}), Error);
+  EXPECT_THROW(read({{"populaton", 40}}), Error);
+  EXPECT_THROW(read({{"population", 40.5}}), Error);
+  // Elites must stay below the population: a rule the study parser checks with its line.
+  const auto broken = gaSettingsTable().schema().checkRules({{{"population", 10}, {"elites", 10}}, {}});
+  ASSERT_TRUE(broken.has_value());
+  EXPECT_EQ(broken->key, "elites");
+  EXPECT_FALSE(gaSettingsTable().schema().checkRules({{{"population", 10}, {"elites", 9}}, {}}));
 }
 
 TEST(GeneticAlgorithm, ElitismNeverLosesTheBest) {

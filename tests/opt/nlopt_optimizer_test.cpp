@@ -146,16 +146,19 @@ TEST(NloptOptimizer, NamesAndErrors) {
   EXPECT_THROW(runOn(sphere, "LN_SBPLX", 0), Error);
 }
 
-TEST(NloptOptimizer, SettingsFromMap) {
-  const NloptSettings s = nloptSettingsFromMap({{"initial_step", 0.25}, {"report_every", 7}});
+TEST(NloptOptimizer, SettingsReadFromStudyValues) {
+  auto read = [](std::map<std::string, double> numbers) {
+    return nloptSettingsTable().read({std::move(numbers), {}});
+  };
+  const NloptSettings s = read({{"initial_step", 0.25}, {"report_every", 7}});
   EXPECT_EQ(s.initial_step, 0.25);
   EXPECT_EQ(s.report_every, 7);
   EXPECT_EQ(s.local_algorithm, "LN_SBPLX");
-  const NloptSettings defaults = nloptSettingsFromMap({});
+  const NloptSettings defaults = read({});
   EXPECT_EQ(defaults.initial_step, 0.0);
   EXPECT_EQ(defaults.report_every, 0);
-  EXPECT_THROW(nloptSettingsFromMap({{"report_every", 7.5}}), Error);
-  EXPECT_THROW(nloptSettingsFromMap({{"initial_stp", 0.1}}), Error);
+  EXPECT_THROW(read({{"report_every", 7.5}}), Error);
+  EXPECT_THROW(read({{"initial_stp", 0.1}}), Error);
 }
 
 // Every algorithm, every analytic function, 5-D, 400 evaluations: better than where it

@@ -88,8 +88,7 @@ CartPhaseSettings standSettings() {
 }
 
 TEST(ForelimbCartPhase, HandOverStartsTheNextPhaseInTheEarlierOnesFinalState) {
-  const ForelimbCartSpec spec;
-  ForelimbCartPhase stand(spec, standSettings(),
+  ForelimbCartPhase stand(standSettings(),
                           ForelimbCartPhase::geneNames(CartTask::Stand, ScapulaJoint::Pitch), {});
   Recorder recorder(stand.prepare(kStandGenes));
   const PhaseOutcome stood = stand.run(kStandGenes, &recorder);
@@ -99,7 +98,7 @@ TEST(ForelimbCartPhase, HandOverStartsTheNextPhaseInTheEarlierOnesFinalState) {
   CartPhaseSettings step;
   step.task = CartTask::Step;
   step.duration = 0.4;
-  ForelimbCartPhase next(spec, step,
+  ForelimbCartPhase next(step,
                          ForelimbCartPhase::geneNames(CartTask::Step, ScapulaJoint::Pitch),
                          {{standSettings(), kStandGenes}});
   const SimTK::State& start = next.startState();
@@ -112,9 +111,9 @@ TEST(ForelimbCartPhase, HandOverStartsTheNextPhaseInTheEarlierOnesFinalState) {
 
   // On a roll-pitch-yaw model the same standing re-simulated leaves roll and yaw at zero and
   // the posture where the pitch-only model left it (the Gimbal's extra joints stay still).
-  ForelimbCartSpec rpy = spec;
-  rpy.limb.scapula_joint = ScapulaJoint::RollPitchYaw;
-  ForelimbCartPhase walk(rpy, CartPhaseSettings{},
+  CartPhaseSettings rpy;
+  rpy.model.limb.scapula_joint = ScapulaJoint::RollPitchYaw;
+  ForelimbCartPhase walk(rpy,
                          ForelimbCartPhase::geneNames(CartTask::Stand, ScapulaJoint::RollPitchYaw),
                          {{standSettings(), kStandGenes}});
   const SimTK::State& s_rpy = walk.startState();
@@ -132,7 +131,7 @@ TEST(ForelimbCartPhase, HandOverStartsTheNextPhaseInTheEarlierOnesFinalState) {
 }
 
 TEST(ForelimbCartPhase, StandingRaisesTheFrontAndRepeats) {
-  ForelimbCartPhase stand(ForelimbCartSpec{}, standSettings(),
+  ForelimbCartPhase stand(standSettings(),
                           ForelimbCartPhase::geneNames(CartTask::Stand, ScapulaJoint::Pitch), {});
   const PhaseOutcome a = stand.run(kStandGenes, nullptr);
   const PhaseOutcome b = stand.run(kStandGenes, nullptr);
@@ -152,7 +151,7 @@ TEST(ForelimbCartPhase, WalkingRightLimbRunsTheLeftsFunctionsHalfAPeriodLater) {
   CartPhaseSettings settings;
   settings.task = CartTask::Walk;
   settings.duration = 0.01;
-  ForelimbCartPhase walk(ForelimbCartSpec{}, settings,
+  ForelimbCartPhase walk(settings,
                          ForelimbCartPhase::geneNames(CartTask::Walk, ScapulaJoint::Pitch), {});
   const double elbow_amplitude = 2.4;
   walk.run({0.9, 0.3, elbow_amplitude}, nullptr);

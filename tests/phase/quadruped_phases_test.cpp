@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "gaitforge/cost/walking.h"
-#include "gaitforge/phase/quadruped.h"
+#include "gaitforge/phase/quadruped/phase.h"
 #include "gaitforge/sim/recorder.h"
 
 namespace gaitforge {
@@ -35,7 +35,7 @@ const JointFunction& functionOf(const Phase& phase, const std::string& joint_nam
 TEST(QuadrupedStandPhase, FrontPulsesRaiseTheFrontAndPitchTheTorso) {
   QuadrupedPhaseSettings settings;
   settings.front_pulses = {0, 0.5, 1.5, 0, 0.5, 1.5, 1.2, 0.3, 1.0};
-  QuadrupedPhase phase(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Stand),
+  QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Stand),
                        {});
   const PhaseOutcome outcome = phase.run({0, 0.5, 1.5, 0, 0.5, 1.5, 0, 0.5, 1.5}, nullptr);
   ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
@@ -59,7 +59,7 @@ TEST(QuadrupedStandPhase, ATorsoTiltedBeyondTheLimitIsAFall) {
   QuadrupedPhaseSettings settings;
   settings.front_pulses = {0, 0.5, 1.5, 0, 0.5, 1.5, 1.2, 0.3, 1.0};
   settings.max_tilt_deg = 5.0;
-  QuadrupedPhase phase(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Stand),
+  QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Stand),
                        {});
   const PhaseOutcome outcome = phase.run({0, 0.5, 1.5, 0, 0.5, 1.5, 0, 0.5, 1.5}, nullptr);
   ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
@@ -78,7 +78,7 @@ TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;
   settings.duration = 0.01;
-  QuadrupedPhase trot(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+  QuadrupedPhase trot(settings, quadrupedGeneNames(QuadrupedTask::Trot),
                       {});
   trot.run(kTrotGenes, nullptr);
   const double half = 0.5 / settings.frequency_hz;
@@ -116,12 +116,12 @@ TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
   reversed.motion = QuadrupedPhaseSettings::Motion::TimeReversed;
   negated.motion = QuadrupedPhaseSettings::Motion::Negated;
   mirrored.motion = QuadrupedPhaseSettings::Motion::Mirrored;
-  QuadrupedPhase back(QuadrupedSpec{}, reversed, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+  QuadrupedPhase back(reversed, quadrupedGeneNames(QuadrupedTask::Trot),
                       {});
-  QuadrupedPhase flipped(QuadrupedSpec{}, negated,
-                         QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
-  QuadrupedPhase mirror(QuadrupedSpec{}, mirrored,
-                        QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase flipped(negated,
+                         quadrupedGeneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase mirror(mirrored,
+                        quadrupedGeneNames(QuadrupedTask::Trot), {});
   back.run(kTrotGenes, nullptr);
   flipped.run(kTrotGenes, nullptr);
   mirror.run(kTrotGenes, nullptr);
@@ -150,11 +150,11 @@ TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
   settings.task = QuadrupedTask::Trot;
   settings.duration = 0.01;
   settings.mid_range_start = true;
-  QuadrupedPhase centred(QuadrupedSpec{}, settings,
-                         QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase centred(settings,
+                         quadrupedGeneNames(QuadrupedTask::Trot), {});
   QuadrupedPhaseSettings led = settings;
   led.elbow_phase_deg = 90.0;
-  QuadrupedPhase leading(QuadrupedSpec{}, led, QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase leading(led, quadrupedGeneNames(QuadrupedTask::Trot), {});
   centred.run(kTrotGenes, nullptr);
   leading.run(kTrotGenes, nullptr);
   const double period = 1.0 / settings.frequency_hz;
@@ -195,12 +195,12 @@ TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
   settings.duration = 1.4;  // one whole 1.25 s period
   settings.mid_range_start = true;
   const std::vector<double> gentle = {0.2, 0.2, 0.3, 0.05, 0.05, 0.2, 0.2, 0.3, 0.05, 0.05};
-  QuadrupedPhase plain(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+  QuadrupedPhase plain(settings, quadrupedGeneNames(QuadrupedTask::Trot),
                        {});
   settings.pattern_weight = 2.0;
   settings.backward_weight = 0.5;
-  QuadrupedPhase weighted(QuadrupedSpec{}, settings,
-                          QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase weighted(settings,
+                          quadrupedGeneNames(QuadrupedTask::Trot), {});
   const PhaseOutcome a = plain.run(gentle, nullptr);
   const PhaseOutcome b = weighted.run(gentle, nullptr);
   ASSERT_FALSE(b.evaluation.failed) << b.status.failure;
@@ -221,8 +221,8 @@ TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
   // The backward term scores the time-reversed run's speed, which a recorded run reports.
   QuadrupedPhaseSettings recorded_settings = settings;
   recorded_settings.validation_duration = 1.3;
-  QuadrupedPhase recorded_phase(QuadrupedSpec{}, recorded_settings,
-                                QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase recorded_phase(recorded_settings,
+                                quadrupedGeneNames(QuadrupedTask::Trot), {});
   Recorder recorder(recorded_phase.mechanism());
   const PhaseOutcome r = recorded_phase.run(gentle, &recorder);
   const double v = metric(r, "backward_forward_speed_m_s");
@@ -232,8 +232,8 @@ TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
 
   // backward_reading = mirrored: the term scores the mirrored replay instead.
   recorded_settings.backward_reading = QuadrupedPhaseSettings::Motion::Mirrored;
-  QuadrupedPhase mirrored_phase(QuadrupedSpec{}, recorded_settings,
-                                QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase mirrored_phase(recorded_settings,
+                                quadrupedGeneNames(QuadrupedTask::Trot), {});
   Recorder mirrored_recorder(mirrored_phase.mechanism());
   const PhaseOutcome m = mirrored_phase.run(gentle, &mirrored_recorder);
   ASSERT_FALSE(m.evaluation.failed) << m.status.failure;
@@ -249,8 +249,8 @@ TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
   // backward_required_speed: the same replay scored as a requirement, which these genes
   // exceed twice over: full, where -reference_speed as target gives about 0.03.
   recorded_settings.backward_required_speed = std::abs(v_mirrored) / 2;
-  QuadrupedPhase required_phase(QuadrupedSpec{}, recorded_settings,
-                                QuadrupedPhase::geneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase required_phase(recorded_settings,
+                                quadrupedGeneNames(QuadrupedTask::Trot), {});
   const PhaseOutcome q = required_phase.run(gentle, nullptr);
   EXPECT_NEAR(metric(q, "backward_term"),
               requiredSpeedScore(-v_mirrored, recorded_settings.backward_required_speed), 1e-9);
@@ -264,7 +264,7 @@ TEST(QuadrupedTrotPhase, ValidationShorterThanACycleSkipsTheGaitMetrics) {
   settings.task = QuadrupedTask::Trot;
   settings.duration = 0.2;
   settings.validation_duration = 0.5;  // the cycle is 1.25 s
-  QuadrupedPhase trot(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+  QuadrupedPhase trot(settings, quadrupedGeneNames(QuadrupedTask::Trot),
                       {});
   Recorder recorder(trot.mechanism());
   const PhaseOutcome outcome = trot.run(kTrotGenes, &recorder);
@@ -278,8 +278,8 @@ TEST(QuadrupedTrotPhase, StartsWhereStandingEndedAndReportsItsReplays) {
   QuadrupedPhaseSettings stand;
   stand.front_pulses = {0, 0.5, 1.5, 0, 0.5, 1.5, 1.2, 0.3, 1.0};
   const std::vector<double> stand_genes = {0, 0.5, 1.5, 0, 0.5, 1.5, 0, 0.5, 1.5};
-  QuadrupedPhase standing(QuadrupedSpec{}, stand,
-                          QuadrupedPhase::geneNames(QuadrupedTask::Stand), {});
+  QuadrupedPhase standing(stand,
+                          quadrupedGeneNames(QuadrupedTask::Stand), {});
   Recorder recorder(standing.mechanism());
   const PhaseOutcome stood = standing.run(stand_genes, &recorder);
   ASSERT_TRUE(stood.final_state.has_value());
@@ -288,7 +288,7 @@ TEST(QuadrupedTrotPhase, StartsWhereStandingEndedAndReportsItsReplays) {
   settings.task = QuadrupedTask::Trot;
   settings.duration = 0.5;
   settings.validation_duration = 1.3;  // one whole 1.25 s period for the gait metrics
-  QuadrupedPhase trot(QuadrupedSpec{}, settings, QuadrupedPhase::geneNames(QuadrupedTask::Trot),
+  QuadrupedPhase trot(settings, quadrupedGeneNames(QuadrupedTask::Trot),
                       {{stand, stand_genes}});
   const SimTK::State& start = trot.startState();
   EXPECT_EQ(start.getTime(), 0.0);

@@ -77,11 +77,12 @@ TEST(Compare, AnalyticComparisonWritesTablesAndIsTheSameForAnyJobCount) {
   const auto runs_one = runComparison(spec, one, nullptr, progress);
   const auto runs_two = runComparison(spec, two, nullptr, progress);
   ASSERT_EQ(runs_one.size(), 9u);  // 3 optimizers x 3 seeds
-  for (const auto& r : runs_one) {
+  for (const auto& run : runs_one) {
+    const BestRun& r = run.best;
     EXPECT_LE(r.evaluations, 300) << r.optimizer;
-    EXPECT_FALSE(r.stopped);
+    EXPECT_FALSE(r.stopped_early);
     // On a 3-D sphere every optimizer gets well below f = 1 within 300 evaluations.
-    EXPECT_GT(r.best, -1.0) << r.optimizer << " seed " << r.seed;
+    EXPECT_GT(r.fitness, -1.0) << r.optimizer << " seed " << r.seed;
   }
   const std::string csv = readFile(base / "one" / "comparison.csv");
   EXPECT_EQ(withoutWallTime(csv), withoutWallTime(readFile(base / "two" / "comparison.csv")));
@@ -133,14 +134,28 @@ TEST(Compare, ResumeKeepsFinishedRunsOfTheSameStudyAndRunsTheRest) {
 
 TEST(Compare, SummaryStatisticsFromKnownRuns) {
   const auto spec = study::parseStudyText(kStudy, "tiny.toml", catalog());
-  std::vector<CompareRun> runs;
+  auto run = [](const char* optimizer, std::uint64_t seed, double fitness, long failed,
+                std::optional<long> to_target,
+                std::vector<std::pair<long, double>> improvements = {}) {
+    FinishedRun r;
+    r.best.phase = "sphere";
+    r.best.optimizer = optimizer;
+    r.best.seed = seed;
+    r.best.fitness = fitness;
+    r.best.evaluations = 300;
+    r.best.failed_evaluations = failed;
+    r.best.evaluations_to_target = to_target;
+    r.best.wall_seconds = 1.0;
+    r.improvements = std::move(improvements);
+    return r;
+  };
+  std::vector<FinishedRun> runs;
   // GA: finals -3, -2, -1, never at the target (-1e-3). CMA-ES: 0, -1e-4, -0.5 with two runs
   // at the target after 100 and 200 evaluations of 300.
-  for (std::uint64_t s = 1; s <= 3; ++s)
-    runs.push_back({"sphere", "ga", s, -double(4 - s), 300, 0, std::nullopt, 1.0, false, {}});
-  runs.push_back({"sphere", "cmaes", 1, 0.0, 300, 0, 100, 1.0, false, {{1, -5.0}, {100, 0.0}}});
-  runs.push_back({"sphere", "cmaes", 2, -1e-4, 300, 2, 200, 1.0, false, {}});
-  runs.push_back({"sphere", "cmaes", 3, -0.5, 300, 0, std::nullopt, 1.0, false, {}});
+  for (std::uint64_t s = 1; s <= 3; ++s) runs.push_back(run("ga", s, -double(4 - s), 0, {}));
+  runs.push_back(run("cmaes", 1, 0.0, 0, 100, {{1, -5.0}, {100, 0.0}}));
+  runs.push_back(run("cmaes", 2, -1e-4, 2, 200));
+  runs.push_back(run("cmaes", 3, -0.5, 0, {}));
   const std::string summary = summaryMarkdown(spec, "quick", runs);
   // GA row: median -2, IQR -2.5 to -1.5 (type-7 quartiles), success 0 %, aRT infinite.
   EXPECT_NE(summary.find("| ga | 3 | -2 | -2.5 – -1.5 | -1 | -3 | 0 % | ∞ | - | 0 |"),

@@ -11,11 +11,11 @@ namespace {
 study::OptimizerSpec specFor(const study::OptimizerInfo& info) {
   study::OptimizerSpec spec;
   spec.name = info.name;
-  for (const auto& setting : info.settings) spec.settings[setting.name] = setting.default_value;
+  spec.settings = info.settings.defaults();
   // A small GA population so that a 600-evaluation budget spans several generations.
   if (info.name == "ga") {
-    spec.settings["population"] = 20;
-    spec.settings["generations"] = 0;
+    spec.settings.numbers["population"] = 20;
+    spec.settings.numbers["generations"] = 0;
   }
   return spec;
 }

@@ -37,6 +37,11 @@ struct Stored {
   double max_mirrored_speed = NAN;
 };
 
+// What ctest lists beside each case, instead of the struct's bytes.
+void PrintTo(const Stored& stored, std::ostream* os) {
+  *os << stored.name;
+}
+
 class Regression : public ::testing::TestWithParam<Stored> {};
 
 double metric(const std::vector<std::pair<std::string, double>>& metrics,
@@ -122,8 +127,8 @@ TEST_P(Regression, StoredBestScoresTheSameAtTheReferenceIntegration) {
   std::ifstream in(kData / (std::string(stored.name) + ".best.json"));
   const double fitness = nlohmann::json::parse(in).at("fitness").get<double>();
 
-  run.spec.simulation.integrator = "RungeKuttaMerson";
-  run.spec.simulation.accuracy = 1e-7;
+  run.spec.simulation.choices["integrator"] = "RungeKuttaMerson";
+  run.spec.simulation.numbers["accuracy"] = 1e-7;
   std::unique_ptr<Phase> phase = phaseFactory(run.spec, run.prelude)();
   const PhaseOutcome outcome = phase->run(run.genes, nullptr);
   ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;

@@ -98,12 +98,17 @@ TEST(Simulation, NanSpeedIsAFailedRunNotAnException) {
   EXPECT_LT(status.end_time, 2.0);
 }
 
-TEST(Simulation, EveryIntegratorNameRuns) {
-  for (const auto& name : integratorNames()) {
+TEST(Simulation, EveryIntegratorAStudyCanNameRuns) {
+  const SettingsSchema schema = integratorSettingsTable().schema();
+  const SettingInfo& integrators = *schema.find("integrator");
+  ASSERT_EQ(integrators.choices.size(), 8u);
+  for (const auto& name : integrators.choices) {
     auto m = pendulum(1.0, 0.2, false);
-    IntegratorSettings settings;
-    settings.integrator = name;
-    settings.accuracy = 1e-3;
+    SettingValues values;
+    values.choices["integrator"] = name;
+    values.numbers["accuracy"] = 1e-3;
+    const IntegratorSettings settings = integratorSettingsTable().read(values);
+    EXPECT_EQ(integratorName(settings.integrator), name);
     const auto status = simulate(*m, 0.5, settings, {});
     EXPECT_EQ(status.outcome, SimulationOutcome::Completed) << name << ": " << status.failure;
   }
@@ -125,7 +130,7 @@ class ConstantSpeed : public JointFunction {
 };
 
 // The CVODE methods, with RungeKuttaMerson as the control that the expectations are right.
-class CvodeSimulation : public ::testing::TestWithParam<const char*> {
+class CvodeSimulation : public ::testing::TestWithParam<Integrator> {
  protected:
   IntegratorSettings settings(double accuracy) const {
     IntegratorSettings s;
@@ -210,7 +215,9 @@ TEST_P(CvodeSimulation, NanSpeedIsAFailedRunNotAnException) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothMethods, CvodeSimulation,
-                         ::testing::Values("CVODE_BDF", "CVODE_Adams", "RungeKuttaMerson"));
+                         ::testing::Values(Integrator::CvodeBdf, Integrator::CvodeAdams,
+                                           Integrator::RungeKuttaMerson),
+                         [](const auto& info) { return integratorName(info.param); });
 
 }  // namespace
 }  // namespace gaitforge

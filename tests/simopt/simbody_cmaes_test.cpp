@@ -57,16 +57,18 @@ class WatchedProblem : public Problem {
 
 double sphereValue(const OptimizationResult& r) { return -r.best_fitness; }
 
-TEST(SimbodyCmaesSettings, FromMapDefaultsAndValidation) {
-  const SimbodyCmaesSettings defaults = simbodyCmaesSettingsFromMap({});
+TEST(SimbodyCmaesSettings, ReadDefaultsAndValidation) {
+  auto read = [](std::map<std::string, double> numbers) {
+    return simbodyCmaesSettingsTable().read({std::move(numbers), {}});
+  };
+  const SimbodyCmaesSettings defaults = read({});
   EXPECT_EQ(defaults.population, 0);
   EXPECT_EQ(defaults.initial_step, 0.3);
-  const SimbodyCmaesSettings s =
-      simbodyCmaesSettingsFromMap({{"population", 12}, {"initial_step", 0.5}});
+  const SimbodyCmaesSettings s = read({{"population", 12}, {"initial_step", 0.5}});
   EXPECT_EQ(s.population, 12);
   EXPECT_EQ(s.initial_step, 0.5);
-  EXPECT_THROW(simbodyCmaesSettingsFromMap({{"sigma", 0.3}}), Error);
-  EXPECT_THROW(simbodyCmaesSettingsFromMap({{"population", 6.5}}), Error);
+  EXPECT_THROW(read({{"sigma", 0.3}}), Error);
+  EXPECT_THROW(read({{"population", 6.5}}), Error);
 
   EXPECT_NO_THROW(SimbodyCmaes(SimbodyCmaesSettings{2, 2.0}));
   EXPECT_THROW(SimbodyCmaes(SimbodyCmaesSettings{1, 0.3}), Error);

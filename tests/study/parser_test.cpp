@@ -15,6 +15,37 @@
 namespace gaitforge::study {
 namespace {
 
+SettingInfo numberSetting(std::string key, SettingKind kind, double min, double max,
+                          double default_number, std::string help) {
+  SettingInfo info;
+  info.key = std::move(key);
+  info.kind = kind;
+  info.range = SettingRange::closed(min, max);
+  info.default_number = default_number;
+  info.help = std::move(help);
+  return info;
+}
+SettingInfo integer(std::string key, double min, double max, double default_number,
+                    std::string help) {
+  return numberSetting(std::move(key), SettingKind::Integer, min, max, default_number,
+                       std::move(help));
+}
+SettingInfo number(std::string key, double min, double max, double default_number,
+                   std::string help) {
+  return numberSetting(std::move(key), SettingKind::Number, min, max, default_number,
+                       std::move(help));
+}
+SettingInfo choice(std::string key, std::vector<std::string> choices, std::string default_choice,
+                   std::string help) {
+  SettingInfo info;
+  info.key = std::move(key);
+  info.kind = SettingKind::Choice;
+  info.choices = std::move(choices);
+  info.default_choice = std::move(default_choice);
+  info.help = std::move(help);
+  return info;
+}
+
 // The catalog the thesis's two-link chapter needs; built here so the parser is tested without
 // the registry (and Simbody).
 Catalog testCatalog() {
@@ -27,18 +58,31 @@ Catalog testCatalog() {
   catalog.models.push_back(two_link);
   OptimizerInfo ga;
   ga.name = "ga";
-  ga.settings = {
-      {"population", true, 2, 100000, 100, "individuals per generation"},
-      {"generations", true, 0, 1e6, 50, "generations including the initial one"},
-      {"elites", true, 0, 1000, 5, "kept unchanged"},
-      {"crossover_rate", false, 0, 1, 0.85, "probability that a pair is crossed"},
-      {"swap_probability", false, 0, 1, 0.5, "per gene in a crossing pair"},
-      {"mutation_rate", false, 0, 1, 0.05, "per gene"},
-      {"mutation_step", false, 1e-9, 2, 0.25, "divided by generation + 1"},
+  ga.settings.settings = {
+      integer("population", 2, 100000, 100, "individuals per generation"),
+      integer("generations", 0, 1e6, 50, "generations including the initial one"),
+      integer("elites", 0, 1000, 5, "kept unchanged"),
+      number("crossover_rate", 0, 1, 0.85, "probability that a pair is crossed"),
+      number("swap_probability", 0, 1, 0.5, "per gene in a crossing pair"),
+      number("mutation_rate", 0, 1, 0.05, "per gene"),
+      number("mutation_step", 1e-9, 2, 0.25, "divided by generation + 1"),
+  };
+  // A rule between settings, as the GA's own table has.
+  ga.settings.rules = [](const SettingValues& v) -> std::optional<SettingProblem> {
+    if (v.numbers.at("elites") < v.numbers.at("population")) return std::nullopt;
+    return SettingProblem{"elites", "must be below population"};
   };
   catalog.optimizers.push_back(ga);
-  catalog.integrators = {"RungeKuttaMerson", "RungeKuttaFeldberg", "RungeKutta3",
-                         "SemiExplicitEuler2", "Verlet",           "CPodes"};
+  catalog.simulation.settings = {
+      choice("integrator",
+             {"RungeKuttaMerson", "RungeKuttaFeldberg", "RungeKutta3", "SemiExplicitEuler2",
+              "Verlet", "CPodes"},
+             "RungeKuttaMerson", ""),
+      numberSetting("accuracy", SettingKind::Number, 0, 1, 1e-4, ""),
+      numberSetting("output_rate", SettingKind::Number, 0, 1e300, 100, "")};
+  catalog.simulation.settings[1].range = SettingRange::open(0, 1);
+  catalog.simulation.settings[2].range = SettingRange::above(0);
+  catalog.simulation.settings[2].unit = "Hz";
   ModelInfo analytic;
   analytic.name = "analytic";
   analytic.costs = {{"sphere", {}}, {"rosenbrock", {}}};
@@ -49,8 +93,8 @@ Catalog testCatalog() {
   ModelInfo hopper;
   hopper.name = "hopper";
   hopper.costs = {{"height", {"leg_length", "push"}}, {"speed", {"leg_length", "stride"}}};
-  hopper.options = {{"ground", {"flat", "rough", "slope"}, 0, 0, "flat", 0, "terrain"},
-                    {"damping", {}, 0, 10, "", 0.5, "joint damping, N m s/rad"}};
+  hopper.options.settings = {choice("ground", {"flat", "rough", "slope"}, "flat", "terrain"),
+                            number("damping", 0, 10, 0.5, "joint damping, N m s/rad")};
   hopper.handover = true;
   catalog.models.push_back(hopper);
   return catalog;
@@ -188,11 +232,10 @@ TEST(StudyParser, ParsesEveryFieldOfAValidStudy) {
   EXPECT_EQ(phase.model, "two_link");
   EXPECT_EQ(phase.cost, "min_spring_length");
   EXPECT_DOUBLE_EQ(phase.duration, 6.0);
-  EXPECT_EQ(phase.simulation.integrator, "RungeKuttaFeldberg");
-  EXPECT_DOUBLE_EQ(phase.simulation.accuracy, 1e-5);
-  EXPECT_DOUBLE_EQ(phase.simulation.output_rate_hz, 50.0);
-  EXPECT_TRUE(phase.choices.empty());  // two_link has no options
-  EXPECT_TRUE(phase.values.empty());
+  EXPECT_EQ(phase.simulation.choices.at("integrator"), "RungeKuttaFeldberg");
+  EXPECT_DOUBLE_EQ(phase.simulation.numbers.at("accuracy"), 1e-5);
+  EXPECT_DOUBLE_EQ(phase.simulation.numbers.at("output_rate"), 50.0);
+  EXPECT_TRUE(phase.options.empty());  // two_link has no options
   EXPECT_EQ(phase.start_from, "");
   EXPECT_EQ(phase.start_file, "");
   EXPECT_EQ(phase.where.file, "ch2.toml");
@@ -223,7 +266,9 @@ TEST(StudyParser, ParsesEveryFieldOfAValidStudy) {
       {"population", 20},          {"generations", 10},    {"elites", 5},
       {"crossover_rate", 0.9},     {"swap_probability", 0.5}, {"mutation_rate", 0.05},
       {"mutation_step", 0.25}};
-  EXPECT_EQ(ga.settings, settings);
+  EXPECT_EQ(ga.settings.numbers, settings);
+  EXPECT_TRUE(ga.settings.choices.empty());
+  EXPECT_EQ(spec.reference, "ga");  // the first optimizer, none named
 }
 
 TEST(StudyParser, FillsDefaultsOfOptionalKeys) {
@@ -250,17 +295,16 @@ name = "ga"
   EXPECT_FALSE(spec.target_fitness.has_value());
   EXPECT_EQ(spec.seeds, (std::vector<std::uint64_t>{0}));
   ASSERT_EQ(spec.phases.size(), 1u);
-  const SimulationSettings defaults;
-  EXPECT_EQ(spec.phases[0].simulation.integrator, defaults.integrator);
-  EXPECT_EQ(spec.phases[0].simulation.integrator, "RungeKuttaMerson");
-  EXPECT_DOUBLE_EQ(spec.phases[0].simulation.accuracy, 1e-4);
-  EXPECT_DOUBLE_EQ(spec.phases[0].simulation.output_rate_hz, 100.0);
+  const SettingValues& simulation = spec.phases[0].simulation;
+  EXPECT_EQ(simulation.choices.at("integrator"), "RungeKuttaMerson");
+  EXPECT_DOUBLE_EQ(simulation.numbers.at("accuracy"), 1e-4);
+  EXPECT_DOUBLE_EQ(simulation.numbers.at("output_rate"), 100.0);
   EXPECT_DOUBLE_EQ(spec.phases[0].duration, 1.0);
   ASSERT_EQ(spec.optimizers.size(), 1u);
   const Catalog catalog = testCatalog();
-  for (const auto& setting : catalog.optimizers[0].settings) {
-    ASSERT_EQ(spec.optimizers[0].settings.count(setting.name), 1u) << setting.name;
-    EXPECT_DOUBLE_EQ(spec.optimizers[0].settings.at(setting.name), setting.default_value);
+  for (const auto& setting : catalog.optimizers[0].settings.settings) {
+    ASSERT_EQ(spec.optimizers[0].settings.numbers.count(setting.key), 1u) << setting.key;
+    EXPECT_DOUBLE_EQ(spec.optimizers[0].settings.numbers.at(setting.key), setting.default_number);
   }
 }
 
@@ -275,8 +319,8 @@ TEST(StudyParser, KeepsPhasesAndOptimizersInOrder) {
   EXPECT_EQ(spec.phases[0].name, "spring");
   EXPECT_EQ(spec.phases[1].name, "hop-2");
   // [phase.simulation] belongs to the phase above it only.
-  EXPECT_EQ(spec.phases[0].simulation.integrator, "RungeKuttaFeldberg");
-  EXPECT_EQ(spec.phases[1].simulation.integrator, "RungeKuttaMerson");
+  EXPECT_EQ(spec.phases[0].simulation.choices.at("integrator"), "RungeKuttaFeldberg");
+  EXPECT_EQ(spec.phases[1].simulation.choices.at("integrator"), "RungeKuttaMerson");
   EXPECT_EQ(spec.phases[1].genes.size(), 6u);
 }
 
@@ -284,7 +328,7 @@ TEST(StudyParser, AcceptsIntegralFloatsWhereIntegersAreExpected) {
   std::string text = replaced(validStudy(), "population = 20", "population = 30.0");
   text = replaced(text, "quick = 500", "quick = 500.0");
   const StudySpec spec = parseStudyText(text, "test.toml", testCatalog());
-  EXPECT_DOUBLE_EQ(spec.optimizers[0].settings.at("population"), 30.0);
+  EXPECT_DOUBLE_EQ(spec.optimizers[0].settings.numbers.at("population"), 30.0);
   EXPECT_EQ(spec.budgets.at("quick"), 500);
 }
 
@@ -464,10 +508,12 @@ TEST(StudyParser, RefusesValuesOutOfRange) {
       {"seeds = [1, 2, 3]", "seeds = []", "study.seeds must hold at least one seed"},
       {"quick = 500", "quick = 0", "budget.quick must be >= 1, got 0"},
       {"population = 20", "population = 1",
-       "optimizer[0].population must be between 2 and 100000, got 1"},
+       "optimizer[0].population (individuals per generation) must be between 2 and 100000, got 1"},
       {"crossover_rate = 0.9", "crossover_rate = 1.5",
-       "optimizer[0].crossover_rate must be between 0 and 1, got 1.5"},
-      {"generations = 10", "mutation_step = 0", "optimizer[0].mutation_step must be between 1e-09"},
+       "optimizer[0].crossover_rate (probability that a pair is crossed) must be between 0 and 1, "
+       "got 1.5"},
+      {"generations = 10", "mutation_step = 0",
+       "optimizer[0].mutation_step (divided by generation + 1) must be between 1e-09"},
       {"resolution = 0.5", "resolution = 5",
        "phase[0].gene[0].resolution must be >= 0 and <= max - min (4), got 5"},
       {"resolution = 0.5", "resolution = -0.5", "phase[0].gene[0].resolution must be >= 0"},
@@ -553,11 +599,35 @@ TEST(StudyParser, RefusesAnUnknownGeneListingTheModelsGenes) {
                "bottom_phase"});
 }
 
+TEST(StudyParser, ReferenceOptimizerIsOneOfTheStudys) {
+  const std::string named = replaced(validStudy(), "target_fitness = 0.99",
+                                     "target_fitness = 0.99\nreference = \"ga\"");
+  EXPECT_EQ(parseStudyText(named, "test.toml", testCatalog()).reference, "ga");
+  const std::string other = replaced(validStudy(), "target_fitness = 0.99",
+                                     "target_fitness = 0.99\nreference = \"cmaes\"");
+  expectError(parseError(other), lineOf(other, "reference"), 13,
+              {"study.reference: 'cmaes' is not an optimizer of this study",
+               "valid optimizers (this study's): ga"});
+}
+
+// A rule between settings is checked with the others, at the line of the setting it names, or
+// at the table when the study wrote neither.
+TEST(StudyParser, RefusesABrokenRuleBetweenSettingsAtItsLine) {
+  const std::string text = replaced(validStudy(), "generations = 10", "elites = 20");
+  expectError(parseError(text), lineOf(text, "elites = 20"), 10,
+              {"optimizer[0].elites must be below population"});
+  const std::string unwritten = replaced(validStudy(), "population = 20\n", "");
+  Catalog catalog = testCatalog();
+  catalog.optimizers[0].settings.settings[2].default_number = 200;  // elites above population
+  expectError(parseError(unwritten, catalog), lineOf(unwritten, "[[optimizer]]"), 1,
+              {"optimizer[0].elites must be below population"});
+}
+
 TEST(StudyParser, RefusesAnUnknownIntegratorListingTheIntegrators) {
   const std::string text = replaced(validStudy(), "integrator = \"RungeKuttaFeldberg\"",
                                     "integrator = \"Euler\"");
   expectError(parseError(text), lineOf(text, "Euler"), 14,
-              {"phase[0].simulation.integrator", "unknown integrator 'Euler'", "RungeKuttaMerson",
+              {"phase[0].simulation.integrator", "unknown choice 'Euler'; valid choices:", "RungeKuttaMerson",
                "RungeKuttaFeldberg", "RungeKutta3", "SemiExplicitEuler2", "Verlet", "CPodes"});
 }
 
@@ -756,13 +826,13 @@ TEST(StudyParserHopper, ParsesGenesOptionsAndHandOver) {
   EXPECT_EQ(stand.genes.size(), 2u);
   EXPECT_EQ(stand.genes[1].name, "push");
   // Options not given take their defaults.
-  EXPECT_EQ(stand.choices, (std::map<std::string, std::string>{{"ground", "flat"}}));
-  EXPECT_EQ(stand.values, (std::map<std::string, double>{{"damping", 0.5}}));
+  EXPECT_EQ(stand.options.choices, (std::map<std::string, std::string>{{"ground", "flat"}}));
+  EXPECT_EQ(stand.options.numbers, (std::map<std::string, double>{{"damping", 0.5}}));
   EXPECT_EQ(stand.start_from, "");
   const PhaseSpec& run = spec.phases[1];
   EXPECT_EQ(run.genes[1].name, "stride");
-  EXPECT_EQ(run.choices, (std::map<std::string, std::string>{{"ground", "rough"}}));
-  EXPECT_EQ(run.values, (std::map<std::string, double>{{"damping", 0.5}}));
+  EXPECT_EQ(run.options.choices, (std::map<std::string, std::string>{{"ground", "rough"}}));
+  EXPECT_EQ(run.options.numbers, (std::map<std::string, double>{{"damping", 0.5}}));
   EXPECT_EQ(run.start_from, "stand");
   EXPECT_EQ(run.start_file, "");
 
@@ -770,8 +840,8 @@ TEST(StudyParserHopper, ParsesGenesOptionsAndHandOver) {
   const std::string damping =
       replaced(text, "ground = \"rough\"\n", "ground = \"slope\"\ndamping = 10\n");
   const StudySpec set = parseStudyText(damping, "relay.toml", testCatalog());
-  EXPECT_EQ(set.phases[1].choices.at("ground"), "slope");
-  EXPECT_DOUBLE_EQ(set.phases[1].values.at("damping"), 10.0);
+  EXPECT_EQ(set.phases[1].options.choices.at("ground"), "slope");
+  EXPECT_DOUBLE_EQ(set.phases[1].options.numbers.at("damping"), 10.0);
 }
 
 TEST(StudyParserHopper, GenesDependOnTheCost) {

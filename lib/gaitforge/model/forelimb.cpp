@@ -161,6 +161,7 @@ Forelimb addLimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int side
   foot.material = spec.contactMaterial();
   limb.foot = addSuspendedFoot(m, limb.forearm, limb.p_forearm_E, UnitVec3(limb.p_forearm_E),
                                foot, name + "_spring", name + "_foot");
+  limb.foot_index = static_cast<int>(m.feet.size()) - 1;
 
   const std::vector<std::string> scapula_axes =
       scapula_mobilities == 1 ? std::vector<std::string>{"pitch"}

@@ -70,8 +70,8 @@ struct ForelimbSpec {
   double friction_dynamic = 0.6;
   double friction_viscous = 0.0;
   // Below this slip speed friction acts as a steep viscous creep (Simbody's Stribeck model,
-  // default 0.01 m/s). Sticking light feet make that slope the stiffest thing in the model:
-  // 0.03 m/s needs a third of the integrator steps and changed a standing fitness by 0.4 %.
+  // default 0.01 m/s). Sticking light feet make that slope the stiffest thing in the model,
+  // so it sets the integrator's steps (doc/models.md gives the figures).
   double friction_transition_speed = 0.03;  // m/s
 
   // Throws gaitforge::Error naming the first invalid field.
@@ -99,6 +99,7 @@ struct Forelimb {
   SimTK::Vec3 p_forearm_E;          // forearm's end (suspension top) on the forearm
   // Indices into Mechanism::joints of the scapula-body, shoulder and elbow joints.
   int scapula_joint = -1, shoulder_joint = -1, elbow_joint = -1;
+  int foot_index = -1;              // into Mechanism::feet
 
   SimTK::Vec3 jointA(const SimTK::State& s) const;   // Ground positions, Stage::Position
   SimTK::Vec3 jointB(const SimTK::State& s) const;

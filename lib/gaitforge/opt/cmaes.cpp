@@ -16,13 +16,6 @@ namespace gaitforge {
 
 namespace {
 
-int toCount(double value, const std::string& key) {
-  GF_CHECK(std::isfinite(value) && value == std::floor(value) && value >= INT_MIN &&
-               value <= INT_MAX,
-           "cmaes: setting '" << key << "' must be an integer, got " << value);
-  return static_cast<int>(value);
-}
-
 // Stagnation thresholds (see cmaes.h).
 constexpr double kTolX = 1e-12;
 constexpr double kMaxCondition = 1e14;
@@ -187,30 +180,20 @@ class Descent {
 
 }  // namespace
 
-void validateCmaesSettings(const CmaesSettings& s) {
-  GF_CHECK(s.population == 0 || s.population >= 2,
-           "cmaes: population must be 0 (the default) or at least 2, got " << s.population);
-  // Written so that NaN fails too.
-  GF_CHECK(s.initial_step > 0.0 && s.initial_step <= 2.0,
-           "cmaes: initial_step must be in (0, 2] (the encoding is [-1, 1]), got "
-               << s.initial_step);
-  GF_CHECK(s.restarts >= 0, "cmaes: restarts must be >= 0, got " << s.restarts);
-}
-
-CmaesSettings cmaesSettingsFromMap(const std::map<std::string, double>& settings) {
-  CmaesSettings s;
-  for (const auto& [key, value] : settings) {
-    if (key == "population") {
-      s.population = toCount(value, key);
-    } else if (key == "initial_step") {
-      s.initial_step = value;
-    } else if (key == "restarts") {
-      s.restarts = toCount(value, key);
-    } else {
-      GF_CHECK(false, "cmaes: unknown setting '" << key << "'");
-    }
-  }
-  return s;
+const SettingsTable<CmaesSettings>& cmaesSettingsTable() {
+  static const SettingsTable<CmaesSettings> table =
+      SettingsTable<CmaesSettings>("cmaes")
+          .integer("population", &CmaesSettings::population, SettingRange::closed(0, 100000),
+                   "points per generation; 0 = 4 + floor(3 ln n)")
+          .number("initial_step", &CmaesSettings::initial_step, SettingRange::closed(1e-6, 2), "",
+                  "initial step size sigma in the [-1, 1] encoding")
+          .integer("restarts", &CmaesSettings::restarts, SettingRange::closed(0, 20),
+                   "IPOP restarts, each doubling the population")
+          // Recombination needs two parents at least.
+          .rule("population", [](const CmaesSettings& s) {
+            return s.population == 1 ? "must be 0 (the default) or at least 2, got 1" : "";
+          });
+  return table;
 }
 
 int cmaesDefaultPopulation(std::size_t dimension) {
@@ -218,7 +201,7 @@ int cmaesDefaultPopulation(std::size_t dimension) {
   return 4 + static_cast<int>(std::floor(3.0 * std::log(static_cast<double>(dimension))));
 }
 
-Cmaes::Cmaes(CmaesSettings settings) : settings_(settings) { validateCmaesSettings(settings_); }
+Cmaes::Cmaes(CmaesSettings settings) : settings_(settings) { cmaesSettingsTable().check(settings_); }
 
 namespace cmaes {
 

@@ -48,6 +48,7 @@
 
 #include "gaitforge/core/rng.h"
 #include "gaitforge/opt/optimizer.h"
+#include "gaitforge/settings/settings_table.h"
 
 namespace gaitforge {
 
@@ -57,14 +58,8 @@ struct CmaesSettings {
   int restarts = 0;           // IPOP restarts; lambda doubles at each
 };
 
-// Throws Error unless population is 0 or >= 2, 0 < initial_step <= 2 (the width of the box:
-// a larger value is almost certainly a step in gene units) and restarts >= 0.
-void validateCmaesSettings(const CmaesSettings& settings);
-
-// A study file's optimizer settings (keys named as the CmaesSettings fields) as CmaesSettings.
-// Missing keys keep their defaults; an unknown key or a fractional count is an Error, since
-// the study parser has already checked them against the catalog and a mismatch is a bug.
-CmaesSettings cmaesSettingsFromMap(const std::map<std::string, double>& settings);
+// The study-file keys of CmaesSettings, with their ranges; population 1 is refused.
+const SettingsTable<CmaesSettings>& cmaesSettingsTable();
 
 // Hansen's default lambda for dimension n >= 1: 4 + floor(3 ln n).
 int cmaesDefaultPopulation(std::size_t dimension);

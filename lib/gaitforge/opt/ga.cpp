@@ -11,61 +11,35 @@
 
 namespace gaitforge {
 
-namespace {
-
-void checkRate(double value, const char* name) {
-  GF_CHECK(value >= 0.0 && value <= 1.0, "ga: " << name << " must be in [0, 1], got " << value);
-}
-
-int toCount(double value, const std::string& key) {
-  GF_CHECK(std::isfinite(value) && value == std::floor(value) && value >= INT_MIN &&
-               value <= INT_MAX,
-           "ga: setting '" << key << "' must be an integer, got " << value);
-  return static_cast<int>(value);
-}
-
-}  // namespace
-
-void validateGaSettings(const GaSettings& s) {
-  GF_CHECK(s.population >= 2, "ga: population must be at least 2, got " << s.population);
-  GF_CHECK(s.elites >= 0 && s.elites < s.population,
-           "ga: elites must be in [0, population), got " << s.elites << " for population "
-                                                         << s.population);
-  GF_CHECK(s.generations >= 0, "ga: generations must be >= 0, got " << s.generations);
-  checkRate(s.crossover_rate, "crossover_rate");
-  checkRate(s.swap_probability, "swap_probability");
-  checkRate(s.mutation_rate, "mutation_rate");
-  // Written so that NaN fails too.
-  GF_CHECK(s.mutation_step > 0.0 && std::isfinite(s.mutation_step),
-           "ga: mutation_step must be positive, got " << s.mutation_step);
-}
-
-GaSettings gaSettingsFromMap(const std::map<std::string, double>& settings) {
-  GaSettings s;
-  for (const auto& [key, value] : settings) {
-    if (key == "population") {
-      s.population = toCount(value, key);
-    } else if (key == "generations") {
-      s.generations = toCount(value, key);
-    } else if (key == "elites") {
-      s.elites = toCount(value, key);
-    } else if (key == "crossover_rate") {
-      s.crossover_rate = value;
-    } else if (key == "swap_probability") {
-      s.swap_probability = value;
-    } else if (key == "mutation_rate") {
-      s.mutation_rate = value;
-    } else if (key == "mutation_step") {
-      s.mutation_step = value;
-    } else {
-      GF_CHECK(false, "ga: unknown setting '" << key << "'");
-    }
-  }
-  return s;
+const SettingsTable<GaSettings>& gaSettingsTable() {
+  static const SettingsTable<GaSettings> table =
+      SettingsTable<GaSettings>("ga")
+          .integer("population", &GaSettings::population, SettingRange::closed(2, 100000),
+                   "individuals per generation (thesis: 100)")
+          .integer("generations", &GaSettings::generations, SettingRange::closed(0, 1e6),
+                   "generations, the initial one included; 0 = as many as the budget allows")
+          .integer("elites", &GaSettings::elites, SettingRange::closed(0, 100000),
+                   "best individuals kept unchanged (thesis: 5)")
+          .number("crossover_rate", &GaSettings::crossover_rate, SettingRange::closed(0, 1), "",
+                  "probability that an adjacent pair crosses (thesis: 0.85)")
+          .number("swap_probability", &GaSettings::swap_probability, SettingRange::closed(0, 1),
+                  "", "per gene of a crossing pair (thesis: 0.5)")
+          .number("mutation_rate", &GaSettings::mutation_rate, SettingRange::closed(0, 1), "",
+                  "per gene (thesis: 0.05)")
+          .number("mutation_step", &GaSettings::mutation_step, SettingRange::closed(1e-9, 2), "",
+                  "largest mutation in the [-1, 1] encoding, divided by generation + 1 "
+                  "(thesis: 0.25)")
+          .rule("elites", [](const GaSettings& s) {
+            return s.elites < s.population
+                       ? std::string()
+                       : "must be below population (" + std::to_string(s.population) +
+                             "), got " + std::to_string(s.elites);
+          });
+  return table;
 }
 
 GeneticAlgorithm::GeneticAlgorithm(GaSettings settings) : settings_(settings) {
-  validateGaSettings(settings_);
+  gaSettingsTable().check(settings_);
 }
 
 namespace ga {

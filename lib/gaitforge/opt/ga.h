@@ -30,6 +30,7 @@
 
 #include "gaitforge/core/rng.h"
 #include "gaitforge/opt/optimizer.h"
+#include "gaitforge/settings/settings_table.h"
 
 namespace gaitforge {
 
@@ -44,18 +45,12 @@ struct GaSettings {
   double mutation_step = 0.25;    // in the encoding; divided by (generation + 1)
 };
 
-// Throws Error unless population >= 2, 0 <= elites < population, the rates are in [0, 1],
-// mutation_step > 0 and generations >= 0.
-void validateGaSettings(const GaSettings& settings);
-
-// A study file's optimizer settings (keys named as the GaSettings fields) as GaSettings.
-// Missing keys keep their defaults; an unknown key or a fractional count is an Error, since
-// the study parser has already checked them against the catalog and a mismatch is a bug.
-GaSettings gaSettingsFromMap(const std::map<std::string, double>& settings);
+// The study-file keys of GaSettings, with their ranges; elites must stay below population.
+const SettingsTable<GaSettings>& gaSettingsTable();
 
 class GeneticAlgorithm : public Optimizer {
  public:
-  explicit GeneticAlgorithm(GaSettings settings = {});  // validates
+  explicit GeneticAlgorithm(GaSettings settings = {});  // checks them against the table
   std::string name() const override { return "ga"; }
   const GaSettings& settings() const { return settings_; }
 

@@ -250,38 +250,23 @@ const std::vector<std::string>& nloptAlgorithmNames() {
   return names;
 }
 
-void validateNloptSettings(const NloptSettings& s) {
-  nlopt::algorithm unused;
-  GF_CHECK(findLocal(s.local_algorithm, unused),
-           "nlopt: local_algorithm must be one of " << localNames() << ", got '"
-                                                   << s.local_algorithm << "'");
-  // Written so that NaN fails too.
-  GF_CHECK(s.initial_step >= 0.0 && s.initial_step <= 2.0,
-           "nlopt: initial_step must be in [0, 2] (the encoding's width), got "
-               << s.initial_step);
-  GF_CHECK(s.report_every >= 0, "nlopt: report_every must be >= 0, got " << s.report_every);
-}
-
-NloptSettings nloptSettingsFromMap(const std::map<std::string, double>& settings) {
-  NloptSettings s;
-  for (const auto& [key, value] : settings) {
-    if (key == "initial_step") {
-      s.initial_step = value;
-    } else if (key == "report_every") {
-      GF_CHECK(std::isfinite(value) && value == std::floor(value) && value >= INT_MIN &&
-                   value <= INT_MAX,
-               "nlopt: setting 'report_every' must be an integer, got " << value);
-      s.report_every = static_cast<int>(value);
-    } else {
-      GF_CHECK(false, "nlopt: unknown setting '" << key << "'");
-    }
-  }
-  return s;
+const SettingsTable<NloptSettings>& nloptSettingsTable() {
+  static const SettingsTable<NloptSettings> table =
+      SettingsTable<NloptSettings>("nlopt")
+          .number("initial_step", &NloptSettings::initial_step, SettingRange::closed(0, 2), "",
+                  "initial step in the [-1, 1] encoding; 0 = NLopt's default")
+          .integer("report_every", &NloptSettings::report_every, SettingRange::closed(0, 1e6),
+                   "evaluations per history row; 0 = 10 x dimension");
+  return table;
 }
 
 NloptOptimizer::NloptOptimizer(std::string algorithm, NloptSettings settings)
     : algorithm_(std::move(algorithm)), settings_(std::move(settings)) {
-  validateNloptSettings(settings_);
+  nloptSettingsTable().check(settings_);
+  nlopt::algorithm unused;
+  GF_CHECK(findLocal(settings_.local_algorithm, unused),
+           "nlopt: local_algorithm must be one of " << localNames() << ", got '"
+                                                   << settings_.local_algorithm << "'");
   resolve(algorithm_, settings_);  // refuses unknown names
 }
 

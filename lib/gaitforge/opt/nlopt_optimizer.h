@@ -18,8 +18,8 @@
 //   - A failed evaluation (Evaluation::failed, NaN fitness, or an exception from
 //     Problem::evaluate) scores problem.failureFitness(), is counted, and never ends the run.
 //     NLopt itself sees -fitness clamped to +-kNloptObjectiveLimit: the model-based methods
-//     square function values, and -failureFitness() of 1e300 overflowed them (measured: NEWUOA
-//     inside MLSL stalled for 24 s, COBYLA proposed NaN points). The recorded fitness (best,
+//     square function values, and -failureFitness() of 1e300 overflows them (NEWUOA stalls,
+//     COBYLA proposes NaN points; doc/optimizers.md). The recorded fitness (best,
 //     history) is the true one. A NaN point from NLopt is not evaluated: that start is
 //     abandoned and the run restarts.
 //   - History: one GenerationRecord per `report_every` evaluations ("generation" = chunk
@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "gaitforge/opt/optimizer.h"
+#include "gaitforge/settings/settings_table.h"
 
 namespace gaitforge {
 
@@ -59,13 +60,9 @@ struct NloptSettings {
   int report_every = 0;       // a history row every this many evaluations; 0 = 10 * dimension
 };
 
-// Throws Error unless local_algorithm is a supported LN_* name, initial_step is in [0, 2] and
-// report_every >= 0.
-void validateNloptSettings(const NloptSettings& settings);
-
-// A study file's optimizer settings (keys initial_step, report_every) as NloptSettings. Missing
-// keys keep their defaults; an unknown key or a fractional report_every is an Error.
-NloptSettings nloptSettingsFromMap(const std::map<std::string, double>& settings);
+// The study-file keys of NloptSettings, with their ranges (local_algorithm is chosen by the
+// optimizer's name, GN_MLSL_LDS+LN_..., not by a key).
+const SettingsTable<NloptSettings>& nloptSettingsTable();
 
 class NloptOptimizer : public Optimizer {
  public:

@@ -8,8 +8,7 @@
 #include "gaitforge/cost/walking.h"
 #include "gaitforge/functions/fast_return.h"
 #include "gaitforge/functions/sine_speed.h"
-#include "gaitforge/functions/smooth_pulse.h"
-#include "gaitforge/phase/single_forelimb_stand.h"  // standingPulseGeneNames
+#include "gaitforge/phase/standing_pulses.h"
 #include "gaitforge/sim/ground_touch.h"
 
 namespace gaitforge {
@@ -37,13 +36,14 @@ const std::vector<std::string>& ForelimbCartPhase::geneNames(CartTask task, Scap
   return amplitudes;
 }
 
-ForelimbCartPhase::ForelimbCartPhase(const ForelimbCartSpec& spec, CartPhaseSettings settings,
+ForelimbCartPhase::ForelimbCartPhase(CartPhaseSettings settings,
                                      const std::vector<std::string>& gene_order,
                                      const std::vector<CartPrelude>& prelude)
-    : spec_(spec),
-      settings_(std::move(settings)),
-      model_(buildForelimbCart(spec)),
-      slots_(geneNames(settings_.task, spec.limb.scapula_joint), gene_order, "forelimb_cart") {
+    : settings_(std::move(settings)),
+      model_(buildForelimbCart(settings_.model)),
+      slots_(geneNames(settings_.task, settings_.model.limb.scapula_joint), gene_order,
+             "forelimb_cart") {
+  const ForelimbCartSpec& spec = settings_.model;
   start_ = model_.mechanism->initialState();
   Mechanism& m = *model_.mechanism;
   for (std::size_t i = 0; i < prelude.size(); ++i) {
@@ -76,7 +76,7 @@ void ForelimbCartPhase::setJointFunctions(CartTask task, const std::vector<doubl
   Mechanism& m = *model_.mechanism;
   for (auto& joint : m.joints)
     for (int i = 0; i < joint.motion->mobilities(); ++i) joint.motion->setFunction(i, nullptr);
-  const int pitch = pitchMobility(spec_);
+  const int pitch = pitchMobility(settings_.model);
   const double omega = kTwoPi * settings_.frequency_hz;
   for (const Forelimb* limb : {&model_.left, &model_.right}) {
     PrescribedSpeed* scapula = m.joints[limb->scapula_joint].motion;
@@ -86,9 +86,7 @@ void ForelimbCartPhase::setJointFunctions(CartTask task, const std::vector<doubl
     const bool left = limb->side < 0;
     switch (task) {
       case CartTask::Stand:  // both limbs alike (section 4.2)
-        scapula->setFunction(pitch, std::make_unique<SmoothPulse>(p[0], p[1], p[2]));
-        shoulder->setFunction(0, std::make_unique<SmoothPulse>(p[3], p[4], p[5]));
-        elbow->setFunction(0, std::make_unique<SmoothPulse>(p[6], p[7], p[8]));
+        setLimbPulses(m, *limb, pitch, limbPulses(p.data()));
         break;
       case CartTask::Step:
         scapula->setFunction(pitch, std::make_unique<SineSpeed>(sign * p[0], omega, 0.0));
@@ -107,7 +105,7 @@ void ForelimbCartPhase::setJointFunctions(CartTask task, const std::vector<doubl
         scapula->setFunction(pitch, std::make_unique<SineSpeed>(p[0], omega, delay));
         shoulder->setFunction(0, std::make_unique<SineSpeed>(p[1], omega, delay));
         elbow->setFunction(0, std::make_unique<FastReturn>(p[2], omega, delay));
-        if (spec_.limb.scapula_joint == ScapulaJoint::RollPitchYaw) {
+        if (settings_.model.limb.scapula_joint == ScapulaJoint::RollPitchYaw) {
           scapula->setFunction(0, std::make_unique<SineSpeed>(left ? p[3] : p[4], omega, 0.0));
           scapula->setFunction(1, std::make_unique<SineSpeed>(left ? p[5] : p[6], omega, 0.0));
         }
@@ -164,7 +162,7 @@ PhaseOutcome ForelimbCartPhase::run(const std::vector<double>& genes, Recorder* 
     };
     auto footLift = [&](const SimTK::State& s) {  // the higher foot's lowest point
       return std::max(model_.left.footCentre(s)[1], model_.right.footCentre(s)[1]) -
-             spec_.limb.foot_radius;
+             settings_.model.limb.foot_radius;
     };
     const double h = settings_.standing_height;
     const double speed = (model_.shoulderMidpoint(scored)[0] - mid0[0]) / scored_time;
@@ -173,7 +171,7 @@ PhaseOutcome ForelimbCartPhase::run(const std::vector<double>& genes, Recorder* 
     switch (settings_.task) {
       case CartTask::Stand: {
         const StandingTerms terms = standingTerms(scored, {&model_.left, &model_.right},
-                                                  spec_.limb, frontMassCenter(scored));
+                                                  settings_.model.limb, frontMassCenter(scored));
         fitness = terms.fitness();
         outcome.metrics = {{"scapula_stretch_term", terms.scapula_stretch},
                            {"humerus_stretch_term", terms.humerus_stretch},
@@ -223,6 +221,58 @@ PhaseOutcome ForelimbCartPhase::run(const std::vector<double>& genes, Recorder* 
     outcome = failedOutcome(failureFitness(), e.what());
   }
   return outcome;
+}
+
+namespace {
+
+const std::vector<std::pair<std::string, CartTask>>& cartCosts() {
+  static const std::vector<std::pair<std::string, CartTask>> costs = {
+      {"stand_up", CartTask::Stand}, {"step", CartTask::Step}, {"walk", CartTask::Walk}};
+  return costs;
+}
+
+bool isCartModel(const std::string& model) {
+  return model == "forelimb_cart" || model == "forelimb_cart_rpy";
+}
+
+CartPhaseSettings settingsOf(const study::PhaseSpec& spec) {
+  CartPhaseSettings settings = cartSettingsTable().read(spec.options);
+  settings.task = taskOfCost(cartCosts(), spec);
+  settings.duration = spec.duration;
+  settings.integrator = integratorOf(spec);
+  settings.model.limb.scapula_joint =
+      spec.model == "forelimb_cart" ? ScapulaJoint::Pitch : ScapulaJoint::RollPitchYaw;
+  return settings;
+}
+
+}  // namespace
+
+std::vector<PhaseDescriptor> forelimbCartDescriptors() {
+  std::vector<PhaseDescriptor> descriptors;
+  for (const ScapulaJoint scapula : {ScapulaJoint::Pitch, ScapulaJoint::RollPitchYaw}) {
+    PhaseDescriptor d;
+    d.info.name = scapula == ScapulaJoint::Pitch ? "forelimb_cart" : "forelimb_cart_rpy";
+    for (const auto& [cost, task] : cartCosts())
+      d.info.costs.push_back({cost, ForelimbCartPhase::geneNames(task, scapula)});
+    d.info.options = cartSettingsTable().schema();
+    d.info.handover = true;
+    d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>& handover) {
+      const CartPhaseSettings settings = settingsOf(spec);
+      // Each earlier step is re-simulated on this phase's model, so its genes are named by
+      // this model's scapula joint.
+      const ScapulaJoint scapula = settings.model.limb.scapula_joint;
+      const std::vector<CartPrelude> prelude = preludeSteps<CartPhaseSettings>(
+          spec, handover, isCartModel, settingsOf, [scapula](const CartPhaseSettings& s) {
+            return ForelimbCartPhase::geneNames(s.task, scapula);
+          });
+      const std::vector<std::string> genes = geneNamesOf(spec);
+      return PhaseFactory([=]() -> std::unique_ptr<Phase> {
+        return std::make_unique<ForelimbCartPhase>(settings, genes, prelude);
+      });
+    };
+    descriptors.push_back(std::move(d));
+  }
+  return descriptors;
 }
 
 }  // namespace gaitforge

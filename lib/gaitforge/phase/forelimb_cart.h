@@ -23,8 +23,11 @@
 #include <vector>
 
 #include "gaitforge/model/forelimb_cart.h"
+#include "gaitforge/phase/descriptor.h"
+#include "gaitforge/phase/gait_targets.h"
 #include "gaitforge/phase/gene_slots.h"
 #include "gaitforge/phase/phase.h"
+#include "gaitforge/settings/settings_table.h"
 
 namespace gaitforge {
 
@@ -34,6 +37,7 @@ struct CartPhaseSettings {
   CartTask task = CartTask::Stand;
   double duration = 2.0;                 // s
   IntegratorSettings integrator;
+  ForelimbCartSpec model;                // its limb's scapula joint is the model name's
   bool wheels_driven = false;
   double wheel_speed = 3.5;              // rad/s when driven (section 5.4)
   double standing_height = 0.24;         // m, target of the height terms (section 5.2)
@@ -41,11 +45,22 @@ struct CartPhaseSettings {
   double reference_speed = 0.15;         // m/s (section 5.2)
 };
 
-// One earlier phase to re-simulate: its settings and its genes in canonical order.
-struct CartPrelude {
-  CartPhaseSettings settings;
-  std::vector<double> genes;
-};
+// [phase.options] of the cart models.
+inline const SettingsTable<CartPhaseSettings>& cartSettingsTable() {
+  using S = CartPhaseSettings;
+  static const SettingsTable<S> table = [] {
+    SettingsTable<S> t("forelimb_cart");
+    t.choice("wheels", &S::wheels_driven, {{"passive", false}, {"driven", true}},
+             "the cart's wheels roll freely or are driven at wheel_speed")
+        .number("wheel_speed", &S::wheel_speed, SettingRange::closed(-20, 20), "rad/s",
+                "of driven wheels, + forward (section 5.4: 3.5)");
+    addGaitTargetRows(t, &S::standing_height, &S::frequency_hz, &S::reference_speed);
+    return t;
+  }();
+  return table;
+}
+
+using CartPrelude = PreludeStep<CartPhaseSettings>;
 
 class ForelimbCartPhase : public Phase {
  public:
@@ -53,8 +68,7 @@ class ForelimbCartPhase : public Phase {
   static const std::vector<std::string>& geneNames(CartTask task, ScapulaJoint scapula);
 
   // Throws gaitforge::Error if a prelude step fails to simulate.
-  ForelimbCartPhase(const ForelimbCartSpec& spec, CartPhaseSettings settings,
-                    const std::vector<std::string>& gene_order,
+  ForelimbCartPhase(CartPhaseSettings settings, const std::vector<std::string>& gene_order,
                     const std::vector<CartPrelude>& prelude);
 
   PhaseOutcome run(const std::vector<double>& genes, Recorder* recorder) override;
@@ -70,11 +84,14 @@ class ForelimbCartPhase : public Phase {
   SimTK::State prepareStart(const CartPhaseSettings& settings) const;
   SimTK::Vec3 frontMassCenter(const SimTK::State& s) const;
 
-  ForelimbCartSpec spec_;
   CartPhaseSettings settings_;
   ForelimbCart model_;
   GeneSlots slots_;
   SimTK::State start_;
 };
+
+// Models "forelimb_cart" (pitch-only scapula) and "forelimb_cart_rpy" (roll-pitch-yaw), each
+// with costs stand_up, step and walk, and options from cartSettingsTable().
+std::vector<PhaseDescriptor> forelimbCartDescriptors();
 
 }  // namespace gaitforge

@@ -4,20 +4,12 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/cost/standing.h"
-#include "gaitforge/functions/smooth_pulse.h"
 #include "gaitforge/sim/ground_touch.h"
 
 namespace gaitforge {
 
 namespace {
 constexpr int kScapulaLength = 9, kSlantAngle = 10;  // canonical slots of the geometry genes
-}
-
-const std::vector<std::string>& standingPulseGeneNames() {
-  static const std::vector<std::string> names = {
-      "scapula_a", "scapula_t1", "scapula_t2", "shoulder_a", "shoulder_t1",
-      "shoulder_t2", "elbow_a", "elbow_t1", "elbow_t2"};
-  return names;
 }
 
 const std::vector<std::string>& SingleForelimbStandPhase::geneNames() {
@@ -58,11 +50,7 @@ PhaseOutcome SingleForelimbStandPhase::run(const std::vector<double>& genes, Rec
     const std::vector<double> p = slots_.canonical(genes);
     Mechanism& m = *model_.mechanism;
     const Forelimb& limb = model_.limb;
-    const int joints[3] = {limb.scapula_joint, limb.shoulder_joint, limb.elbow_joint};
-    for (int j = 0; j < 3; ++j) {
-      m.joints[joints[j]].motion->setFunction(
-          0, std::make_unique<SmoothPulse>(p[3 * j], p[3 * j + 1], p[3 * j + 2]));
-    }
+    setLimbPulses(m, limb, 0, limbPulses(p.data()));
 
     GroundTouchMonitor touch(m, recorder == nullptr);
     std::vector<SimulationObserver*> observers = {&touch};
@@ -106,6 +94,22 @@ PhaseOutcome SingleForelimbStandPhase::run(const std::vector<double>& genes, Rec
     outcome = failedOutcome(failureFitness(), e.what());
   }
   return outcome;
+}
+
+PhaseDescriptor singleForelimbStandDescriptor() {
+  PhaseDescriptor d;
+  d.info.name = "single_forelimb";
+  d.info.costs = {{"stand_up", SingleForelimbStandPhase::geneNames()}};
+  d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>&) {
+    const IntegratorSettings integrator = integratorOf(spec);
+    const std::vector<std::string> genes = geneNamesOf(spec);
+    const double duration = spec.duration;
+    return PhaseFactory([=]() -> std::unique_ptr<Phase> {
+      return std::make_unique<SingleForelimbStandPhase>(ForelimbSpec{}, duration, integrator,
+                                                        genes);
+    });
+  };
+  return d;
 }
 
 }  // namespace gaitforge

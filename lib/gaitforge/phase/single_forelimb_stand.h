@@ -7,13 +7,12 @@
 #include <vector>
 
 #include "gaitforge/model/single_forelimb.h"
+#include "gaitforge/phase/descriptor.h"
 #include "gaitforge/phase/gene_slots.h"
 #include "gaitforge/phase/phase.h"
+#include "gaitforge/phase/standing_pulses.h"
 
 namespace gaitforge {
-
-// Smooth-pulse genes of the three pitch joints, shared with the cart's standing phase.
-const std::vector<std::string>& standingPulseGeneNames();
 
 class SingleForelimbStandPhase : public Phase {
  public:
@@ -35,5 +34,8 @@ class SingleForelimbStandPhase : public Phase {
   GeneSlots slots_;
   SingleForelimb model_;
 };
+
+// Model "single_forelimb", cost stand_up; no options.
+PhaseDescriptor singleForelimbStandDescriptor();
 
 }  // namespace gaitforge

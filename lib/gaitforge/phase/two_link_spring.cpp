@@ -58,4 +58,19 @@ PhaseOutcome TwoLinkSpringPhase::run(const std::vector<double>& genes, Recorder*
   return outcome;
 }
 
+PhaseDescriptor twoLinkSpringDescriptor() {
+  PhaseDescriptor d;
+  d.info.name = "two_link";
+  d.info.costs = {{"min_spring_length", TwoLinkSpringPhase::geneNames()}};
+  d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>&) {
+    const IntegratorSettings integrator = integratorOf(spec);
+    const std::vector<std::string> genes = geneNamesOf(spec);
+    const double duration = spec.duration;
+    return PhaseFactory([=]() -> std::unique_ptr<Phase> {
+      return std::make_unique<TwoLinkSpringPhase>(TwoLinkSpec{}, duration, integrator, genes);
+    });
+  };
+  return d;
+}
+
 }  // namespace gaitforge

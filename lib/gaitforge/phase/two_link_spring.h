@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gaitforge/model/two_link.h"
+#include "gaitforge/phase/descriptor.h"
 #include "gaitforge/phase/gene_slots.h"
 #include "gaitforge/phase/phase.h"
 
@@ -31,5 +32,8 @@ class TwoLinkSpringPhase : public Phase {
   IntegratorSettings settings_;
   GeneSlots slots_;
 };
+
+// Model "two_link", cost min_spring_length; no options.
+PhaseDescriptor twoLinkSpringDescriptor();
 
 }  // namespace gaitforge

@@ -9,12 +9,13 @@
 #include <set>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_file.h"
+#include "gaitforge/report/best_run.h"
 #include "gaitforge/report/csv_table.h"
+#include "gaitforge/report/gnuplot.h"
 #include "gaitforge/report/statistics.h"
 
 namespace gaitforge {
@@ -22,55 +23,6 @@ namespace gaitforge {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// A gnuplot string literal of `text`, exactly.
-std::string literal(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-// A gnuplot string for display: underscores would turn into subscripts, so they become spaces.
-std::string quoted(std::string text) {
-  std::replace(text.begin(), text.end(), '_', ' ');
-  return literal(text);
-}
-
-// Writes <png without .png>.gp and runs gnuplot on it; the script sets the terminal and output.
-void runGnuplot(const fs::path& png, const std::string& body, int width, int height) {
-  fs::path script = png;
-  script.replace_extension(".gp");
-  const std::string text =
-      fmt::format("set terminal pngcairo size {},{} font \"DejaVu Sans,10\"\nset output {}\n"
-                  "set datafile separator \",\"\nset datafile columnheaders\n"
-                  "set key outside right top\nset grid\n{}",
-                  width, height, literal(png.filename().string()), body);
-  writeFileAtomically(script.string(), text);
-  // Run in the figure's folder so the script's relative file names work when re-run there.
-  const std::string command = fmt::format("cd '{}' && gnuplot '{}' 2>&1",
-                                          png.parent_path().string(), script.filename().string());
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) throw Error("plot: cannot start gnuplot");
-  std::string output;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  const int status = pclose(pipe);
-  if (status != 0) {
-    if (output.find("not found") != std::string::npos)
-      throw Error("plot: gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh "
-                  "installs it)");
-    throw Error("plot: gnuplot failed on " + script.string() + ":\n" + output);
-  }
-  if (!fs::exists(png) || fs::file_size(png) == 0)
-    throw Error("plot: gnuplot wrote no image " + png.string());
-}
 
 struct RunLabel {
   std::string study, phase, optimizer;
@@ -82,14 +34,10 @@ struct RunLabel {
 
 RunLabel runLabel(const fs::path& run) {
   RunLabel label;
-  const nlohmann::json best =
-      fs::exists(run / "best.json")
-          ? nlohmann::json::parse(readTextFile((run / "best.json").string()), nullptr, false)
-          : nlohmann::json();
-  if (best.is_object()) {
-    label.phase = best.value("phase", "");
-    label.optimizer = best.value("optimizer", "");
-    label.seed = best.value("seed", 0L);
+  if (const auto best = tryReadBestRun((run / "best.json").string())) {
+    label.phase = best->phase;
+    label.optimizer = best->optimizer;
+    label.seed = static_cast<long>(best->seed);
   }
   // The study's name from its copy: the line `name = "..."` of its [study] table (the first).
   if (fs::exists(run / "study.toml")) {
@@ -114,7 +62,7 @@ void plotFitness(const fs::path& run, const RunLabel& label, std::vector<std::st
       "linespoints title \"best\", \\\n"
       "     \"history.csv\" using (column(\"generation\")):(column(\"mean\")) with "
       "linespoints title \"mean\"\n",
-      quoted("Fitness per generation: " + label.text()));
+      gnuplotQuoted("Fitness per generation: " + label.text()));
   runGnuplot(png, body, 900, 500);
   out.push_back(png.string());
 }
@@ -138,7 +86,7 @@ std::string linesOf(const std::vector<std::string>& mobility, const std::string&
   for (std::size_t i = 0; i < mobility.size(); ++i)
     plot += fmt::format("{}\"timeseries.csv\" using (column(\"time_s\")):(column(\"{}{}\")) "
                         "with lines lw 1.5 title {}",
-                        i ? ", \\\n     " : "", mobility[i], suffix, quoted(mobility[i]));
+                        i ? ", \\\n     " : "", mobility[i], suffix, gnuplotQuoted(mobility[i]));
   return plot + "\n";
 }
 
@@ -154,7 +102,7 @@ void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std:
   if (!mobility.empty()) {
     const fs::path png = run / "joints.png";
     std::string body = fmt::format("set multiplot layout 3,1 title {}\nset xlabel \"time (s)\"\n",
-                                   quoted("Joints: " + label.text()));
+                                   gnuplotQuoted("Joints: " + label.text()));
     body += "set ylabel \"angular velocity (rad/s)\"\n" + linesOf(mobility, "_speed_rad_s");
     body += "set ylabel \"applied torque (N m)\"\n" + linesOf(mobility, "_torque_Nm");
     body += "set ylabel \"power (W)\"\n" + linesOf(mobility, "_power_W");
@@ -165,7 +113,7 @@ void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std:
     const fs::path angles = run / "angles.png";
     runGnuplot(angles,
                fmt::format("set title {}\nset xlabel \"time (s)\"\nset ylabel \"angle (rad)\"\n",
-                           quoted("Joint angles: " + label.text())) +
+                           gnuplotQuoted("Joint angles: " + label.text())) +
                    linesOf(mobility, "_angle_rad"),
                1000, 500);
     out.push_back(angles.string());
@@ -179,9 +127,9 @@ void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std:
     std::string body = fmt::format(
         "set title {}\nset xlabel \"time (s)\"\nset ylabel \"foot\"\nset yrange [0.3:{}]\n"
         "set ytics (",
-        quoted("Gait diagram (ground contact): " + label.text()), feet.size() + 0.7);
+        gnuplotQuoted("Gait diagram (ground contact): " + label.text()), feet.size() + 0.7);
     for (std::size_t k = 0; k < feet.size(); ++k)
-      body += fmt::format("{}{} {}", k ? ", " : "", quoted(feet[k].substr(0, feet[k].size() - 8)),
+      body += fmt::format("{}{} {}", k ? ", " : "", gnuplotQuoted(feet[k].substr(0, feet[k].size() - 8)),
                           k + 1);
     body += ")\nunset key\nplot ";
     for (std::size_t k = 0; k < feet.size(); ++k)
@@ -260,7 +208,7 @@ void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLa
       "with vectors nohead lw 1 lc rgb \"#7f8c8d\", \\\n"
       "     \"motion_sequence.csv\" using 4:(strcol(3) eq \"foot\" ? column(5) : 1/0) with points "
       "pt 7 ps 0.8 lc rgb \"#c0392b\", 0 with lines lc rgb \"#555555\"\n",
-      quoted("Motion sequence (side view): " + label.text()), 1.25 * top, labels);
+      gnuplotQuoted("Motion sequence (side view): " + label.text()), 1.25 * top, labels);
   runGnuplot(png, body, 1400, 380);
   out.push_back(png.string());
 }
@@ -282,7 +230,7 @@ void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label
              fmt::format("set title {}\nset xlabel \"forward x (m)\"\nset ylabel \"lateral z (m)\"\n"
                          "set size ratio -1\nunset key\n"
                          "plot \"timeseries.csv\" using {}:{} with lines lw 2\n",
-                         quoted(std::string(torso ? "Path of the torso" : "Path of the centre of mass") +
+                         gnuplotQuoted(std::string(torso ? "Path of the torso" : "Path of the centre of mass") +
                                 " (top view): " + label.text()),
                          x, z),
              900, 500);
@@ -346,16 +294,16 @@ void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
   std::string body = fmt::format(
       "set title {}\nset xlabel \"evaluations\"\nset logscale x\nset ylabel \"best fitness so far\"\n"
       "set style fill transparent solid 0.2 noborder\nplot ",
-      quoted("Convergence (median and interquartile band over seeds): " + study));
+      gnuplotQuoted("Convergence (median and interquartile band over seeds): " + study));
   for (std::size_t i = 0; i < optimizers.size(); ++i) {
-    // quoted() turns underscores into spaces for display; the filter needs the exact name.
+    // gnuplotQuoted() turns underscores into spaces for display; the filter needs the exact name.
     const std::string exact = "\"" + optimizers[i] + "\"";
     body += fmt::format(
         "{}\"convergence_bands.csv\" using 2:(strcol(1) eq {} ? column(3) : 1/0):(strcol(1) eq "
         "{} ? column(5) : 1/0) with filledcurves lc {} notitle, \\\n"
         "     \"convergence_bands.csv\" using 2:(strcol(1) eq {} ? column(4) : 1/0) with lines "
         "lw 2 lc {} title {}",
-        i ? ", \\\n     " : "", exact, exact, i + 1, exact, i + 1, quoted(optimizers[i]));
+        i ? ", \\\n     " : "", exact, exact, i + 1, exact, i + 1, gnuplotQuoted(optimizers[i]));
   }
   runGnuplot(dir / "convergence.png", body + "\n", 1000, 550);
   out.push_back((dir / "convergence.png").string());
@@ -364,9 +312,9 @@ void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
       "set title {}\nset ylabel \"final best fitness\"\nset style fill solid 0.3\n"
       "set style data boxplot\nset boxwidth 0.5\nunset key\nset offsets 0, 0, graph 0.05, graph 0.05\n"
       "set xtics (",
-      quoted("Final fitness per optimizer: " + study));
+      gnuplotQuoted("Final fitness per optimizer: " + study));
   for (std::size_t i = 0; i < optimizers.size(); ++i)
-    box += fmt::format("{}{} {}", i ? ", " : "", quoted(optimizers[i]), i + 1);
+    box += fmt::format("{}{} {}", i ? ", " : "", gnuplotQuoted(optimizers[i]), i + 1);
   box += fmt::format(") rotate by -30\nset xrange [0.5:{}]\nplot ", optimizers.size() + 0.5);
   for (std::size_t i = 0; i < optimizers.size(); ++i)
     box += fmt::format("{}\"comparison.csv\" using ({}):(strcol(2) eq \"{}\" ? column(4) : 1/0) "

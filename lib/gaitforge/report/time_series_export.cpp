@@ -12,6 +12,7 @@
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_file.h"
+#include "gaitforge/report/best_run.h"
 #include "gaitforge/report/csv_table.h"
 
 namespace gaitforge {
@@ -134,11 +135,11 @@ std::vector<std::string> bestRunFolders(const std::string& results_dir) {
   };
   std::map<std::string, Best> best_by_phase;
   auto consider = [&](const fs::path& folder) {
-    if (!fs::exists(folder / "best.json") || !fs::exists(folder / "timeseries.csv")) return;
-    const nlohmann::json best = nlohmann::json::parse(readTextFile((folder / "best.json").string()), nullptr, false);
-    if (best.is_discarded() || !best.contains("fitness") || !best["fitness"].is_number()) return;
-    const std::string phase = best.value("phase", "");
-    const double fitness = best["fitness"].get<double>();
+    if (!fs::exists(folder / "timeseries.csv")) return;
+    const std::optional<BestRun> best = tryReadBestRun((folder / "best.json").string());
+    if (!best || std::isnan(best->fitness)) return;
+    const std::string& phase = best->phase;
+    const double fitness = best->fitness;
     auto it = best_by_phase.find(phase);
     // Ties go to the first in path order (seed-1 before seed-2), so the choice is repeatable.
     if (it == best_by_phase.end() || fitness > it->second.fitness ||
@@ -162,10 +163,9 @@ std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
   std::vector<std::string> written;
   for (const std::string& folder : bestRunFolders(results_dir)) {
     const fs::path run(folder);
-    const nlohmann::json best = nlohmann::json::parse(readTextFile((run / "best.json").string()));
-    const std::string label = fmt::format("{}_{}_seed-{}", best.value("phase", "phase"),
-                                          best.value("optimizer", "optimizer"),
-                                          best.value("seed", 0));
+    const BestRun best = readBestRun((run / "best.json").string());
+    const std::string label =
+        fmt::format("{}_{}_seed-{}", best.phase, best.optimizer, best.seed);
     const fs::path csv_path = run / "timeseries.csv";
     const std::string csv = readTextFile(csv_path.string());
     const fs::path out_dir = fs::path(results_dir) / "export";

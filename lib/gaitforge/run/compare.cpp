@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/text_file.h"
 #include "gaitforge/core/thread_pool.h"
 #include "gaitforge/report/statistics.h"
 #include "gaitforge/run/handover.h"
@@ -23,7 +24,7 @@ namespace gaitforge {
 
 namespace {
 
-void sortRuns(std::vector<CompareRun>& runs, const study::StudySpec* spec = nullptr) {
+void sortRuns(std::vector<FinishedRun>& runs, const study::StudySpec* spec = nullptr) {
   // Study order when known (phases and optimizers as written), else by name.
   auto rank = [&](const std::string& name, bool phase) -> long {
     if (spec == nullptr) return 0;
@@ -36,7 +37,9 @@ void sortRuns(std::vector<CompareRun>& runs, const study::StudySpec* spec = null
     }
     return 0;
   };
-  std::sort(runs.begin(), runs.end(), [&](const CompareRun& a, const CompareRun& b) {
+  std::sort(runs.begin(), runs.end(), [&](const FinishedRun& x, const FinishedRun& y) {
+    const BestRun& a = x.best;
+    const BestRun& b = y.best;
     const auto ka = std::make_tuple(rank(a.phase, true), a.phase, rank(a.optimizer, false),
                                     a.optimizer, a.seed);
     const auto kb = std::make_tuple(rank(b.phase, true), b.phase, rank(b.optimizer, false),
@@ -48,7 +51,7 @@ void sortRuns(std::vector<CompareRun>& runs, const study::StudySpec* spec = null
 std::string number(double x) { return fmt::format("{:.10g}", x); }
 
 void writeTables(const study::StudySpec& spec, const CompareRequest& request,
-                 const std::vector<CompareRun>& runs) {
+                 const std::vector<FinishedRun>& runs) {
   const std::filesystem::path dir(request.out_dir);
   writeFileAtomically((dir / "comparison.csv").string(), comparisonCsv(runs));
   writeFileAtomically((dir / "convergence.csv").string(), convergenceCsv(runs));
@@ -57,39 +60,24 @@ void writeTables(const study::StudySpec& spec, const CompareRequest& request,
 }
 
 // A finished run of the same study and budget in `folder`, if there is one to reuse.
-std::optional<CompareRun> finishedRun(const study::StudySpec& spec, const std::string& budget,
-                                      const std::string& folder, std::optional<Handover>* handover) {
+std::optional<FinishedRun> finishedRun(const study::StudySpec& spec, const std::string& budget,
+                                       const std::string& folder,
+                                       std::optional<Handover>* handover) {
   namespace fs = std::filesystem;
   const fs::path dir(folder);
   for (const char* file : {"best.json", "improvements.csv", "study.toml"})
     if (!fs::exists(dir / file)) return std::nullopt;
-  std::ifstream study_in(dir / "study.toml", std::ios::binary);
-  const std::string source((std::istreambuf_iterator<char>(study_in)),
-                           std::istreambuf_iterator<char>());
-  if (source != spec.source) return std::nullopt;
-  std::ifstream best_in(dir / "best.json");
-  const nlohmann::json best = nlohmann::json::parse(best_in, nullptr, false);
-  if (best.is_discarded() || best.value("budget", "") != budget ||
-      best.value("stopped_early", true))
-    return std::nullopt;
-  CompareRun run;
-  run.phase = best.at("phase").get<std::string>();
-  run.optimizer = best.at("optimizer").get<std::string>();
-  run.seed = best.at("seed").get<std::uint64_t>();
-  run.best = best.at("fitness").is_null() ? NAN : best.at("fitness").get<double>();
-  run.evaluations = best.at("evaluations").get<long>();
-  run.failed = best.at("failed_evaluations").get<long>();
-  if (!best.at("evaluations_to_target").is_null())
-    run.evaluations_to_target = best.at("evaluations_to_target").get<long>();
-  run.wall_seconds = best.at("wall_seconds").get<double>();
-  run.improvements = readImprovementsCsv((dir / "improvements.csv").string());
+  if (readTextFile((dir / "study.toml").string()) != spec.source) return std::nullopt;
+  const std::optional<BestRun> best = tryReadBestRun((dir / "best.json").string());
+  if (!best || best->budget != budget || best->stopped_early) return std::nullopt;
+  FinishedRun run{*best, readImprovementsCsv((dir / "improvements.csv").string())};
   if (fs::exists(dir / "handover.json")) *handover = readHandoverFile((dir / "handover.json").string());
   return run;
 }
 
 }  // namespace
 
-std::vector<CompareRun> runComparison(const study::StudySpec& spec,
+std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
                                       const CompareRequest& request,
                                       const std::atomic<bool>* stop, std::ostream& progress) {
   const long budget = studyBudget(spec, request.budget);
@@ -107,7 +95,7 @@ std::vector<CompareRun> runComparison(const study::StudySpec& spec,
   progress << fmt::format("compare {}: {} runs of {} evaluations\n", spec.name, tasks.size(),
                           budget)
            << std::flush;
-  std::vector<CompareRun> runs;
+  std::vector<FinishedRun> runs;
   std::mutex mutex;
   HandoverBook book;
   ThreadPool pool(request.jobs);
@@ -121,15 +109,16 @@ std::vector<CompareRun> runComparison(const study::StudySpec& spec,
       if (stop && stop->load()) return;
       if (request.resume) {
         std::optional<Handover> handover;
-        std::optional<CompareRun> done = finishedRun(
+        std::optional<FinishedRun> done = finishedRun(
             spec, request.budget,
             runFolder(request.out_dir, task.phase->name, task.optimizer->name, task.seed),
             &handover);
         if (done) {
           const std::lock_guard<std::mutex> lock(mutex);
-          if (handover) book.add(done->phase, done->optimizer, done->seed, *handover);
-          progress << fmt::format("[{}/{}/seed-{}] kept from an earlier comparison\n",
-                                  done->phase, done->optimizer, done->seed)
+          const BestRun& b = done->best;
+          if (handover) book.add(b.phase, b.optimizer, b.seed, *handover);
+          progress << fmt::format("[{}/{}/seed-{}] kept from an earlier comparison\n", b.phase,
+                                  b.optimizer, b.seed)
                    << std::flush;
           runs.push_back(std::move(*done));
           return;
@@ -145,30 +134,20 @@ std::vector<CompareRun> runComparison(const study::StudySpec& spec,
       const RunRecord record = executeRun(spec, *task.phase, *task.optimizer, task.seed,
                                           request.budget, instance, request.out_dir, stop, {},
                                           prelude);
-      CompareRun run;
-      run.phase = task.phase->name;
-      run.optimizer = task.optimizer->name;
-      run.seed = task.seed;
-      run.best = record.result.best_fitness;
-      run.evaluations = record.result.evaluations;
-      run.failed = record.result.failed_evaluations;
-      run.evaluations_to_target = record.evaluations_to_target;
-      run.wall_seconds = record.wall_seconds;
-      run.stopped = record.result.stopped;
-      run.improvements = record.improvements;
-
       const std::lock_guard<std::mutex> lock(mutex);
-      if (record.handover) book.add(run.phase, run.optimizer, run.seed, *record.handover);
-      runs.push_back(std::move(run));
-      const CompareRun& done = runs.back();
+      if (record.handover)
+        book.add(task.phase->name, task.optimizer->name, task.seed, *record.handover);
+      runs.push_back(finishedRunOf(record));
+      const BestRun& done = runs.back().best;
       progress << fmt::format("[{}/{}/seed-{}] best {:.6g}  evals {}  to target {}  {:.1f} s{}"
                               "  ({}/{} runs)\n",
-                              done.phase, done.optimizer, done.seed, done.best, done.evaluations,
+                              done.phase, done.optimizer, done.seed, done.fitness,
+                              done.evaluations,
                               done.evaluations_to_target
                                   ? std::to_string(*done.evaluations_to_target)
                                   : std::string("-"),
-                              done.wall_seconds, done.stopped ? "  (stopped)" : "", runs.size(),
-                              tasks.size())
+                              done.wall_seconds, done.stopped_early ? "  (stopped)" : "",
+                              runs.size(), tasks.size())
                << std::flush;
       writeTables(spec, request, runs);
     });
@@ -179,38 +158,41 @@ std::vector<CompareRun> runComparison(const study::StudySpec& spec,
   return runs;
 }
 
-std::string comparisonCsv(std::vector<CompareRun> runs) {
+std::string comparisonCsv(std::vector<FinishedRun> runs) {
   sortRuns(runs);
   std::ostringstream out;
   out << "phase,optimizer,seed,final_best,evaluations,evaluations_to_target,wall_s,failed,"
          "stopped\n";
-  for (const auto& r : runs) {
-    out << r.phase << ',' << r.optimizer << ',' << r.seed << ',' << number(r.best) << ','
+  for (const auto& run : runs) {
+    const BestRun& r = run.best;
+    out << r.phase << ',' << r.optimizer << ',' << r.seed << ',' << number(r.fitness) << ','
         << r.evaluations << ','
         << (r.evaluations_to_target ? std::to_string(*r.evaluations_to_target) : "") << ','
-        << number(r.wall_seconds) << ',' << r.failed << ',' << (r.stopped ? 1 : 0) << '\n';
+        << number(r.wall_seconds) << ',' << r.failed_evaluations << ','
+        << (r.stopped_early ? 1 : 0) << '\n';
   }
   return out.str();
 }
 
-std::string convergenceCsv(std::vector<CompareRun> runs) {
+std::string convergenceCsv(std::vector<FinishedRun> runs) {
   sortRuns(runs);
   std::ostringstream out;
   out << "phase,optimizer,seed,evaluations,best_so_far\n";
-  for (const auto& r : runs) {
-    for (const auto& [evaluations, best] : r.improvements)
+  for (const auto& run : runs) {
+    const BestRun& r = run.best;
+    for (const auto& [evaluations, best] : run.improvements)
       out << r.phase << ',' << r.optimizer << ',' << r.seed << ',' << evaluations << ','
           << number(best) << '\n';
     // The final point, so every curve reaches the run's end on the evaluation axis.
-    if (!r.improvements.empty() && r.improvements.back().first != r.evaluations)
+    if (!run.improvements.empty() && run.improvements.back().first != r.evaluations)
       out << r.phase << ',' << r.optimizer << ',' << r.seed << ',' << r.evaluations << ','
-          << number(r.improvements.back().second) << '\n';
+          << number(run.improvements.back().second) << '\n';
   }
   return out.str();
 }
 
 std::string summaryMarkdown(const study::StudySpec& spec, const std::string& budget,
-                            std::vector<CompareRun> runs) {
+                            std::vector<FinishedRun> runs) {
   sortRuns(runs, &spec);
   std::ostringstream out;
   const auto budget_it = spec.budgets.find(budget);
@@ -225,15 +207,20 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
          "running time). p = two-sided Wilcoxon rank-sum p-value of the final best against "
          "the reference optimizer.\n";
   for (const auto& phase : spec.phases) {
-    // The reference is the thesis's GA when the study has it, else the first optimizer.
-    std::string reference;
-    for (const auto& o : spec.optimizers)
-      if (study::runsPhase(phase, o.name) && (reference.empty() || o.name == "ga"))
-        reference = o.name;
+    // The study's reference, or the first optimizer of a phase the reference does not run.
+    std::string reference = spec.reference;
+    if (!study::runsPhase(phase, reference)) {
+      reference.clear();
+      for (const auto& o : spec.optimizers)
+        if (reference.empty() && study::runsPhase(phase, o.name)) reference = o.name;
+    }
     auto finals = [&](const std::string& optimizer) {
       std::vector<double> v;
-      for (const auto& r : runs)
-        if (r.phase == phase.name && r.optimizer == optimizer && !r.stopped) v.push_back(r.best);
+      for (const auto& run : runs) {
+        const BestRun& r = run.best;
+        if (r.phase == phase.name && r.optimizer == optimizer && !r.stopped_early)
+          v.push_back(r.fitness);
+      }
       return v;
     };
     const std::vector<double> reference_finals = finals(reference);
@@ -249,13 +236,14 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       std::vector<bool> success;
       long failed = 0;
       double wall = 0.0;
-      for (const auto& r : runs) {
-        if (r.phase != phase.name || r.optimizer != optimizer.name || r.stopped) continue;
-        v.push_back(r.best);
+      for (const auto& run : runs) {
+        const BestRun& r = run.best;
+        if (r.phase != phase.name || r.optimizer != optimizer.name || r.stopped_early) continue;
+        v.push_back(r.fitness);
         const bool ok = r.evaluations_to_target.has_value();
         success.push_back(ok);
         used.push_back(ok ? *r.evaluations_to_target : r.evaluations);
-        failed += r.failed;
+        failed += r.failed_evaluations;
         wall += r.wall_seconds;
       }
       if (v.empty()) {

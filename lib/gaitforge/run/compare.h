@@ -6,7 +6,7 @@
 //   convergence.csv best so far against evaluations for every run (at every improvement)
 //   summary.md      per optimizer: median and interquartile range of the final best, best,
 //                   worst, success rate at the target, aRT (COCO's average running time) and
-//                   the Wilcoxon rank-sum p-value against the GA
+//                   the Wilcoxon rank-sum p-value against the study's reference optimizer
 // Runs go side by side (one per core, each single-threaded): NLopt and Simbody's CMA-ES
 // evaluate one point at a time, so parallel runs use the cores where batches cannot. Every
 // run also writes its own results folder; the three tables are rewritten after each finished
@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "gaitforge/run/results.h"
 #include "gaitforge/study/study.h"
 
 namespace gaitforge {
@@ -33,27 +34,14 @@ struct CompareRequest {
   bool resume = false;
 };
 
-struct CompareRun {
-  std::string phase;
-  std::string optimizer;
-  std::uint64_t seed = 0;
-  double best = 0.0;
-  long evaluations = 0;
-  long failed = 0;
-  std::optional<long> evaluations_to_target;
-  double wall_seconds = 0.0;
-  bool stopped = false;  // cut short by Ctrl-C: listed, but left out of the statistics
-  std::vector<std::pair<long, double>> improvements;
-};
-
-std::vector<CompareRun> runComparison(const study::StudySpec& spec,
+std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
                                       const CompareRequest& request,
                                       const std::atomic<bool>* stop, std::ostream& progress);
 
 // The three tables, from runs in any order (they are sorted by phase, optimizer, seed).
-std::string comparisonCsv(std::vector<CompareRun> runs);
-std::string convergenceCsv(std::vector<CompareRun> runs);
+std::string comparisonCsv(std::vector<FinishedRun> runs);
+std::string convergenceCsv(std::vector<FinishedRun> runs);
 std::string summaryMarkdown(const study::StudySpec& spec, const std::string& budget,
-                            std::vector<CompareRun> runs);
+                            std::vector<FinishedRun> runs);
 
 }  // namespace gaitforge

@@ -1,11 +1,28 @@
 #include "gaitforge/run/handover.h"
 
 #include "gaitforge/core/error.h"
-#include "gaitforge/core/text_file.h"
+#include "gaitforge/core/json_file.h"
 
 namespace gaitforge {
 
 namespace {
+
+// A settings table's values as one JSON object: numbers as numbers, choices as strings.
+nlohmann::json settingValuesJson(const SettingValues& values) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, number] : values.numbers) j[key] = number;
+  for (const auto& [key, choice] : values.choices) j[key] = choice;
+  return j;
+}
+
+SettingValues settingValuesFromJson(const nlohmann::json& j) {
+  SettingValues values;
+  for (const auto& [key, value] : j.items()) {
+    if (value.is_string()) values.choices[key] = value.get<std::string>();
+    else values.numbers[key] = value.get<double>();
+  }
+  return values;
+}
 
 nlohmann::json phaseJson(const study::PhaseSpec& p) {
   nlohmann::json genes = nlohmann::json::array();
@@ -16,12 +33,9 @@ nlohmann::json phaseJson(const study::PhaseSpec& p) {
           {"model", p.model},
           {"cost", p.cost},
           {"duration", p.duration},
-          {"simulation",
-           {{"integrator", p.simulation.integrator},
-            {"accuracy", p.simulation.accuracy},
-            {"output_rate_hz", p.simulation.output_rate_hz}}},
-          {"choices", p.choices},
-          {"values", p.values},
+          {"simulation", settingValuesJson(p.simulation)},
+          {"choices", p.options.choices},
+          {"values", p.options.numbers},
           {"genes", genes}};
 }
 
@@ -31,12 +45,16 @@ study::PhaseSpec phaseFromJson(const nlohmann::json& j) {
   p.model = j.at("model").get<std::string>();
   p.cost = j.at("cost").get<std::string>();
   p.duration = j.at("duration").get<double>();
-  const auto& sim = j.at("simulation");
-  p.simulation.integrator = sim.at("integrator").get<std::string>();
-  p.simulation.accuracy = sim.at("accuracy").get<double>();
-  p.simulation.output_rate_hz = sim.at("output_rate_hz").get<double>();
-  p.choices = j.at("choices").get<std::map<std::string, std::string>>();
-  p.values = j.at("values").get<std::map<std::string, double>>();
+  p.simulation = settingValuesFromJson(j.at("simulation"));
+  // Hand-overs written before the simulation settings had their study-file keys name the
+  // output rate output_rate_hz.
+  const auto legacy = p.simulation.numbers.find("output_rate_hz");
+  if (legacy != p.simulation.numbers.end()) {
+    p.simulation.numbers["output_rate"] = legacy->second;
+    p.simulation.numbers.erase(legacy);
+  }
+  p.options.choices = j.at("choices").get<std::map<std::string, std::string>>();
+  p.options.numbers = j.at("values").get<std::map<std::string, double>>();
   for (const auto& g : j.at("genes")) {
     Gene gene;
     gene.name = g.at("name").get<std::string>();
@@ -101,14 +119,7 @@ Handover handoverFromJson(const nlohmann::json& j, const std::string& where) {
 }
 
 Handover readHandoverFile(const std::string& path) {
-  const std::string text = readTextFile(path, "hand-over file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
-  return handoverFromJson(j, path);
+  return handoverFromJson(readJsonFile(path, "hand-over file"), path);
 }
 
 }  // namespace gaitforge

@@ -14,14 +14,10 @@
 #include <SimTKcommon.h>
 #include <nlohmann/json.hpp>
 
+#include "gaitforge/phase/descriptor.h"  // HandoverStep
 #include "gaitforge/study/study.h"
 
 namespace gaitforge {
-
-struct HandoverStep {
-  study::PhaseSpec spec;       // what ran (genes' ranges kept for the record)
-  std::vector<double> genes;   // the values it ran, in spec.genes order
-};
 
 struct Handover {
   std::vector<HandoverStep> steps;  // oldest first; the last one ended in the state below

@@ -8,6 +8,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_file.h"
+#include "gaitforge/report/best_run.h"
 #include "gaitforge/report/time_series_export.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/stored_run.h"
@@ -66,8 +67,8 @@ void replayBestRun(const ReplayRequest& request, std::ostream& log) {
   // The run: the requested phase's best, else the first phase's.
   fs::path run;
   for (const std::string& folder : bestRunFolders(request.results_dir)) {
-    const auto best = nlohmann::json::parse(readTextFile((fs::path(folder) / "best.json").string()));
-    if (request.phase.empty() || best.value("phase", "") == request.phase) {
+    const BestRun best = readBestRun((fs::path(folder) / "best.json").string());
+    if (request.phase.empty() || best.phase == request.phase) {
       run = folder;
       break;
     }

@@ -55,10 +55,6 @@ std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path
   return improvements;
 }
 
-nlohmann::json jsonNumber(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
 namespace {
 const char* outcomeName(SimulationOutcome outcome) {
   switch (outcome) {
@@ -70,41 +66,42 @@ const char* outcomeName(SimulationOutcome outcome) {
 }
 }  // namespace
 
-nlohmann::json bestJson(const RunRecord& r) {
-  nlohmann::json genes = nlohmann::json::object();
+BestRun bestRunOf(const RunRecord& r) {
+  BestRun b;
+  b.study = r.study;
+  b.phase = r.phase;
+  b.optimizer = r.optimizer;
+  b.seed = r.seed;
+  b.budget = r.budget;
+  b.fitness = r.result.best_fitness;
+  if (r.simulated) b.replay_fitness = r.replay.evaluation.fitness;
+  b.target_fitness = r.target;
+  b.evaluations_to_target = r.evaluations_to_target;
   for (std::size_t i = 0; i < r.genes.size() && i < r.result.best_genes.size(); ++i)
-    genes[r.genes[i].name] = r.result.best_genes[i];
-  nlohmann::json metrics = nlohmann::json::object();
-  for (const auto& [name, value] : r.replay.metrics) metrics[name] = jsonNumber(value);
-  nlohmann::json target = nullptr, to_target = nullptr;
-  if (r.target) target = *r.target;
-  if (r.evaluations_to_target) to_target = *r.evaluations_to_target;
-  nlohmann::json simulation = nullptr;
+    b.genes.emplace_back(r.genes[i].name, r.result.best_genes[i]);
+  b.evaluations = r.result.evaluations;
+  b.failed_evaluations = r.result.failed_evaluations;
+  b.generations = static_cast<long>(r.result.history.size());
+  b.stopped_early = r.result.stopped;
+  b.wall_seconds = r.wall_seconds;
+  b.metrics = r.replay.metrics;
   if (r.simulated) {
-    simulation = {{"outcome", outcomeName(r.replay.status.outcome)},
-                  {"end_time_s", r.replay.status.end_time}};
-    if (r.replay.status.failed()) simulation["failure"] = r.replay.status.failure;
-    if (!r.replay.note.empty()) simulation["note"] = r.replay.note;
+    b.simulation = BestRun::Simulation{outcomeName(r.replay.status.outcome),
+                                       r.replay.status.end_time,
+                                       r.replay.status.failed() ? r.replay.status.failure : "",
+                                       r.replay.note};
   }
-  return {
-      {"study", r.study},
-      {"phase", r.phase},
-      {"optimizer", r.optimizer},
-      {"seed", r.seed},
-      {"budget", r.budget},
-      {"fitness", jsonNumber(r.result.best_fitness)},
-      {"replay_fitness", r.simulated ? jsonNumber(r.replay.evaluation.fitness) : nlohmann::json(nullptr)},
-      {"target_fitness", target},
-      {"evaluations_to_target", to_target},
-      {"genes", genes},
-      {"evaluations", r.result.evaluations},
-      {"failed_evaluations", r.result.failed_evaluations},
-      {"generations", r.result.history.size()},
-      {"stopped_early", r.result.stopped},
-      {"wall_seconds", r.wall_seconds},
-      {"metrics", metrics},
-      {"simulation", simulation},
-  };
+  return b;
+}
+
+FinishedRun finishedRunOf(const RunRecord& record) {
+  return {bestRunOf(record), record.improvements};
+}
+
+FinishedRun readFinishedRun(const std::string& folder) {
+  const std::filesystem::path dir(folder);
+  return {readBestRun((dir / "best.json").string()),
+          readImprovementsCsv((dir / "improvements.csv").string())};
 }
 
 void writeRunFolder(const std::string& folder, const RunRecord& record,
@@ -119,7 +116,7 @@ void writeRunFolder(const std::string& folder, const RunRecord& record,
     writeFileAtomically((dir / "handover.json").string(),
                         handoverJson(*record.handover).dump(1) + "\n");
   // best.json last: its presence says the folder is complete.
-  writeFileAtomically((dir / "best.json").string(), bestJson(record).dump(2) + "\n");
+  writeFileAtomically((dir / "best.json").string(), bestRunJson(bestRunOf(record)).dump(2) + "\n");
 }
 
 }  // namespace gaitforge

@@ -18,6 +18,7 @@
 
 #include "gaitforge/opt/optimizer.h"
 #include "gaitforge/phase/phase.h"
+#include "gaitforge/report/best_run.h"
 #include "gaitforge/run/handover.h"
 #include "gaitforge/study/study.h"
 
@@ -46,9 +47,18 @@ std::string historyCsv(const std::vector<GenerationRecord>& history);
 std::string improvementsCsv(const std::vector<std::pair<long, double>>& improvements);
 // Reads an improvements.csv back; throws gaitforge::Error if it is malformed.
 std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path);
-// JSON has no NaN or infinity: such a value is written as null.
-nlohmann::json jsonNumber(double value);
-nlohmann::json bestJson(const RunRecord& record);
+// What best.json records of a run (report/best_run.h writes and reads it).
+BestRun bestRunOf(const RunRecord& record);
+
+// A finished run as the tables of `run` and `compare` list it: its best.json and its
+// improvements.
+struct FinishedRun {
+  BestRun best;
+  std::vector<std::pair<long, double>> improvements;  // (evaluation, best so far)
+};
+FinishedRun finishedRunOf(const RunRecord& record);
+// Reads best.json and improvements.csv of a run folder; throws InputError naming the file.
+FinishedRun readFinishedRun(const std::string& folder);
 // Writes best.json, history.csv, timeseries.csv (simulated phases) and study.toml into
 // `folder`.
 void writeRunFolder(const std::string& folder, const RunRecord& record,

@@ -96,13 +96,13 @@ std::vector<HandoverStep> HandoverBook::preludeFor(const study::PhaseSpec& phase
   return it->second.steps;
 }
 
-std::vector<RunSummary> runStudy(const study::StudySpec& spec, const RunRequest& request,
+std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest& request,
                                  const std::atomic<bool>* stop, std::ostream& progress) {
   const long budget = studyBudget(spec, request.budget);
   const std::vector<std::uint64_t> seeds =
       request.seed ? std::vector<std::uint64_t>{*request.seed} : spec.seeds;
 
-  std::vector<RunSummary> runs;
+  std::vector<FinishedRun> runs;
   HandoverBook book;
   for (const auto& phase_spec : spec.phases) {
     // A phase that starts from another's runs needs its own problem per optimizer and seed;
@@ -134,24 +134,22 @@ std::vector<RunSummary> runStudy(const study::StudySpec& spec, const RunRequest&
             },
             prelude);
         if (record.handover) book.add(phase_spec.name, optimizer_spec.name, seed, *record.handover);
-        runs.push_back({phase_spec.name, optimizer_spec.name, seed, record.result.best_fitness,
-                        record.result.evaluations, record.result.failed_evaluations,
-                        static_cast<int>(record.result.history.size()), record.wall_seconds,
-                        record.result.stopped,
-                        runFolder(request.out_dir, phase_spec.name, optimizer_spec.name, seed)});
+        runs.push_back(finishedRunOf(record));
       }
     }
   }
   return runs;
 }
 
-std::string formatSummary(const std::vector<RunSummary>& runs) {
+std::string formatSummary(const std::vector<FinishedRun>& runs) {
   std::string out = fmt::format("{:<16} {:<12} {:>6} {:>12} {:>8} {:>7} {:>5} {:>9}\n", "phase",
                                 "optimizer", "seed", "best", "evals", "failed", "gens", "wall_s");
-  for (const auto& r : runs)
+  for (const auto& run : runs) {
+    const BestRun& r = run.best;
     out += fmt::format("{:<16} {:<12} {:>6} {:>12.6f} {:>8} {:>7} {:>5} {:>9.1f}{}\n", r.phase,
-                       r.optimizer, r.seed, r.best_fitness, r.evaluations, r.failed,
-                       r.generations, r.wall_seconds, r.stopped ? "  (stopped)" : "");
+                       r.optimizer, r.seed, r.fitness, r.evaluations, r.failed_evaluations,
+                       r.generations, r.wall_seconds, r.stopped_early ? "  (stopped)" : "");
+  }
   return out;
 }
 

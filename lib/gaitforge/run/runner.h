@@ -25,19 +25,6 @@ struct RunRequest {
   std::string budget = "quick";       // a key of StudySpec::budgets
 };
 
-struct RunSummary {
-  std::string phase;
-  std::string optimizer;
-  std::uint64_t seed = 0;
-  double best_fitness = 0.0;
-  long evaluations = 0;
-  long failed = 0;
-  int generations = 0;
-  double wall_seconds = 0.0;
-  bool stopped = false;
-  std::string folder;
-};
-
 // One optimizer x seed on `instance`: optimizes within `budget` evaluations, re-simulates the
 // best genes with recording (simulated phases), writes the run's folder under `out_dir` and
 // returns its record. `on_generation` may be empty.
@@ -69,10 +56,10 @@ long studyBudget(const study::StudySpec& spec, const std::string& name);
 // Runs the study; one progress line per generation goes to `progress`. When *stop becomes
 // true the current run ends after its generation, its folder is written, and no further runs
 // start. Throws gaitforge::Error for what cannot be run (e.g. an unknown budget name).
-std::vector<RunSummary> runStudy(const study::StudySpec& spec, const RunRequest& request,
+std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest& request,
                                  const std::atomic<bool>* stop, std::ostream& progress);
 
 // A plain-text table of the runs, for the terminal.
-std::string formatSummary(const std::vector<RunSummary>& runs);
+std::string formatSummary(const std::vector<FinishedRun>& runs);
 
 }  // namespace gaitforge

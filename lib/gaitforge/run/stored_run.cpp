@@ -2,10 +2,8 @@
 
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
 #include "gaitforge/core/error.h"
-#include "gaitforge/core/text_file.h"
+#include "gaitforge/report/best_run.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/study/parser.h"
 
@@ -25,15 +23,11 @@ StoredRun fromHandover(const std::string& path) {
   return run;
 }
 
-// The genes of a parsed best.json; `file` names it in the error.
-std::vector<double> genesOf(const nlohmann::json& best, const std::vector<std::string>& names,
+// The genes of a best.json, in the order given; `file` names it in the error.
+std::vector<double> genesOf(const BestRun& best, const std::vector<std::string>& names,
                             const std::string& file) {
   std::vector<double> values;
-  for (const std::string& name : names) {
-    if (!best.contains("genes") || !best["genes"].contains(name) || !best["genes"][name].is_number())
-      throw InputError(file + ": no number for gene '" + name + "' under \"genes\"");
-    values.push_back(best["genes"][name].get<double>());
-  }
+  for (const std::string& name : names) values.push_back(best.gene(name, file));
   return values;
 }
 
@@ -46,7 +40,7 @@ std::vector<std::string> namesOf(const std::vector<Gene>& genes) {
 }  // namespace
 
 std::vector<double> bestGenes(const std::string& best_json, const std::vector<std::string>& names) {
-  return genesOf(nlohmann::json::parse(readTextFile(best_json)), names, best_json);
+  return genesOf(readBestRun(best_json), names, best_json);
 }
 
 std::vector<double> bestGenes(const std::string& best_json, const std::vector<Gene>& genes) {
@@ -61,9 +55,9 @@ StoredRun loadStoredRun(const std::string& source) {
   if (fs::exists(path / "handover.json")) return fromHandover((path / "handover.json").string());
 
   const std::string best_json = (path / "best.json").string();
-  const auto best = nlohmann::json::parse(readTextFile(best_json));
+  const BestRun best = readBestRun(best_json);
   const study::StudySpec study = study::parseStudyFile((path / "study.toml").string(), catalog());
-  const std::string name = best.value("phase", "");
+  const std::string& name = best.phase;
   StoredRun run;
   bool found = false;
   for (const auto& p : study.phases)

@@ -15,8 +15,8 @@
 
 namespace gaitforge {
 
-bool isCvodeIntegrator(const std::string& name) {
-  return name == "CVODE_BDF" || name == "CVODE_Adams";
+bool isCvodeIntegrator(Integrator integrator) {
+  return integrator == Integrator::CvodeBdf || integrator == Integrator::CvodeAdams;
 }
 
 namespace {
@@ -107,8 +107,7 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
   SimulationStatus status;
   const SimTK::MultibodySystem& system = mechanism.system;
   try {
-    GF_CHECK(isCvodeIntegrator(settings.integrator),
-             "not a CVODE integrator: '" << settings.integrator << "'");
+    GF_CHECK(isCvodeIntegrator(settings.integrator), "not a CVODE integrator");
     OdeSystem ode;
     ode.system = &system;
     // (Already realized to Model: realizeModel() here would reset q and u to defaults.)
@@ -130,7 +129,7 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
       for (int i = 0; i < ode.nu; ++i) v[ode.nq + i] = ode.work.getU()[i];
       for (int i = 0; i < ode.nz; ++i) v[ode.nq + ode.nu + i] = ode.work.getZ()[i];
     }
-    const bool bdf = settings.integrator == "CVODE_BDF";
+    const bool bdf = settings.integrator == Integrator::CvodeBdf;
     run.cvode = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, run.context);
     if (!run.cvode) throw Error("CVODE: CVodeCreate failed");
     const double t0 = ode.work.getTime();

@@ -173,6 +173,11 @@ std::vector<double> Recorder::channel(const std::string& name) const {
   return values;
 }
 
+std::vector<double> Recorder::footContact(std::size_t foot) const {
+  GF_CHECK(foot < mechanism_.feet.size(), "the model has no foot number " << foot);
+  return channel(mechanism_.feet[foot].name + "_contact");
+}
+
 std::string Recorder::toCsv() const {
   std::ostringstream out;
   for (std::size_t i = 0; i < header_.size(); ++i) out << (i ? "," : "") << header_[i];

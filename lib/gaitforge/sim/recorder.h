@@ -32,6 +32,8 @@ class Recorder : public SimulationObserver {
   // Index of a channel by name; throws gaitforge::Error if there is none.
   std::size_t column(const std::string& name) const;
   std::vector<double> channel(const std::string& name) const;
+  // <foot>_contact of the mechanism's foot number `foot` (Mechanism::feet).
+  std::vector<double> footContact(std::size_t foot) const;
   std::string toCsv() const;
 
   double work() const { return work_; }

@@ -8,26 +8,33 @@
 
 namespace gaitforge {
 
-const std::vector<std::string>& integratorNames() {
-  static const std::vector<std::string> names = {
-      "RungeKuttaMerson", "RungeKuttaFeldberg", "RungeKutta3",
-      "SemiExplicitEuler2", "Verlet", "CPodes", "CVODE_BDF", "CVODE_Adams"};
-  return names;
-}
-
 namespace {
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
                                                   const IntegratorSettings& settings) {
   std::unique_ptr<SimTK::Integrator> integ;
-  const std::string& name = settings.integrator;
-  if (name == "RungeKuttaMerson") integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
-  else if (name == "RungeKuttaFeldberg") integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
-  else if (name == "RungeKutta3") integ = std::make_unique<SimTK::RungeKutta3Integrator>(system);
-  else if (name == "SemiExplicitEuler2") integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
-  else if (name == "Verlet") integ = std::make_unique<SimTK::VerletIntegrator>(system);
-  else if (name == "CPodes") integ = std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
-  else throw Error("unknown integrator '" + name + "'");
+  switch (settings.integrator) {
+    case Integrator::RungeKuttaMerson:
+      integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+      break;
+    case Integrator::RungeKuttaFeldberg:
+      integ = std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+      break;
+    case Integrator::RungeKutta3:
+      integ = std::make_unique<SimTK::RungeKutta3Integrator>(system);
+      break;
+    case Integrator::SemiExplicitEuler2:
+      integ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
+      break;
+    case Integrator::Verlet: integ = std::make_unique<SimTK::VerletIntegrator>(system); break;
+    case Integrator::CPodes:
+      integ = std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::BDF,
+                                                        SimTK::CPodes::Newton);
+      break;
+    case Integrator::CvodeBdf:
+    case Integrator::CvodeAdams:
+      throw Error("not a Simbody integrator: " + integratorName(settings.integrator));
+  }
   integ->setAccuracy(settings.accuracy);
   // Every internal step is reported so costs see extremes between output samples.
   integ->setReturnEveryInternalStep(true);

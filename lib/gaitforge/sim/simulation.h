@@ -10,18 +10,10 @@
 
 #include <Simbody.h>
 
+#include "gaitforge/sim/integrator_settings.h"
 #include "gaitforge/sim/mechanism.h"
 
 namespace gaitforge {
-
-struct IntegratorSettings {
-  std::string integrator = "RungeKuttaMerson";  // see integratorNames()
-  double accuracy = 1e-4;
-  double output_rate_hz = 100.0;               // samples per simulated second
-};
-
-// The integrator names IntegratorSettings accepts.
-const std::vector<std::string>& integratorNames();
 
 class SimulationObserver {
  public:

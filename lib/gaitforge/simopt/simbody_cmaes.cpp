@@ -204,30 +204,18 @@ class System : public SimTK::OptimizerSystem {
 
 }  // namespace
 
-void validateSimbodyCmaesSettings(const SimbodyCmaesSettings& s) {
-  GF_CHECK(s.population == 0 || s.population >= 2,
-           "simbody-cmaes: population must be 0 (default) or at least 2, got " << s.population);
-  // Written so that NaN fails too.
-  GF_CHECK(s.initial_step > 0.0 && s.initial_step <= 2.0,
-           "simbody-cmaes: initial_step must be in (0, 2] (the encoding's width), got "
-               << s.initial_step);
-}
-
-SimbodyCmaesSettings simbodyCmaesSettingsFromMap(const std::map<std::string, double>& settings) {
-  SimbodyCmaesSettings s;
-  for (const auto& [key, value] : settings) {
-    if (key == "population") {
-      GF_CHECK(std::isfinite(value) && value == std::floor(value) && value >= INT_MIN &&
-                   value <= INT_MAX,
-               "simbody-cmaes: setting 'population' must be an integer, got " << value);
-      s.population = static_cast<int>(value);
-    } else if (key == "initial_step") {
-      s.initial_step = value;
-    } else {
-      GF_CHECK(false, "simbody-cmaes: unknown setting '" << key << "'");
-    }
-  }
-  return s;
+const SettingsTable<SimbodyCmaesSettings>& simbodyCmaesSettingsTable() {
+  static const SettingsTable<SimbodyCmaesSettings> table =
+      SettingsTable<SimbodyCmaesSettings>("simbody-cmaes")
+          .integer("population", &SimbodyCmaesSettings::population,
+                   SettingRange::closed(0, 100000),
+                   "points per generation; 0 = Simbody's default 4 + floor(3 ln n)")
+          .number("initial_step", &SimbodyCmaesSettings::initial_step,
+                  SettingRange::closed(1e-6, 2), "", "initial step size in the [-1, 1] encoding")
+          .rule("population", [](const SimbodyCmaesSettings& s) {
+            return s.population == 1 ? "must be 0 (the default) or at least 2, got 1" : "";
+          });
+  return table;
 }
 
 int simbodyCmaesPopulation(const SimbodyCmaesSettings& settings, std::size_t dimension) {
@@ -240,7 +228,7 @@ int simbodyCmaesPopulation(const SimbodyCmaesSettings& settings, std::size_t dim
 int simbodyCmaesSeed(std::uint64_t seed) { return static_cast<int>(seed % kSeedModulus) + 1; }
 
 SimbodyCmaes::SimbodyCmaes(SimbodyCmaesSettings settings) : settings_(settings) {
-  validateSimbodyCmaesSettings(settings_);
+  simbodyCmaesSettingsTable().check(settings_);
 }
 
 OptimizationResult SimbodyCmaes::run(Problem& problem, const RunOptions& options) {

@@ -63,6 +63,7 @@
 #include <string>
 
 #include "gaitforge/opt/optimizer.h"
+#include "gaitforge/settings/settings_table.h"
 
 namespace gaitforge {
 
@@ -71,13 +72,8 @@ struct SimbodyCmaesSettings {
   double initial_step = 0.3;  // sigma0 in the [-1, 1] encoding (the box is 2 wide)
 };
 
-// Throws Error unless population is 0 or >= 2 and 0 < initial_step <= 2.
-void validateSimbodyCmaesSettings(const SimbodyCmaesSettings& settings);
-
-// A study file's optimizer settings (keys named as the SimbodyCmaesSettings fields). Missing
-// keys keep their defaults; an unknown key or a fractional population is an Error, since the
-// study parser has already checked them against the catalog and a mismatch is a bug.
-SimbodyCmaesSettings simbodyCmaesSettingsFromMap(const std::map<std::string, double>& settings);
+// The study-file keys of SimbodyCmaesSettings, with their ranges; population 1 is refused.
+const SettingsTable<SimbodyCmaesSettings>& simbodyCmaesSettingsTable();
 
 // The lambda c-cmaes uses for these settings in dimension n >= 1.
 int simbodyCmaesPopulation(const SimbodyCmaesSettings& settings, std::size_t dimension);

@@ -9,15 +9,14 @@
 
 #include <toml++/toml.h>
 
+#include "gaitforge/core/text_format.h"
 #include "gaitforge/study/study.h"
 
 namespace gaitforge::study {
 
-// Shortest text that reads back as the same double, so messages say "min (2)" and "0.1" rather
-// than "2.000000" or "0.10000000000000001"; whole numbers as written (100000, not 1e+05).
-std::string formatNumber(double x);
-// "a, b, c", or "(none)".
-std::string joinNames(const std::vector<std::string>& names);
+// Messages here format numbers and name lists as everywhere else (core/text_format.h).
+using ::gaitforge::formatNumber;
+using ::gaitforge::joinNames;
 // ASCII letters, digits, '_' and '-': the characters of a TOML bare key (and of phase names,
 // which become folders).
 bool isNameChar(char c);

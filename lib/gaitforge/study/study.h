@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gaitforge/opt/problem.h"
+#include "gaitforge/settings/setting.h"
 
 namespace gaitforge::study {
 
@@ -18,22 +19,16 @@ struct SourceLocation {
   int column = 0;
 };
 
-struct SimulationSettings {
-  std::string integrator = "RungeKuttaMerson";  // one of Catalog::integrators
-  double accuracy = 1e-4;                       // integrator accuracy (relative)
-  double output_rate_hz = 100.0;                // rate of timeseries.csv rows
-};
-
 struct PhaseSpec {
   std::string name;         // results go under DIR/<name>/
   std::string model;        // one of Catalog::models
   std::string cost;         // one of the model's costs
   double duration = 0.0;    // simulated seconds
-  SimulationSettings simulation;
+  // [phase.simulation] of a simulated phase, every key filled (Catalog::simulation).
+  SettingValues simulation;
   std::vector<Gene> genes;  // in the order of the file; names are the cost's parameters
-  // The model's options, every option of the model filled (defaults for those not given).
-  std::map<std::string, std::string> choices;  // string options
-  std::map<std::string, double> values;        // number options
+  // [phase.options], every option of the model filled (defaults for those not given).
+  SettingValues options;
   // Hand-over: at most one is set, and only for a model with ModelInfo::handover.
   std::string start_from;   // name of an earlier phase whose final state this phase starts from
   std::string start_file;   // hand-over file; relative paths resolved from the study's folder
@@ -53,7 +48,7 @@ inline bool runsPhase(const PhaseSpec& phase, const std::string& optimizer) {
 
 struct OptimizerSpec {
   std::string name;                         // one of Catalog::optimizers, e.g. "ga"
-  std::map<std::string, double> settings;   // every setting of that optimizer, defaults filled
+  SettingValues settings;                   // every setting of that optimizer, defaults filled
   SourceLocation where;
 };
 
@@ -65,6 +60,9 @@ struct StudySpec {
   std::vector<std::uint64_t> seeds;
   std::map<std::string, long> budgets;      // "quick" and "full" -> evaluations
   std::optional<double> target_fitness;     // a run "succeeds" when it reaches this
+  // The optimizer the comparison tests the others against ([study] reference; the first
+  // optimizer listed when not given). A phase it does not run uses its first optimizer.
+  std::string reference;
   std::vector<PhaseSpec> phases;
   std::vector<OptimizerSpec> optimizers;
 };

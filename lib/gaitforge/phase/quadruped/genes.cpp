@@ -1,0 +1,51 @@
+#include "gaitforge/phase/quadruped/genes.h"
+
+#include "gaitforge/core/error.h"
+
+namespace gaitforge {
+
+namespace {
+std::vector<std::string> prefixedPulseNames(const std::string& prefix) {
+  std::vector<std::string> names;
+  for (const auto& name : standingPulseGeneNames()) names.push_back(prefix + name);
+  return names;
+}
+
+// The trot genes' joints in TrotLimbGenes order, front then hind.
+constexpr double TrotLimbGenes::*kTrotJoints[5] = {&TrotLimbGenes::scapula,
+                                                   &TrotLimbGenes::shoulder,
+                                                   &TrotLimbGenes::elbow, &TrotLimbGenes::roll,
+                                                   &TrotLimbGenes::yaw};
+}  // namespace
+
+const std::vector<std::string>& frontPulseNames() {
+  static const std::vector<std::string> names = prefixedPulseNames("front_");
+  return names;
+}
+
+const std::vector<std::string>& quadrupedGeneNames(QuadrupedTask task) {
+  static const std::vector<std::string> stand = prefixedPulseNames("hind_");
+  static const std::vector<std::string> trot = {
+      "front_scapula_amplitude", "front_shoulder_amplitude", "front_elbow_amplitude",
+      "front_roll_amplitude",    "front_yaw_amplitude",      "hind_scapula_amplitude",
+      "hind_shoulder_amplitude", "hind_elbow_amplitude",     "hind_roll_amplitude",
+      "hind_yaw_amplitude"};
+  return task == QuadrupedTask::Stand ? stand : trot;
+}
+
+LimbPulses hindPulses(const std::vector<double>& genes) {
+  GF_CHECK(genes.size() == 9, "quadruped: standing takes 9 genes, got " << genes.size());
+  return limbPulses(genes.data());
+}
+
+TrotGenes trotGenes(const std::vector<double>& genes) {
+  GF_CHECK(genes.size() == 10, "quadruped: the trot takes 10 genes, got " << genes.size());
+  TrotGenes t;
+  for (int j = 0; j < 5; ++j) {
+    t.front.*kTrotJoints[j] = genes[j];
+    t.hind.*kTrotJoints[j] = genes[5 + j];
+  }
+  return t;
+}
+
+}  // namespace gaitforge

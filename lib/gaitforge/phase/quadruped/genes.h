@@ -1,0 +1,33 @@
+#pragma once
+// The quadruped's genes by name and as named groups (thesis sections 6.2.1, 6.2.3):
+// - Stand: the hind limbs' standing pulses, hind_scapula_a ... hind_elbow_t2 (LimbPulses; the
+//   forelimbs' come from the settings, the forelimb study's solution);
+// - Trot: one amplitude per joint kind, front and hind, left and right sharing theirs.
+#include <string>
+#include <vector>
+
+#include "gaitforge/phase/standing_pulses.h"
+
+namespace gaitforge {
+
+enum class QuadrupedTask { Stand, Trot };
+
+// A limb's trot amplitudes (rad/s): magnitudes, except the shoulder's, whose direction Table 6.1
+// leaves "not determined".
+struct TrotLimbGenes {
+  double scapula = 0.0, shoulder = 0.0, elbow = 0.0, roll = 0.0, yaw = 0.0;
+};
+struct TrotGenes {
+  TrotLimbGenes front, hind;
+};
+
+// The canonical gene names of a task, in the order of the groups above.
+const std::vector<std::string>& quadrupedGeneNames(QuadrupedTask task);
+// front_scapula_a ... front_elbow_t2: the settings' front pulses, named as options.
+const std::vector<std::string>& frontPulseNames();
+
+// From canonical genes (throws Error for a vector of another length).
+LimbPulses hindPulses(const std::vector<double>& stand_genes);
+TrotGenes trotGenes(const std::vector<double>& trot_genes);
+
+}  // namespace gaitforge

@@ -1,0 +1,163 @@
+#include "gaitforge/phase/quadruped/phase.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "gaitforge/phase/quadruped/replays.h"
+#include "gaitforge/phase/quadruped/scores.h"
+#include "gaitforge/phase/quadruped/watchers.h"
+
+namespace gaitforge {
+
+namespace {
+
+// Where the run ended and how: heights, attitude, heading, distance, falls, steps.
+// `final_state` realized to Velocity.
+std::vector<std::pair<std::string, double>> endMetrics(const Quadruped& model,
+                                                       const SimTK::Vec3& torso0,
+                                                       const SimTK::State& final_state,
+                                                       const GroundTouchMonitor& touch,
+                                                       const TiltMonitor& tilt,
+                                                       const SimulationStatus& status) {
+  const SimTK::Vec3 torso = model.torso.getBodyOriginLocation(final_state);
+  const double T = std::max(final_state.getTime(), 1e-9);
+  const auto [pitch, roll] = torsoAttitude(model.torso, final_state);
+  const SimTK::UnitVec3 ahead = model.torso.getBodyRotation(final_state).x();
+  return {{"standing_height_m", model.standingHeight(final_state)},
+          {"front_height_m", model.frontHeight(final_state)},
+          {"hind_height_m", model.hindHeight(final_state)},
+          {"torso_pitch_deg", pitch},
+          {"torso_roll_deg", roll},
+          {"heading_deg", std::atan2(-ahead[2], ahead[0]) * kDegreesPerRadian},
+          {"forward_speed_m_s", (torso[0] - torso0[0]) / T},
+          {"forward_distance_m", torso[0] - torso0[0]},
+          {"lateral_drift_m", torso[2] - torso0[2]},
+          {"touched_ground", touch.touched() ? 1.0 : 0.0},
+          {"touch_time_s", touch.touchTime()},
+          {"tilted", tilt.tilted() ? 1.0 : 0.0},
+          {"tilt_time_s", tilt.tiltTime()},
+          {"simulated_s", status.end_time},
+          {"integrator_steps", static_cast<double>(status.steps)}};
+}
+
+}  // namespace
+
+QuadrupedPhase::QuadrupedPhase(QuadrupedPhaseSettings settings,
+                               const std::vector<std::string>& gene_order,
+                               const std::vector<QuadrupedPrelude>& prelude)
+    : settings_(std::move(settings)),
+      rig_(settings_.model, prelude),
+      slots_(quadrupedGeneNames(settings_.task), gene_order, "quadruped") {}
+
+PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* recorder) {
+  PhaseOutcome outcome;
+  try {
+    const std::vector<double> p = slots_.canonical(genes);
+    rig_.setJointFunctions(settings_, p);
+    const Quadruped& model = rig_.model();
+    Mechanism& m = rig_.mechanism();
+    const SimTK::State& s0 = rig_.start();
+    m.system.realize(s0, SimTK::Stage::Position);
+    const SimTK::Vec3 torso0 = model.torso.getBodyOriginLocation(s0);
+
+    GroundTouchMonitor touch(m, recorder == nullptr);
+    TiltMonitor tilt(model.torso, settings_.max_tilt_deg, recorder == nullptr);
+    AttitudeRange attitude(model.torso);
+    FootContactTrace feet(model);
+    std::vector<SimulationObserver*> observers = {&touch, &tilt};
+    const bool trot = settings_.task == QuadrupedTask::Trot;
+    const bool scores_pattern = trot && settings_.pattern_weight > 0;
+    if (scores_pattern) observers.push_back(&feet);
+    if (recorder) {
+      observers.push_back(&attitude);
+      observers.push_back(recorder);
+    }
+    SimTK::State final_state;
+    outcome.status =
+        rig_.simulateFromStart(settings_.duration, settings_.integrator, observers, &final_state);
+    if (outcome.status.failed()) {
+      outcome.evaluation = {failureFitness(), true};
+      return outcome;
+    }
+
+    const ScoredAt at = scoredAt(touch, tilt, final_state);
+    const SimTK::State& scored = *at.state;
+    m.system.realize(scored, SimTK::Stage::Velocity);
+    m.system.realize(final_state, SimTK::Stage::Velocity);
+    const TermScore score =
+        trot ? trotScore(rig_, settings_, p, scored, rig_.speedFromStart(scored), at.fell,
+                         scores_pattern ? &feet : nullptr)
+             : standingScore(model, settings_.model.limb, scored);
+    outcome.metrics = score.terms;
+    double fitness = score.fitness;
+    if (at.fell) {
+      fitness *= 0.5 * scored.getTime() / settings_.duration;
+      outcome.note = at.tilt_first
+                         ? fmt::format("the torso tilted beyond {:g} degrees at {:.3f} s",
+                                       settings_.max_tilt_deg, tilt.tiltTime())
+                         : touchNote(touch);
+    }
+    outcome.evaluation = {fitness, false};
+
+    const auto physical = endMetrics(model, torso0, final_state, touch, tilt, outcome.status);
+    outcome.metrics.insert(outcome.metrics.end(), physical.begin(), physical.end());
+    if (recorder) {
+      outcome.metrics.insert(outcome.metrics.end(),
+                             {{"torso_pitch_min_deg", attitude.pitch_min},
+                              {"torso_pitch_max_deg", attitude.pitch_max},
+                              {"torso_roll_min_deg", attitude.roll_min},
+                              {"torso_roll_max_deg", attitude.roll_max}});
+      addRecordedResults(outcome, *recorder, final_state);
+      if (trot) addTrotReplayMetrics(rig_, settings_, p, outcome);
+    }
+  } catch (const std::exception& e) {
+    outcome = failedOutcome(failureFitness(), e.what());
+  }
+  return outcome;
+}
+
+namespace {
+
+const std::vector<std::pair<std::string, QuadrupedTask>>& quadrupedCosts() {
+  static const std::vector<std::pair<std::string, QuadrupedTask>> costs = {
+      {"stand_up", QuadrupedTask::Stand}, {"trot", QuadrupedTask::Trot}};
+  return costs;
+}
+
+QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
+  QuadrupedPhaseSettings settings = quadrupedSettingsTable().read(spec.options);
+  settings.task = taskOfCost(quadrupedCosts(), spec);
+  settings.duration = spec.duration;
+  settings.integrator = integratorOf(spec);
+  return settings;
+}
+
+}  // namespace
+
+PhaseDescriptor quadrupedDescriptor() {
+  PhaseDescriptor d;
+  d.info.name = "quadruped";
+  for (const auto& [cost, task] : quadrupedCosts())
+    d.info.costs.push_back({cost, quadrupedGeneNames(task)});
+  // The forelimbs' standing pulses have no default but the forelimb study's result, which a
+  // study file states (studies/thesis/ch6_quadruped_stand.toml); 0 holds a joint.
+  d.info.options = quadrupedSettingsTable().schema();
+  d.info.handover = true;
+  d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>& handover) {
+    const QuadrupedPhaseSettings settings = settingsOf(spec);
+    const std::vector<QuadrupedPrelude> prelude = preludeSteps<QuadrupedPhaseSettings>(
+        spec, handover, [](const std::string& model) { return model == "quadruped"; },
+        settingsOf,
+        [](const QuadrupedPhaseSettings& s) { return quadrupedGeneNames(s.task); });
+    const std::vector<std::string> genes = geneNamesOf(spec);
+    return PhaseFactory([=]() -> std::unique_ptr<Phase> {
+      return std::make_unique<QuadrupedPhase>(settings, genes, prelude);
+    });
+  };
+  return d;
+}
+
+}  // namespace gaitforge

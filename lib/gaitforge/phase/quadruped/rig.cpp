@@ -1,0 +1,129 @@
+#include "gaitforge/phase/quadruped/rig.h"
+
+#include <algorithm>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/functions/fast_return.h"
+#include "gaitforge/functions/sine_speed.h"
+#include "gaitforge/phase/quadruped/watchers.h"
+
+namespace gaitforge {
+
+namespace {
+constexpr double kTwoPi = 6.283185307179586;
+// Gimbal mobilities of the scapula-body joint (model/forelimb.h): roll, yaw, pitch.
+constexpr int kRoll = 0, kYaw = 1, kPitch = 2;
+constexpr double kElbowSkew = 0.5;  // FastReturn's default skew (functions/fast_return.h)
+}  // namespace
+
+QuadrupedRig::QuadrupedRig(const QuadrupedSpec& spec, const std::vector<QuadrupedPrelude>& prelude)
+    : model_(buildQuadruped(spec)) {
+  start_ = model_.mechanism->initialState();
+  for (std::size_t i = 0; i < prelude.size(); ++i) {
+    const QuadrupedPrelude& step = prelude[i];
+    const std::size_t needed = quadrupedGeneNames(step.settings.task).size();
+    GF_CHECK(step.genes.size() == needed, "quadruped: hand-over step "
+                                              << i + 1 << " has " << step.genes.size()
+                                              << " genes, its task needs " << needed);
+    setJointFunctions(step.settings, step.genes);
+    SimTK::State end;
+    const SimulationStatus status =
+        simulateFromStart(step.settings.duration, step.settings.integrator, {}, &end);
+    GF_CHECK(!status.failed(), "quadruped: re-simulating hand-over step "
+                                   << i + 1 << " failed: " << status.failure);
+    start_ = end;
+    start_.setTime(0.0);
+  }
+}
+
+SimulationStatus QuadrupedRig::simulateFromStart(double duration,
+                                                 const IntegratorSettings& integrator,
+                                                 const std::vector<SimulationObserver*>& observers,
+                                                 SimTK::State* end) {
+  Mechanism& m = *model_.mechanism;
+  m.setInitialState(start_);
+  return simulate(m, duration, integrator, observers, end);
+}
+
+WatchedRun QuadrupedRig::runWatched(const QuadrupedPhaseSettings& settings,
+                                    const std::vector<double>& genes,
+                                    QuadrupedPhaseSettings::Motion motion, bool stop_at_fall) {
+  QuadrupedPhaseSettings moving = settings;
+  moving.motion = motion;
+  setJointFunctions(moving, genes);
+  GroundTouchMonitor touch(*model_.mechanism, stop_at_fall);
+  TiltMonitor tilt(model_.torso, settings.max_tilt_deg, stop_at_fall);
+  WatchedRun run;
+  run.status = simulateFromStart(settings.duration, settings.integrator, {&touch, &tilt}, &run.end);
+  setJointFunctions(settings, genes);
+  run.touched = touch.touched();
+  run.tilted = tilt.tilted();
+  if (!run.status.failed()) {
+    const ScoredAt at = scoredAt(touch, tilt, run.end);
+    if (at.fell) run.fall = *at.state;
+  }
+  return run;
+}
+
+double QuadrupedRig::speedFromStart(const SimTK::State& s) const {
+  const SimTK::MultibodySystem& system = model_.mechanism->system;
+  system.realize(start_, SimTK::Stage::Position);
+  const double x0 = model_.torso.getBodyOriginLocation(start_)[0];
+  system.realize(s, SimTK::Stage::Position);
+  return (model_.torso.getBodyOriginLocation(s)[0] - x0) / std::max(s.getTime(), 1e-9);
+}
+
+void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
+                                     const std::vector<double>& genes) {
+  Mechanism& m = *model_.mechanism;
+  for (auto& joint : m.joints)
+    for (int i = 0; i < joint.motion->mobilities(); ++i) joint.motion->setFunction(i, nullptr);
+  if (settings.task == QuadrupedTask::Stand) {
+    const LimbPulses hind = hindPulses(genes);
+    for (const Forelimb* limb : model_.limbs()) {
+      const bool front = limb == &model_.front_left || limb == &model_.front_right;
+      setLimbPulses(m, *limb, kPitch, front ? settings.front_pulses : hind);
+    }
+    return;
+  }
+
+  const TrotGenes trot = trotGenes(genes);
+  const double omega = kTwoPi * settings.frequency_hz;
+  using Motion = QuadrupedPhaseSettings::Motion;
+  const double direction = settings.motion == Motion::Negated ? -1.0 : 1.0;
+  // Reverse time, -u(-t): SineSpeed(A, w, p) becomes SineSpeed(A, w, -p) and FastReturn's
+  // skew changes sign too (functions/fast_return.h).
+  const double time_sign = settings.motion == Motion::TimeReversed ? -1.0 : 1.0;
+  // The front-back mirror reverses the pitch joints and yaw, not roll.
+  const double mirror = settings.motion == Motion::Mirrored ? -1.0 : 1.0;
+  const double elbow_lead = settings.elbow_phase_deg / kDegreesPerRadian;
+  // The phase at which an angle is in the middle of its swing: a sine's pi / 2, the
+  // fast-return's warped phase at pi / 2.
+  const double sine_start = settings.mid_range_start ? SimTK::Pi / 2 : 0.0;
+  const double elbow_start =
+      settings.mid_range_start ? FastReturn::phaseWhere(SimTK::Pi / 2, kElbowSkew) : 0.0;
+  for (const Forelimb* limb : model_.limbs()) {
+    const bool front = limb == &model_.front_left || limb == &model_.front_right;
+    const TrotLimbGenes& a = front ? trot.front : trot.hind;
+    // Table 6.1's support half first for front right and hind left; front left and hind
+    // right half a period later.
+    const bool first_pair = limb == &model_.front_right || limb == &model_.hind_left;
+    const double phase = first_pair ? 0.0 : SimTK::Pi;
+    const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward
+    auto sine = [&](double amplitude) {
+      return std::make_unique<SineSpeed>(direction * amplitude, omega,
+                                         time_sign * (phase + sine_start));
+    };
+    PrescribedSpeed* scapula = m.joints[limb->scapula_joint].motion;
+    scapula->setFunction(kPitch, sine(-mirror * a.scapula));
+    m.joints[limb->shoulder_joint].motion->setFunction(0, sine(mirror * a.shoulder));
+    m.joints[limb->elbow_joint].motion->setFunction(
+        0, std::make_unique<FastReturn>(mirror * direction * elbow_sign * a.elbow, omega,
+                                        time_sign * (phase + elbow_start + elbow_lead),
+                                        time_sign * kElbowSkew));
+    scapula->setFunction(kRoll, sine(a.roll));           // + : the foot swings inward
+    scapula->setFunction(kYaw, sine(-mirror * a.yaw));   // - : yaw back
+  }
+}
+
+}  // namespace gaitforge

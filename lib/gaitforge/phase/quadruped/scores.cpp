@@ -1,0 +1,81 @@
+#include "gaitforge/phase/quadruped/scores.h"
+
+#include "gaitforge/cost/standing.h"
+#include "gaitforge/cost/target_score.h"
+#include "gaitforge/cost/walking.h"
+
+namespace gaitforge {
+
+namespace {
+
+// The backward term: the same genes in settings.backward_reading, simulated from the same
+// start and scored as the forward speed is (or as a requirement), a fall scaled as a fall.
+// Leaves the rig's joints with the forward functions again.
+double backwardTerm(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
+                    const std::vector<double>& genes) {
+  const WatchedRun run = rig.runWatched(settings, genes, settings.backward_reading, true);
+  if (run.status.failed()) return 0.0;
+  const SimTK::State& scored = run.scored();
+  const double backward_speed = -rig.speedFromStart(scored);
+  const double term =
+      settings.backward_required_speed > 0
+          ? requiredSpeedScore(backward_speed, settings.backward_required_speed)
+          : forwardSpeedScore(backward_speed, settings.reference_speed);
+  return run.fall ? term * 0.5 * scored.getTime() / settings.duration : term;
+}
+
+}  // namespace
+
+TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
+                        const SimTK::State& scored) {
+  const auto limbs = model.limbs();
+  const StandingTerms terms =
+      standingTerms(scored, std::vector<const Forelimb*>(limbs.begin(), limbs.end()), limb,
+                    model.massCenter(scored));
+  const double level =
+      targetScore(model.frontHeight(scored) - model.hindHeight(scored), 0.0, kLevelHeightScale);
+  return {(4 * terms.fitness() + level) / 5,
+          {{"scapula_stretch_term", terms.scapula_stretch},
+           {"humerus_stretch_term", terms.humerus_stretch},
+           {"stillness_term", terms.stillness},
+           {"balance_term", terms.balance},
+           {"level_term", level}}};
+}
+
+TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
+                    const std::vector<double>& genes, const SimTK::State& scored, double speed,
+                    bool fell, FootContactTrace* feet) {
+  double height_term = 0.0;
+  for (const Forelimb* limb : rig.model().limbs())
+    height_term += standingHeightScore(limb->jointA(scored)[1], settings.standing_height) / 4;
+  const double speed_term = forwardSpeedScore(speed, settings.reference_speed);
+  TermScore score;
+  score.terms = {{"height_term", height_term}, {"speed_term", speed_term}};
+  // The optional terms beside the thesis's two, a weighted mean.
+  double sum = height_term + speed_term, weights = 2.0;
+  if (feet != nullptr) {
+    // Over the last whole period before the scored instant; none fits in a run that fell
+    // within its first period, which scores 0.
+    const double period = 1.0 / settings.frequency_hz;
+    feet->truncateAfter(scored.getTime());  // a recorded run went on past a fall
+    const double pattern = scored.getTime() > period + 1e-6
+                               ? trotPatternScore(feet->times, feet->contacts, period,
+                                                  scored.getTime() - period - 1e-9)
+                               : 0.0;
+    score.terms.push_back({"pattern_term", pattern});
+    sum += settings.pattern_weight * pattern;
+    weights += settings.pattern_weight;
+  }
+  if (settings.backward_weight > 0) {
+    // The same genes run backward should walk backward; a run that fell forward already
+    // scores as a fall and skips it.
+    const double backward = fell ? 0.0 : backwardTerm(rig, settings, genes);
+    score.terms.push_back({"backward_term", backward});
+    sum += settings.backward_weight * backward;
+    weights += settings.backward_weight;
+  }
+  score.fitness = sum / weights;
+  return score;
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,41 @@
+#pragma once
+// The quadruped's fitness, one function per task, each from the state a run is scored at
+// (its end, or the instant it fell) and with its terms named for best.json:
+// - Stand (section 6.2.2): the mean of five terms, the four of section 3.3 over the four limbs
+//   (cost/standing.h) and front and hind at the same height (1 at zero difference, 0 at
+//   kLevelHeightScale).
+// - Trot (section 6.2.3): the mean of standing height (each of the four scapula-body joints
+//   scored against the target on its own, the scores averaged: the mean height would let a
+//   torso pitched nose down, front low and hind high, score as level; doc/models.md) and
+//   forward speed against reference_speed; beside them, each with its weight, the diagonal
+//   pairs' contact pattern over the last whole period (pattern_weight) and the speed of the
+//   backward replay (backward_weight).
+// A fall is scaled by the caller (phase.h).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gaitforge/phase/quadruped/rig.h"
+#include "gaitforge/phase/quadruped/watchers.h"
+
+namespace gaitforge {
+
+constexpr double kLevelHeightScale = 0.05;  // m, front minus hind height scoring 0 (~10 deg)
+
+struct TermScore {
+  double fitness = 0.0;
+  std::vector<std::pair<std::string, double>> terms;  // <name>_term -> value
+};
+
+// Stage::Velocity.
+TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
+                        const SimTK::State& scored);
+
+// `speed`: the torso's mean forward speed to `scored`; `feet`: the run's foot contacts when
+// pattern_weight > 0 (else null); `fell`: a fallen run skips the backward replay (0).
+// Simulates the backward replay on `rig` when backward_weight > 0.
+TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
+                    const std::vector<double>& genes, const SimTK::State& scored, double speed,
+                    bool fell, FootContactTrace* feet);
+
+}  // namespace gaitforge

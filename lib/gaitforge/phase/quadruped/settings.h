@@ -1,0 +1,109 @@
+#pragma once
+// What a quadruped phase runs with: its task, duration and integrator (from the phase's own
+// keys), the model, and the options a study sets in [phase.options], each bound to its key in
+// quadrupedSettingsTable() below. A new option is a member here and a row there.
+#include <string>
+
+#include "gaitforge/model/quadruped.h"
+#include "gaitforge/phase/gait_targets.h"
+#include "gaitforge/phase/quadruped/genes.h"
+#include "gaitforge/settings/settings_table.h"
+#include "gaitforge/sim/integrator_settings.h"
+
+namespace gaitforge {
+
+struct QuadrupedPhaseSettings {
+  QuadrupedTask task = QuadrupedTask::Stand;
+  double duration = 2.0;                 // s
+  IntegratorSettings integrator;
+  QuadrupedSpec model;
+  // The forelimbs' standing pulses (section 6.2.1). The default holds them still; a study
+  // states the forelimb study's solution (studies/thesis/ch6_quadruped_stand.toml).
+  LimbPulses front_pulses;
+  double standing_height = 0.24;         // m
+  double frequency_hz = 0.8;
+  double reference_speed = 0.15;         // m/s
+  double validation_duration = 6.0;      // s, the trot's validation replay
+  // Torso pitch or roll beyond this is a fall, scored as a touch (0 = no limit).
+  double max_tilt_deg = 0.0;
+  // The elbow's speed function runs this far ahead of its limb's other joints (0 = the
+  // thesis's 0 / 180 degree sequences; doc/models.md explains why a trot needs about 90).
+  double elbow_phase_deg = 0.0;
+  // false (the thesis): each speed starts its cycle at phase 0, so every angle swings to one
+  // side of the standing posture and back; true: each starts a quarter cycle later, in the
+  // middle of its swing, so the angles oscillate about the standing posture.
+  bool mid_range_start = false;
+  // Weight of the trot's contact-pattern term (report/gait_metrics.h trotPatternScore, over
+  // the run's last whole period) beside height and speed, each of weight 1; 0 = the thesis's
+  // two terms only.
+  double pattern_weight = 0.0;
+  // Weight of a backward term: the speed of the backward replay in backward_reading (below)
+  // scored against -reference_speed as the forward speed is, a fall scaled as a fall; 0 = not
+  // scored (each evaluation then simulates once, not twice).
+  double backward_weight = 0.0;
+  // > 0: the backward term is a requirement instead (cost/walking.h requiredSpeedScore): 1 once
+  // the replay goes backward this fast (m/s), so beyond it the search weighs only the forward
+  // trot; 0 = scored against -reference_speed.
+  double backward_required_speed = 0.0;
+  // How the joints move (section 6.3's "reversing the direction of the joint motion", read
+  // three ways; doc/models.md):
+  // - TimeReversed: every joint's motion played in reverse time, u_b(t) = -u(-t), so each
+  //   joint retraces its path the other way;
+  // - Negated: every speed's sign flipped, u_b(t) = -u(t);
+  // - Mirrored: each joint moves as its front-back mirror image would: the pitch joints
+  //   (scapula pitch, shoulder, elbow) and yaw reversed, roll kept (a reflection through the
+  //   transverse plane reverses rotations about the lateral and vertical axes, not about
+  //   the fore-aft one).
+  enum class Motion { Forward, TimeReversed, Negated, Mirrored };
+  Motion motion = Motion::Forward;
+  Motion backward_reading = Motion::TimeReversed;  // the backward term's replay
+};
+
+inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
+  using S = QuadrupedPhaseSettings;
+  using Range = SettingRange;
+  static const SettingsTable<S> table = [] {
+    SettingsTable<S> t("quadruped");
+    const auto& pulses = frontPulseNames();
+    for (std::size_t i = 0; i < pulses.size(); ++i) {
+      auto at = [i](S& s) -> double& { return pulseGene(s.front_pulses, i); };
+      if (i % 3 == 0)
+        t.number(pulses[i], at, Range::closed(-20, 20), "rad/s",
+                 "forelimb standing pulse amplitude (section 6.2.1)");
+      else
+        t.number(pulses[i], at, Range::closed(0, 10), "s",
+                 "forelimb standing pulse time (section 6.2.1)");
+    }
+    addGaitTargetRows(t, &S::standing_height, &S::frequency_hz, &S::reference_speed);
+    t.number("validation_duration", &S::validation_duration, Range::closed(0.1, 60), "s",
+                "the best trot's validation replay")
+        .number("max_tilt_deg", &S::max_tilt_deg, Range::closed(0, 90), "degrees",
+                "torso pitch or roll counted as a fall; 0 = none")
+        .number("elbow_phase_deg", &S::elbow_phase_deg, Range::closed(-180, 180), "degrees",
+                "how far the elbows' speeds lead the other joints; 0 = Table 6.1's 0/180 "
+                "sequences")
+        .number("pattern_weight", &S::pattern_weight, Range::closed(0, 10), "",
+                "weight of the trot contact-pattern term beside height and speed (1 each); "
+                "0 = the thesis's cost")
+        .number("backward_weight", &S::backward_weight, Range::closed(0, 10), "",
+                "weight of the trot's backward replay speed (against -reference_speed, or as "
+                "backward_required_speed); 0 = not scored")
+        .number("backward_required_speed", &S::backward_required_speed, Range::closed(0, 2),
+                "m/s",
+                "> 0: the backward term is full once the replay goes backward this fast (a "
+                "requirement, not a target); 0 = scored against -reference_speed")
+        .choice("backward_reading", &S::backward_reading,
+                {{"time_reversed", S::Motion::TimeReversed}, {"mirrored", S::Motion::Mirrored}},
+                "the backward replay the backward term scores: every joint's motion reversed "
+                "in time, or each joint moving as its front-back mirror image (pitch and yaw "
+                "reversed)")
+        .choice("joint_start", &S::mid_range_start, {{"rest", false}, {"mid_range", true}},
+                "each trot speed starts at phase 0 (rest, the thesis: angles swing to one side "
+                "of the standing posture) or a quarter cycle on (mid_range: angles oscillate "
+                "about it)");
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,65 @@
+#include "gaitforge/phase/quadruped/watchers.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gaitforge {
+
+namespace {
+// The four series of QuadrupedContacts in Quadruped::limbs() order.
+std::array<std::vector<double>*, 4> seriesOf(QuadrupedContacts& c) {
+  return {&c.front_left, &c.front_right, &c.hind_left, &c.hind_right};
+}
+}  // namespace
+
+std::pair<double, double> torsoAttitude(const SimTK::MobilizedBody& torso, const SimTK::State& s) {
+  const SimTK::Rotation& R = torso.getBodyRotation(s);
+  return {std::asin(std::clamp(R.x()[1], -1.0, 1.0)) * kDegreesPerRadian,
+          std::asin(std::clamp(-R.z()[1], -1.0, 1.0)) * kDegreesPerRadian};
+}
+
+void AttitudeRange::onStep(const SimTK::State& s) {
+  const auto [pitch, roll] = torsoAttitude(torso_, s);
+  pitch_min = std::min(pitch_min, pitch);
+  pitch_max = std::max(pitch_max, pitch);
+  roll_min = std::min(roll_min, roll);
+  roll_max = std::max(roll_max, roll);
+}
+
+void TiltMonitor::onStep(const SimTK::State& s) {
+  if (tilted() || max_tilt_deg_ <= 0) return;
+  const auto [pitch, roll] = torsoAttitude(torso_, s);
+  if (std::abs(pitch) > max_tilt_deg_ || std::abs(roll) > max_tilt_deg_) state_ = s;
+}
+
+ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
+                  const SimTK::State& end) {
+  const bool fell = touch.touched() || tilt.tilted();
+  const bool tilt_first =
+      tilt.tilted() && (!touch.touched() || tilt.tiltTime() < touch.touchTime());
+  return {fell, tilt_first,
+          !fell ? &end : (tilt_first ? &tilt.tiltState() : &touch.touchState())};
+}
+
+FootContactTrace::FootContactTrace(const Quadruped& model) {
+  const auto limbs = model.limbs();
+  for (std::size_t k = 0; k < limbs.size(); ++k)
+    feet_[k] = &model.mechanism->feet.at(static_cast<std::size_t>(limbs[k]->foot_index));
+}
+
+void FootContactTrace::onStep(const SimTK::State& s) {
+  if (!times.empty() && s.getTime() <= times.back()) return;  // t = 0 comes twice
+  times.push_back(s.getTime());
+  const auto series = seriesOf(contacts);
+  for (std::size_t k = 0; k < feet_.size(); ++k)
+    series[k]->push_back(feet_[k]->touchesGround(s) ? 1.0 : 0.0);
+}
+
+void FootContactTrace::truncateAfter(double t) {
+  const auto n = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) -
+                                          times.begin());
+  times.resize(n);
+  for (std::vector<double>* v : seriesOf(contacts)) v->resize(n);
+}
+
+}  // namespace gaitforge

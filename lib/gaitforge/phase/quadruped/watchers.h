@@ -1,0 +1,76 @@
+#pragma once
+// What the quadruped's runs watch besides the ground touch (sim/ground_touch.h): the torso's
+// attitude, a tilt beyond the limit (a fall before anything touched), and each foot's contact
+// after every step (the trot's pattern term needs it on the optimizer's runs, which have no
+// recorder).
+#include <array>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "gaitforge/model/quadruped.h"
+#include "gaitforge/report/gait_metrics.h"
+#include "gaitforge/sim/ground_touch.h"
+#include "gaitforge/sim/simulation.h"
+
+namespace gaitforge {
+
+constexpr double kDegreesPerRadian = 57.29577951308232;  // 180 / pi
+
+// Torso pitch (+ nose up) and roll (+ right side down), degrees. Stage::Position.
+std::pair<double, double> torsoAttitude(const SimTK::MobilizedBody& torso, const SimTK::State& s);
+
+// The torso's pitch and roll extremes over every step of a run.
+class AttitudeRange : public SimulationObserver {
+ public:
+  explicit AttitudeRange(const SimTK::MobilizedBody& torso) : torso_(torso) {}
+  void onStep(const SimTK::State& s) override;
+  double pitch_min = 1e9, pitch_max = -1e9, roll_min = 1e9, roll_max = -1e9;
+
+ private:
+  SimTK::MobilizedBody torso_;
+};
+
+// The first instant the torso's pitch or roll exceeds a limit (0 = no limit): a fall for a
+// trot, though no body touched the ground yet.
+class TiltMonitor : public SimulationObserver {
+ public:
+  TiltMonitor(const SimTK::MobilizedBody& torso, double max_tilt_deg, bool stop_on_tilt)
+      : torso_(torso), max_tilt_deg_(max_tilt_deg), stop_(stop_on_tilt) {}
+  void onStep(const SimTK::State& s) override;
+  bool shouldTerminate(const SimTK::State&) override { return stop_ && tilted(); }
+  bool tilted() const { return state_.has_value(); }
+  const SimTK::State& tiltState() const { return *state_; }
+  double tiltTime() const { return tilted() ? state_->getTime() : 0.0; }
+
+ private:
+  SimTK::MobilizedBody torso_;
+  double max_tilt_deg_;
+  bool stop_;
+  std::optional<SimTK::State> state_;
+};
+
+// A fall is the earlier of a touch and a tilt; a run is scored there, or at its end.
+struct ScoredAt {
+  bool fell;
+  bool tilt_first;
+  const SimTK::State* state;
+};
+ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
+                  const SimTK::State& end);
+
+// Each foot's contact after every step (Foot::touchesGround, as the Recorder's <foot>_contact).
+class FootContactTrace : public SimulationObserver {
+ public:
+  explicit FootContactTrace(const Quadruped& model);
+  void onStep(const SimTK::State& s) override;
+  // Drops the samples after time t.
+  void truncateAfter(double t);
+  std::vector<double> times;
+  QuadrupedContacts contacts;
+
+ private:
+  std::array<const Foot*, 4> feet_{};  // front left, front right, hind left, hind right
+};
+
+}  // namespace gaitforge

@@ -1,0 +1,46 @@
+#pragma once
+// Reads one [[phase]] table of a study file into a PhaseSpec, checked against the catalog:
+// its model and cost, duration, [phase.simulation], genes, [phase.options] and hand-over
+// (start_from, start_file). The study-level checks that need the optimizers too (optimizers,
+// start_optimizer) are parser.cpp's.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "gaitforge/study/catalog.h"
+#include "gaitforge/study/checked_toml.h"
+#include "gaitforge/study/settings_reader.h"
+#include "gaitforge/study/study.h"
+
+namespace gaitforge::study {
+
+class PhaseReader : private CheckedToml {
+ public:
+  // base_dir: the folder a relative start_file is resolved from ("" for a study given as
+  // text, whose paths are taken as written).
+  PhaseReader(std::string file, std::filesystem::path base_dir, const Catalog& catalog)
+      : CheckedToml(file), settings_(file), base_dir_(std::move(base_dir)), catalog_(catalog) {}
+
+  // `path` is the table's key path (phase[2]); `earlier` the phases read before it.
+  PhaseSpec read(const toml::table& table, const std::string& path,
+                 const std::vector<PhaseSpec>& earlier) const;
+
+ private:
+  void readOptions(const toml::table& phase_table, const std::string& path,
+                   const ModelInfo& model, PhaseSpec& phase) const;
+  void readHandover(const toml::table& table, const std::string& path, const ModelInfo& model,
+                    const std::vector<PhaseSpec>& earlier, PhaseSpec& phase) const;
+  // dimension (integer 1..1000), min < max: genes x0..x{n-1}, each in [min, max].
+  void readAnalyticGenes(const toml::table& table, const std::string& path,
+                         const std::string& where, PhaseSpec& phase) const;
+  Gene readGene(const toml::table& table, const std::string& path, const ModelInfo& model,
+                const CostInfo& cost) const;
+
+  SettingsReader settings_;
+  std::filesystem::path base_dir_;
+  const Catalog& catalog_;
+};
+
+}  // namespace gaitforge::study
