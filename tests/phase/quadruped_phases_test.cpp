@@ -29,6 +29,26 @@ const JointFunction& functionOf(const Phase& phase, const std::string& joint_nam
   throw std::runtime_error("no joint " + joint_name);
 }
 
+// A model dimension set in [phase.options] reaches the built model: four feet of foot_mass
+// each, the rest of the 4 kg quadruped unchanged.
+TEST(QuadrupedPhaseSettings, FootMassOptionWeighsEveryFoot) {
+  const SettingsSchema schema = quadrupedSettingsTable().schema();
+  ASSERT_NE(schema.find("foot_mass"), nullptr);
+  EXPECT_EQ(schema.find("foot_mass")->default_number, ForelimbSpec{}.foot_mass);
+  SettingValues values = schema.defaults();
+  values.numbers["foot_mass"] = 0.2;
+  QuadrupedPhaseSettings settings = quadrupedSettingsTable().read(values);
+  QuadrupedPhase heavy(settings, quadrupedGeneNames(QuadrupedTask::Stand), {});
+  QuadrupedPhase light(QuadrupedPhaseSettings{}, quadrupedGeneNames(QuadrupedTask::Stand), {});
+  auto mass = [](const QuadrupedPhase& p) {
+    return p.mechanism().matter.calcSystemMass(p.startState());
+  };
+  EXPECT_NEAR(mass(light), 4.0, 1e-12);
+  EXPECT_NEAR(mass(heavy) - mass(light), 4 * (0.2 - 0.05), 1e-12);
+  values.numbers["foot_mass"] = 0.0;  // below the range: refused
+  EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
+}
+
 // The forelimbs lift the front by a pulse on the elbow (1.2 rad over about 1 s) while the
 // hind limbs hold still: the front rises, the hind stays at its rest height, and the torso
 // pitches by the angle the two heights make over its length.

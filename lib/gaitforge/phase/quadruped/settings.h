@@ -100,7 +100,10 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .choice("joint_start", &S::mid_range_start, {{"rest", false}, {"mid_range", true}},
                 "each trot speed starts at phase 0 (rest, the thesis: angles swing to one side "
                 "of the standing posture) or a quarter cycle on (mid_range: angles oscillate "
-                "about it)");
+                "about it)")
+        .number("foot_mass", [](S& s) -> double& { return s.model.limb.foot_mass; },
+                Range::closed(0.001, 1), "kg",
+                "each sphere foot's mass (the thesis gives none; doc/models.md)");
     return t;
   }();
   return table;
