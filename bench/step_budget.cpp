@@ -1,15 +1,17 @@
-// Which model choice sets the integrator's step count? One trot gene vector simulated from the
-// quadruped's rest posture, first with the default model, then with one contact or suspension
-// parameter changed at a time; steps, rejected steps and time for each. A diagnosis, not a
-// proposal: every change alters the physics, and a default that changed would re-run the
-// chapter 6 studies.
+// What the foot and contact model costs the quadruped's trot, variant by variant and
+// integrator by integrator, side by side in one run: a stored trot's genes simulated from the
+// rest posture as an optimizer evaluates them (no recorder, early termination on), then once
+// recorded for what the variant does to the gait.
 //
-//   build/bin/bench_step_budget BEST_JSON [--duration S] [--accuracy A]
+//   build/bin/bench_step_budget BEST_JSON [--duration S] [--repeats R]
+//                               [--integrators NAME:ACCURACY[:STEP],...]
 //
-// The run is recorded (so it never stops early at a touch or a tilt) and uses the trot
-// studies' settings (mid-range start, pattern term, RungeKuttaMerson at --accuracy, default
-// 1e-5). From the rest posture rather than the stored standing: the step counts compare
-// among the variants, not with a study's evaluations.
+// Per variant and integrator: integrator steps (and per simulated second), rejected steps,
+// realizations (Simbody's Acceleration-stage count), median wall ms of one evaluation on one
+// thread, fitness, forward speed, and the deepest any foot sank. A STEP > 0 fixes the step
+// (error control off). Figures, not a test: record them in doc/performance.md with the
+// machine.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,68 +20,161 @@
 #include <vector>
 
 #include "gaitforge/phase/quadruped/phase.h"
+#include "gaitforge/report/statistics.h"
 #include "gaitforge/run/stored_run.h"
 #include "gaitforge/sim/recorder.h"
 
 using namespace gaitforge;
 
+namespace {
+
+struct IntegratorChoice {
+  std::string name;
+  double accuracy = 1e-3;
+  double fixed_step = 0.0;
+};
+
+std::vector<IntegratorChoice> parseIntegrators(const std::string& text) {
+  std::vector<IntegratorChoice> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    IntegratorChoice c;
+    const std::size_t a = item.find(':');
+    c.name = item.substr(0, a);
+    if (a != std::string::npos) {
+      const std::size_t b = item.find(':', a + 1);
+      c.accuracy = std::atof(item.substr(a + 1, b == std::string::npos ? b : b - a - 1).c_str());
+      if (b != std::string::npos) c.fixed_step = std::atof(item.substr(b + 1).c_str());
+    }
+    out.push_back(c);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// The heavier feet of a variant take their mass from the torso, so the quadruped keeps its
+// 4 kg (the thesis's totals).
+void setFootMass(QuadrupedSpec& spec, double foot_mass) {
+  spec.torso_mass -= 4 * (foot_mass - spec.limb.foot_mass);
+  spec.limb.foot_mass = foot_mass;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) try {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_step_budget BEST_JSON [--duration S] [--accuracy A]\n");
+    std::fprintf(stderr, "usage: bench_step_budget BEST_JSON [--duration S] [--repeats R] "
+                         "[--integrators NAME:ACCURACY[:STEP],...]\n");
     return 2;
   }
-  double duration = 4.0, accuracy = 1e-5;
+  double duration = 2.0;
+  int repeats = 3;
+  std::vector<IntegratorChoice> integrators =
+      parseIntegrators("RungeKuttaMerson:1e-5,RungeKuttaMerson:1e-3,SemiExplicitEuler2:1e-2");
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--duration") duration = std::atof(argv[i + 1]);
-    else if (flag == "--accuracy") accuracy = std::atof(argv[i + 1]);
+    else if (flag == "--repeats") repeats = std::max(1, std::atoi(argv[i + 1]));
+    else if (flag == "--integrators") integrators = parseIntegrators(argv[i + 1]);
     else throw std::runtime_error("unknown flag " + flag);
   }
-  const std::vector<double> genes =
-      bestGenes(argv[1], quadrupedGeneNames(QuadrupedTask::Trot));
+  const std::vector<double> genes = bestGenes(argv[1], quadrupedGeneNames(QuadrupedTask::Trot));
 
-  QuadrupedPhaseSettings settings;
-  settings.task = QuadrupedTask::Trot;
-  settings.duration = duration;
-  settings.mid_range_start = true;
-  settings.pattern_weight = 1.0;
-  settings.max_tilt_deg = 20.0;
-  settings.validation_duration = 0.1;  // the replays are not what is measured
-  settings.integrator.accuracy = accuracy;
+  QuadrupedPhaseSettings base;
+  base.task = QuadrupedTask::Trot;
+  base.duration = duration;
+  base.mid_range_start = true;
+  base.pattern_weight = 1.0;
+  base.max_tilt_deg = 20.0;
+  base.validation_duration = 0.1;  // the replays are not what is measured
 
-  const ForelimbSpec d;
-  const std::vector<std::pair<std::string, std::function<void(ForelimbSpec&)>>> variants = {
-      {"default", [](ForelimbSpec&) {}},
-      {"friction transition 0.03 -> 0.1 m/s", [](ForelimbSpec& s) { s.friction_transition_speed = 0.1; }},
-      {"friction transition 0.03 -> 0.01 m/s", [](ForelimbSpec& s) { s.friction_transition_speed = 0.01; }},
-      {"contact stiffness 1e6 -> 3e5 Pa", [](ForelimbSpec& s) { s.contact_stiffness = 3e5; }},
-      {"contact dissipation 1 -> 0.1 s/m", [](ForelimbSpec& s) { s.contact_dissipation = 0.1; }},
-      {"suspension damping 20 -> 5 N s/m", [](ForelimbSpec& s) { s.spring_damping = 5.0; }},
-      {"suspension stiffness 5000 -> 20000 N/m", [](ForelimbSpec& s) { s.spring_stiffness = 2e4; }},
-      {"foot mass 0.05 -> 0.2 kg", [](ForelimbSpec& s) { s.foot_mass = 0.2; }},
+  using Change = std::function<void(QuadrupedSpec&)>;
+  auto spring = [](double foot_mass, double stiffness, double k_t, double c_t) -> Change {
+    return [=](QuadrupedSpec& s) {
+      setFootMass(s, foot_mass);
+      s.limb.contact.model = ContactModel::FrictionSpring;
+      s.limb.contact.material.stiffness = stiffness;
+      s.limb.contact.material.tangential_stiffness = k_t;
+      s.limb.contact.material.tangential_damping = c_t;
+    };
   };
-  std::printf("genes %s, %.1f s from rest, RungeKuttaMerson %.0e (defaults: transition %g m/s, "
-              "E %g Pa, dissipation %g s/m, damping %g N s/m, foot %g kg)\n",
-              argv[1], duration, accuracy, d.friction_transition_speed, d.contact_stiffness,
-              d.contact_dissipation, d.spring_damping, d.foot_mass);
-  std::printf("%-42s %8s %9s %8s %8s %9s\n", "variant", "steps", "rejected", "ms", "fitness",
-              "speed");
+  // A friction-spring variant with the feet's mass, the normal dissipation c and the
+  // suspension's damping changed too.
+  auto with = [spring](double foot_mass, double stiffness, double c, double damping,
+                       double k_t, double c_t) -> Change {
+    return [=](QuadrupedSpec& s) {
+      spring(foot_mass, stiffness, k_t, c_t)(s);
+      s.limb.contact.material.dissipation = c;
+      s.limb.spring_damping = damping;
+    };
+  };
+  const std::vector<std::pair<std::string, Change>> variants = {
+      {"compliant 0.05 kg, vt 0.03, E 1e6 (until now)", [](QuadrupedSpec&) {}},
+      {"compliant 0.2 kg, vt 0.1, E 1e7",
+       [](QuadrupedSpec& s) {
+         setFootMass(s, 0.2);
+         s.limb.contact.transition_speed = 0.1;
+         s.limb.contact.material.stiffness = 1e7;
+       }},
+      {"spring 0.2 kg, E 1e7, c 2, susp 40, kt 2e4 ct 60", with(0.2, 1e7, 2, 40, 2e4, 60)},
+      {"spring 0.05 kg, E 1e7, c 1, susp 20, kt 2e4 ct 20", with(0.05, 1e7, 1, 20, 2e4, 20)},
+      {"spring 0.05 kg, E 1e7, c 2, susp 20, kt 2e4 ct 30", with(0.05, 1e7, 2, 20, 2e4, 30)},
+      {"spring 0.05 kg, E 1e7, c 2, susp 20, kt 2e4 ct 60", with(0.05, 1e7, 2, 20, 2e4, 60)},
+      {"spring 0.05 kg, E 1e7, c 2, susp 20, kt 1e4 ct 30", with(0.05, 1e7, 2, 20, 1e4, 30)},
+      {"spring 0.05 kg, E 5e6, c 2, susp 20, kt 2e4 ct 30", with(0.05, 5e6, 2, 20, 2e4, 30)},
+  };
+
+
+
+  std::printf("genes %s, %.1f s from the rest posture, %d repeats, median of one evaluation\n",
+              argv[1], duration, repeats);
+  std::printf("%-46s %-26s %7s %8s %7s %8s %7s %7s %7s %8s\n", "variant", "integrator", "steps",
+              "steps/s", "reject", "realiz.", "ms", "fitness", "speed", "sink mm");
   for (const auto& [label, change] : variants) {
-    QuadrupedPhaseSettings variant = settings;
-    change(variant.model.limb);
-    QuadrupedPhase phase(variant, quadrupedGeneNames(QuadrupedTask::Trot), {});
-    Recorder recorder(phase.prepare(genes));
-    const auto start = std::chrono::steady_clock::now();
-    const PhaseOutcome outcome = phase.run(genes, &recorder);
-    const double ms =
-        1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    double speed = 0.0;
-    for (const auto& [key, value] : outcome.metrics)
-      if (key == "forward_speed_m_s") speed = value;
-    std::printf("%-42s %8ld %9ld %8.0f %8.3f %9.3f%s\n", label.c_str(), outcome.status.steps,
-                outcome.status.rejected_steps, ms, outcome.evaluation.fitness, speed,
-                outcome.evaluation.failed ? ("  failed: " + outcome.status.failure).c_str() : "");
-    std::fflush(stdout);
+    for (const IntegratorChoice& choice : integrators) {
+      QuadrupedPhaseSettings settings = base;
+      change(settings.model);
+      SettingValues values;
+      values.choices["integrator"] = choice.name;
+      values.numbers["accuracy"] = choice.accuracy;
+      settings.integrator = integratorSettingsTable().read(values, settings.integrator);
+      settings.integrator.fixed_step = choice.fixed_step;
+      QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+      const SimTK::System& system = phase.mechanism().system;
+      std::vector<double> ms;
+      PhaseOutcome outcome;
+      long realizations = 0;
+      for (int r = 0; r < repeats; ++r) {
+        const int before = system.getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
+        const auto start = std::chrono::steady_clock::now();
+        outcome = phase.run(genes, nullptr);
+        ms.push_back(1000.0 * std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                             start).count());
+        realizations = system.getNumRealizationsOfThisStage(SimTK::Stage::Acceleration) - before;
+      }
+      Recorder recorder(phase.prepare(genes));
+      const PhaseOutcome recorded = phase.run(genes, &recorder);
+      double sink = 0.0, speed = 0.0;
+      for (const Foot& foot : phase.mechanism().feet)
+        for (double h : recorder.channel(foot.name + "_height_m")) sink = std::max(sink, -h);
+      for (const auto& [key, value] : recorded.metrics)
+        if (key == "forward_speed_m_s") speed = value;
+      char integrator[64];
+      std::snprintf(integrator, sizeof integrator, "%s %g%s", choice.name.c_str(),
+                    choice.accuracy,
+                    choice.fixed_step > 0 ? (" h " + std::to_string(choice.fixed_step)).c_str()
+                                          : "");
+      std::printf("%-46s %-26s %7ld %8.0f %7ld %8ld %7.1f %7.3f %7.3f %8.2f%s\n", label.c_str(),
+                  integrator, outcome.status.steps,
+                  outcome.status.steps / std::max(outcome.status.end_time, 1e-9),
+                  outcome.status.rejected_steps, realizations, median(ms),
+                  outcome.evaluation.fitness, speed, 1000 * sink,
+                  outcome.evaluation.failed ? ("  failed: " + outcome.status.failure).c_str() : "");
+      std::fflush(stdout);
+    }
   }
   return 0;
 } catch (const std::exception& e) {

@@ -114,6 +114,21 @@ TEST(Simulation, EveryIntegratorAStudyCanNameRuns) {
   }
 }
 
+// fixed_step turns the error control off: a 0.5 s run in 1 ms steps takes 500 of them, and
+// CVODE, which chooses its own steps, refuses one.
+TEST(Simulation, FixedStepTakesStepsOfThatLength) {
+  auto m = pendulum(1.0, 0.2, false);
+  IntegratorSettings settings;
+  settings.integrator = Integrator::RungeKutta3;
+  settings.fixed_step = 1e-3;
+  const auto status = simulate(*m, 0.5, settings, {});
+  EXPECT_EQ(status.outcome, SimulationOutcome::Completed) << status.failure;
+  EXPECT_NEAR(status.steps, 500, 1);
+  EXPECT_EQ(status.rejected_steps, 0);
+  settings.integrator = Integrator::CvodeBdf;
+  EXPECT_THROW(integratorSettingsTable().check(settings), Error);
+}
+
 // ---- SUNDIALS CVODE (sim/cvode_simulation.h), both methods ----
 
 class ConstantSpeed : public JointFunction {

@@ -49,7 +49,6 @@ void ForelimbSpec::validate() const {
   positive(foot_radius, "foot_radius");
   positive(spring_rest_length, "spring_rest_length");
   positive(spring_stiffness, "spring_stiffness");
-  positive(contact_stiffness, "contact_stiffness");
   GF_CHECK(slant_deg > 0 && slant_deg < 90,
            "forelimb: slant_deg must be in (0, 90) degrees, got " << slant_deg);
   GF_CHECK(scapula_length > lateral_offset,
@@ -61,11 +60,7 @@ void ForelimbSpec::validate() const {
   GF_CHECK(spring_max_fraction > 1, "forelimb: spring_max_fraction must exceed 1");
   GF_CHECK(std::abs(humerus_rest_deg) < 90 && std::abs(forearm_rest_deg) < 90,
            "forelimb: rest angles must be within (-90, 90) degrees of the vertical");
-  GF_CHECK(contact_dissipation >= 0, "forelimb: contact_dissipation must not be negative");
-  GF_CHECK(friction_static >= friction_dynamic && friction_dynamic >= 0,
-           "forelimb: need friction_static >= friction_dynamic >= 0");
-  GF_CHECK(friction_transition_speed > 0,
-           "forelimb: friction_transition_speed must be positive");
+  contact.validate("forelimb");
 }
 
 double ForelimbSpec::scapulaSagittal() const {
@@ -87,11 +82,6 @@ double ForelimbSpec::restHeight(const LimbRestPosture& posture) const {
          humerus_length * std::cos(posture.humerus_deg * kDegree) +
          (forearm_length + spring_rest_length) * std::cos(posture.forearm_deg * kDegree) +
          foot_radius;
-}
-
-ContactMaterial ForelimbSpec::contactMaterial() const {
-  return ContactMaterial(contact_stiffness, contact_dissipation, friction_static,
-                         friction_dynamic, friction_viscous);
 }
 
 Vec3 Forelimb::jointA(const State& s) const { return scapula.getBodyOriginLocation(s); }
@@ -158,7 +148,7 @@ Forelimb addLimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int side
   foot.max_fraction = spec.spring_max_fraction;
   foot.foot_mass = spec.foot_mass;
   foot.foot_radius = spec.foot_radius;
-  foot.material = spec.contactMaterial();
+  foot.material = spec.contact.material;
   limb.foot = addSuspendedFoot(m, limb.forearm, limb.p_forearm_E, UnitVec3(limb.p_forearm_E),
                                foot, name + "_spring", name + "_foot");
   limb.foot_index = static_cast<int>(m.feet.size()) - 1;
@@ -181,15 +171,5 @@ Forelimb addLimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int side
   return limb;
 }
 
-void addFloor(Mechanism& m, const ForelimbSpec& spec) {
-  // Simbody combines the two materials of a contact in series, so a floor much stiffer than a
-  // foot leaves the foot's own stiffness (and its dissipation) in charge.
-  const ContactMaterial floor(kFloorStiffness, 0.0, spec.friction_static,
-                              spec.friction_dynamic, spec.friction_viscous);
-  m.contact.setTransitionVelocity(spec.friction_transition_speed);
-  // The half-space's outward normal is -X of its frame: turn it to +Y.
-  m.matter.Ground().updBody().addContactSurface(
-      Transform(Rotation(-Pi / 2, ZAxis)), ContactSurface(ContactGeometry::HalfSpace(), floor));
-}
 
 }  // namespace gaitforge

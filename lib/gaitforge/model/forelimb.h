@@ -39,6 +39,21 @@ struct LimbRestPosture {
   double forearm_deg = 0.0;        // C -> the forearm's end from the downward vertical
 };
 
+// The limbs' feet on the ground: rubber-like, Simbody's compliant contact and Stribeck friction
+// at 0.03 m/s (the model the thesis studies were first run on).
+inline ContactSpec defaultFootContact() {
+  ContactSpec c;
+  c.model = ContactModel::SimbodyCompliant;
+  c.material.stiffness = 1e6;     // Pa
+  c.material.dissipation = 1.0;   // s/m
+  c.material.friction_static = 0.8;
+  c.material.friction_dynamic = 0.6;
+  // Below this slip speed Simbody's friction is a steep viscous slope (its default 0.01 m/s);
+  // on light feet that slope is the stiffest thing in the model and sets the steps.
+  c.transition_speed = 0.03;      // m/s
+  return c;
+}
+
 struct ForelimbSpec {
   double scapula_length = 0.115;   // m, l: A to B in 3-D (the thesis's optimized value)
   double slant_deg = 54.7;         // theta: A->B below the horizontal in the sagittal plane
@@ -63,16 +78,8 @@ struct ForelimbSpec {
   double humerus_rest_deg = 70.0;
   double forearm_rest_deg = 70.0;
   ScapulaJoint scapula_joint = ScapulaJoint::Pitch;
-  // Foot-ground contact (compliant, Hunt-Crossley with Stribeck friction): rubber-like.
-  double contact_stiffness = 1e6;     // Pa
-  double contact_dissipation = 1.0;   // s/m
-  double friction_static = 0.8;
-  double friction_dynamic = 0.6;
-  double friction_viscous = 0.0;
-  // Below this slip speed friction acts as a steep viscous creep (Simbody's Stribeck model,
-  // default 0.01 m/s). Sticking light feet make that slope the stiffest thing in the model,
-  // so it sets the integrator's steps (doc/models.md gives the figures).
-  double friction_transition_speed = 0.03;  // m/s
+  // Foot-ground contact (doc/models.md gives each value its reason).
+  ContactSpec contact = defaultFootContact();
 
   // Throws gaitforge::Error naming the first invalid field.
   void validate() const;
@@ -86,7 +93,6 @@ struct ForelimbSpec {
   // just touching the ground and the spring at its rest length.
   double restHeight() const;
   double restHeight(const LimbRestPosture& posture) const;
-  SimTK::ContactMaterial contactMaterial() const;
 };
 
 // The bodies and the points the costs need, each in its body's frame.
@@ -118,10 +124,5 @@ Forelimb addLimb(Mechanism& m, SimTK::MobilizedBody& parent, const SimTK::Vec3& 
 Forelimb addForelimb(Mechanism& m, SimTK::MobilizedBody& parent, const SimTK::Vec3& p_PA,
                      int side, const std::string& name, const ForelimbSpec& spec);
 
-// The ground: a half-space at y = 0, a hard floor (kFloorStiffness) so that the feet's and
-// wheels' own materials set how far they sink, with the spec's friction (coefficients and
-// transition speed).
-constexpr double kFloorStiffness = 1e9;  // Pa
-void addFloor(Mechanism& m, const ForelimbSpec& spec);
 
 }  // namespace gaitforge

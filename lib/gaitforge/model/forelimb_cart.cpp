@@ -74,7 +74,7 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
   spec.validate();
   ForelimbCart model;
   model.wheel_ramp_s_ = spec.wheel_ramp_s;
-  model.mechanism = std::make_unique<Mechanism>();
+  model.mechanism = std::make_unique<Mechanism>(spec.limb.contact);
   Mechanism& m = *model.mechanism;
   const double r = spec.wheel_radius;
 
@@ -89,19 +89,18 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
 
   // Wheels: pins about the lateral axis, frames turned by Rx(pi) so + rolls forward. The
   // contact surface is a sphere of the wheel's radius: on flat ground it touches at the same
-  // point as the cylinder would, and Simbody's compliant contact handles it in closed form.
-  const ContactMaterial wheel_material(spec.wheel_contact_stiffness,
-                                       spec.wheel_contact_dissipation,
-                                       spec.limb.friction_static, spec.limb.friction_dynamic,
-                                       spec.limb.friction_viscous);
+  // point as the cylinder would, and a sphere on the plane is closed form.
+  GroundContactMaterial wheel_material = spec.limb.contact.material;
+  wheel_material.stiffness = spec.wheel_contact_stiffness;
+  wheel_material.dissipation = spec.wheel_contact_dissipation;
   const Rotation R_J(Pi, XAxis);
   const double z_wheel = spec.body_width / 2 + spec.wheel_gap + spec.wheel_width / 2;
   for (int i = 0; i < 4; ++i) {
     const Vec3 axle((i < 2 ? 1 : -1) * spec.wheelbase / 2, 0, (i % 2 ? 1 : -1) * z_wheel);
     Body::Rigid wheel_body(MassProperties(
         spec.wheel_mass, Vec3(0), cylinderInertia(spec.wheel_mass, r, spec.wheel_width)));
-    wheel_body.addContactSurface(Transform(), ContactSurface(ContactGeometry::Sphere(r), wheel_material));
     MobilizedBody::Pin wheel(model.cart, Transform(R_J, axle), wheel_body, Transform(R_J));
+    m.addGroundSphere(wheel, Vec3(0), r, wheel_material);
     model.wheels.push_back(wheel);
     model.wheel_drives.push_back(addPrescribedSpeed(wheel, 1));
     m.shapes.push_back({std::string(i < 2 ? "front_" : "rear_") + (i % 2 ? "right" : "left") +
@@ -126,7 +125,6 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
                            spec.limb);
   model.right = addForelimb(m, model.girdle, Vec3(0, 0, spec.girdle_width / 2), +1, "right",
                             spec.limb);
-  addFloor(m, spec.limb);
 
   // At rest the girdle is at the limbs' rest height: with the default hinge the torso is level;
   // a higher hinge (a test lifting the limbs) lifts the whole front with it.

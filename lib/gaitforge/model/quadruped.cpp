@@ -54,7 +54,7 @@ Quadruped buildQuadruped(const QuadrupedSpec& spec) {
   ForelimbSpec limb = spec.limb;
   limb.scapula_joint = ScapulaJoint::RollPitchYaw;  // 5 active joints per limb (Fig. 6.9)
   Quadruped model;
-  model.mechanism = std::make_unique<Mechanism>();
+  model.mechanism = std::make_unique<Mechanism>(spec.limb.contact);
   Mechanism& m = *model.mechanism;
 
   const Vec3 torso_size(spec.torso_length, spec.torso_height, spec.torso_width);
@@ -73,7 +73,6 @@ Quadruped buildQuadruped(const QuadrupedSpec& spec) {
   model.front_right = addLimb(m, model.torso, Vec3(x, 0, z), +1, "front_right", limb, front);
   model.hind_left = addLimb(m, model.torso, Vec3(-x, 0, -z), -1, "hind_left", limb, hind);
   model.hind_right = addLimb(m, model.torso, Vec3(-x, 0, z), +1, "hind_right", limb, hind);
-  addFloor(m, limb);
 
   // The torso at the scapula-body joints' rest height: the forelimbs' and, with hip_height 0,
   // the hind limbs' too, so it rests level. Another hip height pitches the torso, and the

@@ -7,7 +7,7 @@ using namespace SimTK;
 SingleForelimb buildSingleForelimb(const ForelimbSpec& spec) {
   spec.validate();
   SingleForelimb model;
-  model.mechanism = std::make_unique<Mechanism>();
+  model.mechanism = std::make_unique<Mechanism>(spec.contact);
   Mechanism& m = *model.mechanism;
 
   // Two massless sliders: along X from the ground, then along Y (a slider moves along its
@@ -17,7 +17,6 @@ SingleForelimb buildSingleForelimb(const ForelimbSpec& spec) {
   model.support = MobilizedBody::Slider(along_x, Transform(x_to_y, Vec3(0, spec.restHeight(), 0)),
                                         Body::Massless(), Transform(x_to_y));
   model.limb = addForelimb(m, model.support, Vec3(0), +1, "limb", spec);
-  addFloor(m, spec);
   m.finalize([](State&) {});  // q = 0 is the rest posture
   return model;
 }

@@ -18,12 +18,11 @@ MobilizedBody addSuspendedFoot(Mechanism& m, MobilizedBody& parent, const Vec3& 
                                const std::string& spring_name, const std::string& foot_name) {
   Body::Rigid foot_body(MassProperties(spec.foot_mass, Vec3(0),
                                        sphereInertia(spec.foot_mass, spec.foot_radius)));
-  foot_body.addContactSurface(Transform(),
-                              ContactSurface(ContactGeometry::Sphere(spec.foot_radius), spec.material));
   // The slider's X axis points along the link; q = 0 is the rest length.
   const Rotation R_slide(along, XAxis);
   const Vec3 p_rest = p_end + spec.rest_length * Vec3(along);
   MobilizedBody::Slider foot(parent, Transform(R_slide, p_rest), foot_body, Transform(R_slide));
+  m.addGroundSphere(foot, Vec3(0), spec.foot_radius, spec.material);
 
   const double l0 = spec.rest_length;
   Force::MobilityLinearSpring spring(m.forces, foot, MobilizerQIndex(0), spec.stiffness, 0.0);

@@ -1,8 +1,8 @@
 #pragma once
 // A passive suspension ending in a sphere foot, as every limb of the thesis has (sections
 // 2.4.3, 3.2.1): a slider along the limb's last link with a linear spring and damper across it
-// and bump stops at its compressed and extended limits, carrying a sphere foot with compliant
-// contact. Spring length = rest length + the slider's q.
+// and bump stops at its compressed and extended limits, carrying a sphere foot in contact with
+// the ground (Mechanism::addGroundSphere). Spring length = rest length + the slider's q.
 #include <string>
 
 #include "gaitforge/sim/mechanism.h"
@@ -17,7 +17,7 @@ struct SuspendedFootSpec {
   double max_fraction = 1.5;       // and when extended to this fraction
   double foot_mass = 0.0;          // kg
   double foot_radius = 0.0;        // m
-  SimTK::ContactMaterial material;
+  GroundContactMaterial material;
 };
 
 // Adds the slider to `parent` at `p_end` (the link's end, parent frame), sliding along `along`,

@@ -34,10 +34,7 @@ void TwoLinkSpec::validate() const {
            "two_link: spring_min_fraction must be in (0, 1), got " << spring_min_fraction);
   GF_CHECK(foot_mass > 0, "two_link: foot_mass must be positive");
   GF_CHECK(foot_radius > 0, "two_link: foot_radius must be positive");
-  GF_CHECK(contact_stiffness > 0, "two_link: contact_stiffness must be positive");
-  GF_CHECK(contact_dissipation >= 0, "two_link: contact_dissipation must not be negative");
-  GF_CHECK(friction_static >= friction_dynamic && friction_dynamic >= 0,
-           "two_link: need friction_static >= friction_dynamic >= 0");
+  contact.validate("two_link");
   GF_CHECK(supportHeight() > 0, "two_link: the initial posture puts the support below ground");
 }
 
@@ -50,7 +47,7 @@ double TwoLinkSpec::supportHeight() const {
 
 std::unique_ptr<Mechanism> buildTwoLink(const TwoLinkSpec& spec) {
   spec.validate();
-  auto m = std::make_unique<Mechanism>();
+  auto m = std::make_unique<Mechanism>(spec.contact);
 
   // Y is up; the chain swings in the X-Y plane about Z.
   const Vec3 p_GS(0, spec.supportHeight(), 0);  // support pin in Ground
@@ -62,9 +59,6 @@ std::unique_ptr<Mechanism> buildTwoLink(const TwoLinkSpec& spec) {
                            Transform());
 
   // The suspension runs along the lower link (-Y of its frame) from its end.
-  const ContactMaterial material(spec.contact_stiffness, spec.contact_dissipation,
-                                 spec.friction_static, spec.friction_dynamic,
-                                 spec.friction_viscous);
   SuspendedFootSpec foot;
   foot.rest_length = spec.spring_rest_length;
   foot.stiffness = spec.spring_stiffness;
@@ -73,13 +67,9 @@ std::unique_ptr<Mechanism> buildTwoLink(const TwoLinkSpec& spec) {
   foot.max_fraction = 1.0 + kMaxExtensionFraction;
   foot.foot_mass = spec.foot_mass;
   foot.foot_radius = spec.foot_radius;
-  foot.material = material;
+  foot.material = spec.contact.material;
   addSuspendedFoot(*m, lower, Vec3(0, -spec.lower_length, 0), UnitVec3(0, -1, 0), foot,
                    "spring", "foot");
-
-  // The ground: a half-space whose outward normal (-X of its frame) is turned to +Y.
-  m->matter.Ground().updBody().addContactSurface(
-      Transform(Rotation(-Pi / 2, ZAxis)), ContactSurface(ContactGeometry::HalfSpace(), material));
 
   // Drawn (replays, stick figures) as boxes along the links; the two-link cost ignores them.
   for (const auto& [name, body, length] :

@@ -10,6 +10,21 @@
 
 namespace gaitforge {
 
+// The two-link foot on the ground: Simbody's compliant contact at its default Stribeck
+// transition, 0.01 m/s (the model the thesis study was first run on).
+inline ContactSpec defaultTwoLinkContact() {
+  ContactSpec c;
+  c.model = ContactModel::SimbodyCompliant;
+  c.material.stiffness = 1e6;    // Pa
+  c.material.dissipation = 1.0;  // s/m
+  c.material.friction_static = 0.8;
+  c.material.friction_dynamic = 0.6;
+  c.transition_speed = 0.01;     // m/s
+  c.floor_stiffness = 1e6;       // a floor of the foot's own material
+  c.floor_dissipation = 1.0;
+  return c;
+}
+
 struct TwoLinkSpec {
   double upper_length = 0.1;        // m, support pin to knee pin
   double lower_length = 0.1;        // m, knee pin to the suspension's top
@@ -23,12 +38,8 @@ struct TwoLinkSpec {
   double foot_radius = 0.01;        // m
   double upper_angle_deg = 40.0;    // initial pitch of the upper link from hanging straight down
   double knee_angle_deg = -80.0;    // initial pitch of the lower link relative to the upper
-  // Ground contact (compliant, Hunt-Crossley with Stribeck friction).
-  double contact_stiffness = 1e6;   // Pa, Young's modulus of the foot/ground pair
-  double contact_dissipation = 1.0; // s/m
-  double friction_static = 0.8;
-  double friction_dynamic = 0.6;
-  double friction_viscous = 0.0;
+  // Ground contact: a rubber-like foot (doc/models.md).
+  ContactSpec contact = defaultTwoLinkContact();
 
   // Throws gaitforge::Error naming the first invalid field.
   void validate() const;

@@ -66,7 +66,7 @@ int cmaesDefaultPopulation(std::size_t dimension);
 
 class Cmaes : public Optimizer {
  public:
-  explicit Cmaes(CmaesSettings settings = {});  // validates
+  explicit Cmaes(CmaesSettings settings = {});  // checks them against the table
   std::string name() const override { return "cmaes"; }
   const CmaesSettings& settings() const { return settings_; }
 

@@ -28,7 +28,17 @@ const SettingsTable<IntegratorSettings>& integratorSettingsTable() {
           .number("accuracy", &IntegratorSettings::accuracy, SettingRange::open(0, 1), "",
                   "the integrator's relative accuracy")
           .number("output_rate", &IntegratorSettings::output_rate_hz, SettingRange::above(0),
-                  "Hz", "rows per simulated second in timeseries.csv");
+                  "Hz", "rows per simulated second in timeseries.csv")
+          .number("fixed_step", &IntegratorSettings::fixed_step, SettingRange::closed(0, 0.1),
+                  "s", "> 0: every step this long, error control off; 0 = steps chosen for "
+                  "the accuracy")
+          .rule("fixed_step", [](const IntegratorSettings& s) {
+            const bool cvode = s.integrator == Integrator::CvodeBdf ||
+                               s.integrator == Integrator::CvodeAdams;
+            return cvode && s.fixed_step > 0
+                       ? "must be 0 with CVODE, which always chooses its own steps"
+                       : "";
+          });
   return table;
 }
 

@@ -23,6 +23,9 @@ struct IntegratorSettings {
   Integrator integrator = Integrator::RungeKuttaMerson;
   double accuracy = 1e-4;        // relative
   double output_rate_hz = 100.0; // recorded samples per simulated second
+  // > 0: every step this long, the error control off (Simbody's integrators); 0 = steps chosen
+  // by the error control for `accuracy`.
+  double fixed_step = 0.0;       // s
 };
 
 const SettingsTable<IntegratorSettings>& integratorSettingsTable();

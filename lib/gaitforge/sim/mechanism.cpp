@@ -2,23 +2,70 @@
 
 #include <algorithm>
 
+#include "gaitforge/core/error.h"
+
 namespace gaitforge {
 
 namespace {
 constexpr double kStandardGravity = 9.81;  // m/s², along -Y (Y is up in every model)
 }
 
-Mechanism::Mechanism()
+void ContactSpec::validate(const char* owner) const {
+  GF_CHECK(material.stiffness > 0, owner << ": contact stiffness must be positive");
+  GF_CHECK(material.dissipation >= 0, owner << ": contact dissipation must not be negative");
+  GF_CHECK(material.friction_static >= material.friction_dynamic &&
+               material.friction_dynamic >= 0,
+           owner << ": need friction_static >= friction_dynamic >= 0");
+  GF_CHECK(material.tangential_stiffness > 0 && material.tangential_damping >= 0 &&
+               material.slip_speed > 0,
+           owner << ": the friction spring needs a positive stiffness and slip speed and a "
+                    "damping >= 0");
+  GF_CHECK(transition_speed > 0, owner << ": contact transition_speed must be positive");
+}
+
+Mechanism::Mechanism(const ContactSpec& contact)
     : matter(system),
       forces(system),
       gravity(forces, matter, -SimTK::YAxis, kStandardGravity),
-      tracker(system),
-      contact(system, tracker) {
+      ground(forces),
+      contact_(contact) {
   // Replays draw the shapes and feet themselves (run/replay.cpp), not Simbody's body frames.
   matter.setShowDefaultGeometry(false);
-  // Tracked dissipation lets tests close the energy balance: actuator work = change in
-  // mechanical energy + what damping and contact dissipate.
-  contact.setTrackDissipatedEnergy(true);
+  if (contact_.model == ContactModel::SimbodyCompliant) {
+    tracker = std::make_unique<SimTK::ContactTrackerSubsystem>(system);
+    compliant = std::make_unique<SimTK::CompliantContactSubsystem>(system, *tracker);
+    compliant->setTransitionVelocity(contact.transition_speed);
+    // Tracked dissipation lets tests close the energy balance: actuator work = change in
+    // mechanical energy + what damping and contact dissipate.
+    compliant->setTrackDissipatedEnergy(true);
+  }
+}
+
+void Mechanism::addGroundSphere(const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BC,
+                                double radius, const GroundContactMaterial& material) {
+  if (contact_.model == ContactModel::FrictionSpring) {
+    ground.addSphere(body, p_BC, radius, material);
+    return;
+  }
+  if (!floor_added_) {
+    // The half-space's outward normal is -X of its frame: turn it to +Y.
+    const SimTK::ContactMaterial floor(contact_.floor_stiffness, contact_.floor_dissipation,
+                                       material.friction_static, material.friction_dynamic, 0.0);
+    matter.Ground().updBody().addContactSurface(
+        SimTK::Transform(SimTK::Rotation(-SimTK::Pi / 2, SimTK::ZAxis)),
+        SimTK::ContactSurface(SimTK::ContactGeometry::HalfSpace(), floor));
+    floor_added_ = true;
+  }
+  const SimTK::ContactMaterial sphere(material.stiffness, material.dissipation,
+                                      material.friction_static, material.friction_dynamic, 0.0);
+  SimTK::MobilizedBody handle = body;  // a handle: the copy refers to the same body
+  handle.updBody().addContactSurface(
+      SimTK::Transform(p_BC),
+      SimTK::ContactSurface(SimTK::ContactGeometry::Sphere(radius), sphere));
+}
+
+double Mechanism::contactDissipatedEnergy(const SimTK::State& s) const {
+  return compliant ? compliant->getDissipatedEnergy(s) : ground.dissipatedEnergy(s);
 }
 
 void Mechanism::finalize(const std::function<void(SimTK::State&)>& setInitialPosture) {

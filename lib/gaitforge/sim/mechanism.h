@@ -9,6 +9,8 @@
 
 #include <Simbody.h>
 
+#include "gaitforge/sim/contact_spec.h"
+#include "gaitforge/sim/ground_contact.h"
 #include "gaitforge/sim/prescribed_speed.h"
 
 namespace gaitforge {
@@ -57,7 +59,8 @@ struct Foot {
 
 class Mechanism {
  public:
-  Mechanism();
+  // `contact` chooses how the spheres added by addGroundSphere meet the ground.
+  explicit Mechanism(const ContactSpec& contact = {});
   Mechanism(const Mechanism&) = delete;
   Mechanism& operator=(const Mechanism&) = delete;
 
@@ -65,13 +68,22 @@ class Mechanism {
   SimTK::SimbodyMatterSubsystem matter;
   SimTK::GeneralForceSubsystem forces;
   SimTK::Force::Gravity gravity;
-  SimTK::ContactTrackerSubsystem tracker;
-  SimTK::CompliantContactSubsystem contact;
+  GroundContact ground;  // ContactModel::FrictionSpring
+  // ContactModel::SimbodyCompliant only (null otherwise).
+  std::unique_ptr<SimTK::ContactTrackerSubsystem> tracker;
+  std::unique_ptr<SimTK::CompliantContactSubsystem> compliant;
 
   std::vector<DrivenJoint> joints;
   std::vector<Suspension> springs;
   std::vector<Foot> feet;
   std::vector<Shape> shapes;
+
+  // A sphere of `radius` centred at `p_BC` on `body` that touches the ground (a foot, a
+  // wheel), with the contact model chosen at construction.
+  void addGroundSphere(const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BC, double radius,
+                       const GroundContactMaterial& material);
+  // What every ground contact has dissipated since the model was built, J. Stage::Velocity.
+  double contactDissipatedEnergy(const SimTK::State& s) const;
 
   // Call once after the builder added everything: realizes the topology and stores the
   // model's initial posture (set by the builder through `setInitialPosture`).
@@ -86,6 +98,10 @@ class Mechanism {
   double springLength(const SimTK::State& s, const Suspension& spring) const;
   // Height above the ground (y = 0) of the lowest corner of a shape. Stage::Position.
   double lowestCorner(const SimTK::State& s, const Shape& shape) const;
+
+ private:
+  ContactSpec contact_;
+  bool floor_added_ = false;
 
  private:
   SimTK::State initial_state_;

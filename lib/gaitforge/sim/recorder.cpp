@@ -154,7 +154,7 @@ void Recorder::onSample(const SimTK::State& s) {
   row.push_back(gravity);
   row.push_back(spring_energy);
   row.push_back(potential - gravity - spring_energy);
-  row.push_back(m.contact.getDissipatedEnergy(s) + damper_dissipated_);
+  row.push_back(m.contactDissipatedEnergy(s) + damper_dissipated_);
   row.push_back(work_);
   rows_.push_back(std::move(row));
 }

@@ -36,6 +36,7 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
       throw Error("not a Simbody integrator: " + integratorName(settings.integrator));
   }
   integ->setAccuracy(settings.accuracy);
+  if (settings.fixed_step > 0) integ->setFixedStepSize(settings.fixed_step);
   // Every internal step is reported so costs see extremes between output samples.
   integ->setReturnEveryInternalStep(true);
   return integ;
