@@ -92,42 +92,31 @@ int main(int argc, char** argv) try {
   base.validation_duration = 0.1;  // the replays are not what is measured
 
   using Change = std::function<void(QuadrupedSpec&)>;
-  auto spring = [](double foot_mass, double stiffness, double k_t, double c_t) -> Change {
-    return [=](QuadrupedSpec& s) {
-      setFootMass(s, foot_mass);
-      s.limb.contact.model = ContactModel::FrictionSpring;
-      s.limb.contact.material.stiffness = stiffness;
-      s.limb.contact.material.tangential_stiffness = k_t;
-      s.limb.contact.material.tangential_damping = c_t;
-    };
-  };
-  // A friction-spring variant with the feet's mass, the normal dissipation c and the
-  // suspension's damping changed too.
-  auto with = [spring](double foot_mass, double stiffness, double c, double damping,
-                       double k_t, double c_t) -> Change {
-    return [=](QuadrupedSpec& s) {
-      spring(foot_mass, stiffness, k_t, c_t)(s);
-      s.limb.contact.material.dissipation = c;
-      s.limb.spring_damping = damping;
-    };
+  // The model the studies ran on until the contact model changed (doc/models.md, "Feet and
+  // contact"): Simbody's compliant contact, light feet.
+  const Change old_model = [](QuadrupedSpec& s) {
+    setFootMass(s, 0.05);
+    s.limb.spring_damping = 20.0;
+    s.limb.contact.model = ContactModel::SimbodyCompliant;
+    s.limb.contact.material.stiffness = 1e6;
+    s.limb.contact.material.dissipation = 1.0;
+    s.limb.contact.transition_speed = 0.03;
   };
   const std::vector<std::pair<std::string, Change>> variants = {
-      {"compliant 0.05 kg, vt 0.03, E 1e6 (until now)", [](QuadrupedSpec&) {}},
-      {"compliant 0.2 kg, vt 0.1, E 1e7",
+      {"until now: compliant, 0.05 kg, vt 0.03, E 1e6", old_model},
+      {"compliant, 0.2 kg, vt 0.1, E 1e7 (creeps)",
        [](QuadrupedSpec& s) {
-         setFootMass(s, 0.2);
+         s.limb.contact.model = ContactModel::SimbodyCompliant;
          s.limb.contact.transition_speed = 0.1;
-         s.limb.contact.material.stiffness = 1e7;
        }},
-      {"spring 0.2 kg, E 1e7, c 2, susp 40, kt 2e4 ct 60", with(0.2, 1e7, 2, 40, 2e4, 60)},
-      {"spring 0.05 kg, E 1e7, c 1, susp 20, kt 2e4 ct 20", with(0.05, 1e7, 1, 20, 2e4, 20)},
-      {"spring 0.05 kg, E 1e7, c 2, susp 20, kt 2e4 ct 30", with(0.05, 1e7, 2, 20, 2e4, 30)},
-      {"spring 0.05 kg, E 1e7, c 2, susp 20, kt 2e4 ct 60", with(0.05, 1e7, 2, 20, 2e4, 60)},
-      {"spring 0.05 kg, E 1e7, c 2, susp 20, kt 1e4 ct 30", with(0.05, 1e7, 2, 20, 1e4, 30)},
-      {"spring 0.05 kg, E 5e6, c 2, susp 20, kt 2e4 ct 30", with(0.05, 5e6, 2, 20, 2e4, 30)},
+      {"now: friction spring, 0.2 kg, E 1e7", [](QuadrupedSpec&) {}},
+      {"  with 0.05 kg feet", [](QuadrupedSpec& s) { setFootMass(s, 0.05); }},
+      {"  with 0.1 kg feet", [](QuadrupedSpec& s) { setFootMass(s, 0.1); }},
+      {"  with E 3e7", [](QuadrupedSpec& s) { s.limb.contact.material.stiffness = 3e7; }},
+      {"  with kt 5e4 N/m",
+       [](QuadrupedSpec& s) { s.limb.contact.material.tangential_stiffness = 5e4; }},
+      {"  with c 1 s/m", [](QuadrupedSpec& s) { s.limb.contact.material.dissipation = 1.0; }},
   };
-
-
 
   std::printf("genes %s, %.1f s from the rest posture, %d repeats, median of one evaluation\n",
               argv[1], duration, repeats);

@@ -77,8 +77,8 @@ TEST(SingleForelimb, RecorderDrawsEachLinkFromJointToJoint) {
 
 TEST(SingleForelimb, MassIsTheLimbsOwn) {
   SingleForelimb model = buildSingleForelimb(ForelimbSpec{});
-  // 3 links of 0.25 kg (Table 3.1) and a 0.05 kg foot; the support is massless.
-  EXPECT_NEAR(model.mechanism->matter.calcSystemMass(model.mechanism->initialState()), 0.8,
+  // 3 links of 0.25 kg (Table 3.1) and a 0.2 kg foot; the support is massless.
+  EXPECT_NEAR(model.mechanism->matter.calcSystemMass(model.mechanism->initialState()), 0.95,
               1e-12);
 }
 

@@ -54,7 +54,9 @@ TEST(HindRestPosture, RefusesAHipTheLimbCannotReachDownFrom) {
 
 TEST(Quadruped, RestGeometryMassAndJoints) {
   const QuadrupedSpec spec;
-  EXPECT_NEAR(spec.totalMass(), 0.8 + 4 * 0.8, 1e-12);
+  // A 0.2 kg torso and four limbs of three 0.25 kg links and a 0.2 kg foot: 4 kg, as the two
+  // fronts on the cart weighed together (doc/models.md).
+  EXPECT_NEAR(spec.totalMass(), 0.2 + 4 * (3 * 0.25 + 0.2), 1e-12);
   Quadruped q = buildQuadruped(spec);
   const SimTK::State& s = q.mechanism->initialState();
   EXPECT_NEAR(q.mechanism->matter.calcSystemMass(s), 4.0, 1e-12);
@@ -122,6 +124,32 @@ TEST(Quadruped, RestsOnFourFeetWithoutSliding) {
   EXPECT_LT(q.torso.getBodyOriginVelocity(end).norm(), 1e-3);
   // Level within a degree: front and hind sink alike.
   EXPECT_LT(std::abs(q.frontHeight(end) - q.hindHeight(end)), 0.3 * SimTK::Pi / 180);
+}
+
+// The foot and contact model's acceptance (doc/models.md, "Feet and contact"): standing on its
+// four feet, joints held and no motor doing work, no foot sinks more than 1 mm into the ground,
+// and none creeps more than 1 mm per second once it has settled.
+TEST(Quadruped, StandingFeetSinkLessThanAMillimetreAndDoNotCreep) {
+  Quadruped q = buildQuadruped(QuadrupedSpec{});
+  const Mechanism& m = *q.mechanism;
+  SimTK::State settled, later;
+  IntegratorSettings accurate;
+  accurate.accuracy = 1e-6;
+  ASSERT_FALSE(simulate(m, 1.0, accurate, {}, &settled).failed());
+  ASSERT_FALSE(simulate(m, 3.0, accurate, {}, &later).failed());
+  m.system.realize(settled, SimTK::Stage::Velocity);
+  m.system.realize(later, SimTK::Stage::Velocity);
+  double weight_carried = 0.0;
+  for (const Forelimb* limb : q.limbs()) {
+    const Foot& foot = m.feet[static_cast<std::size_t>(limb->foot_index)];
+    EXPECT_LT(-foot.heightAboveGround(later), 1e-3) << limb->name;  // sunk < 1 mm
+    EXPECT_GT(-foot.heightAboveGround(later), 0.0) << limb->name;   // and standing on it
+    const Vec3 creep = limb->footCentre(later) - limb->footCentre(settled);
+    EXPECT_LT(std::hypot(creep[0], creep[2]) / 2.0, 1e-3) << limb->name;  // m per s
+    weight_carried += m.ground.normalForce(later, static_cast<std::size_t>(limb->foot_index));
+  }
+  // The feet carry the whole weight.
+  EXPECT_NEAR(weight_carried, QuadrupedSpec{}.totalMass() * 9.81, 1e-3);
 }
 
 TEST(Quadruped, RefusesInvalidSpecs) {

@@ -30,13 +30,13 @@ const JointFunction& functionOf(const Phase& phase, const std::string& joint_nam
 }
 
 // A model dimension set in [phase.options] reaches the built model: four feet of foot_mass
-// each, the rest of the 4 kg quadruped unchanged.
+// each, the rest of the quadruped unchanged.
 TEST(QuadrupedPhaseSettings, FootMassOptionWeighsEveryFoot) {
   const SettingsSchema schema = quadrupedSettingsTable().schema();
   ASSERT_NE(schema.find("foot_mass"), nullptr);
   EXPECT_EQ(schema.find("foot_mass")->default_number, ForelimbSpec{}.foot_mass);
   SettingValues values = schema.defaults();
-  values.numbers["foot_mass"] = 0.2;
+  values.numbers["foot_mass"] = 0.3;
   QuadrupedPhaseSettings settings = quadrupedSettingsTable().read(values);
   QuadrupedPhase heavy(settings, quadrupedGeneNames(QuadrupedTask::Stand), {});
   QuadrupedPhase light(QuadrupedPhaseSettings{}, quadrupedGeneNames(QuadrupedTask::Stand), {});
@@ -44,7 +44,7 @@ TEST(QuadrupedPhaseSettings, FootMassOptionWeighsEveryFoot) {
     return p.mechanism().matter.calcSystemMass(p.startState());
   };
   EXPECT_NEAR(mass(light), 4.0, 1e-12);
-  EXPECT_NEAR(mass(heavy) - mass(light), 4 * (0.2 - 0.05), 1e-12);
+  EXPECT_NEAR(mass(heavy) - mass(light), 4 * (0.3 - ForelimbSpec{}.foot_mass), 1e-12);
   values.numbers["foot_mass"] = 0.0;  // below the range: refused
   EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
 }

@@ -141,26 +141,35 @@ TEST_P(Regression, StoredBestScoresTheSameAtTheReferenceIntegration) {
   }
 }
 
+// Floors from the runs on the friction-spring contact (doc/results.md, "Every study on the
+// contact model of issue 21"); where one is below the figure the model before reached, the
+// comment says so.
 INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
-                         ::testing::Values(Stored{"ch3_standing", 0.8, 0},
-                                           // 0.837: short of the issue's 0.9 (doc/results.md)
-                                           Stored{"ch4_standing", 0.83, 0},
-                                           Stored{"ch4_intermediate", 0.9, 0},
-                                           Stored{"ch4_standing_sbplx", 0.9, 0},
-                                           Stored{"ch4_standing_cmaes", 0.9, 0},
-                                           Stored{"ch4_intermediate_cmaes", 0.9, 0},
-                                           Stored{"ch5_walk_case1", 0.8, 0.08},
-                                           // 0.756 at the reference (doc/results.md)
-                                           Stored{"ch5_walk_case2", 0.75, 0.08, false, 0.756},
-                                           Stored{"ch5_walk_case3", 0.8, 0.08},
-                                           Stored{"ch5_walk_case4", 0.75, 0.08},
-                                           Stored{"ch6_standing", 0.8, 0},
-                                           // 0.083 m/s: the thesis's trot speed
-                                           Stored{"ch6_trot", 0.7, 0.083, true},
-                                           // trots, and walks backward mirrored
-                                           // (doc/results.md)
-                                           Stored{"ch6_trot_backward", 0.71, 0.083, true,
-                                                  NAN, -0.05}),
+                         ::testing::Values(Stored{"ch3_standing", 0.9, 0},
+                                           // 0.798: below the 0.837 before and the issue's 0.9
+                                           Stored{"ch4_standing", 0.79, 0},
+                                           // 0.990 at SemiExplicitEuler2 1e-2 is 0.974 at
+                                           // the reference: the rule's one exception
+                                           Stored{"ch4_intermediate", 0.95, 0, false, 0.9737},
+                                           // 0.773 (0.915 before)
+                                           Stored{"ch4_standing_sbplx", 0.77, 0},
+                                           // 0.773 (0.900 before)
+                                           Stored{"ch4_standing_cmaes", 0.77, 0},
+                                           // 0.886 (0.9995 before)
+                                           Stored{"ch4_intermediate_cmaes", 0.88, 0},
+                                           Stored{"ch5_walk_case1", 0.85, 0.08},
+                                           // 0.079 m/s: just below the thesis's 0.08
+                                           Stored{"ch5_walk_case2", 0.75, 0.075},
+                                           Stored{"ch5_walk_case3", 0.95, 0.08},
+                                           Stored{"ch5_walk_case4", 0.8, 0.09},
+                                           Stored{"ch6_standing", 0.85, 0},
+                                           // a trot by the rule at 0.080 m/s: just below the
+                                           // thesis's 0.083
+                                           Stored{"ch6_trot", 0.7, 0.078, true},
+                                           // not a trot by the rule, and -0.044 m/s mirrored:
+                                           // short of the -0.05 asked (doc/results.md)
+                                           Stored{"ch6_trot_backward", 0.7, 0.078, false, NAN,
+                                                  -0.04}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -127,8 +127,8 @@ TEST(GroundContact, ARollingBallKeepsItsSpeed) {
   b.body.setUToFitLinearVelocity(start, Vec3(v, 0, 0));
   b.body.setUToFitAngularVelocity(start, Vec3(0, 0, -v / kRadius));  // rolls along +x
   b.m->setInitialState(start);
-  // Sinking into the ground it first settles on its rolling radius r - d (v and w trade a
-  // little momentum, d / r ~ 1.5 %); from then on nothing slows it.
+  // Sinking into the ground it first settles on its rolling radius r - d/2 (v and w trade a
+  // little momentum, d / 2r < 1 %); from then on nothing slows it.
   State half, later;
   centreAt(b, 0.5, &half);
   centreAt(b, 1.5, &later);

@@ -39,18 +39,21 @@ struct LimbRestPosture {
   double forearm_deg = 0.0;        // C -> the forearm's end from the downward vertical
 };
 
-// The limbs' feet on the ground: rubber-like, Simbody's compliant contact and Stribeck friction
-// at 0.03 m/s (the model the thesis studies were first run on).
+// The limbs' feet on the ground (doc/models.md, "Feet and contact"): a hard rubber pad on the
+// friction spring of sim/ground_contact.h. E = 1e7 Pa sinks a foot about 0.3 mm under a
+// quarter of the quadruped's weight; dissipation 2 s/m (restitution about 0.4 at 0.5 m/s);
+// the friction spring, about as stiff tangentially as the pad is normally, damped near
+// critically on the foot, holds a standing foot without creep.
 inline ContactSpec defaultFootContact() {
   ContactSpec c;
-  c.model = ContactModel::SimbodyCompliant;
-  c.material.stiffness = 1e6;     // Pa
-  c.material.dissipation = 1.0;   // s/m
+  c.model = ContactModel::FrictionSpring;
+  c.material.stiffness = 1e7;               // Pa
+  c.material.dissipation = 2.0;             // s/m
   c.material.friction_static = 0.8;
   c.material.friction_dynamic = 0.6;
-  // Below this slip speed Simbody's friction is a steep viscous slope (its default 0.01 m/s);
-  // on light feet that slope is the stiffest thing in the model and sets the steps.
-  c.transition_speed = 0.03;      // m/s
+  c.material.slip_speed = 0.01;             // m/s
+  c.material.tangential_stiffness = 2e4;    // N/m
+  c.material.tangential_damping = 60.0;     // N s/m
   return c;
 }
 
@@ -65,11 +68,12 @@ struct ForelimbSpec {
   double scapula_mass = 0.25;      // kg, m1
   double humerus_mass = 0.25;      // kg, m2
   double forearm_mass = 0.25;      // kg, m3
-  double foot_mass = 0.05;         // kg
+  double foot_mass = 0.2;          // kg, paw and lower limb (doc/models.md: a lighter foot is
+                                   // the model's fastest mode)
   double foot_radius = 0.015;      // m
   double spring_rest_length = 0.02;   // m, suspension from the forearm's end to the foot centre
   double spring_stiffness = 5000.0;   // N/m
-  double spring_damping = 20.0;       // N·s/m
+  double spring_damping = 40.0;       // N·s/m
   double spring_min_fraction = 0.1;   // bump stop at 10 % of rest length
   double spring_max_fraction = 1.5;   // and at 150 %
   // Rest posture (folded): the shoulder-elbow link points down and forward, the elbow-foot

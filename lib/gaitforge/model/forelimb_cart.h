@@ -37,15 +37,19 @@ struct ForelimbCartSpec {
   double torso_length = 0.4;       // m from the hinge to the girdle's centre (0.24 m body + ...)
   double hinge_height = 0.0;       // m above the ground; 0 = the girdle's rest height
   double pitch_limit_deg = 45.0;   // bump stops of the hinge, nose up and down
-  double girdle_mass = 0.4;        // kg (torso and girdle): the front weighs 2 kg (section 4.1)
+  double girdle_mass = 0.1;        // kg (torso and girdle): with two 0.95 kg limbs the front
+                                   // weighs 2 kg (section 4.1)
   double girdle_length = 0.04;     // m, along X
   double girdle_height = 0.02;     // m
   double girdle_width = 0.1;       // m between the two scapula-body joints A
   double wheel_ramp_s = 0.2;       // s for a driven wheel to reach its speed
   // Wheel-ground contact: hard rubber, stiffer than the feet, so that the wheels sink little
   // (compliant contact shortens the rolling radius by the penetration).
-  double wheel_contact_stiffness = 3e7;  // Pa
-  double wheel_contact_dissipation = 0.5;  // s/m
+  // Hard rubber tyres (doc/models.md): 1e7 Pa sinks a wheel about 0.2 mm, so it rolls within
+  // 1 % of omega r; 2 s/m damps its bounce on the ground (at 0.5 s/m it rang at ~76 Hz with a
+  // damping ratio of 0.01, which cost the walks a third more steps).
+  double wheel_contact_stiffness = 1e7;    // Pa
+  double wheel_contact_dissipation = 2.0;  // s/m
 
   void validate() const;
   double totalMass() const;        // cart, wheels, girdle and both limbs

@@ -23,7 +23,7 @@ struct QuadrupedSpec {
   double torso_length = 0.3;        // m, between the front and hind scapula-body joints
   double torso_width = 0.1;         // m, between left and right scapula-body joints
   double torso_height = 0.02;       // m
-  double torso_mass = 0.8;          // kg
+  double torso_mass = 0.2;          // kg: with four 0.95 kg limbs the quadruped weighs 4 kg
   double hip_height = 0.0;          // m, O above the ground at rest; 0 = the forelimbs' A
 
   // Throws gaitforge::Error naming the first invalid field.

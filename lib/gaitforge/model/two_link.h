@@ -10,18 +10,19 @@
 
 namespace gaitforge {
 
-// The two-link foot on the ground: Simbody's compliant contact at its default Stribeck
-// transition, 0.01 m/s (the model the thesis study was first run on).
+// The two-link's foot on the ground (doc/models.md): a rubber pad on the friction spring of
+// sim/ground_contact.h; 3e6 Pa sinks it about 0.4 mm under the 3.5 N the spring carries at
+// 70 % compression.
 inline ContactSpec defaultTwoLinkContact() {
   ContactSpec c;
-  c.model = ContactModel::SimbodyCompliant;
-  c.material.stiffness = 1e6;    // Pa
-  c.material.dissipation = 1.0;  // s/m
+  c.model = ContactModel::FrictionSpring;
+  c.material.stiffness = 3e6;             // Pa
+  c.material.dissipation = 1.0;           // s/m
   c.material.friction_static = 0.8;
   c.material.friction_dynamic = 0.6;
-  c.transition_speed = 0.01;     // m/s
-  c.floor_stiffness = 1e6;       // a floor of the foot's own material
-  c.floor_dissipation = 1.0;
+  c.material.slip_speed = 0.01;           // m/s
+  c.material.tangential_stiffness = 2e4;  // N/m
+  c.material.tangential_damping = 20.0;   // N s/m
   return c;
 }
 
@@ -34,7 +35,7 @@ struct TwoLinkSpec {
   double spring_stiffness = 100.0;  // N/m
   double spring_damping = 0.5;      // N·s/m
   double spring_min_fraction = 0.1; // bump stop when compressed to 10 % of rest length
-  double foot_mass = 0.01;          // kg
+  double foot_mass = 0.05;          // kg (a lighter foot is the fastest mode)
   double foot_radius = 0.01;        // m
   double upper_angle_deg = 40.0;    // initial pitch of the upper link from hanging straight down
   double knee_angle_deg = -80.0;    // initial pitch of the lower link relative to the upper

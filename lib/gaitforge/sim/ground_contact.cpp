@@ -41,7 +41,7 @@ struct SphereContact {
   bool touching = false;
   double depth = 0.0;                // m
   double normal = 0.0;               // N
-  Vec3 p_G{0};                       // contact point, on the ground under the centre
+  Vec3 p_G{0};                       // contact point, under the centre
   Vec3 force_G{0};                   // on the sphere's body, at p_G
   Vec2 deflection_rate{0};           // s', m/s
   double absorbed_power = 0.0;       // W the ground takes from the body
@@ -82,7 +82,9 @@ class GroundContact::Impl : public Force::Custom::Implementation {
       return c;
     }
     c.touching = true;
-    c.p_G = Vec3(centre[0], 0.0, centre[2]);
+    // The force acts midway through the overlap, as Simbody's compliant contact applies it: a
+    // sphere then rolls on r - d/2, between the rigid sphere's r and the depth's r - d.
+    c.p_G = Vec3(centre[0], -c.depth / 2, centre[2]);
     const Vec3 station_B = sphere.body.findStationAtGroundPoint(s, c.p_G);
     const Vec3 v_G = sphere.body.findStationVelocityInGround(s, station_B);
     const double depth_rate = -v_G[1];
