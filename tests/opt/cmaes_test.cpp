@@ -139,16 +139,17 @@ TEST(CmaesParts, DefaultPopulation) {
   EXPECT_EQ(result.evaluations, 100);
 }
 
-TEST(CmaesParts, ParametersFollowTheTutorial) {
+// pycma's defaults (opt/cmaes_parameters.cpp cites each), n = 10, lambda = 10.
+TEST(CmaesParts, ParametersFollowPycma) {
   const cmaes::Parameters p = cmaes::parameters(10, 10);
   EXPECT_EQ(p.lambda, 10);
   ASSERT_EQ(p.mu, 5);
-  double sum = 0.0;
-  double sum_squares = 0.0;
+  ASSERT_EQ(p.weights.size(), 10u);
+  double sum = 0.0, sum_squares = 0.0;
   for (int i = 0; i < p.mu; ++i) {
-    const double w = p.weights[static_cast<std::size_t>(i)];
+    const double w = p.weights[std::size_t(i)];
     EXPECT_GT(w, 0.0);
-    if (i > 0) EXPECT_LT(w, p.weights[static_cast<std::size_t>(i - 1)]);
+    if (i > 0) EXPECT_LT(w, p.weights[std::size_t(i - 1)]);
     sum += w;
     sum_squares += w * w;
   }
@@ -157,12 +158,35 @@ TEST(CmaesParts, ParametersFollowTheTutorial) {
   // w_1 / w_5 = (ln 5.5 - ln 1) / (ln 5.5 - ln 5).
   EXPECT_NEAR(p.weights[0] / p.weights[4], std::log(5.5) / std::log(1.1), 1e-12);
   EXPECT_NEAR(p.mu_eff, 3.1672, 1e-3);
-  EXPECT_NEAR(p.c_sigma, (p.mu_eff + 2) / (10 + p.mu_eff + 5), 1e-15);
+  EXPECT_NEAR(p.c_sigma, (p.mu_eff + 2) / (10 + p.mu_eff + 3), 1e-15);
+  EXPECT_NEAR(p.c_sigma, 0.320, 1e-3);  // the figure for pycma at n = 10
   EXPECT_NEAR(p.d_sigma, 1.0 + p.c_sigma, 1e-15);  // mu_eff - 1 < n + 1: no extra damping
   EXPECT_NEAR(p.c_c, (4 + p.mu_eff / 10) / (14 + 2 * p.mu_eff / 10), 1e-15);
-  EXPECT_NEAR(p.c_1, 2 / (11.3 * 11.3 + p.mu_eff), 1e-15);
-  EXPECT_NEAR(p.c_mu, 2 * (p.mu_eff - 2 + 1 / p.mu_eff) / (144 + p.mu_eff), 1e-15);
+  EXPECT_NEAR(p.c_1, 2 / (11.3 * 11.3 + p.mu_eff), 1e-15);  // lambda >= 6: min(1, 10/6) = 1
+  EXPECT_NEAR(p.c_mu, 2 * (p.mu_eff - 1.75 + 1 / p.mu_eff) / (144 + p.mu_eff), 1e-15);
+  EXPECT_NEAR(p.c_mu, 0.0236, 1e-4);  // the figure for pycma
   EXPECT_NEAR(p.chi_n, 3.0847, 1e-4);  // E||N(0, I_10)|| = 3.0843; the series is close
+
+  // Active: the worst half negative, summing to -min(1 + c1/cmu, 1 + 2 mu_eff-/(mu_eff + 2),
+  // (1 - c1 - cmu) / (n cmu)); the first bound binds here, so C does not decay.
+  double negative = 0.0;
+  for (std::size_t i = 5; i < 10; ++i) {
+    EXPECT_LT(p.weights[i], 0.0) << i;
+    if (i > 5) EXPECT_LT(p.weights[i], p.weights[i - 1]) << i;
+    negative += p.weights[i];
+  }
+  const double expected = std::min({1 + p.c_1 / p.c_mu, 1 + 2 * p.mu_eff_minus / (p.mu_eff + 2),
+                                    (1 - p.c_1 - p.c_mu) / (10 * p.c_mu)});
+  EXPECT_NEAR(-negative, expected, 1e-12);
+  EXPECT_NEAR(p.c_1 + p.c_mu * (1.0 + negative), 0.0, 1e-12);  // zero decay
+  // Without the active update they are zero; lambda = 4 has c_1 scaled by 4/6.
+  for (std::size_t i = 5; i < 10; ++i) EXPECT_EQ(cmaes::parameters(10, 10, false).weights[i], 0.0);
+  const cmaes::Parameters small = cmaes::parameters(10, 4);
+  EXPECT_NEAR(small.c_1, 4.0 / 6.0 * 2 / (11.3 * 11.3 + small.mu_eff), 1e-15);
+  // sep-CMA's learning rates are about n times larger.
+  const cmaes::Parameters sep = cmaes::parameters(10, 10, true, CmaesCovariance::Diagonal);
+  EXPECT_NEAR(sep.c_1, 1 / (10 + 2 * std::sqrt(10.0) + p.mu_eff / 10), 1e-15);
+  EXPECT_GT(sep.c_mu, 3 * p.c_mu);
   EXPECT_THROW(cmaes::parameters(10, 1), Error);
   EXPECT_THROW(cmaes::parameters(0, 10), Error);
 }
@@ -390,6 +414,127 @@ TEST(Cmaes, ImprovesOnTheInitialMeanOnEveryFunction) {
                   -start, -result.best_fitness);
     }
   }
+}
+
+}  // namespace
+}  // namespace gaitforge
+
+namespace gaitforge {
+namespace {
+
+// The median over `seeds` runs of the evaluations to f < 1e-8 (LONG_MAX counts as a failure).
+long medianToTarget(const std::string& function, int n, double lo, double hi,
+                    const CmaesSettings& settings, long budget, int seeds, int* successes) {
+  std::vector<long> evaluations;
+  *successes = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    AnalyticProblem problem(function, n, lo, hi);
+    const long e =
+        evaluationsToTarget(Cmaes(settings).run(problem, options(budget, std::uint64_t(seed))),
+                            kTarget);
+    if (e != LONG_MAX) ++*successes;
+    evaluations.push_back(e);
+  }
+  std::sort(evaluations.begin(), evaluations.end());
+  return evaluations[evaluations.size() / 2];
+}
+
+// Known behaviour of the active update (Jastrebski and Arnold 2006; the tutorial): on an
+// ill-conditioned ellipsoid it learns C faster. 10-D, 9 seeds: about 4000 evaluations to 1e-8
+// against about 5600 without it.
+TEST(CmaesActive, LearnsTheEllipsoidWithFewerEvaluations) {
+  CmaesSettings active, positive;
+  positive.active = false;
+  int ok_active = 0, ok_positive = 0;
+  const long with = medianToTarget("ellipsoid", 10, -4, 6, active, 20000, 9, &ok_active);
+  const long without = medianToTarget("ellipsoid", 10, -4, 6, positive, 20000, 9, &ok_positive);
+  EXPECT_EQ(ok_active, 9);
+  EXPECT_EQ(ok_positive, 9);
+  EXPECT_LT(with, 0.85 * without) << with << " against " << without;
+  EXPECT_LT(with, 4500);
+}
+
+// A plateau: every point of the first descent scores the same (as a gait whose every trial
+// falls at once), so the best quarter is flat and the descent ends after kFlatGenerations
+// generations instead of waiting for TolFun; the restart finds the slope.
+class Plateau : public Problem {
+ public:
+  Plateau() : genes_(4, Gene{"x", -1, 1, 0, ""}) {
+    for (std::size_t i = 0; i < genes_.size(); ++i) genes_[i].name = "x" + std::to_string(i);
+  }
+  const std::vector<Gene>& genes() const override { return genes_; }
+  double failureFitness() const override { return -1e9; }
+  std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& batch) override {
+    std::vector<Evaluation> out;
+    // Flat (the fallen value) but for a corner no small step from a random mean reaches.
+    for (const auto& x : batch) out.push_back({x[0] > 0.99 ? x[0] : 0.0, false});
+    return out;
+  }
+
+ private:
+  std::vector<Gene> genes_;
+};
+
+TEST(Cmaes, APlateauEndsTheDescentWithinAFewGenerations) {
+  CmaesSettings settings;
+  settings.initial_step = 0.05;
+  settings.restarts = 5;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    Plateau plateau;
+    RecordingProblem recording(plateau);
+    Cmaes(settings).run(recording, options(400, seed));
+    // The first descent (lambda 8 for n = 4) stops after its flat generations, and a doubled
+    // population follows; without the rule it would sit there for TolFunHist's 18.
+    std::size_t first = 0;
+    while (first < recording.batch_sizes.size() && recording.batch_sizes[first] == 8) ++first;
+    EXPECT_EQ(first, std::size_t(cmaes::kFlatGenerations)) << "seed " << seed;
+    ASSERT_GT(recording.batch_sizes.size(), first);
+    EXPECT_EQ(recording.batch_sizes[first], 16u);
+  }
+}
+
+// BIPOP's small regime: after the first (default) descent, populations below twice the
+// default appear beside the doubled ones, with smaller steps.
+TEST(Cmaes, BipopInterleavesSmallAndLargePopulations) {
+  AnalyticProblem rastrigin("rastrigin", 10, -4.12, 6.12);
+  RecordingProblem recording(rastrigin);
+  CmaesSettings settings;
+  settings.restarts = 30;
+  settings.restart_strategy = CmaesRestarts::Bipop;
+  Cmaes(settings).run(recording, options(60000, 1));
+  std::vector<std::size_t> descents = {recording.batch_sizes.front()};
+  for (std::size_t size : recording.batch_sizes)
+    if (size != descents.back()) descents.push_back(size);
+  ASSERT_GE(descents.size(), 4u);
+  EXPECT_EQ(descents[0], 10u);
+  const bool small = std::any_of(descents.begin() + 1, descents.end(),
+                                 [](std::size_t l) { return l < 20; });
+  const bool large = std::any_of(descents.begin() + 1, descents.end(),
+                                 [](std::size_t l) { return l >= 40; });
+  EXPECT_TRUE(small);
+  EXPECT_TRUE(large);
+  // And IPOP only doubles.
+  RecordingProblem ipop_recording(rastrigin);
+  settings.restart_strategy = CmaesRestarts::Ipop;
+  Cmaes(settings).run(ipop_recording, options(60000, 1));
+  std::size_t last = ipop_recording.batch_sizes.front();
+  for (std::size_t size : ipop_recording.batch_sizes) {
+    EXPECT_TRUE(size == last || size == 2 * last) << size << " after " << last;
+    last = size;
+  }
+}
+
+// sep-CMA learns a separable problem's n scales about n times faster: the 30-D ellipsoid in
+// about 7300 evaluations against about 27 500 with a full covariance.
+TEST(Cmaes, DiagonalCovarianceSolvesTheSeparableEllipsoidFaster) {
+  CmaesSettings full, diagonal;
+  diagonal.covariance = CmaesCovariance::Diagonal;
+  int ok_full = 0, ok_diagonal = 0;
+  const long sep = medianToTarget("ellipsoid", 30, -4, 6, diagonal, 60000, 3, &ok_diagonal);
+  const long dense = medianToTarget("ellipsoid", 30, -4, 6, full, 60000, 3, &ok_full);
+  EXPECT_EQ(ok_diagonal, 3);
+  EXPECT_EQ(ok_full, 3);
+  EXPECT_LT(sep, dense / 2) << sep << " against " << dense;
 }
 
 }  // namespace

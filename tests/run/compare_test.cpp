@@ -158,13 +158,13 @@ TEST(Compare, SummaryStatisticsFromKnownRuns) {
   runs.push_back(run("cmaes", 3, -0.5, 0, {}));
   const std::string summary = summaryMarkdown(spec, "quick", runs);
   // GA row: median -2, IQR -2.5 to -1.5 (type-7 quartiles), success 0 %, aRT infinite.
-  EXPECT_NE(summary.find("| ga | 3 | -2 | -2.5 – -1.5 | -1 | -3 | 0 % | ∞ | - | 0 |"),
+  EXPECT_NE(summary.find("| ga | 3 | -2 | -2.5 – -1.5 | -1 | -3 | 0 % | ∞ | - | - | 0 |"),
             std::string::npos)
       << summary;
   // CMA-ES: median -1e-4, quartiles -0.25005 and -5e-5, success 67 %, aRT (100 + 200 + 300)
-  // / 2 = 300, exact Wilcoxon p of {0, -1e-4, -0.5} against {-3, -2, -1}: complete
-  // separation, 2 / C(6, 3) = 0.1.
-  EXPECT_NE(summary.find("| cmaes | 3 | -0.0001 | -0.25005 – -5e-05 | 0 | -0.5 | 67 % | 300 | 0.1 | 2 |"),
+  // / 2 = 300, the successful runs' median 150, exact Wilcoxon p of {0, -1e-4, -0.5} against
+  // {-3, -2, -1}: complete separation, 2 / C(6, 3) = 0.1.
+  EXPECT_NE(summary.find("| cmaes | 3 | -0.0001 | -0.25005 – -5e-05 | 0 | -0.5 | 67 % | 300 | 150 | 0.1 | 2 |"),
             std::string::npos)
       << summary;
   const std::string convergence = convergenceCsv(runs);

@@ -11,6 +11,7 @@ namespace {
 study::OptimizerSpec specFor(const study::OptimizerInfo& info) {
   study::OptimizerSpec spec;
   spec.name = info.name;
+  spec.algorithm = info.name;
   spec.settings = info.settings.defaults();
   // A small GA population so that a 600-evaluation budget spans several generations.
   if (info.name == "ga") {

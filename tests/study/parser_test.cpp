@@ -398,7 +398,7 @@ TEST(StudyParser, RefusesAnUnknownKeyInEveryTable) {
        "integrator, accuracy, output_rate"},
       {"resolution = 0.5", "units = \"m\"", "phase[0].gene[0].units",
        "name, min, max, unit, resolution"},
-      {"generations = 10", "popsize = 10", "optimizer[0].popsize", "name, population"},
+      {"generations = 10", "popsize = 10", "optimizer[0].popsize", "name, label, population"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.key);
@@ -597,6 +597,29 @@ TEST(StudyParser, RefusesAnUnknownGeneListingTheModelsGenes) {
                "valid genes for model 'two_link' with cost 'min_spring_length'", "top_amplitude",
                "top_frequency", "top_phase", "bottom_amplitude", "bottom_frequency",
                "bottom_phase"});
+}
+
+// A label names one configuration of an algorithm, so a study can compare several.
+TEST(StudyParser, LabelsLetOneAlgorithmRunInSeveralConfigurations) {
+  const std::string text =
+      replaced(validStudy(), "[[optimizer]]\nname = \"ga\"\n",
+               "[[optimizer]]\nname = \"ga\"\nlabel = \"ga-small\"\npopulation = 10\n\n"
+               "[[optimizer]]\nname = \"ga\"\n");
+  const StudySpec spec = parseStudyText(text, "labels.toml", testCatalog());
+  ASSERT_EQ(spec.optimizers.size(), 2u);
+  EXPECT_EQ(spec.optimizers[0].name, "ga-small");
+  EXPECT_EQ(spec.optimizers[0].algorithm, "ga");
+  EXPECT_EQ(spec.optimizers[0].settings.numbers.at("population"), 10.0);
+  EXPECT_EQ(spec.optimizers[1].name, "ga");
+  EXPECT_EQ(spec.optimizers[1].algorithm, "ga");
+  // Without a label the same algorithm twice is refused, pointing at the remedy.
+  const std::string twice = replaced(validStudy(), "[[optimizer]]\nname = \"ga\"\n",
+                                     "[[optimizer]]\nname = \"ga\"\n\n[[optimizer]]\nname = \"ga\"\n");
+  const InputError duplicate = parseError(twice);
+  for (const char* fragment : {"optimizer[1].name", "already defined", "give each a label"})
+    EXPECT_NE(duplicate.message().find(fragment), std::string::npos) << duplicate.message();
+  const std::string bad = replaced(text, "label = \"ga-small\"", "label = \"ga small\"");
+  expectError(parseError(bad), lineOf(bad, "ga small"), 0, {"optimizer[0].label", "'ga small'"});
 }
 
 TEST(StudyParser, ReferenceOptimizerIsOneOfTheStudys) {

@@ -204,8 +204,9 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
     out << "Target fitness " << number(*spec.target_fitness) << ". ";
   out << "IQR = first to third quartile of the final best. aRT = evaluations spent over all "
          "runs (a successful run counted up to the target) / successful runs (COCO's average "
-         "running time). p = two-sided Wilcoxon rank-sum p-value of the final best against "
-         "the reference optimizer.\n";
+         "running time); to target = the median evaluations of the successful runs. p = "
+         "two-sided Wilcoxon rank-sum p-value of the final best against the reference "
+         "optimizer.\n";
   for (const auto& phase : spec.phases) {
     // The study's reference, or the first optimizer of a phase the reference does not run.
     std::string reference = spec.reference;
@@ -226,13 +227,14 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
     const std::vector<double> reference_finals = finals(reference);
     out << "\n## Phase `" << phase.name << "` (" << phase.model << ", " << phase.cost
         << ")\n\n"
-        << "| optimizer | runs | median | IQR | best | worst | success | aRT | p vs "
+        << "| optimizer | runs | median | IQR | best | worst | success | aRT | to target | p vs "
         << reference << " | failed evals | mean wall s |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& optimizer : spec.optimizers) {
       if (!study::runsPhase(phase, optimizer.name)) continue;
       std::vector<double> v;
       std::vector<long> used;
+      std::vector<double> to_target;
       std::vector<bool> success;
       long failed = 0;
       double wall = 0.0;
@@ -243,30 +245,33 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
         const bool ok = r.evaluations_to_target.has_value();
         success.push_back(ok);
         used.push_back(ok ? *r.evaluations_to_target : r.evaluations);
+        if (ok) to_target.push_back(static_cast<double>(*r.evaluations_to_target));
         failed += r.failed_evaluations;
         wall += r.wall_seconds;
       }
       if (v.empty()) {
-        out << "| " << optimizer.name << " | 0 | | | | | | | | | |\n";
+        out << "| " << optimizer.name << " | 0 | | | | | | | | | | |\n";
         continue;
       }
       const Quartiles q = quartiles(v);
       const double best = *std::max_element(v.begin(), v.end());
       const double worst = *std::min_element(v.begin(), v.end());
-      std::string success_text = "-", art_text = "-";
+      std::string success_text = "-", art_text = "-", to_target_text = "-";
       if (spec.target_fitness) {
         success_text = fmt::format("{:.0f} %", 100.0 * successRate(success));
         const double art = expectedRunningTime(used, success);
         art_text = std::isfinite(art) ? fmt::format("{:.0f}", art) : "∞";
+        if (!to_target.empty()) to_target_text = fmt::format("{:.0f}", quartiles(to_target).median);
       }
       const std::string p_text =
           optimizer.name == reference || reference_finals.empty()
               ? "-"
               : fmt::format("{:.3g}", wilcoxonRankSumPValue(v, reference_finals));
       out << fmt::format("| {} | {} | {:.6g} | {:.6g} – {:.6g} | {:.6g} | {:.6g} | {} | {} | {} "
-                         "| {} | {:.1f} |\n",
+                         "| {} | {} | {:.1f} |\n",
                          optimizer.name, v.size(), q.median, q.q1, q.q3, best, worst,
-                         success_text, art_text, p_text, failed, wall / double(v.size()));
+                         success_text, art_text, to_target_text, p_text, failed,
+                         wall / double(v.size()));
     }
   }
   return out.str();

@@ -102,8 +102,8 @@ PhaseInstance makePhaseInstance(const study::PhaseSpec& spec, int threads,
 
 std::unique_ptr<Optimizer> makeOptimizer(const study::OptimizerSpec& spec) {
   for (const auto& d : optimizerDescriptors())
-    if (d.info.name == spec.name) return d.make(spec.settings);
-  throw Error("unknown optimizer '" + spec.name + "'");
+    if (d.info.name == spec.algorithm) return d.make(spec.settings);
+  throw Error("unknown optimizer '" + spec.algorithm + "'");
 }
 
 }  // namespace gaitforge

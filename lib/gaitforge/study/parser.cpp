@@ -202,23 +202,39 @@ class StudyReader : private CheckedToml {
     // The name comes first: it decides which other keys the table may have.
     const std::string name_path = child(path, "name");
     const toml::node& name = required(table, path, "name", where, valid);
-    optimizer.name = asString(name, name_path);
+    optimizer.algorithm = asString(name, name_path);
     const OptimizerInfo* info = nullptr;
     for (const auto& candidate : catalog_.optimizers) {
-      if (candidate.name == optimizer.name) info = &candidate;
+      if (candidate.name == optimizer.algorithm) info = &candidate;
     }
     if (info == nullptr) {
-      fail(name, name_path + ": unknown optimizer '" + optimizer.name + "'" + valid);
+      fail(name, name_path + ": unknown optimizer '" + optimizer.algorithm + "'" + valid);
     }
+    // A label names one configuration of an algorithm, so that a study can compare several
+    // (cmaes with and without restarts, say); it names a folder.
+    optimizer.name = optimizer.algorithm;
+    const toml::node* label = table.get("label");
+    if (label != nullptr) {
+      const std::string label_path = child(path, "label");
+      optimizer.name = asString(*label, label_path);
+      if (optimizer.name.empty()) fail(*label, label_path + " must not be empty");
+      for (char c : optimizer.name)
+        if (!isNameChar(c))
+          fail(*label, label_path + " '" + optimizer.name +
+                           "' may use only letters, digits, '_' and '-' (it names a folder)");
+    }
+    const toml::node& named = label != nullptr ? *label : name;
     for (const auto& other : earlier) {
       if (other.name == optimizer.name) {
-        fail(name, name_path + ": optimizer '" + optimizer.name + "' is already defined at line " +
-                       std::to_string(other.where.line) + "; optimizer names must be unique");
+        fail(named, child(path, label != nullptr ? "label" : "name") + ": optimizer '" +
+                        optimizer.name + "' is already defined at line " +
+                        std::to_string(other.where.line) +
+                        "; optimizer names must be unique (give each a label)");
       }
     }
 
     std::vector<std::string> keys = info->settings.keys();
-    keys.insert(keys.begin(), "name");
+    keys.insert(keys.begin(), {"name", "label"});
     checkKeys(table, path, "in [[optimizer]] '" + info->name + "'", keys);
     optimizer.settings = settings_.read(&table, table, path, info->settings);
     return optimizer;

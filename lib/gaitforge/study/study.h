@@ -47,8 +47,11 @@ inline bool runsPhase(const PhaseSpec& phase, const std::string& optimizer) {
 }
 
 struct OptimizerSpec {
-  std::string name;                         // one of Catalog::optimizers, e.g. "ga"
-  SettingValues settings;                   // every setting of that optimizer, defaults filled
+  // Its name in this study (results folder, tables, phase.optimizers): the [[optimizer]]'s
+  // label, or else its algorithm. Unique within a study.
+  std::string name;
+  std::string algorithm;                    // one of Catalog::optimizers, e.g. "cmaes"
+  SettingValues settings;                   // every setting of that algorithm, defaults filled
   SourceLocation where;
 };
 
