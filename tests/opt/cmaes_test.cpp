@@ -493,6 +493,47 @@ TEST(Cmaes, APlateauEndsTheDescentWithinAFewGenerations) {
   }
 }
 
+// restart_mean: each descent's first generation is centred on its start mean, the first
+// descent's with "start" (pycma's fixed x0), a new draw in the box with "random".
+TEST(Cmaes, RestartMeanIsTheStartOrANewDraw) {
+  AnalyticProblem sphere("sphere", 4, -5, 5);
+  CmaesSettings settings;
+  settings.initial_step = 0.05;  // 0.125 in genes: a batch's centroid is within ~0.1 of its mean
+  settings.restarts = 2;
+  auto firstBatchCentroids = [&](CmaesRestartMean mean) {
+    settings.restart_mean = mean;
+    RecordingProblem recording(sphere);
+    Cmaes(settings).run(recording, options(1000000, 3));
+    std::vector<std::vector<double>> centroids;
+    std::size_t at = 0;
+    for (std::size_t g = 0; g < recording.batch_sizes.size(); ++g) {
+      const std::size_t size = recording.batch_sizes[g];
+      if (g == 0 || size != recording.batch_sizes[g - 1]) {
+        std::vector<double> c(4, 0.0);
+        for (std::size_t k = 0; k < size; ++k)
+          for (std::size_t i = 0; i < 4; ++i) c[i] += recording.points[at + k][i] / double(size);
+        centroids.push_back(c);
+      }
+      at += size;
+    }
+    return centroids;
+  };
+  auto distance = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+    return d;
+  };
+  const auto start = firstBatchCentroids(CmaesRestartMean::Start);
+  ASSERT_EQ(start.size(), 3u);
+  EXPECT_LT(distance(start[1], start[0]), 0.5);
+  EXPECT_LT(distance(start[2], start[0]), 0.5);
+  const auto random = firstBatchCentroids(CmaesRestartMean::Random);
+  ASSERT_EQ(random.size(), 3u);
+  EXPECT_LT(distance(random[0], start[0]), 1e-12);  // the same first descent
+  EXPECT_GT(distance(random[1], random[0]), 0.5);
+  EXPECT_GT(distance(random[2], random[1]), 0.5);
+}
+
 // BIPOP's small regime: after the first (default) descent, populations below twice the
 // default appear beside the doubled ones, with smaller steps.
 TEST(Cmaes, BipopInterleavesSmallAndLargePopulations) {

@@ -37,6 +37,10 @@ const SettingsTable<CmaesSettings>& cmaesSettingsTable() {
                   {{"ipop", CmaesRestarts::Ipop}, {"bipop", CmaesRestarts::Bipop}},
                   "ipop: lambda doubles at every restart; bipop: that, interleaved with small "
                   "populations and steps")
+          .choice("restart_mean", &S::restart_mean,
+                  {{"random", CmaesRestartMean::Random}, {"start", CmaesRestartMean::Start}},
+                  "a restart's mean: a new uniform draw in the box, or the first descent's "
+                  "(pycma's behaviour with a fixed x0)")
           .choice("active", &S::active, {{"on", true}, {"off", false}},
                   "the negative-weight covariance update (pycma's default)")
           .choice("covariance", &S::covariance,
@@ -71,7 +75,8 @@ OptimizationResult Cmaes::run(Problem& problem, const RunOptions& options) {
   RunLedger ledger(problem, result, std::chrono::steady_clock::now());
   Rng rng(options.seed);
   // The mean is drawn before any normal deviate, as cmaes::initialMean documents.
-  std::vector<double> mean = cmaes::initialMean(n, rng);
+  const std::vector<double> start_mean = cmaes::initialMean(n, rng);
+  std::vector<double> mean = start_mean;
   cmaes::StandardNormal normal(rng);
   auto descent = std::make_unique<cmaes::Descent>(mean, s.initial_step, lambda_0, s.active,
                                                   s.covariance);
@@ -121,7 +126,7 @@ OptimizationResult Cmaes::run(Problem& problem, const RunOptions& options) {
         lambda_large *= 2;
         lambda = lambda_large;
       }
-      mean = cmaes::initialMean(n, rng);
+      mean = s.restart_mean == CmaesRestartMean::Random ? cmaes::initialMean(n, rng) : start_mean;
       descent = std::make_unique<cmaes::Descent>(mean, sigma, lambda, s.active, s.covariance);
     }
     if (result.evaluations + descent->lambda() > options.budget) break;

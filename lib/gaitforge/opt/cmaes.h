@@ -54,7 +54,8 @@
 // interleaves that large regime with a small one, lambda_s = floor(lambda_0 (lambda_L /
 // (2 lambda_0))^(U^2)) and sigma_s = initial_step * 10^(-2U), U uniform in [0, 1) from the run's
 // Rng, lambda_L the last large population; a restart goes to the small regime while the
-// evaluations it has used stay below the large regime's.
+// evaluations it has used stay below the large regime's. A restart's mean is a new uniform
+// draw in the box (restart_mean = random) or the first descent's (start, as pycma).
 //
 // All randomness comes from one Rng seeded with RunOptions::seed and drawn in the calling
 // thread only, so a seed gives the same run for any thread count. Eigen is deterministic for a
@@ -71,12 +72,18 @@ namespace gaitforge {
 
 enum class CmaesRestarts { Ipop, Bipop };
 enum class CmaesCovariance { Full, Diagonal };
+// Where a restart's descent starts: a new uniform draw in the box, or the first descent's mean
+// (pycma's fmin with a fixed x0).
+enum class CmaesRestartMean { Random, Start };
 
 struct CmaesSettings {
   int population = 0;         // lambda of the first descent; 0 = 4 + floor(3 ln n)
   double initial_step = 0.3;  // sigma0 in the [-1, 1] encoding (the box is 2 wide)
   int restarts = 0;           // most restarts after the first descent
   CmaesRestarts restart_strategy = CmaesRestarts::Ipop;
+  // Random by default: a gait search whose first mean sits where every point falls must not
+  // restart there (doc/optimizers.md, "Restarts").
+  CmaesRestartMean restart_mean = CmaesRestartMean::Random;
   bool active = true;         // the negative-weight covariance update (pycma's CMA_active)
   // Diagonal: sep-CMA, n parameters learnt instead of n^2 / 2, each faster; for dimensions
   // above about 30, or separable problems.
