@@ -4,6 +4,11 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <regex>
+#include <thread>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -14,6 +19,7 @@
 #include "gaitforge/run/evaluate.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/replay.h"
+#include "gaitforge/run/results_folder.h"
 #include "gaitforge/run/runner.h"
 #include "gaitforge/study/catalog_markdown.h"
 #include "gaitforge/study/parser.h"
@@ -28,7 +34,35 @@ constexpr int kExitInterrupted = 130;
 
 std::atomic<bool> g_stop{false};
 
-extern "C" void onInterrupt(int) { g_stop.store(true); }
+// The first Ctrl-C (or SIGTERM) asks the run to stop: evaluations in flight end at their next
+// integrator step and what exists is written. A second one exits at once.
+extern "C" void onInterrupt(int) {
+  if (g_stop.exchange(true)) _exit(kExitInterrupted);
+}
+
+// Threads or jobs beyond a small multiple of the cores only cost memory and scheduling, and
+// tens of thousands exhaust the process table.
+int maxWorkers() {
+  return 4 * std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+void checkWorkers(const char* option, int value) {
+  if (value > maxWorkers())
+    throw gaitforge::InputError(std::string(option) + " " + std::to_string(value) +
+                                " is more than this machine can use: at most " +
+                                std::to_string(maxWorkers()) + " (4 per core), or 0 for one per core");
+}
+
+// Seeds are 0 to 2^63 - 1, written in decimal: "-1" or "2^64" must not wrap around.
+std::uint64_t parseSeed(const std::string& text) {
+  static const std::regex digits("[0-9]{1,19}");
+  if (std::regex_match(text, digits)) {
+    const unsigned long long value = std::stoull(text);
+    if (value <= 9223372036854775807ull) return value;
+  }
+  throw gaitforge::InputError("--seed " + text +
+                              ": must be a whole number from 0 to 9223372036854775807 (2^63 - 1)");
+}
 
 }  // namespace
 
@@ -40,11 +74,12 @@ int main(int argc, char** argv) {
 
   std::string study_path;
   gaitforge::RunRequest request;
-  std::uint64_t seed = 0;
+  std::string seed_text;
   CLI::App* run = app.add_subcommand("run", "optimize every phase of a study file");
   run->add_option("study", study_path, "study file (TOML)")->required();
   run->add_option("--out", request.out_dir, "results folder")->required();
-  auto* seed_option = run->add_option("--seed", seed, "run only this seed (default: the study's)");
+  auto* seed_option =
+      run->add_option("--seed", seed_text, "run only this seed, 0 to 2^63 - 1 (default: the study's)");
   run->add_option("--threads", request.threads, "worker threads (0 = one per core)")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--budget", request.budget, "evaluation budget of the study")
@@ -102,6 +137,20 @@ int main(int argc, char** argv) {
   CLI::App* catalog_cmd = app.add_subcommand(
       "catalog", "print every model, cost, gene, option and optimizer setting a study can name");
 
+  // CLI11 would say only "A subcommand is required" for a misspelt one.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "error: unknown subcommand '" << argv[1] << "'; valid subcommands: " << names
+                << "\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -128,14 +177,26 @@ int main(int argc, char** argv) {
       return 0;
     }
     // Everything is validated before anything runs or any folder is created.
+    checkWorkers("--threads", request.threads);
+    checkWorkers("--jobs", compare_request.jobs);
+    if (*seed_option) request.seed = parseSeed(seed_text);
     const auto spec = gaitforge::study::parseStudyFile(study_path, gaitforge::catalog());
-    if (*seed_option) request.seed = seed;
+    // The results folder is claimed (created, locked, test-written) before the first
+    // evaluation, so that a run never ends by finding it cannot keep its results.
+    std::optional<gaitforge::ResultsFolder> folder;
+    if (*run) folder.emplace(request.out_dir);
+    if (*compare) folder.emplace(compare_request.out_dir);
+    std::vector<double> gene_values;
+    if (*evaluate) {
+      gene_values = gaitforge::parseGeneList(gene_text);
+      gaitforge::checkGenes(spec, phase_name, gene_values);
+      if (evaluate->count("--out") > 0) folder.emplace(evaluate_out);
+    }
 
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     if (*evaluate) {
-      const auto result = gaitforge::evaluateGenes(spec, phase_name,
-                                                   gaitforge::parseGeneList(gene_text), start_file);
+      const auto result = gaitforge::evaluateGenes(spec, phase_name, gene_values, start_file);
       if (!evaluate_out.empty()) gaitforge::writeEvaluationFolder(evaluate_out, result);
       std::cout << gaitforge::evaluationJson(result).dump(2) << "\n";
       return result.outcome.evaluation.countsAsFailed() ? kExitFailure : 0;

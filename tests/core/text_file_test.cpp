@@ -1,6 +1,8 @@
 #include "gaitforge/core/text_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -43,6 +45,38 @@ TEST(TextFile, ADirectoryIsRefusedNotReadAsEmpty) {
   } catch (const InputError& error) {
     EXPECT_EQ(error.message(), "cannot read file: Is a directory");
   }
+}
+
+// /dev/zero would be read forever and a FIFO would block the open: both are refused at once.
+TEST(TextFile, ADeviceOrAFifoIsRefusedWithoutReading) {
+  try {
+    readTextFile("/dev/zero", "study file");
+    FAIL() << "/dev/zero was read";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.message(), "cannot read study file: not a regular file");
+  }
+  const std::string fifo =
+      (std::filesystem::temp_directory_path() / ("gaitforge-fifo-" + std::to_string(::getpid())))
+          .string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(readTextFile(fifo), InputError);
+  std::filesystem::remove(fifo);
+}
+
+TEST(TextFile, AFileOverTheLimitIsRefused) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("gaitforge-big-" + std::to_string(::getpid())))
+          .string();
+  std::ofstream(path) << std::string(2000, 'x');
+  EXPECT_EQ(readTextFile(path, "file", 2000).size(), 2000u);
+  try {
+    readTextFile(path, "study file", 1999);
+    FAIL() << "a file over the limit was read";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.message(),
+              "cannot read study file: 2000 bytes, more than the 1999 accepted for it");
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -500,7 +500,7 @@ TEST(StudyParser, RefusesValuesOutOfRange) {
     std::string from, to, fragment, at;
   };
   const std::vector<Case> cases = {
-      {"duration = 6.0", "duration = 0", "phase[0].duration must be > 0 (seconds), got 0"},
+      {"duration = 6.0", "duration = 0", "phase[0].duration must be between 0.01 and 600 (seconds), got 0"},
       {"accuracy = 1e-5", "accuracy = 1", "phase[0].simulation.accuracy must be > 0 and < 1"},
       {"accuracy = 1e-5", "accuracy = -0.1", "got -0.1"},
       {"output_rate = 50", "output_rate = 0", "phase[0].simulation.output_rate must be > 0"},

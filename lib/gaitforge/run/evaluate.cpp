@@ -2,10 +2,13 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <cmath>
+#include <regex>
 #include <sstream>
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_format.h"
 #include "gaitforge/run/phase_problem.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/results.h"
@@ -28,22 +31,29 @@ const study::PhaseSpec& findPhase(const study::StudySpec& spec, const std::strin
 }  // namespace
 
 std::vector<double> parseGeneList(const std::string& text) {
+  // Decimal numbers only: strtod alone would also take hex (0x1), inf and nan.
+  static const std::regex decimal(R"(\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*)");
   std::vector<double> values;
-  std::istringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    const char* begin = item.c_str();
-    char* end = nullptr;
-    const double value = std::strtod(begin, &end);
-    while (end && (*end == ' ' || *end == '\t')) ++end;
-    if (item.empty() || end == begin || *end != '\0')
-      throw InputError("--genes: '" + item + "' is not a number (expected a,b,c,...)");
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string item =
+        text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (!std::regex_match(item, decimal))
+      throw InputError("--genes: '" + item + "' (value " + std::to_string(values.size() + 1) +
+                       ") is not a decimal number (expected a,b,c,...)");
+    const double value = std::strtod(item.c_str(), nullptr);
+    if (!std::isfinite(value))
+      throw InputError("--genes: '" + item + "' is out of a double's range");
     values.push_back(value);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
   }
   return values;
 }
 
-GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,
-                             const std::vector<double>& values, const std::string& start_file) {
+void checkGenes(const study::StudySpec& spec, const std::string& phase_name,
+                const std::vector<double>& values) {
   const study::PhaseSpec& phase = findPhase(spec, phase_name);
   std::ostringstream names;
   for (const auto& gene : phase.genes) names << (names.tellp() > 0 ? ", " : "") << gene.name;
@@ -53,13 +63,17 @@ GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& ph
                      "), got " + std::to_string(values.size()) + " values");
   for (std::size_t i = 0; i < values.size(); ++i) {
     const Gene& gene = phase.genes[i];
-    if (!(values[i] >= gene.min && values[i] <= gene.max)) {
-      std::ostringstream message;
-      message << "--genes: " << gene.name << " = " << values[i] << " is outside its range ["
-              << gene.min << ", " << gene.max << "] in the study";
-      throw InputError(message.str());
-    }
+    if (!(values[i] >= gene.min && values[i] <= gene.max))
+      throw InputError("--genes: " + gene.name + " = " + formatNumber(values[i]) +
+                       " is outside its range [" + formatNumber(gene.min) + ", " +
+                       formatNumber(gene.max) + "] in the study");
   }
+}
+
+GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,
+                             const std::vector<double>& values, const std::string& start_file) {
+  checkGenes(spec, phase_name, values);
+  const study::PhaseSpec& phase = findPhase(spec, phase_name);
   const std::string& file = start_file.empty() ? phase.start_file : start_file;
   if (file.empty() && !phase.start_from.empty())
     throw InputError("phase '" + phase.name + "' starts from phase '" + phase.start_from +

@@ -29,6 +29,9 @@ struct GeneEvaluation {
 // with start_from but no `start_file`. `start_file` (may be empty) overrides the study's.
 GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,
                              const std::vector<double>& values, const std::string& start_file);
+// The checks of the genes alone (phase, count, ranges), for use before anything is written.
+void checkGenes(const study::StudySpec& spec, const std::string& phase_name,
+                const std::vector<double>& values);
 
 // "a,b,c" -> numbers; throws InputError naming the item that is not a number.
 std::vector<double> parseGeneList(const std::string& text);

@@ -1,5 +1,7 @@
 #include "gaitforge/run/phase_problem.h"
 
+#include "gaitforge/sim/simulation_guard.h"
+
 namespace gaitforge {
 
 PhaseProblem::PhaseProblem(std::vector<Gene> genes, const PhaseFactory& factory, int threads)
@@ -10,6 +12,7 @@ PhaseProblem::PhaseProblem(std::vector<Gene> genes, const PhaseFactory& factory,
 std::vector<Evaluation> PhaseProblem::evaluate(const std::vector<std::vector<double>>& batch) {
   std::vector<Evaluation> results(batch.size());
   pool_.parallelFor(batch.size(), [&](std::size_t i, int worker) {
+    const EvaluationStopScope interruptible(stop_);
     results[i] = workers_[worker]->run(batch[i], nullptr).evaluation;
   });
   return results;

@@ -24,11 +24,15 @@ class PhaseProblem : public Problem {
   // A worker's Phase, for replays between batches (not while evaluate() runs).
   Phase& phase(int worker = 0) { return *workers_.at(worker); }
   int threads() const { return pool_.size(); }
+  // Once *stop is true, evaluations in flight end at their next integrator step and score as
+  // failed (sim/simulation_guard.h); the optimizer then ends after the generation.
+  void setStop(const std::atomic<bool>* stop) { stop_ = stop; }
 
  private:
   std::vector<Gene> genes_;
   ThreadPool pool_;
   std::vector<std::unique_ptr<Phase>> workers_;
+  const std::atomic<bool>* stop_ = nullptr;
 };
 
 }  // namespace gaitforge

@@ -50,6 +50,8 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
   record.seed = seed;
   record.genes = phase.genes;
   record.target = spec.target_fitness;
+  // Ctrl-C also ends the evaluations in flight; the best's recording below runs to its end.
+  if (instance.simulated) instance.simulated->setStop(stop);
   const auto start = std::chrono::steady_clock::now();
   record.result = optimizer->run(tracked, options);
   record.wall_seconds =

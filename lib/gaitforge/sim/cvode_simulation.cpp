@@ -1,4 +1,5 @@
 #include "gaitforge/sim/cvode_simulation.h"
+#include "gaitforge/sim/simulation_guard.h"
 
 #include <cmath>
 #include <exception>
@@ -165,11 +166,18 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
     long next_sample = 1;
     auto sampleTime = [&](long k) { return t0 + std::min(duration, k * sample_dt); };
     double t = t0;
+    SimulationGuard guard(settings, duration);
+    long calls = 0;  // one internal step each (CV_ONE_STEP)
     while (true) {
       const int flag = CVode(run.cvode, t0 + duration, run.y, &t, CV_ONE_STEP);
       if (flag < 0) {
         status.outcome = SimulationOutcome::Failed;
         status.failure = std::string("CVODE: ") + CVodeGetReturnFlagName(flag);
+        break;
+      }
+      status.failure = guard.check(++calls, t - t0);
+      if (!status.failure.empty()) {
+        status.outcome = SimulationOutcome::Failed;
         break;
       }
       // Samples strictly inside the step come from CVODE's interpolant.

@@ -27,11 +27,21 @@ const SettingsTable<IntegratorSettings>& integratorSettingsTable() {
                   "Simbody's integrators, or SUNDIALS CVODE (BDF, Adams)")
           .number("accuracy", &IntegratorSettings::accuracy, SettingRange::open(0, 1), "",
                   "the integrator's relative accuracy")
-          .number("output_rate", &IntegratorSettings::output_rate_hz, SettingRange::above(0),
-                  "Hz", "rows per simulated second in timeseries.csv")
+          // Up to 10 kHz: a 0.1 ms grid resolves any contact event of our models; beyond it
+          // a recording only grows (1e12 Hz filled memory without end).
+          .number("output_rate", &IntegratorSettings::output_rate_hz,
+                  SettingRange::aboveUpTo(0, 10000), "Hz",
+                  "rows per simulated second in timeseries.csv")
           .number("fixed_step", &IntegratorSettings::fixed_step, SettingRange::closed(0, 0.1),
                   "s", "> 0: every step this long, error control off; 0 = steps chosen for "
                   "the accuracy")
+          .integer("max_steps", &IntegratorSettings::max_steps,
+                   SettingRange::closed(0, 2000000000),
+                   "most integrator steps of one simulation before it fails; 0 = 20000 per "
+                   "simulated second (at least 10000)")
+          .number("max_wall_time", &IntegratorSettings::max_wall_time,
+                  SettingRange::aboveUpTo(0, 86400), "s",
+                  "most wall time of one simulation before it fails")
           .rule("fixed_step", [](const IntegratorSettings& s) {
             const bool cvode = s.integrator == Integrator::CvodeBdf ||
                                s.integrator == Integrator::CvodeAdams;

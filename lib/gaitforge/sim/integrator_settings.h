@@ -26,6 +26,10 @@ struct IntegratorSettings {
   // > 0: every step this long, the error control off (Simbody's integrators); 0 = steps chosen
   // by the error control for `accuracy`.
   double fixed_step = 0.0;       // s
+  // Budgets of one simulation, beyond which it ends as failed (sim/simulation_guard.h): a
+  // study with runaway genes is scored and counted, never hung. 0 steps = automatic.
+  int max_steps = 0;
+  double max_wall_time = 60.0;   // s of wall time
 };
 
 const SettingsTable<IntegratorSettings>& integratorSettingsTable();

@@ -5,6 +5,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/sim/cvode_simulation.h"
+#include "gaitforge/sim/simulation_guard.h"
 
 namespace gaitforge {
 
@@ -60,6 +61,7 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
     return simulateWithCvode(mechanism, duration, settings, observers, final_state);
   SimulationStatus status;
   const SimTK::System& system = mechanism.system;
+  SimulationGuard guard(settings, duration);
   try {
     auto integ = makeIntegrator(system, settings);
     integ->setFinalTime(duration);
@@ -82,6 +84,12 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
       if (!stateIsFinite(now)) {
         status.outcome = SimulationOutcome::Failed;
         status.failure = "state became NaN or infinite";
+        break;
+      }
+      // Attempted steps: a run whose every step is rejected is stuck too.
+      status.failure = guard.check(integ->getNumStepsAttempted(), now.getTime());
+      if (!status.failure.empty()) {
+        status.outcome = SimulationOutcome::Failed;
         break;
       }
       system.realize(now, SimTK::Stage::Velocity);

@@ -281,7 +281,8 @@ StudySpec parseStudyText(const std::string& text, const std::string& file_name,
 }
 
 StudySpec parseStudyFile(const std::string& path, const Catalog& catalog) {
-  const std::string text = readTextFile(path, "study file");
+  // A study file is a few kilobytes; 1 MiB leaves room for hundreds of genes and seeds.
+  const std::string text = readTextFile(path, "study file", std::size_t(1) << 20);
   StudySpec spec = parseText(text, path, std::filesystem::path(path).parent_path(), catalog);
   spec.path = path;
   return spec;

@@ -6,6 +6,12 @@
 
 namespace gaitforge::study {
 
+namespace {
+// A phase's simulated duration, in seconds (the reason is where it is checked).
+constexpr double kMinDuration = 0.01;
+constexpr double kMaxDuration = 600.0;
+}  // namespace
+
 PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
                             const std::vector<PhaseSpec>& earlier) const {
   const std::string where = "in [[phase]]";
@@ -82,8 +88,12 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   const std::string duration_path = child(path, "duration");
   const toml::node& duration = required(table, path, "duration", where, " (seconds)");
   phase.duration = asNumber(duration, duration_path);
-  if (!(phase.duration > 0.0)) {
-    fail(duration, duration_path + " must be > 0 (seconds), got " +
+  // 10 ms to 10 min of simulated time: shorter shows neither a step nor a stance; longer is
+  // beyond any gait trial (the thesis's longest is 6 s, a robustness trial 20 s) and would
+  // only hang the run.
+  if (!(phase.duration >= kMinDuration && phase.duration <= kMaxDuration)) {
+    fail(duration, duration_path + " must be between " + formatNumber(kMinDuration) + " and " +
+                       formatNumber(kMaxDuration) + " (seconds), got " +
                        formatNumber(phase.duration));
   }
 

@@ -1,0 +1,197 @@
+// Hostile but realistic use of the command line (issue 23): inputs that used to hang the
+// program, ignore Ctrl-C, exhaust the machine or lose a run's work. Each test failed on the
+// code before the change it checks.
+#include "cli_harness.h"
+
+namespace {
+
+using std::chrono::seconds;
+using std::chrono::steady_clock;
+
+class HostileInputTest : public CliTest {
+ protected:
+  // The two-link study with one phase setting replaced (each must occur once).
+  fs::path studyWith(const std::vector<std::pair<std::string, std::string>>& replacements) {
+    std::string text = readFile(kStudy);
+    for (const auto& [from, to] : replacements) text = replaceOnce(text, from, to);
+    return writeStudy(text);
+  }
+
+  double secondsSince(steady_clock::time_point start) const {
+    return std::chrono::duration<double>(steady_clock::now() - start).count();
+  }
+};
+
+// --- bounded evaluations ------------------------------------------------------------------------
+
+TEST_F(HostileInputTest, DurationsBeyondAnyGaitTrialAreRefusedAtTheirLine) {
+  const std::string text = readFile(kStudy);
+  for (const char* duration : {"1e6", "1e308", "1e-300", "0.001"}) {
+    const std::string broken =
+        replaceOnce(text, "duration = 6.0", std::string("duration = ") + duration);
+    expectRefused(broken, lineOf(broken, "duration = "), {"duration", "between 0.01 and 600"});
+  }
+}
+
+TEST_F(HostileInputTest, AnOutputRateThatWouldFillMemoryIsRefused) {
+  const std::string broken =
+      replaceOnce(readFile(kStudy), "output_rate = 100.0", "output_rate = 1e12");
+  expectRefused(broken, lineOf(broken, "output_rate"), {"output_rate", "<= 10000"});
+}
+
+// Joint speeds of a million rad/s made one evaluation run for minutes; now it fails on its
+// step budget, is reported as failed (exit 1) and names the budget.
+TEST_F(HostileInputTest, ARunawayEvaluationFailsOnItsStepBudget) {
+  const fs::path study = studyWith({{"min = -2.0\nmax = 2.0\nunit = \"rad/s\"\n\n[[phase.gene]]\n"
+                                     "name = \"top_frequency\"",
+                                     "min = -1e6\nmax = 1e6\nunit = \"rad/s\"\n\n[[phase.gene]]\n"
+                                     "name = \"top_frequency\""}});
+  const auto start = steady_clock::now();
+  const Output result = run({"evaluate", study.string(), "--phase", "spring", "--genes",
+                             "999999,1.6,0,0,1.6,0"});
+  EXPECT_LT(secondsSince(start), 30.0);
+  EXPECT_EQ(result.status, 1) << result.err;
+  EXPECT_NE(result.out.find("step budget exceeded"), std::string::npos) << result.out;
+}
+
+// A simulation longer than its wall-time budget fails when the budget runs out.
+TEST_F(HostileInputTest, ASlowEvaluationFailsOnItsWallTimeBudget) {
+  const fs::path study = studyWith({{"duration = 6.0", "duration = 600.0"},
+                                    {"output_rate = 100.0", "output_rate = 100.0\n"
+                                                            "max_wall_time = 0.3"}});
+  const auto start = steady_clock::now();
+  const Output result = run({"evaluate", study.string(), "--phase", "spring", "--genes",
+                             "1,0.8,0,1,0.8,0"});
+  EXPECT_LT(secondsSince(start), 20.0);
+  EXPECT_EQ(result.status, 1) << result.err;
+  EXPECT_NE(result.out.find("wall-time budget exceeded"), std::string::npos) << result.out;
+}
+
+// --- interrupts ------------------------------------------------------------------------------
+
+// Ctrl-C in the middle of a slow generation (each evaluation simulates 600 s, about 2 s of
+// wall time) ends the evaluations in flight: the run exits 130 with its folder complete
+// instead of waiting for the generation.
+TEST_F(HostileInputTest, CtrlCEndsTheEvaluationsInFlight) {
+  const fs::path study = studyWith({{"duration = 6.0", "duration = 600.0"},
+                                    {"population = 100", "population = 8"}});
+  start({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "2"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(::kill(child_, SIGINT), 0);
+  const auto interrupted = steady_clock::now();
+  const std::optional<int> status = waitForExit(seconds(60));
+  ASSERT_TRUE(status.has_value()) << "gaitforge did not exit after SIGINT";
+  EXPECT_EQ(*status, 130) << readFile(errPath());
+  // The evaluations stop at once; the best's 600 s recording (about 2 s) still runs to its end.
+  EXPECT_LT(secondsSince(interrupted), 15.0);
+  const fs::path folder = out() / "spring" / "ga" / "seed-1";
+  ASSERT_TRUE(fs::exists(folder / "best.json")) << readFile(errPath());
+  EXPECT_TRUE(fs::exists(folder / "timeseries.csv"));
+  const json best = json::parse(readFile(folder / "best.json"));
+  EXPECT_EQ(best["stopped_early"], true);
+}
+
+TEST_F(HostileInputTest, ASecondCtrlCExitsAtOnce) {
+  const fs::path study = studyWith({{"duration = 6.0", "duration = 600.0"},
+                                    {"population = 100", "population = 8"}});
+  start({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "1"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  ASSERT_EQ(::kill(child_, SIGINT), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(::kill(child_, SIGINT), 0);
+  const auto interrupted = steady_clock::now();
+  const std::optional<int> status = waitForExit(seconds(30));
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 130);
+  EXPECT_LT(secondsSince(interrupted), 2.0);
+}
+
+TEST_F(HostileInputTest, ThreadsAndJobsBeyondAFewPerCoreAreRefused) {
+  for (const char* option : {"--threads", "--jobs"}) {
+    const bool compare = std::string(option) == "--jobs";
+    const Output result = run({compare ? "compare" : "run", kStudy.string(), "--out",
+                               out().string(), option, "100000"});
+    EXPECT_EQ(result.status, 2) << result.err;
+    EXPECT_NE(result.err.find(std::string(option) + " 100000"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("per core"), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(out()));
+  }
+}
+
+// --- the results folder, claimed before the first evaluation ----------------------------------
+
+TEST_F(HostileInputTest, AnUnusableResultsFolderIsRefusedBeforeAnyEvaluation) {
+  writeFile(dir_ / "a_file", "x");
+  for (const std::string& bad :
+       {std::string(""), (dir_ / "a_file" / "out").string(), std::string("/proc/gaitforge")}) {
+    const auto start = steady_clock::now();
+    const Output result = run({"run", kStudy.string(), "--out", bad, "--seed", "1"});
+    EXPECT_EQ(result.status, 2) << bad << ": " << result.err;
+    EXPECT_NE(result.err.find("--out"), std::string::npos) << result.err;
+    EXPECT_LT(secondsSince(start), 5.0) << "the run started before the folder was checked";
+  }
+}
+
+TEST_F(HostileInputTest, ASecondRunIntoTheSameFolderIsRefused) {
+  const fs::path study = studyWith({{"duration = 6.0", "duration = 600.0"}});
+  start({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "1"});
+  const pid_t first = child_;
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const Output second = run({"run", kStudy.string(), "--out", out().string(), "--seed", "2"});
+  EXPECT_EQ(second.status, 2) << second.err;
+  EXPECT_NE(second.err.find("another gaitforge run is writing there (process " +
+                            std::to_string(first) + ")"),
+            std::string::npos)
+      << second.err;
+  EXPECT_FALSE(fs::exists(out() / "spring" / "ga" / "seed-2"));
+}
+
+TEST_F(HostileInputTest, TemporaryFilesOfAKilledRunAreRemoved) {
+  const fs::path folder = out() / "spring" / "ga" / "seed-1";
+  fs::create_directories(folder);
+  writeFile(folder / "timeseries.csv.tmp.4242", "half a ta");
+  const Output result = run({"run", kStudy.string(), "--out", out().string(), "--seed", "1",
+                             "--budget", "quick", "--threads", "2"});
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_FALSE(fs::exists(folder / "timeseries.csv.tmp.4242"));
+  EXPECT_TRUE(fs::exists(folder / "timeseries.csv"));
+}
+
+// --- input files and arguments -------------------------------------------------------------
+
+TEST_F(HostileInputTest, ADeviceAsTheStudyFileIsRefusedAtOnce) {
+  const auto start = steady_clock::now();
+  const Output result = run({"run", "/dev/zero", "--out", out().string()});
+  EXPECT_EQ(result.status, 2);
+  EXPECT_NE(result.err.find("/dev/zero"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("not a regular file"), std::string::npos) << result.err;
+  EXPECT_LT(secondsSince(start), 5.0);
+}
+
+TEST_F(HostileInputTest, SeedsOutsideZeroTo2To63AreRefused) {
+  for (const char* seed : {"-1", "18446744073709551616", "9223372036854775808", "1.5", "0x10"}) {
+    const Output result = run({"run", kStudy.string(), "--out", out().string(), "--seed", seed});
+    EXPECT_EQ(result.status, 2) << seed << ": " << result.err;
+    EXPECT_NE(result.err.find("2^63"), std::string::npos) << seed << ": " << result.err;
+    EXPECT_FALSE(fs::exists(out()));
+  }
+}
+
+TEST_F(HostileInputTest, AnUnknownSubcommandIsNamed) {
+  const Output result = run({"frobnicate"});
+  EXPECT_EQ(result.status, 2);
+  EXPECT_NE(result.err.find("unknown subcommand 'frobnicate'"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("run, compare"), std::string::npos) << result.err;
+}
+
+TEST_F(HostileInputTest, GeneListsAreDecimalNumbersOnly) {
+  for (const char* genes : {"1,0.8,0,1,0.8,", "0x1,0.8,0,1,0.8,0", "1,0.8,0,1,0.8,inf",
+                            "1,,0,1,0.8,0"}) {
+    const Output result =
+        run({"evaluate", kStudy.string(), "--phase", "spring", "--genes", genes});
+    EXPECT_EQ(result.status, 2) << genes << ": " << result.err;
+    EXPECT_NE(result.err.find("not a decimal number"), std::string::npos) << result.err;
+  }
+}
+
+}  // namespace
