@@ -157,6 +157,70 @@ TEST_F(HostileInputTest, TemporaryFilesOfAKilledRunAreRemoved) {
   EXPECT_TRUE(fs::exists(folder / "timeseries.csv"));
 }
 
+// --- compare --resume and stale runs -----------------------------------------------------------
+
+// The two-link study as a small comparison: two optimizers, one seed, 40 evaluations each.
+std::string smallComparison(bool with_ga = true, bool with_cmaes = true) {
+  std::string text = readFile(kStudy);
+  text = replaceOnce(text, "seeds = [1, 2, 3]", "seeds = [1]");
+  text = replaceOnce(text, "quick = 1000", "quick = 40");
+  text = replaceOnce(text, "population = 100", "population = 10");
+  const auto ga = text.find("[[optimizer]]");
+  if (!with_ga) text = text.substr(0, ga);
+  if (with_cmaes) text += "\n[[optimizer]]\nname = \"cmaes\"\npopulation = 10\n";
+  return text;
+}
+
+// comparison.csv without its wall-time column: the same runs give the same rows.
+std::string withoutWallTime(const std::string& csv) {
+  return std::regex_replace(csv, std::regex(",[0-9.e+-]+,([0-9]+),([01])\n"), ",$1,$2\n");
+}
+
+TEST_F(HostileInputTest, CompareResumeRedoesARunWhoseFilesWereCut) {
+  const fs::path study = writeStudy(smallComparison());
+  const std::vector<std::string> args = {"compare", study.string(), "--out", out().string(),
+                                         "--budget", "quick", "--jobs", "1"};
+  ASSERT_EQ(run(args).status, 0);
+  const std::string first = readFile(out() / "comparison.csv");
+  const fs::path ga = out() / "spring" / "ga" / "seed-1";
+  const fs::path cmaes = out() / "spring" / "cmaes" / "seed-1";
+  std::vector<std::string> resume = args;
+  resume.push_back("--resume");
+
+  // Cut mid-row (a lost node), and a header cut short.
+  const std::string improvements = readFile(ga / "improvements.csv");
+  writeFile(ga / "improvements.csv", improvements.substr(0, improvements.size() - 3));
+  writeFile(cmaes / "history.csv", "genera");
+  const Output resumed = run(resume);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(count(resumed.err, "redone: the earlier run's files are damaged"), 2) << resumed.err;
+  EXPECT_NE(resumed.err.find("improvements.csv"), std::string::npos) << resumed.err;
+  EXPECT_EQ(readFile(ga / "improvements.csv"), improvements);
+  EXPECT_EQ(withoutWallTime(readFile(out() / "comparison.csv")), withoutWallTime(first));
+
+  // Whole files: both kept.
+  const Output kept = run(resume);
+  EXPECT_EQ(count(kept.err, "kept from an earlier comparison"), 2) << kept.err;
+}
+
+TEST_F(HostileInputTest, ARemovedOptimizersRunsAreMovedAsideAndNeverExported) {
+  const fs::path study = writeStudy(smallComparison());
+  ASSERT_EQ(run({"compare", study.string(), "--out", out().string(), "--budget", "quick"}).status,
+            0);
+  // Remove the GA, whatever it scored, and compare again into the same folder.
+  writeStudy(smallComparison(false, true));
+  const Output again =
+      run({"compare", study.string(), "--out", out().string(), "--budget", "quick", "--resume"});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("not a run of this study"), std::string::npos) << again.err;
+  EXPECT_FALSE(fs::exists(out() / "spring" / "ga"));
+  EXPECT_TRUE(fs::exists(out() / ".stale" / "spring" / "ga" / "seed-1" / "best.json"));
+  const Output exported = run({"export", out().string()});
+  ASSERT_EQ(exported.status, 0) << exported.err;
+  EXPECT_NE(exported.out.find("spring_cmaes_seed-1.csv"), std::string::npos) << exported.out;
+  EXPECT_EQ(exported.out.find("_ga_"), std::string::npos) << exported.out;
+}
+
 // --- input files and arguments -------------------------------------------------------------
 
 TEST_F(HostileInputTest, ADeviceAsTheStudyFileIsRefusedAtOnce) {

@@ -334,10 +334,17 @@ std::vector<std::string> plotResults(const std::string& results_dir) {
     plotComparison(root, written);
   std::set<fs::path> run_folders;
   if (fs::exists(root / "history.csv")) run_folders.insert(root);
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_directory() && fs::exists(entry.path() / "history.csv") &&
-        fs::exists(entry.path() / "best.json"))
-      run_folders.insert(entry.path());
+  // Folders whose name starts with a dot are not results (a comparison's .stale/).
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
+    if (!it->is_directory()) continue;
+    if (it->path().filename().string().rfind('.', 0) == 0) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (fs::exists(it->path() / "history.csv") && fs::exists(it->path() / "best.json"))
+      run_folders.insert(it->path());
+  }
   for (const fs::path& run : run_folders) {
     const RunLabel label = runLabel(run);
     plotFitness(run, label, written);

@@ -147,8 +147,13 @@ std::vector<std::string> bestRunFolders(const std::string& results_dir) {
       best_by_phase[phase] = {fitness, folder};
   };
   consider(root);
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_directory()) consider(entry.path());
+  // Folders whose name starts with a dot are not results (a comparison's .stale/).
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
+       ++it) {
+    if (!it->is_directory()) continue;
+    if (it->path().filename().string().rfind('.', 0) == 0) it.disable_recursion_pending();
+    else consider(it->path());
+  }
   if (best_by_phase.empty())
     throw InputError(results_dir + ": no run folder (best.json with timeseries.csv) in it");
   std::vector<std::string> folders;

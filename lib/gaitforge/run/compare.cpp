@@ -6,14 +6,18 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
 
 #include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/error.h"
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/core/thread_pool.h"
+#include "gaitforge/report/best_run.h"
+#include "gaitforge/report/csv_table.h"
 #include "gaitforge/report/statistics.h"
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
@@ -59,20 +63,73 @@ void writeTables(const study::StudySpec& spec, const CompareRequest& request,
                       summaryMarkdown(spec, request.budget, runs));
 }
 
-// A finished run of the same study and budget in `folder`, if there is one to reuse.
+// A finished run of the same study and budget in `folder`, if there is one to keep. Otherwise
+// nullopt, and *why says what was wrong when the folder held a run that cannot be trusted
+// (a damaged or cut file: a killed run or a lost node); a folder with no run says nothing.
 std::optional<FinishedRun> finishedRun(const study::StudySpec& spec, const std::string& budget,
                                        const std::string& folder,
-                                       std::optional<Handover>* handover) {
+                                       std::optional<Handover>* handover, std::string* why) {
   namespace fs = std::filesystem;
   const fs::path dir(folder);
-  for (const char* file : {"best.json", "improvements.csv", "study.toml"})
-    if (!fs::exists(dir / file)) return std::nullopt;
-  if (readTextFile((dir / "study.toml").string()) != spec.source) return std::nullopt;
-  const std::optional<BestRun> best = tryReadBestRun((dir / "best.json").string());
-  if (!best || best->budget != budget || best->stopped_early) return std::nullopt;
-  FinishedRun run{*best, readImprovementsCsv((dir / "improvements.csv").string())};
-  if (fs::exists(dir / "handover.json")) *handover = readHandoverFile((dir / "handover.json").string());
-  return run;
+  if (!fs::exists(dir / "best.json")) return std::nullopt;
+  try {
+    for (const char* file : {"improvements.csv", "history.csv", "study.toml"})
+      if (!fs::exists(dir / file)) throw Error(std::string(file) + " is missing");
+    if (readTextFile((dir / "study.toml").string()) != spec.source) return std::nullopt;
+    const BestRun best = readBestRun((dir / "best.json").string());
+    if (best.budget != budget || best.stopped_early) return std::nullopt;
+    FinishedRun run{best, readImprovementsCsv((dir / "improvements.csv").string())};
+    // The tables must agree with best.json: a table cut at a row boundary still parses.
+    if (run.improvements.empty() || run.improvements.back().second != best.fitness ||
+        run.improvements.back().first > best.evaluations)
+      throw Error("improvements.csv does not end at best.json's fitness");
+    const CsvTable history = readCsvFile((dir / "history.csv").string());
+    if (static_cast<long>(history.rows.size()) != best.generations)
+      throw Error("history.csv has " + std::to_string(history.rows.size()) +
+                  " generations, best.json says " + std::to_string(best.generations));
+    if (fs::exists(dir / "handover.json"))
+      *handover = readHandoverFile((dir / "handover.json").string());
+    return run;
+  } catch (const Error& e) {
+    *why = e.what();
+    return std::nullopt;
+  }
+}
+
+// Run folders in `out_dir` that the study no longer has (an optimizer, phase or seed removed
+// since an earlier comparison there) are moved to out_dir/.stale/, so that export and plot,
+// which skip folders whose name starts with a dot, never pick them. Returns how many moved.
+int moveStaleRuns(const std::string& out_dir, const std::set<std::string>& expected,
+                  std::ostream& progress) {
+  namespace fs = std::filesystem;
+  const fs::path root(out_dir);
+  std::vector<fs::path> stale;
+  std::error_code error;
+  for (auto it = fs::recursive_directory_iterator(root, error);
+       !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+    if (!it->is_directory()) continue;
+    if (it->path().filename().string().rfind('.', 0) == 0) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (it.depth() == 2 && fs::exists(it->path() / "best.json") &&
+        expected.count(it->path().lexically_normal().string()) == 0)
+      stale.push_back(it->path());
+  }
+  for (const fs::path& folder : stale) {
+    const fs::path target = root / ".stale" / fs::relative(folder, root);
+    fs::remove_all(target);
+    fs::create_directories(target.parent_path());
+    fs::rename(folder, target);
+    // The optimizer's and the phase's folders go too once empty.
+    for (fs::path parent = folder.parent_path(); parent != root && fs::is_empty(parent);
+         parent = parent.parent_path())
+      fs::remove(parent);
+    progress << fmt::format("{}: not a run of this study, moved to {}\n",
+                            fs::relative(folder, root).string(), target.string())
+             << std::flush;
+  }
+  return static_cast<int>(stale.size());
 }
 
 }  // namespace
@@ -95,6 +152,13 @@ std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
   progress << fmt::format("compare {}: {} runs of {} evaluations\n", spec.name, tasks.size(),
                           budget)
            << std::flush;
+  std::set<std::string> expected;
+  for (const auto& task : tasks)
+    expected.insert(std::filesystem::path(runFolder(request.out_dir, task.phase->name,
+                                                    task.optimizer->name, task.seed))
+                        .lexically_normal()
+                        .string());
+  moveStaleRuns(request.out_dir, expected, progress);
   std::vector<FinishedRun> runs;
   std::mutex mutex;
   HandoverBook book;
@@ -109,10 +173,18 @@ std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
       if (stop && stop->load()) return;
       if (request.resume) {
         std::optional<Handover> handover;
+        std::string why;
         std::optional<FinishedRun> done = finishedRun(
             spec, request.budget,
             runFolder(request.out_dir, task.phase->name, task.optimizer->name, task.seed),
-            &handover);
+            &handover, &why);
+        if (!why.empty()) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          progress << fmt::format("[{}/{}/seed-{}] redone: the earlier run's files are damaged "
+                                  "({})\n",
+                                  task.phase->name, task.optimizer->name, task.seed, why)
+                   << std::flush;
+        }
         if (done) {
           const std::lock_guard<std::mutex> lock(mutex);
           const BestRun& b = done->best;

@@ -1,6 +1,7 @@
 #include "gaitforge/run/results.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -8,6 +9,7 @@
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
 
 namespace gaitforge {
 
@@ -40,17 +42,30 @@ std::string improvementsCsv(const std::vector<std::pair<long, double>>& improvem
 }
 
 std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path) {
-  std::ifstream in(path);
-  GF_CHECK(in, "cannot read " << path);
+  // Strict: a kept run is trusted only if every row reads back whole (a file cut mid-row by a
+  // lost node must not pass for a finished run, compare --resume).
+  const std::string text = readTextFile(path, "improvements table");
+  std::istringstream in(text);
   std::string line;
   std::getline(in, line);
-  GF_CHECK(line == "evaluations,best_so_far", path << ": not an improvements table");
+  if (line != "evaluations,best_so_far")
+    throw InputError(path, 1, 0, "not an improvements table (header 'evaluations,best_so_far')");
+  if (text.empty() || text.back() != '\n')
+    throw InputError(path, 0, 0, "cut short: the last row does not end with a newline");
   std::vector<std::pair<long, double>> improvements;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
+  for (int number = 2; std::getline(in, line); ++number) {
     const auto comma = line.find(',');
-    GF_CHECK(comma != std::string::npos, path << ": malformed line '" << line << "'");
-    improvements.emplace_back(std::stol(line.substr(0, comma)), std::stod(line.substr(comma + 1)));
+    char* end = nullptr;
+    const long evaluations =
+        comma == std::string::npos ? 0 : std::strtol(line.c_str(), &end, 10);
+    const bool evaluations_ok = comma != std::string::npos && end == line.c_str() + comma;
+    const char* best_text = evaluations_ok ? line.c_str() + comma + 1 : "";
+    const double best = std::strtod(best_text, &end);
+    if (!evaluations_ok || end == best_text || *end != '\0' || !std::isfinite(best) ||
+        evaluations < 1 || (!improvements.empty() && evaluations <= improvements.back().first))
+      throw InputError(path, number, 0, "malformed row '" + line +
+                                            "' (expected increasing evaluations,best_so_far)");
+    improvements.emplace_back(evaluations, best);
   }
   return improvements;
 }

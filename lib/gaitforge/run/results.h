@@ -45,7 +45,8 @@ std::string runFolder(const std::string& out_dir, const std::string& phase,
                       const std::string& optimizer, std::uint64_t seed);
 std::string historyCsv(const std::vector<GenerationRecord>& history);
 std::string improvementsCsv(const std::vector<std::pair<long, double>>& improvements);
-// Reads an improvements.csv back; throws gaitforge::Error if it is malformed.
+// Reads an improvements.csv back; throws InputError naming the file and line if any row is
+// malformed or cut short.
 std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path);
 // What best.json records of a run (report/best_run.h writes and reads it).
 BestRun bestRunOf(const RunRecord& record);
