@@ -67,6 +67,18 @@ TEST_F(HostileInputTest, ASlowEvaluationFailsOnItsWallTimeBudget) {
   EXPECT_NE(result.out.find("wall-time budget exceeded"), std::string::npos) << result.out;
 }
 
+// A population larger than the budget used to fail at the run's start, after the folders
+// were made, with no file or line.
+TEST_F(HostileInputTest, AFirstGenerationLargerThanTheBudgetIsRefusedAtTheOptimizer) {
+  const std::string text = replaceOnce(readFile(kStudy), "population = 100", "population = 2000");
+  expectRefused(text, lineOf(text, "[[optimizer]]"),
+                {"optimizer 'ga'", "first generation of 2000", "budget.quick = 1000"});
+  std::string cmaes = readFile(kStudy) + "\n[[optimizer]]\nname = \"cmaes\"\npopulation = 5000\n";
+  cmaes = replaceOnce(cmaes, "full = 5000", "full = 6000");
+  // Reported at the cmaes table's [[optimizer]] line, the one above its name.
+  expectRefused(cmaes, lineOf(cmaes, "name = \"cmaes\"") - 1, {"optimizer 'cmaes'", "first generation of 5000", "budget.quick"});
+}
+
 // --- interrupts ------------------------------------------------------------------------------
 
 // Ctrl-C in the middle of a slow generation (each evaluation simulates 600 s, about 2 s of

@@ -66,7 +66,7 @@ OptimizationResult Cmaes::run(Problem& problem, const RunOptions& options) {
   const std::vector<Gene>& genes = problem.genes();
   GF_CHECK(!genes.empty(), "cmaes: the problem has no genes");
   const std::size_t n = genes.size();
-  const int lambda_0 = s.population > 0 ? s.population : cmaesDefaultPopulation(n);
+  const int lambda_0 = static_cast<int>(firstBatch(n));
   GF_CHECK(options.budget >= lambda_0,
            "cmaes: a budget of " << options.budget << " evaluations does not fit the first "
                                  << "generation of " << lambda_0);

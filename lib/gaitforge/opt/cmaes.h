@@ -101,6 +101,9 @@ class Cmaes : public Optimizer {
   explicit Cmaes(CmaesSettings settings = {});  // checks them against the table
   std::string name() const override { return "cmaes"; }
   const CmaesSettings& settings() const { return settings_; }
+  long firstBatch(std::size_t dimension) const override {
+    return settings_.population > 0 ? settings_.population : cmaesDefaultPopulation(dimension);
+  }
 
   // Requires options.budget >= the first lambda. Ends as described above; `stopped` is set
   // only when *options.stop ended the run.

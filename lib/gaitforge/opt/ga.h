@@ -53,6 +53,7 @@ class GeneticAlgorithm : public Optimizer {
   explicit GeneticAlgorithm(GaSettings settings = {});  // checks them against the table
   std::string name() const override { return "ga"; }
   const GaSettings& settings() const { return settings_; }
+  long firstBatch(std::size_t) const override { return settings_.population; }
 
   // Requires options.budget >= population. Stops after `generations` generations, before a
   // generation that would exceed the budget, or after the generation during which

@@ -50,6 +50,9 @@ class Optimizer {
   virtual ~Optimizer() = default;
   virtual std::string name() const = 0;
   virtual OptimizationResult run(Problem& problem, const RunOptions& options) = 0;
+  // Evaluations its first generation needs on a problem of `dimension` genes: a smaller budget
+  // cannot run (checked when a study is parsed, and again by run()).
+  virtual long firstBatch(std::size_t /*dimension*/) const { return 1; }
 };
 
 // Statistics of one generation's fitness values (best/mean/median/worst; maximization).

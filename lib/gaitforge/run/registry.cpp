@@ -26,7 +26,8 @@ struct OptimizerDescriptor {
 // An optimizer whose settings struct S has `table` and whose class O is built from S.
 template <typename O, typename S>
 OptimizerDescriptor optimizer(const std::string& name, const SettingsTable<S>& table) {
-  return {{name, table.schema()},
+  return {{name, table.schema(),
+           [&table](const SettingValues& v, std::size_t n) { return O(table.read(v)).firstBatch(n); }},
           [&table](const SettingValues& v) { return std::make_unique<O>(table.read(v)); }};
 }
 
@@ -37,7 +38,7 @@ const std::vector<OptimizerDescriptor>& optimizerDescriptors() {
         optimizer<Cmaes>("cmaes", cmaesSettingsTable()),
         optimizer<SimbodyCmaes>("simbody-cmaes", simbodyCmaesSettingsTable())};
     for (const auto& algorithm : nloptAlgorithmNames()) {
-      d.push_back({{"nlopt:" + algorithm, nloptSettingsTable().schema()},
+      d.push_back({{"nlopt:" + algorithm, nloptSettingsTable().schema(), {}},
                    [algorithm](const SettingValues& v) {
                      return makeNloptOptimizer(algorithm, nloptSettingsTable().read(v));
                    }});

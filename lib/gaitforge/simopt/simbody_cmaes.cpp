@@ -225,6 +225,10 @@ int simbodyCmaesPopulation(const SimbodyCmaesSettings& settings, std::size_t dim
   return 4 + static_cast<int>(3 * std::log(static_cast<double>(dimension)));
 }
 
+long SimbodyCmaes::firstBatch(std::size_t dimension) const {
+  return simbodyCmaesPopulation(settings_, dimension);
+}
+
 int simbodyCmaesSeed(std::uint64_t seed) { return static_cast<int>(seed % kSeedModulus) + 1; }
 
 SimbodyCmaes::SimbodyCmaes(SimbodyCmaesSettings settings) : settings_(settings) {

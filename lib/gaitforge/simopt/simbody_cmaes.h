@@ -87,6 +87,7 @@ class SimbodyCmaes : public Optimizer {
   explicit SimbodyCmaes(SimbodyCmaesSettings settings = {});  // validates
   std::string name() const override { return "simbody-cmaes"; }
   const SimbodyCmaesSettings& settings() const { return settings_; }
+  long firstBatch(std::size_t dimension) const override;
 
   // Requires a problem with at least 2 genes and options.budget >= 1. Ends as described above.
   OptimizationResult run(Problem& problem, const RunOptions& options) override;

@@ -3,6 +3,8 @@
 // against a Catalog and lists the valid choices in its errors. The Catalog is built by the
 // layer that knows the models and optimizers (run/registry.h) from their settings tables
 // (settings/settings_table.h), so that the parser itself stays free of Simbody.
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,9 @@ struct ModelInfo {
 struct OptimizerInfo {
   std::string name;                 // e.g. "ga"
   SettingsSchema settings;
+  // Evaluations of its first generation for these settings and that many genes (1 when
+  // empty): a study whose budget is smaller is refused.
+  std::function<long(const SettingValues&, std::size_t dimension)> first_batch;
 };
 
 struct Catalog {

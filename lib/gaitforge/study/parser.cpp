@@ -40,6 +40,7 @@ class StudyReader : private CheckedToml {
     readOptimizers(root, spec);
     readPhaseOptimizers(root, spec);
     readReference(root, spec);
+    checkFirstGenerationsFit(spec);
     return spec;
   }
 
@@ -238,6 +239,30 @@ class StudyReader : private CheckedToml {
     checkKeys(table, path, "in [[optimizer]] '" + info->name + "'", keys);
     optimizer.settings = settings_.read(&table, table, path, info->settings);
     return optimizer;
+  }
+
+  // Every optimizer's first generation must fit every budget of the study for every phase it
+  // runs, or the run would stop at its start (after the folders were made).
+  void checkFirstGenerationsFit(const StudySpec& spec) const {
+    for (const auto& optimizer : spec.optimizers) {
+      const OptimizerInfo* info = nullptr;
+      for (const auto& candidate : catalog_.optimizers)
+        if (candidate.name == optimizer.algorithm) info = &candidate;
+      if (info == nullptr || !info->first_batch) continue;
+      for (const auto& phase : spec.phases) {
+        if (!runsPhase(phase, optimizer.name) || phase.genes.empty()) continue;
+        const long first = info->first_batch(optimizer.settings, phase.genes.size());
+        for (const auto& [budget, evaluations] : spec.budgets) {
+          if (first <= evaluations) continue;
+          throw InputError(optimizer.where.file, optimizer.where.line, optimizer.where.column,
+                           "optimizer '" + optimizer.name + "': its first generation of " +
+                               std::to_string(first) + " evaluations (population) on phase '" +
+                               phase.name + "' does not fit budget." + budget + " = " +
+                               std::to_string(evaluations) +
+                               "; lower the population or raise the budget");
+        }
+      }
+    }
   }
 
   // [study] reference: the optimizer a comparison tests the others against; by default the
