@@ -81,21 +81,29 @@ TEST_F(HostileInputTest, AFirstGenerationLargerThanTheBudgetIsRefusedAtTheOptimi
 
 // --- interrupts ------------------------------------------------------------------------------
 
-// Ctrl-C in the middle of a slow generation (each evaluation simulates 600 s, about 2 s of
-// wall time) ends the evaluations in flight: the run exits 130 with its folder complete
-// instead of waiting for the generation.
+// Ctrl-C in the middle of a slow generation (40 evaluations of 600 s each on 2 threads: 20
+// evaluations' time) ends the evaluations in flight: the run exits 130 with its folder complete
+// after about one evaluation's time (the best's recording runs to its end) instead of waiting
+// for the generation. Timed against one evaluation measured here, so a loaded machine does not
+// change the verdict.
 TEST_F(HostileInputTest, CtrlCEndsTheEvaluationsInFlight) {
   const fs::path study = studyWith({{"duration = 6.0", "duration = 600.0"},
-                                    {"population = 100", "population = 8"}});
+                                    {"population = 100", "population = 40"}});
+  const auto timing = steady_clock::now();
+  ASSERT_EQ(run({"evaluate", study.string(), "--phase", "spring", "--genes", "1,0.8,0,1,0.8,0"})
+                .status,
+            0);
+  const double one_evaluation = secondsSince(timing);
+
   start({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "2"});
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ASSERT_EQ(::kill(child_, SIGINT), 0);
   const auto interrupted = steady_clock::now();
-  const std::optional<int> status = waitForExit(seconds(60));
+  const std::optional<int> status = waitForExit(seconds(600));
   ASSERT_TRUE(status.has_value()) << "gaitforge did not exit after SIGINT";
   EXPECT_EQ(*status, 130) << readFile(errPath());
-  // The evaluations stop at once; the best's 600 s recording (about 2 s) still runs to its end.
-  EXPECT_LT(secondsSince(interrupted), 15.0);
+  EXPECT_LT(secondsSince(interrupted), 5.0 * one_evaluation)
+      << "one evaluation takes " << one_evaluation << " s";
   const fs::path folder = out() / "spring" / "ga" / "seed-1";
   ASSERT_TRUE(fs::exists(folder / "best.json")) << readFile(errPath());
   EXPECT_TRUE(fs::exists(folder / "timeseries.csv"));
@@ -231,6 +239,77 @@ TEST_F(HostileInputTest, ARemovedOptimizersRunsAreMovedAsideAndNeverExported) {
   ASSERT_EQ(exported.status, 0) << exported.err;
   EXPECT_NE(exported.out.find("spring_cmaes_seed-1.csv"), std::string::npos) << exported.out;
   EXPECT_EQ(exported.out.find("_ga_"), std::string::npos) << exported.out;
+}
+
+// --- export, plot, replay on damaged folders --------------------------------------------------
+
+class DamagedFolderTest : public HostileInputTest {
+ protected:
+  // A small finished two-link run in out(): 40 evaluations.
+  fs::path smallRun() {
+    const fs::path study = writeStudy(smallComparison(true, false));
+    const Output result = run({"run", study.string(), "--out", out().string(), "--seed", "1",
+                               "--budget", "quick"});
+    EXPECT_EQ(result.status, 0) << result.err;
+    return out() / "spring" / "ga" / "seed-1";
+  }
+};
+
+TEST_F(DamagedFolderTest, ACutBestJsonIsNamed) {
+  const fs::path folder = smallRun();
+  const std::string best = readFile(folder / "best.json");
+  writeFile(folder / "best.json", best.substr(0, best.size() / 2));
+  for (const char* command : {"export", "plot"}) {
+    const Output result = run({command, out().string()});
+    EXPECT_EQ(result.status, 2) << command << ": " << result.err;
+    EXPECT_NE(result.err.find((folder / "best.json").string()), std::string::npos)
+        << command << ": " << result.err;
+  }
+  EXPECT_FALSE(fs::exists(out() / "export"));
+}
+
+TEST_F(DamagedFolderTest, ATimeSeriesWithoutTimeOrWithACorruptCellExportsNothing) {
+  const fs::path folder = smallRun();
+  const std::string series = readFile(folder / "timeseries.csv");
+  // The time column dropped from every line: sto used to take the next column as time.
+  writeFile(folder / "timeseries.csv",
+            std::regex_replace(series, std::regex("^[^,\n]*,", std::regex::multiline), ""));
+  for (const char* format : {"sto", "csv"}) {
+    const Output result = run({"export", out().string(), "--format", format});
+    EXPECT_EQ(result.status, 2) << format << ": " << result.err;
+    EXPECT_NE(result.err.find("timeseries.csv:1:"), std::string::npos) << result.err;
+  }
+  // A cell that is not a number, on row 3 (line 4).
+  std::vector<std::string> lines;
+  std::istringstream in(series);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  lines[3] = "x" + lines[3].substr(1);
+  std::string broken;
+  for (const auto& line : lines) broken += line + "\n";
+  writeFile(folder / "timeseries.csv", broken);
+  const Output csv = run({"export", out().string()});
+  EXPECT_EQ(csv.status, 2) << csv.err;
+  EXPECT_NE(csv.err.find("timeseries.csv:4:"), std::string::npos) << csv.err;
+  EXPECT_FALSE(fs::exists(out() / "export"));
+  const Output plot = run({"plot", out().string()});
+  EXPECT_EQ(plot.status, 2) << plot.err;
+  EXPECT_NE(plot.err.find("timeseries.csv:4:"), std::string::npos) << plot.err;
+  EXPECT_FALSE(fs::exists(folder / "fitness.png")) << "plot drew before it checked";
+}
+
+// Hand-overs are re-simulated chains: genes outside the ranges they record are refused.
+TEST_F(DamagedFolderTest, AHandOverGeneOutsideItsRecordedRangeIsRefused) {
+  const fs::path start = kSource / "studies" / "thesis" / "handover" / "ch4_intermediate.json";
+  json handover = json::parse(readFile(start));
+  handover["steps"][0]["genes"][0] = 1e308;
+  const fs::path broken = dir_ / "handover.json";
+  writeFile(broken, handover.dump());
+  const fs::path study = kSource / "studies" / "thesis" / "ch5_forelimbs_walk_case1.toml";
+  const Output result = run({"evaluate", study.string(), "--phase", "walking", "--genes",
+                             "0.94,0.05,2.415", "--start", broken.string()});
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find(broken.string()), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("is outside its range"), std::string::npos) << result.err;
 }
 
 // --- input files and arguments -------------------------------------------------------------

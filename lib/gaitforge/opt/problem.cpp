@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_format.h"
 
 namespace gaitforge {
 
@@ -37,6 +38,17 @@ std::vector<double> decodeGenes(const std::vector<Gene>& genes,
   std::vector<double> decoded(genes.size());
   for (std::size_t i = 0; i < genes.size(); ++i) decoded[i] = decodeGene(genes[i], encoded[i]);
   return decoded;
+}
+
+std::string geneRangeProblem(const std::vector<Gene>& genes, const std::vector<double>& values) {
+  if (values.size() != genes.size())
+    return std::to_string(values.size()) + " values for " + std::to_string(genes.size()) +
+           " genes";
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!(values[i] >= genes[i].min && values[i] <= genes[i].max))
+      return genes[i].name + " = " + formatNumber(values[i]) + " is outside its range [" +
+             formatNumber(genes[i].min) + ", " + formatNumber(genes[i].max) + "]";
+  return "";
 }
 
 }  // namespace gaitforge

@@ -26,6 +26,11 @@ double decodeGene(const Gene& gene, double encoded);
 double encodeGene(const Gene& gene, double value);
 std::vector<double> decodeGenes(const std::vector<Gene>& genes, const std::vector<double>& encoded);
 
+// "" when `values` has one finite value per gene, each within its gene's [min, max]; else what
+// is wrong, naming the gene and its range exactly ("top_amplitude = 2.0000000001 is outside
+// its range [-2, 2]"). For genes read back from files and the command line.
+std::string geneRangeProblem(const std::vector<Gene>& genes, const std::vector<double>& values);
+
 struct Evaluation {
   double fitness = 0.0;  // maximized
   bool failed = false;   // simulation blew up, threw or went NaN; fitness is then the worst

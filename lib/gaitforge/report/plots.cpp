@@ -326,12 +326,31 @@ void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
 
 }  // namespace
 
+namespace {
+// Every cell of the table a number, except the name columns of a comparison's tables (an
+// evaluations_to_target cell may be empty: the run never reached the target).
+void checkNumericTable(const fs::path& path) {
+  const CsvTable table = readCsvFile(path.string());
+  for (std::size_t c = 0; c < table.header.size(); ++c) {
+    const std::string& column = table.header[c];
+    if (column == "phase" || column == "optimizer") continue;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      const std::string& cell = table.rows[r][c];
+      if (cell.empty() && column == "evaluations_to_target") continue;
+      char* end = nullptr;
+      std::strtod(cell.c_str(), &end);
+      if (cell.empty() || *end != '\0')
+        throw InputError(path.string(), static_cast<int>(r + 2), 0,
+                         "column '" + column + "': '" + cell + "' is not a number");
+    }
+  }
+}
+}  // namespace
+
 std::vector<std::string> plotResults(const std::string& results_dir) {
   const fs::path root(results_dir);
   if (!fs::is_directory(root)) throw InputError(results_dir + ": not a folder");
   std::vector<std::string> written;
-  if (fs::exists(root / "convergence.csv") && fs::exists(root / "comparison.csv"))
-    plotComparison(root, written);
   std::set<fs::path> run_folders;
   if (fs::exists(root / "history.csv")) run_folders.insert(root);
   // Folders whose name starts with a dot are not results (a comparison's .stale/).
@@ -345,6 +364,23 @@ std::vector<std::string> plotResults(const std::string& results_dir) {
     if (fs::exists(it->path() / "history.csv") && fs::exists(it->path() / "best.json"))
       run_folders.insert(it->path());
   }
+  if (run_folders.empty() && !fs::exists(root / "convergence.csv"))
+    throw InputError(results_dir + ": nothing to plot (no run folder with history.csv, no "
+                                   "comparison with convergence.csv)");
+  // Every table is read and checked before the first figure is drawn: a damaged one is named,
+  // with its line, and nothing is written.
+  std::vector<fs::path> tables;
+  if (fs::exists(root / "convergence.csv") && fs::exists(root / "comparison.csv"))
+    tables = {root / "convergence.csv", root / "comparison.csv"};
+  for (const fs::path& run : run_folders) {
+    readBestRun((run / "best.json").string());  // throws, naming it, when damaged
+    tables.push_back(run / "history.csv");
+    if (fs::exists(run / "timeseries.csv")) tables.push_back(run / "timeseries.csv");
+  }
+  for (const fs::path& table : tables) checkNumericTable(table);
+
+  if (fs::exists(root / "convergence.csv") && fs::exists(root / "comparison.csv"))
+    plotComparison(root, written);
   for (const fs::path& run : run_folders) {
     const RunLabel label = runLabel(run);
     plotFitness(run, label, written);

@@ -42,6 +42,12 @@ std::vector<std::string> lines(const std::string& text) {
 
 TimeSeriesTable parseTimeSeriesCsv(const std::string& text, const std::string& where) {
   const CsvTable csv = parseCsv(text, where);
+  // Recorder writes time_s; "time" is accepted too, as OpenSim names it.
+  if (csv.header.empty() || (csv.header.front() != "time_s" && csv.header.front() != "time"))
+    throw InputError(where, 1, 0,
+                     "the first column must be 'time_s', got '" +
+                         (csv.header.empty() ? std::string() : csv.header.front()) + "'");
+  if (csv.rows.empty()) throw InputError(where, 2, 0, "no rows");
   TimeSeriesTable table;
   table.columns = csv.header;
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
@@ -135,11 +141,13 @@ std::vector<std::string> bestRunFolders(const std::string& results_dir) {
   };
   std::map<std::string, Best> best_by_phase;
   auto consider = [&](const fs::path& folder) {
-    if (!fs::exists(folder / "timeseries.csv")) return;
-    const std::optional<BestRun> best = tryReadBestRun((folder / "best.json").string());
-    if (!best || std::isnan(best->fitness)) return;
-    const std::string& phase = best->phase;
-    const double fitness = best->fitness;
+    if (!fs::exists(folder / "timeseries.csv") || !fs::exists(folder / "best.json")) return;
+    // Results are written whole (core/atomic_file.h): a best.json that does not read is
+    // damaged, and said so, naming it, rather than skipped.
+    const BestRun best = readBestRun((folder / "best.json").string());
+    if (std::isnan(best.fitness)) return;
+    const std::string& phase = best.phase;
+    const double fitness = best.fitness;
     auto it = best_by_phase.find(phase);
     // Ties go to the first in path order (seed-1 before seed-2), so the choice is repeatable.
     if (it == best_by_phase.end() || fitness > it->second.fitness ||
@@ -165,14 +173,27 @@ std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
                                               const std::string& format) {
   if (format != "csv" && format != "sto")
     throw InputError("unknown export format '" + format + "'; valid formats: csv, sto");
-  std::vector<std::string> written;
+  // Every input is read and checked before anything is written: a damaged file is named (and
+  // its line) and no export folder appears.
+  struct Export {
+    std::string label, csv;
+    TimeSeriesTable table;
+  };
+  std::vector<Export> exports;
   for (const std::string& folder : bestRunFolders(results_dir)) {
     const fs::path run(folder);
     const BestRun best = readBestRun((run / "best.json").string());
-    const std::string label =
-        fmt::format("{}_{}_seed-{}", best.phase, best.optimizer, best.seed);
     const fs::path csv_path = run / "timeseries.csv";
-    const std::string csv = readTextFile(csv_path.string());
+    Export e;
+    e.label = fmt::format("{}_{}_seed-{}", best.phase, best.optimizer, best.seed);
+    e.csv = readTextFile(csv_path.string());
+    e.table = parseTimeSeriesCsv(e.csv, csv_path.string());
+    exports.push_back(std::move(e));
+  }
+  std::vector<std::string> written;
+  for (const Export& e : exports) {
+    const std::string& label = e.label;
+    const std::string& csv = e.csv;
     const fs::path out_dir = fs::path(results_dir) / "export";
     fs::create_directories(out_dir);
     // Optimizer names such as nlopt:LN_SBPLX carry a colon: keep file names portable.
@@ -181,9 +202,7 @@ std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
       if (ch == ':' || ch == '/') ch = '-';
     const fs::path out = out_dir / (file + "." + format);
     writeFileAtomically(out.string(),
-                        format == "sto"
-                            ? stoText(parseTimeSeriesCsv(csv, csv_path.string()), "gaitforge " + label)
-                            : csv);
+                        format == "sto" ? stoText(e.table, "gaitforge " + label) : csv);
     written.push_back(out.string());
   }
   return written;

@@ -61,13 +61,8 @@ void checkGenes(const study::StudySpec& spec, const std::string& phase_name,
     throw InputError("--genes: phase '" + phase.name + "' has " +
                      std::to_string(phase.genes.size()) + " genes (" + names.str() +
                      "), got " + std::to_string(values.size()) + " values");
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const Gene& gene = phase.genes[i];
-    if (!(values[i] >= gene.min && values[i] <= gene.max))
-      throw InputError("--genes: " + gene.name + " = " + formatNumber(values[i]) +
-                       " is outside its range [" + formatNumber(gene.min) + ", " +
-                       formatNumber(gene.max) + "] in the study");
-  }
+  const std::string problem = geneRangeProblem(phase.genes, values);
+  if (!problem.empty()) throw InputError("--genes: " + problem + " in the study");
 }
 
 GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,

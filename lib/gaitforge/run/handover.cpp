@@ -1,5 +1,7 @@
 #include "gaitforge/run/handover.h"
 
+#include <cmath>
+
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/json_file.h"
 
@@ -98,9 +100,9 @@ Handover handoverFromJson(const nlohmann::json& j, const std::string& where) {
       HandoverStep s;
       s.spec = phaseFromJson(step.at("phase"));
       s.genes = step.at("genes").get<std::vector<double>>();
-      GF_CHECK(s.genes.size() == s.spec.genes.size(),
-               "step '" << s.spec.name << "' has " << s.genes.size() << " gene values for "
-                        << s.spec.genes.size() << " genes");
+      // The chain is re-simulated: genes outside the ranges it records were never optimized.
+      const std::string problem = geneRangeProblem(s.spec.genes, s.genes);
+      GF_CHECK(problem.empty(), "step '" << s.spec.name << "': " << problem);
       h.steps.push_back(std::move(s));
     }
     GF_CHECK(!h.steps.empty(), "a hand-over needs at least one step");
@@ -108,6 +110,10 @@ Handover handoverFromJson(const nlohmann::json& j, const std::string& where) {
     h.time = state.at("time_s").get<double>();
     h.q = state.at("q").get<std::vector<double>>();
     h.u = state.at("u").get<std::vector<double>>();
+    GF_CHECK(std::isfinite(h.time) && !h.q.empty() && !h.u.empty(),
+             "final_state needs a finite time_s and non-empty q and u");
+    for (const double x : h.q) GF_CHECK(std::isfinite(x), "final_state.q holds " << x);
+    for (const double x : h.u) GF_CHECK(std::isfinite(x), "final_state.u holds " << x);
     return h;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(where + ": malformed hand-over: " + e.what());

@@ -20,7 +20,7 @@ StoredRun fromHandover(const std::string& path) {
   run.spec = run.prelude.back().spec;
   run.genes = run.prelude.back().genes;
   run.prelude.pop_back();
-  return run;
+  return run;  // handoverFromJson checked the genes against their recorded ranges
 }
 
 // The genes of a best.json, in the order given; `file` names it in the error.
@@ -67,6 +67,8 @@ StoredRun loadStoredRun(const std::string& source) {
     }
   if (!found) throw InputError(source + ": its study has no phase '" + name + "'");
   run.genes = genesOf(best, namesOf(run.spec.genes), best_json);
+  const std::string problem = geneRangeProblem(run.spec.genes, run.genes);
+  if (!problem.empty()) throw InputError(best_json + ": " + problem + " in its study");
   return run;
 }
 
