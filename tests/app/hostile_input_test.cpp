@@ -79,6 +79,14 @@ TEST_F(HostileInputTest, AFirstGenerationLargerThanTheBudgetIsRefusedAtTheOptimi
   expectRefused(cmaes, lineOf(cmaes, "name = \"cmaes\"") - 1, {"optimizer 'cmaes'", "first generation of 5000", "budget.quick"});
 }
 
+// NLopt's BOBYQA refused an initial_step inside the documented range only when it started.
+TEST_F(HostileInputTest, AnNloptStartingConditionIsCheckedAtTheOptimizer) {
+  const std::string text = readFile(kStudy) +
+                           "\n[[optimizer]]\nname = \"nlopt:LN_BOBYQA\"\ninitial_step = 2\n";
+  expectRefused(text, lineOf(text, "name = \"nlopt:LN_BOBYQA\"") - 1,
+                {"optimizer 'nlopt:LN_BOBYQA'", "initial_step must be <= 1"});
+}
+
 // --- interrupts ------------------------------------------------------------------------------
 
 // Ctrl-C in the middle of a slow generation (40 evaluations of 600 s each on 2 threads: 20

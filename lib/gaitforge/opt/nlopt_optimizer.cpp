@@ -13,6 +13,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/rng.h"
+#include "gaitforge/core/text_format.h"
 
 namespace gaitforge {
 
@@ -268,6 +269,22 @@ NloptOptimizer::NloptOptimizer(std::string algorithm, NloptSettings settings)
            "nlopt: local_algorithm must be one of " << localNames() << ", got '"
                                                    << settings_.local_algorithm << "'");
   resolve(algorithm_, settings_);  // refuses unknown names
+}
+
+std::string NloptOptimizer::problemWith(std::size_t dimension, long budget) const {
+  const std::string first = Optimizer::problemWith(dimension, budget);
+  if (!first.empty()) return first;
+  const AlgorithmSpec spec = resolve(algorithm_, settings_);
+  if (spec.main == nlopt::GN_AGS && dimension > 10)
+    return "GN_AGS takes at most 10 genes, the phase has " + std::to_string(dimension);
+  // Measured: LN_BOBYQA (alone or inside MLSL) fails before any evaluation with "insufficient
+  // space between the bounds" above 1, half the encoding's width; the others accept up to 2.
+  const bool bobyqa =
+      spec.main == nlopt::LN_BOBYQA || (spec.has_local && spec.local == nlopt::LN_BOBYQA);
+  if (bobyqa && settings_.initial_step > 1.0)
+    return "initial_step must be <= 1 with LN_BOBYQA (its first trust region must fit in the "
+           "[-1, 1] box), got " + formatNumber(settings_.initial_step);
+  return "";
 }
 
 OptimizationResult NloptOptimizer::run(Problem& problem, const RunOptions& options) {

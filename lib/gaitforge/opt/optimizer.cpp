@@ -58,4 +58,12 @@ GenerationRecord RunLedger::addGeneration(const std::vector<double>& fitness) {
   return record;
 }
 
+std::string Optimizer::problemWith(std::size_t dimension, long budget) const {
+  const long first = firstBatch(dimension);
+  if (first <= budget) return "";
+  return "its first generation of " + std::to_string(first) +
+         " evaluations (population) does not fit the budget; lower the population or raise "
+         "the budget";
+}
+
 }  // namespace gaitforge

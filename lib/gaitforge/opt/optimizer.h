@@ -53,6 +53,10 @@ class Optimizer {
   // Evaluations its first generation needs on a problem of `dimension` genes: a smaller budget
   // cannot run (checked when a study is parsed, and again by run()).
   virtual long firstBatch(std::size_t /*dimension*/) const { return 1; }
+  // What makes a run on `dimension` genes within `budget` evaluations impossible, or "": the
+  // first generation against the budget, and what an algorithm refuses only when it starts.
+  // The parser reports it at the [[optimizer]] line before anything runs.
+  virtual std::string problemWith(std::size_t dimension, long budget) const;
 };
 
 // Statistics of one generation's fitness values (best/mean/median/worst; maximization).

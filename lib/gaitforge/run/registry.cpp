@@ -27,7 +27,9 @@ struct OptimizerDescriptor {
 template <typename O, typename S>
 OptimizerDescriptor optimizer(const std::string& name, const SettingsTable<S>& table) {
   return {{name, table.schema(),
-           [&table](const SettingValues& v, std::size_t n) { return O(table.read(v)).firstBatch(n); }},
+           [&table](const SettingValues& v, std::size_t n, long budget) {
+             return O(table.read(v)).problemWith(n, budget);
+           }},
           [&table](const SettingValues& v) { return std::make_unique<O>(table.read(v)); }};
 }
 
@@ -38,7 +40,11 @@ const std::vector<OptimizerDescriptor>& optimizerDescriptors() {
         optimizer<Cmaes>("cmaes", cmaesSettingsTable()),
         optimizer<SimbodyCmaes>("simbody-cmaes", simbodyCmaesSettingsTable())};
     for (const auto& algorithm : nloptAlgorithmNames()) {
-      d.push_back({{"nlopt:" + algorithm, nloptSettingsTable().schema(), {}},
+      d.push_back({{"nlopt:" + algorithm, nloptSettingsTable().schema(),
+                    [algorithm](const SettingValues& v, std::size_t n, long budget) {
+                      return NloptOptimizer(algorithm, nloptSettingsTable().read(v))
+                          .problemWith(n, budget);
+                    }},
                    [algorithm](const SettingValues& v) {
                      return makeNloptOptimizer(algorithm, nloptSettingsTable().read(v));
                    }});

@@ -33,9 +33,10 @@ struct ModelInfo {
 struct OptimizerInfo {
   std::string name;                 // e.g. "ga"
   SettingsSchema settings;
-  // Evaluations of its first generation for these settings and that many genes (1 when
-  // empty): a study whose budget is smaller is refused.
-  std::function<long(const SettingValues&, std::size_t dimension)> first_batch;
+  // What makes a run with these settings on that many genes within that budget impossible, or
+  // "" (Optimizer::problemWith; never asked when empty).
+  std::function<std::string(const SettingValues&, std::size_t dimension, long budget)>
+      problem_with;
 };
 
 struct Catalog {

@@ -241,25 +241,25 @@ class StudyReader : private CheckedToml {
     return optimizer;
   }
 
-  // Every optimizer's first generation must fit every budget of the study for every phase it
-  // runs, or the run would stop at its start (after the folders were made).
+  // Every optimizer must be able to run every phase it is given within every budget of the
+  // study (its first generation fits; NLopt's starting conditions hold), or the run would stop
+  // at its start.
   void checkFirstGenerationsFit(const StudySpec& spec) const {
     for (const auto& optimizer : spec.optimizers) {
       const OptimizerInfo* info = nullptr;
       for (const auto& candidate : catalog_.optimizers)
         if (candidate.name == optimizer.algorithm) info = &candidate;
-      if (info == nullptr || !info->first_batch) continue;
+      if (info == nullptr || !info->problem_with) continue;
       for (const auto& phase : spec.phases) {
         if (!runsPhase(phase, optimizer.name) || phase.genes.empty()) continue;
-        const long first = info->first_batch(optimizer.settings, phase.genes.size());
         for (const auto& [budget, evaluations] : spec.budgets) {
-          if (first <= evaluations) continue;
+          const std::string problem =
+              info->problem_with(optimizer.settings, phase.genes.size(), evaluations);
+          if (problem.empty()) continue;
           throw InputError(optimizer.where.file, optimizer.where.line, optimizer.where.column,
-                           "optimizer '" + optimizer.name + "': its first generation of " +
-                               std::to_string(first) + " evaluations (population) on phase '" +
-                               phase.name + "' does not fit budget." + budget + " = " +
-                               std::to_string(evaluations) +
-                               "; lower the population or raise the budget");
+                           "optimizer '" + optimizer.name + "' on phase '" + phase.name +
+                               "' with budget." + budget + " = " + std::to_string(evaluations) +
+                               ": " + problem);
         }
       }
     }
