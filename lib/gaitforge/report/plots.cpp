@@ -16,6 +16,7 @@
 #include "gaitforge/report/best_run.h"
 #include "gaitforge/report/csv_table.h"
 #include "gaitforge/report/gnuplot.h"
+#include "gaitforge/report/result_folders.h"
 #include "gaitforge/report/statistics.h"
 
 namespace gaitforge {
@@ -337,11 +338,7 @@ void checkNumericTable(const fs::path& path) {
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
       const std::string& cell = table.rows[r][c];
       if (cell.empty() && column == "evaluations_to_target") continue;
-      char* end = nullptr;
-      std::strtod(cell.c_str(), &end);
-      if (cell.empty() || *end != '\0')
-        throw InputError(path.string(), static_cast<int>(r + 2), 0,
-                         "column '" + column + "': '" + cell + "' is not a number");
+      parseNumberCell(cell, path.string(), static_cast<int>(r + 2));
     }
   }
 }
@@ -353,17 +350,9 @@ std::vector<std::string> plotResults(const std::string& results_dir) {
   std::vector<std::string> written;
   std::set<fs::path> run_folders;
   if (fs::exists(root / "history.csv")) run_folders.insert(root);
-  // Folders whose name starts with a dot are not results (a comparison's .stale/).
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
-       ++it) {
-    if (!it->is_directory()) continue;
-    if (it->path().filename().string().rfind('.', 0) == 0) {
-      it.disable_recursion_pending();
-      continue;
-    }
-    if (fs::exists(it->path() / "history.csv") && fs::exists(it->path() / "best.json"))
-      run_folders.insert(it->path());
-  }
+  for (const fs::path& folder : resultFolders(root))
+    if (fs::exists(folder / "history.csv") && fs::exists(folder / "best.json"))
+      run_folders.insert(folder);
   if (run_folders.empty() && !fs::exists(root / "convergence.csv"))
     throw InputError(results_dir + ": nothing to plot (no run folder with history.csv, no "
                                    "comparison with convergence.csv)");

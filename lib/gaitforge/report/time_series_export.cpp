@@ -14,6 +14,7 @@
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/report/best_run.h"
 #include "gaitforge/report/csv_table.h"
+#include "gaitforge/report/result_folders.h"
 
 namespace gaitforge {
 
@@ -155,13 +156,7 @@ std::vector<std::string> bestRunFolders(const std::string& results_dir) {
       best_by_phase[phase] = {fitness, folder};
   };
   consider(root);
-  // Folders whose name starts with a dot are not results (a comparison's .stale/).
-  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
-       ++it) {
-    if (!it->is_directory()) continue;
-    if (it->path().filename().string().rfind('.', 0) == 0) it.disable_recursion_pending();
-    else consider(it->path());
-  }
+  for (const fs::path& folder : resultFolders(root)) consider(folder);
   if (best_by_phase.empty())
     throw InputError(results_dir + ": no run folder (best.json with timeseries.csv) in it");
   std::vector<std::string> folders;

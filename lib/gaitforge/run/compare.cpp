@@ -18,6 +18,7 @@
 #include "gaitforge/core/thread_pool.h"
 #include "gaitforge/report/best_run.h"
 #include "gaitforge/report/csv_table.h"
+#include "gaitforge/report/result_folders.h"
 #include "gaitforge/report/statistics.h"
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
@@ -98,23 +99,18 @@ std::optional<FinishedRun> finishedRun(const study::StudySpec& spec, const std::
 
 // Run folders in `out_dir` that the study no longer has (an optimizer, phase or seed removed
 // since an earlier comparison there) are moved to out_dir/.stale/, so that export and plot,
-// which skip folders whose name starts with a dot, never pick them. Returns how many moved.
-int moveStaleRuns(const std::string& out_dir, const std::set<std::string>& expected,
-                  std::ostream& progress) {
+// which skip folders whose name starts with a dot (report/result_folders.h), never pick them.
+void moveStaleRuns(const std::string& out_dir, const std::set<std::string>& expected,
+                   std::ostream& progress) {
   namespace fs = std::filesystem;
   const fs::path root(out_dir);
   std::vector<fs::path> stale;
-  std::error_code error;
-  for (auto it = fs::recursive_directory_iterator(root, error);
-       !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
-    if (!it->is_directory()) continue;
-    if (it->path().filename().string().rfind('.', 0) == 0) {
-      it.disable_recursion_pending();
-      continue;
-    }
-    if (it.depth() == 2 && fs::exists(it->path() / "best.json") &&
-        expected.count(it->path().lexically_normal().string()) == 0)
-      stale.push_back(it->path());
+  for (const fs::path& folder : resultFolders(root)) {
+    const fs::path relative = fs::relative(folder, root);  // phase/optimizer/seed-N
+    if (std::distance(relative.begin(), relative.end()) == 3 &&
+        fs::exists(folder / "best.json") &&
+        expected.count(folder.lexically_normal().string()) == 0)
+      stale.push_back(folder);
   }
   for (const fs::path& folder : stale) {
     const fs::path target = root / ".stale" / fs::relative(folder, root);
@@ -129,7 +125,6 @@ int moveStaleRuns(const std::string& out_dir, const std::set<std::string>& expec
                             fs::relative(folder, root).string(), target.string())
              << std::flush;
   }
-  return static_cast<int>(stale.size());
 }
 
 }  // namespace

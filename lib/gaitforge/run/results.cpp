@@ -1,15 +1,14 @@
 #include "gaitforge/run/results.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_file.h"
+#include "gaitforge/report/csv_table.h"
 
 namespace gaitforge {
 
@@ -45,27 +44,20 @@ std::vector<std::pair<long, double>> readImprovementsCsv(const std::string& path
   // Strict: a kept run is trusted only if every row reads back whole (a file cut mid-row by a
   // lost node must not pass for a finished run, compare --resume).
   const std::string text = readTextFile(path, "improvements table");
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  if (line != "evaluations,best_so_far")
+  const CsvTable table = parseCsv(text, path);  // every row has both cells
+  if (table.header != std::vector<std::string>{"evaluations", "best_so_far"})
     throw InputError(path, 1, 0, "not an improvements table (header 'evaluations,best_so_far')");
-  if (text.empty() || text.back() != '\n')
+  if (text.back() != '\n')
     throw InputError(path, 0, 0, "cut short: the last row does not end with a newline");
   std::vector<std::pair<long, double>> improvements;
-  for (int number = 2; std::getline(in, line); ++number) {
-    const auto comma = line.find(',');
-    char* end = nullptr;
-    const long evaluations =
-        comma == std::string::npos ? 0 : std::strtol(line.c_str(), &end, 10);
-    const bool evaluations_ok = comma != std::string::npos && end == line.c_str() + comma;
-    const char* best_text = evaluations_ok ? line.c_str() + comma + 1 : "";
-    const double best = std::strtod(best_text, &end);
-    if (!evaluations_ok || end == best_text || *end != '\0' || !std::isfinite(best) ||
-        evaluations < 1 || (!improvements.empty() && evaluations <= improvements.back().first))
-      throw InputError(path, number, 0, "malformed row '" + line +
-                                            "' (expected increasing evaluations,best_so_far)");
-    improvements.emplace_back(evaluations, best);
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const int line = static_cast<int>(r + 2);
+    const double evaluations = parseNumberCell(table.rows[r][0], path, line);
+    const double best = parseNumberCell(table.rows[r][1], path, line);
+    if (evaluations < 1 || evaluations != std::floor(evaluations) || !std::isfinite(best) ||
+        (!improvements.empty() && evaluations <= improvements.back().first))
+      throw InputError(path, line, 0, "malformed row (expected increasing evaluations,best_so_far)");
+    improvements.emplace_back(static_cast<long>(evaluations), best);
   }
   return improvements;
 }

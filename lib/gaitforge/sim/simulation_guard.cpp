@@ -37,8 +37,9 @@ std::string SimulationGuard::check(long steps, double t) {
   if (steps > max_steps_)
     return fmt::format("step budget exceeded: {} steps by t = {:.6g} s (max_steps)", max_steps_,
                        t);
-  // The clock is read every 16 steps: a step costs 10-100 us, reading the clock 20 ns.
-  if (steps % 16 == 0) {
+  // The clock is read every 16th check (a count of its own: `steps` may jump past a multiple
+  // when steps are rejected); a step costs 10-100 us, reading the clock 20 ns.
+  if (++checks_ % 16 == 0) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if (wall > max_wall_seconds_)

@@ -45,6 +45,7 @@ class SimulationGuard {
   double max_wall_seconds_;
   std::chrono::steady_clock::time_point start_;
   const std::atomic<bool>* stop_;
+  long checks_ = 0;
 };
 
 }  // namespace gaitforge
