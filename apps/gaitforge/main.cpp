@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   run->add_option("--budget", request.budget, "evaluation budget of the study")
       ->check(CLI::IsMember({"quick", "full"}));
+  run->add_flag("--resume", request.resume,
+                "continue the runs an earlier run into --out left unfinished (stopped or killed),"
+                " keep its finished ones");
 
   gaitforge::CompareRequest compare_request;
   CLI::App* compare = app.add_subcommand(
@@ -95,7 +98,8 @@ int main(int argc, char** argv) {
   compare->add_option("--budget", compare_request.budget, "evaluation budget of the study")
       ->check(CLI::IsMember({"quick", "full"}));
   compare->add_flag("--resume", compare_request.resume,
-                    "keep the finished runs of an earlier comparison of the same study in --out");
+                    "keep the finished runs of an earlier comparison of the same study in --out and "
+                    "continue the unfinished ones");
 
   std::string phase_name, gene_text, start_file, evaluate_out;
   CLI::App* evaluate = app.add_subcommand(

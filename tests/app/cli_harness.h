@@ -157,6 +157,10 @@ class CliTest : public ::testing::Test {
     for (auto& word : words) argv.push_back(word.data());
     argv.push_back(nullptr);
     const std::string out = outPath(), err = errPath();
+    // Emptied here, not only in the child: a waitForStderr() right after start() must not read
+    // an earlier run's output.
+    writeFile(out, "");
+    writeFile(err, "");
     child_ = ::fork();
     ASSERT_GE(child_, 0);
     if (child_ == 0) {

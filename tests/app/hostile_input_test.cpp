@@ -228,7 +228,7 @@ TEST_F(HostileInputTest, CompareResumeRedoesARunWhoseFilesWereCut) {
 
   // Whole files: both kept.
   const Output kept = run(resume);
-  EXPECT_EQ(count(kept.err, "kept from an earlier comparison"), 2) << kept.err;
+  EXPECT_EQ(count(kept.err, "kept from an earlier run"), 2) << kept.err;
 }
 
 TEST_F(HostileInputTest, ARemovedOptimizersRunsAreMovedAsideAndNeverExported) {

@@ -114,8 +114,8 @@ TEST(Compare, ResumeKeepsFinishedRunsOfTheSameStudyAndRunsTheRest) {
   ASSERT_EQ(runs.size(), 9u);
   const std::string text = progress.str();
   std::size_t kept = 0;
-  for (auto at = text.find("kept from an earlier comparison"); at != std::string::npos;
-       at = text.find("kept from an earlier comparison", at + 1))
+  for (auto at = text.find("kept from an earlier run"); at != std::string::npos;
+       at = text.find("kept from an earlier run", at + 1))
     ++kept;
   EXPECT_EQ(kept, 8u) << text;
   EXPECT_NE(text.find("[sphere/cmaes/seed-2] best"), std::string::npos) << text;
@@ -128,7 +128,7 @@ TEST(Compare, ResumeKeepsFinishedRunsOfTheSameStudyAndRunsTheRest) {
                                              catalog());
   std::ostringstream again;
   runComparison(changed, request, nullptr, again);
-  EXPECT_EQ(again.str().find("kept from an earlier comparison"), std::string::npos);
+  EXPECT_EQ(again.str().find("kept from an earlier run"), std::string::npos);
   fs::remove_all(base);
 }
 

@@ -173,10 +173,19 @@ struct RunState {
     if (options->on_generation) options->on_generation(record);
   }
 
+  nlopt::opt* current = nullptr;  // the optimizer now running, to be stopped from inside
+
   // One evaluation of the encoded point x; returns NLopt's objective, -fitness.
   double evaluate(unsigned n, const double* x) {
-    // Exact budget: refuse before evaluating, not after.
-    if (stopping || result.evaluations >= options->budget) throw nlopt::forced_stop();
+    // Exact budget: refuse before evaluating, not after. The stop is asked for with a finite
+    // value rather than by throwing: NLopt's wrapper would hand the algorithm HUGE_VAL, on
+    // which LN_NEWUOA_BOUND's inner MMA solver spins for 20-40 s before it sees the stop
+    // (NLopt issue 117; measured in tests/run/checkpoint_test.cpp's stopped runs).
+    if (stopping || result.evaluations >= options->budget) {
+      if (current == nullptr) throw nlopt::forced_stop();
+      current->force_stop();
+      return kNloptObjectiveLimit;
+    }
 
     // Some algorithms (COBYLA) may step slightly past a bound; the box is a promise to the
     // Problem, so the point is clamped, and the clamped point is what gets recorded.
@@ -193,6 +202,8 @@ struct RunState {
       std::vector<Evaluation> evaluations;
       try {
         evaluations = problem->evaluate({decodeGenes(*genes, encoded)});
+      } catch (const ProblemBroken&) {
+        throw;
       } catch (const std::exception&) {
         // Problem::evaluate must not throw for a bad individual; if it does anyway, the
         // individual is what failed, not the run.
@@ -325,6 +336,7 @@ OptimizationResult NloptOptimizer::run(Problem& problem, const RunOptions& optio
       }
       opt.set_min_objective(objective, &state);
       double value = 0.0;
+      state.current = &opt;
       opt.optimize(x, value);
     } catch (const nlopt::forced_stop&) {
       // The budget, the stop flag, a NaN point or a stored error: handled below.
@@ -339,6 +351,7 @@ OptimizationResult NloptOptimizer::run(Problem& problem, const RunOptions& optio
       GF_CHECK(state.result.evaluations > 0,
                name << ": NLopt failed before any evaluation: " << e.what());
     }
+    state.current = nullptr;  // `opt` is gone
     if (state.error) std::rethrow_exception(state.error);
     // A restart that evaluates nothing would do so again: end instead of spinning.
     if (state.result.evaluations == before) break;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "gaitforge/core/error.h"
+
 namespace gaitforge {
 
 struct Gene {
@@ -37,6 +39,14 @@ struct Evaluation {
 
   // Failed, or a NaN fitness that slipped through (it would break every ranking).
   bool countsAsFailed() const { return failed || fitness != fitness; }
+};
+
+// Thrown by a Problem when the Problem itself is broken, not the individual (a checkpoint that
+// no longer fits the run, run/checkpoint.h): optimizers let it end the run rather than score
+// the individual as failed.
+class ProblemBroken : public Error {
+ public:
+  using Error::Error;
 };
 
 class Problem {

@@ -64,39 +64,6 @@ void writeTables(const study::StudySpec& spec, const CompareRequest& request,
                       summaryMarkdown(spec, request.budget, runs));
 }
 
-// A finished run of the same study and budget in `folder`, if there is one to keep. Otherwise
-// nullopt, and *why says what was wrong when the folder held a run that cannot be trusted
-// (a damaged or cut file: a killed run or a lost node); a folder with no run says nothing.
-std::optional<FinishedRun> finishedRun(const study::StudySpec& spec, const std::string& budget,
-                                       const std::string& folder,
-                                       std::optional<Handover>* handover, std::string* why) {
-  namespace fs = std::filesystem;
-  const fs::path dir(folder);
-  if (!fs::exists(dir / "best.json")) return std::nullopt;
-  try {
-    for (const char* file : {"improvements.csv", "history.csv", "study.toml"})
-      if (!fs::exists(dir / file)) throw Error(std::string(file) + " is missing");
-    if (readTextFile((dir / "study.toml").string()) != spec.source) return std::nullopt;
-    const BestRun best = readBestRun((dir / "best.json").string());
-    if (best.budget != budget || best.stopped_early) return std::nullopt;
-    FinishedRun run{best, readImprovementsCsv((dir / "improvements.csv").string())};
-    // The tables must agree with best.json: a table cut at a row boundary still parses.
-    if (run.improvements.empty() || run.improvements.back().second != best.fitness ||
-        run.improvements.back().first > best.evaluations)
-      throw Error("improvements.csv does not end at best.json's fitness");
-    const CsvTable history = readCsvFile((dir / "history.csv").string());
-    if (static_cast<long>(history.rows.size()) != best.generations)
-      throw Error("history.csv has " + std::to_string(history.rows.size()) +
-                  " generations, best.json says " + std::to_string(best.generations));
-    if (fs::exists(dir / "handover.json"))
-      *handover = readHandoverFile((dir / "handover.json").string());
-    return run;
-  } catch (const Error& e) {
-    *why = e.what();
-    return std::nullopt;
-  }
-}
-
 // Run folders in `out_dir` that the study no longer has (an optimizer, phase or seed removed
 // since an earlier comparison there) are moved to out_dir/.stale/, so that export and plot,
 // which skip folders whose name starts with a dot (report/result_folders.h), never pick them.
@@ -153,6 +120,7 @@ std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
                                                     task.optimizer->name, task.seed))
                         .lexically_normal()
                         .string());
+  if (request.resume) checkCheckpoints(spec, request.out_dir, request.budget, spec.seeds);
   moveStaleRuns(request.out_dir, expected, progress);
   std::vector<FinishedRun> runs;
   std::mutex mutex;
@@ -168,27 +136,19 @@ std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
       if (stop && stop->load()) return;
       if (request.resume) {
         std::optional<Handover> handover;
-        std::string why;
-        std::optional<FinishedRun> done = finishedRun(
-            spec, request.budget,
-            runFolder(request.out_dir, task.phase->name, task.optimizer->name, task.seed),
-            &handover, &why);
-        if (!why.empty()) {
+        std::optional<FinishedRun> done;
+        {
           const std::lock_guard<std::mutex> lock(mutex);
-          progress << fmt::format("[{}/{}/seed-{}] redone: the earlier run's files are damaged "
-                                  "({})\n",
-                                  task.phase->name, task.optimizer->name, task.seed, why)
-                   << std::flush;
-        }
-        if (done) {
-          const std::lock_guard<std::mutex> lock(mutex);
-          const BestRun& b = done->best;
-          if (handover) book.add(b.phase, b.optimizer, b.seed, *handover);
-          progress << fmt::format("[{}/{}/seed-{}] kept from an earlier comparison\n", b.phase,
-                                  b.optimizer, b.seed)
-                   << std::flush;
-          runs.push_back(std::move(*done));
-          return;
+          done = keptRun(spec, request.budget,
+                         runFolder(request.out_dir, task.phase->name, task.optimizer->name,
+                                   task.seed),
+                         &handover, progress);
+          if (done) {
+            const BestRun& b = done->best;
+            if (handover) book.add(b.phase, b.optimizer, b.seed, *handover);
+            runs.push_back(std::move(*done));
+            return;
+          }
         }
       }
       std::vector<HandoverStep> prelude;
@@ -198,9 +158,13 @@ std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
       }
       // Each run owns its problem (its own Simbody systems) and runs single-threaded.
       PhaseInstance instance = makePhaseInstance(*task.phase, 1, prelude);
+      RunControl control;
+      control.stop = stop;
+      control.resume = request.resume;
+      control.log = &progress;  // one line per resumed run, before it starts
       const RunRecord record = executeRun(spec, *task.phase, *task.optimizer, task.seed,
-                                          request.budget, instance, request.out_dir, stop, {},
-                                          prelude);
+                                          request.budget, instance, request.out_dir, prelude,
+                                          control);
       const std::lock_guard<std::mutex> lock(mutex);
       if (record.handover)
         book.add(task.phase->name, task.optimizer->name, task.seed, *record.handover);

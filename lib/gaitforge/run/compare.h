@@ -11,7 +11,8 @@
 // evaluate one point at a time, so parallel runs use the cores where batches cannot. Every
 // run also writes its own results folder; the three tables are rewritten after each finished
 // run, so a stopped comparison keeps every run that finished; with `resume`, a later
-// comparison into the same folder takes those runs as they are and runs only the others.
+// comparison into the same folder takes those runs as they are, continues every run that left
+// a checkpoint (run/checkpoint.h) and runs only the others.
 #include <atomic>
 #include <cstdint>
 #include <optional>
@@ -30,7 +31,8 @@ struct CompareRequest {
   std::string budget = "quick";  // a key of StudySpec::budgets
   int jobs = 0;                  // runs side by side; 0 = one per core
   // Reuse every run whose folder is complete (best.json, improvements.csv) and was made by
-  // the same study text at the same budget, without being stopped.
+  // the same study text at the same budget, without being stopped; continue the checkpointed
+  // ones (runner.h keptRun, RunControl::resume).
   bool resume = false;
 };
 

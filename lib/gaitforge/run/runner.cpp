@@ -1,10 +1,13 @@
 #include "gaitforge/run/runner.h"
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <fmt/format.h>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
+#include "gaitforge/report/csv_table.h"
 #include "gaitforge/opt/tracked_problem.h"
 #include "gaitforge/run/phase_problem.h"
 
@@ -28,19 +31,115 @@ long studyBudget(const study::StudySpec& spec, const std::string& name) {
   return it->second;
 }
 
+CheckpointIdentity checkpointIdentity(const study::StudySpec& spec, const std::string& phase,
+                                      const std::string& optimizer, std::uint64_t seed,
+                                      const std::string& budget_name) {
+  return {{"study", fingerprint(spec.source)},
+          {"phase", phase},
+          {"optimizer", optimizer},
+          {"seed", std::to_string(seed)},
+          {"budget", budget_name + " " + std::to_string(studyBudget(spec, budget_name))}};
+}
+
+void checkCheckpoints(const study::StudySpec& spec, const std::string& out_dir,
+                      const std::string& budget_name,
+                      const std::vector<std::uint64_t>& seeds) {
+  namespace fs = std::filesystem;
+  for (const auto& phase : spec.phases)
+    for (const auto& optimizer : spec.optimizers) {
+      if (!study::runsPhase(phase, optimizer.name)) continue;
+      for (const std::uint64_t seed : seeds) {
+        const fs::path path =
+            fs::path(runFolder(out_dir, phase.name, optimizer.name, seed)) / kCheckpointFile;
+        if (!fs::exists(path)) continue;
+        const JournalContents journal = readJournal(path.string());
+        if (journal.valid_bytes == 0) continue;  // a torn header: that run starts over
+        const std::string why = identityMismatch(
+            journal.identity,
+            checkpointIdentity(spec, phase.name, optimizer.name, seed, budget_name));
+        if (!why.empty())
+          throw InputError(path.string(), 0, 0,
+                           "this checkpoint does not belong to the run being resumed: " + why +
+                               "; resume with the study and budget that wrote it, or run "
+                               "without --resume to start over");
+      }
+    }
+}
+
+std::optional<FinishedRun> keptRun(const study::StudySpec& spec, const std::string& budget,
+                                   const std::string& folder, std::optional<Handover>* handover,
+                                   std::ostream& log) {
+  namespace fs = std::filesystem;
+  const fs::path dir(folder);
+  // A checkpoint means the run has not finished (or finished just before it was removed):
+  // resuming it replays its journal and rewrites the same files.
+  if (!fs::exists(dir / "best.json") || fs::exists(dir / kCheckpointFile)) return std::nullopt;
+  try {
+    for (const char* file : {"improvements.csv", "history.csv", "study.toml"})
+      if (!fs::exists(dir / file)) throw Error(std::string(file) + " is missing");
+    if (readTextFile((dir / "study.toml").string()) != spec.source) return std::nullopt;
+    const BestRun best = readBestRun((dir / "best.json").string());
+    if (best.budget != budget || best.stopped_early) return std::nullopt;
+    FinishedRun run{best, readImprovementsCsv((dir / "improvements.csv").string())};
+    // The tables must agree with best.json: a table cut at a row boundary still parses.
+    if (run.improvements.empty() || run.improvements.back().second != best.fitness ||
+        run.improvements.back().first > best.evaluations)
+      throw Error("improvements.csv does not end at best.json's fitness");
+    const CsvTable history = readCsvFile((dir / "history.csv").string());
+    if (static_cast<long>(history.rows.size()) != best.generations)
+      throw Error("history.csv has " + std::to_string(history.rows.size()) +
+                  " generations, best.json says " + std::to_string(best.generations));
+    if (fs::exists(dir / "handover.json"))
+      *handover = readHandoverFile((dir / "handover.json").string());
+    log << fmt::format("[{}/{}/seed-{}] kept from an earlier run\n", best.phase, best.optimizer,
+                       best.seed)
+        << std::flush;
+    return run;
+  } catch (const Error& e) {
+    log << fmt::format("{}: redone: the earlier run's files are damaged ({})\n", folder,
+                       e.what())
+        << std::flush;
+    return std::nullopt;
+  }
+}
+
 RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase,
                      const study::OptimizerSpec& optimizer_spec, std::uint64_t seed,
                      const std::string& budget_name, PhaseInstance& instance,
-                     const std::string& out_dir, const std::atomic<bool>* stop,
-                     const std::function<void(const GenerationRecord&)>& on_generation,
-                     const std::vector<HandoverStep>& prelude) {
+                     const std::string& out_dir, const std::vector<HandoverStep>& prelude,
+                     const RunControl& control) {
+  namespace fs = std::filesystem;
+  const std::string folder = runFolder(out_dir, phase.name, optimizer_spec.name, seed);
+  const fs::path journal_path = fs::path(folder) / kCheckpointFile;
+  const bool continuing = control.resume && fs::exists(journal_path);
+  // A run that starts over first takes away the old run's mark of completion, so that a kill
+  // now cannot leave the old best.json beside the new checkpoint.
+  if (!continuing) fs::remove(fs::path(folder) / "best.json");
+
+  CheckpointIdentity identity =
+      checkpointIdentity(spec, phase.name, optimizer_spec.name, seed, budget_name);
+  Handover chain;
+  chain.steps = prelude;
+  identity.emplace_back("prelude", fingerprint(handoverJson(chain).dump()));
+  CheckpointedProblem checkpoint(*instance.problem, journal_path.string(), identity,
+                                 control.resume, control.stop);
+  if (control.log && checkpoint.journaledEvaluations() > 0)
+    *control.log << fmt::format("[{}/{}/seed-{}] resuming: {} evaluations replayed from {}\n",
+                                phase.name, optimizer_spec.name, seed,
+                                checkpoint.journaledEvaluations(), journal_path.string())
+                 << std::flush;
+
   auto optimizer = makeOptimizer(optimizer_spec);
-  TrackedProblem tracked(*instance.problem, spec.target_fitness);
+  TrackedProblem tracked(checkpoint, spec.target_fitness);
   RunOptions options;
   options.budget = studyBudget(spec, budget_name);
   options.seed = seed;
-  options.stop = stop;
-  options.on_generation = on_generation;
+  options.stop = control.stop;
+  options.on_generation = [&](const GenerationRecord& g) {
+    // Replayed generations are history, not progress.
+    if (control.on_generation && g.evaluations > checkpoint.replayedEvaluations())
+      control.on_generation(g);
+  };
 
   RunRecord record;
   record.study = spec.name;
@@ -51,7 +150,7 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
   record.genes = phase.genes;
   record.target = spec.target_fitness;
   // Ctrl-C also ends the evaluations in flight; the best's recording below runs to its end.
-  if (instance.simulated) instance.simulated->setStop(stop);
+  if (instance.simulated) instance.simulated->setStop(control.stop);
   const auto start = std::chrono::steady_clock::now();
   record.result = optimizer->run(tracked, options);
   record.wall_seconds =
@@ -74,8 +173,9 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
     record.replay.evaluation = {record.result.best_fitness, false};
     record.replay.metrics = {{"f", -record.result.best_fitness}};
   }
-  writeRunFolder(runFolder(out_dir, phase.name, optimizer_spec.name, seed), record, timeseries,
-                 spec.source);
+  writeRunFolder(folder, record, timeseries, spec.source);
+  // A stopped run keeps its checkpoint, to be resumed.
+  if (!record.result.stopped) checkpoint.discard();
   return record;
 }
 
@@ -104,6 +204,8 @@ std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest
   const std::vector<std::uint64_t> seeds =
       request.seed ? std::vector<std::uint64_t>{*request.seed} : spec.seeds;
 
+  if (request.resume) checkCheckpoints(spec, request.out_dir, request.budget, seeds);
+
   std::vector<FinishedRun> runs;
   HandoverBook book;
   for (const auto& phase_spec : spec.phases) {
@@ -119,6 +221,18 @@ std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest
       if (!study::runsPhase(phase_spec, optimizer_spec.name)) continue;
       for (const std::uint64_t seed : seeds) {
         if (stop && stop->load()) return runs;
+        if (request.resume) {
+          std::optional<Handover> handover;
+          std::optional<FinishedRun> kept =
+              keptRun(spec, request.budget,
+                      runFolder(request.out_dir, phase_spec.name, optimizer_spec.name, seed),
+                      &handover, progress);
+          if (kept) {
+            if (handover) book.add(phase_spec.name, optimizer_spec.name, seed, *handover);
+            runs.push_back(std::move(*kept));
+            continue;
+          }
+        }
         std::optional<PhaseInstance> own;
         std::vector<HandoverStep> prelude = shared_prelude;
         if (!shared) {
@@ -128,13 +242,16 @@ std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest
         PhaseInstance& instance = shared ? *shared : *own;
         const std::string label =
             fmt::format("[{}/{}/seed-{}]", phase_spec.name, optimizer_spec.name, seed);
-        const RunRecord record = executeRun(
-            spec, phase_spec, optimizer_spec, seed, request.budget, instance, request.out_dir,
-            stop,
-            [&](const GenerationRecord& g) {
-              progress << progressLine(label, g, budget) << std::flush;
-            },
-            prelude);
+        RunControl control;
+        control.stop = stop;
+        control.log = &progress;
+        control.resume = request.resume;
+        control.on_generation = [&](const GenerationRecord& g) {
+          progress << progressLine(label, g, budget) << std::flush;
+        };
+        const RunRecord record = executeRun(spec, phase_spec, optimizer_spec, seed,
+                                            request.budget, instance, request.out_dir, prelude,
+                                            control);
         if (record.handover) book.add(phase_spec.name, optimizer_spec.name, seed, *record.handover);
         runs.push_back(finishedRunOf(record));
       }

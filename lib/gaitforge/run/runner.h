@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gaitforge/opt/optimizer.h"
+#include "gaitforge/run/checkpoint.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/results.h"
 #include "gaitforge/study/study.h"
@@ -23,17 +24,48 @@ struct RunRequest {
   std::optional<std::uint64_t> seed;  // overrides the study's seeds with this one
   int threads = 0;                    // 0 = one per core; never changes the results
   std::string budget = "quick";       // a key of StudySpec::budgets
+  // Keep finished runs, continue checkpointed ones, run the rest (RunControl::resume).
+  bool resume = false;
 };
 
-// One optimizer x seed on `instance`: optimizes within `budget` evaluations, re-simulates the
-// best genes with recording (simulated phases), writes the run's folder under `out_dir` and
-// returns its record. `on_generation` may be empty.
+// How one run is carried out, besides what it runs.
+struct RunControl {
+  const std::atomic<bool>* stop = nullptr;  // Ctrl-C: ends evaluations in flight, then the run
+  std::function<void(const GenerationRecord&)> on_generation;  // may be empty
+  std::ostream* log = nullptr;  // says when a run resumes from its checkpoint; may be null
+  // Continue from the run folder's checkpoint (run/checkpoint.h) when it has one; without it,
+  // the run starts over and replaces what the folder held.
+  bool resume = false;
+};
+
+// One optimizer x seed on `instance`: optimizes within `budget` evaluations, every batch
+// journaled to the run folder's checkpoint, re-simulates the best genes with recording
+// (simulated phases), writes the run's folder under `out_dir` and returns its record. The
+// checkpoint is removed once the folder is complete, and kept when the run was stopped.
 RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase,
                      const study::OptimizerSpec& optimizer, std::uint64_t seed,
                      const std::string& budget_name, PhaseInstance& instance,
-                     const std::string& out_dir, const std::atomic<bool>* stop,
-                     const std::function<void(const GenerationRecord&)>& on_generation,
-                     const std::vector<HandoverStep>& prelude = {});
+                     const std::string& out_dir, const std::vector<HandoverStep>& prelude,
+                     const RunControl& control);
+
+// What a checkpoint of this run records about it (checked on resume).
+CheckpointIdentity checkpointIdentity(const study::StudySpec& spec, const std::string& phase,
+                                      const std::string& optimizer, std::uint64_t seed,
+                                      const std::string& budget_name);
+
+// For --resume, before anything runs: every run folder of `spec` under `out_dir` whose
+// checkpoint was written for another study text, budget, phase, optimizer or seed is refused
+// (InputError naming the checkpoint and what differs), so nothing is lost by running over it.
+void checkCheckpoints(const study::StudySpec& spec, const std::string& out_dir,
+                      const std::string& budget_name,
+                      const std::vector<std::uint64_t>& seeds);
+
+// For --resume: the finished run in `folder` to keep as it is, with its hand-over if it has
+// one; nullopt when the run must still run (no run there, a checkpoint to continue, a stopped
+// run, another study text or budget, or damaged files, which `log` is told about).
+std::optional<FinishedRun> keptRun(const study::StudySpec& spec, const std::string& budget,
+                                   const std::string& folder, std::optional<Handover>* handover,
+                                   std::ostream& log);
 
 // Where each phase × optimizer × seed run ended, for phases that start from it.
 class HandoverBook {

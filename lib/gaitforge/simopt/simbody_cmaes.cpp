@@ -123,6 +123,8 @@ struct RunState {
     Evaluation evaluation;
     try {
       evaluations = problem->evaluate({decodeGenes(*genes, encoded)});
+    } catch (const ProblemBroken&) {
+      throw;
     } catch (const std::exception&) {
       // Problem::evaluate must not throw for a bad individual; if it does anyway, the
       // individual is what failed, not the run.

@@ -1,0 +1,244 @@
+#include "gaitforge/run/checkpoint.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
+
+namespace gaitforge {
+
+namespace {
+
+constexpr const char* kMagic = "gaitforge checkpoint 1";
+constexpr const char* kHeaderEnd = "---";
+
+// A double as C99 hexadecimal ("0x1.8p-1"): strtod reads back the same bits.
+std::string hex(double x) { return fmt::format("{:a}", x); }
+
+bool parseHex(const std::string& token, double& out) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size();
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+// The lines of one batch, without its checksum line.
+std::string batchText(const std::vector<std::vector<double>>& batch,
+                      const std::vector<Evaluation>& outcomes) {
+  std::string text = fmt::format("batch {}\n", batch.size());
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    text += outcomes[i].failed ? '1' : '0';
+    text += ' ';
+    text += hex(outcomes[i].fitness);
+    for (double g : batch[i]) {
+      text += ' ';
+      text += hex(g);
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+void writeAll(int fd, const std::string& text, const std::string& path) {
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;  // Ctrl-C arrived mid-write: keep writing
+      throw Error("cannot write " + path + ": " + std::strerror(errno));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+std::string fingerprint(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+long JournalContents::evaluations() const {
+  long n = 0;
+  for (const auto& b : batches) n += static_cast<long>(b.size());
+  return n;
+}
+
+JournalContents readJournal(const std::string& path) {
+  const std::string text = readTextFile(path, "checkpoint");
+  JournalContents out;
+  std::size_t pos = 0;
+  // The next whole line (without its newline) from `pos`, or false at a torn end.
+  auto nextLine = [&](std::string& line) {
+    const std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) return false;
+    line = text.substr(pos, end - pos);
+    pos = end + 1;
+    return true;
+  };
+  std::string line;
+  if (!nextLine(line) || line != kMagic)
+    throw InputError(path, 1, 0, std::string("not a gaitforge checkpoint (its first line is not '") +
+                                     kMagic + "')");
+  for (;;) {
+    if (!nextLine(line)) return out;  // a torn header: nothing to replay
+    if (line == kHeaderEnd) break;
+    const std::size_t space = line.find(' ');
+    if (space == std::string::npos) return out;
+    out.identity.emplace_back(line.substr(0, space), line.substr(space + 1));
+  }
+  out.valid_bytes = pos;
+
+  // Batches, until the first that is torn or does not add up.
+  for (;;) {
+    const std::size_t batch_start = pos;
+    if (!nextLine(line)) return out;
+    const std::vector<std::string> head = words(line);
+    if (head.size() != 2 || head[0] != "batch") return out;
+    char* end = nullptr;
+    const long count = std::strtol(head[1].c_str(), &end, 10);
+    if (*end != '\0' || count <= 0) return out;
+    std::vector<std::vector<double>> batch;
+    std::vector<Evaluation> outcomes;
+    for (long i = 0; i < count; ++i) {
+      if (!nextLine(line)) return out;
+      const std::vector<std::string> cells = words(line);
+      if (cells.size() < 2 || (cells[0] != "0" && cells[0] != "1")) return out;
+      Evaluation e;
+      e.failed = cells[0] == "1";
+      if (!parseHex(cells[1], e.fitness)) return out;
+      std::vector<double> genes(cells.size() - 2);
+      for (std::size_t g = 0; g < genes.size(); ++g)
+        if (!parseHex(cells[g + 2], genes[g])) return out;
+      batch.push_back(std::move(genes));
+      outcomes.push_back(e);
+    }
+    const std::string body = text.substr(batch_start, pos - batch_start);
+    if (!nextLine(line) || line != "sum " + fingerprint(body)) return out;
+    out.batches.push_back(std::move(batch));
+    out.outcomes.push_back(std::move(outcomes));
+    out.valid_bytes = pos;
+  }
+}
+
+std::string identityMismatch(const CheckpointIdentity& journal,
+                             const CheckpointIdentity& identity) {
+  for (const auto& [key, value] : identity) {
+    const std::string* found = nullptr;
+    for (const auto& entry : journal)
+      if (entry.first == key) found = &entry.second;
+    if (found == nullptr) return "it records no " + key;
+    if (*found != value)
+      return "it was written for " + key + " " + *found + ", this run's is " + value;
+  }
+  return "";
+}
+
+CheckpointedProblem::CheckpointedProblem(Problem& inner, std::string path,
+                                         CheckpointIdentity identity, bool resume,
+                                         const std::atomic<bool>* stop)
+    : inner_(inner), path_(std::move(path)), stop_(stop) {
+  namespace fs = std::filesystem;
+  if (resume && fs::exists(path_)) {
+    journal_ = readJournal(path_);
+    if (journal_.valid_bytes > 0) {
+      const std::string why = identityMismatch(journal_.identity, identity);
+      if (!why.empty())
+        throw InputError(path_, 0, 0,
+                         "this checkpoint does not belong to the run being resumed: " + why +
+                             "; run without --resume to start the run over");
+    }
+  }
+  if (journal_.valid_bytes == 0) {
+    // A new journal (or one whose header was torn): the header goes down whole, atomically.
+    journal_ = JournalContents{};
+    std::string header = std::string(kMagic) + "\n";
+    for (const auto& [key, value] : identity) header += key + " " + value + "\n";
+    header += std::string(kHeaderEnd) + "\n";
+    writeFileAtomically(path_, header);
+    journal_.identity = std::move(identity);
+    journal_.valid_bytes = header.size();
+  }
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND);
+  GF_CHECK(fd_ >= 0, "cannot open " << path_ << ": " << std::strerror(errno));
+  // A torn last batch is cut off, so that the next one appends after whole batches.
+  if (::ftruncate(fd_, static_cast<off_t>(journal_.valid_bytes)) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    throw Error("cannot truncate " + path_ + ": " + std::strerror(err));
+  }
+  last_sync_ = std::chrono::steady_clock::now();
+}
+
+CheckpointedProblem::~CheckpointedProblem() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::vector<Evaluation> CheckpointedProblem::evaluate(
+    const std::vector<std::vector<double>>& batch) {
+  if (replaying()) {
+    const auto& recorded = journal_.batches[next_];
+    bool same = recorded.size() == batch.size();
+    for (std::size_t i = 0; same && i < batch.size(); ++i) same = sameBits(recorded[i], batch[i]);
+    if (!same)
+      throw ProblemBroken(path_ + ": batch " + std::to_string(next_ + 1) +
+                          " of the checkpoint differs from what the optimizer asks now: the "
+                          "program or its settings changed since it was written; run without "
+                          "--resume to start the run over");
+    replayed_ += static_cast<long>(batch.size());
+    return journal_.outcomes[next_++];
+  }
+  std::vector<Evaluation> outcomes = inner_.evaluate(batch);
+  // Ctrl-C during the batch may have cut evaluations short: those are not outcomes to keep.
+  if (stop_ == nullptr || !stop_->load()) append(batch, outcomes);
+  return outcomes;
+}
+
+void CheckpointedProblem::append(const std::vector<std::vector<double>>& batch,
+                                 const std::vector<Evaluation>& outcomes) {
+  if (fd_ < 0 || outcomes.size() != batch.size()) return;
+  const std::string body = batchText(batch, outcomes);
+  writeAll(fd_, body + "sum " + fingerprint(body) + "\n", path_);
+  // The kernel keeps what was written when the process is killed; a sync (at most one a
+  // second, cheap against any simulation) bounds what a crash of the machine can lose.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_sync_ >= std::chrono::seconds(1)) {
+    ::fdatasync(fd_);
+    last_sync_ = now;
+  }
+}
+
+void CheckpointedProblem::discard() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  std::error_code ignored;
+  std::filesystem::remove(path_, ignored);
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,119 @@
+// `run --resume` (issue 23): a run killed or interrupted at any generation and then resumed
+// ends with the same files, byte for byte (wall times aside), as a run that was never stopped.
+#include "cli_harness.h"
+
+namespace {
+
+using std::chrono::seconds;
+using std::chrono::steady_clock;
+
+class ResumeTest : public CliTest {
+ protected:
+  // The two-link study at 400 evaluations in generations of 40: a few seconds per run.
+  fs::path smallStudy(const std::string& extra = "") {
+    std::string text = readFile(kStudy);
+    text = replaceOnce(text, "quick = 1000", "quick = 400");
+    text = replaceOnce(text, "population = 100", "population = 40");
+    return writeStudy(text + extra);
+  }
+
+  std::vector<std::string> runArgs(const fs::path& study, const fs::path& out) const {
+    return {"run", study.string(), "--out", out.string(), "--seed", "1", "--budget", "quick",
+            "--threads", "2"};
+  }
+
+  // The run folder's files as a run that was never stopped would write them, without the
+  // wall times (best.json's wall_seconds line, history.csv's wall_s column).
+  static std::string withoutWallTimes(const fs::path& folder) {
+    std::string all;
+    for (const char* file : {"best.json", "history.csv", "improvements.csv", "timeseries.csv",
+                             "study.toml"}) {
+      std::istringstream in(readFile(folder / file));
+      all += std::string("== ") + file + "\n";
+      for (std::string line; std::getline(in, line);) {
+        if (line.find("\"wall_seconds\"") != std::string::npos) continue;
+        if (std::string(file) == "history.csv") line = line.substr(0, line.rfind(','));
+        all += line + "\n";
+      }
+    }
+    return all;
+  }
+
+  fs::path folder() const { return out() / "spring" / "ga" / "seed-1"; }
+
+  std::string reference(const fs::path& study) {
+    const Output done = run(runArgs(study, dir_ / "reference"));
+    EXPECT_EQ(done.status, 0) << done.err;
+    return withoutWallTimes(dir_ / "reference" / "spring" / "ga" / "seed-1");
+  }
+};
+
+TEST_F(ResumeTest, AKilledRunResumesToTheSameFiles) {
+  const fs::path study = smallStudy();
+  const std::string expected = reference(study);
+  start(runArgs(study, out()));
+  ASSERT_TRUE(waitForStderr("gen   3", seconds(120))) << readFile(errPath());
+  ASSERT_EQ(::kill(child_, SIGKILL), 0);
+  ASSERT_TRUE(waitForExit(seconds(30)).has_value());
+  ASSERT_TRUE(fs::exists(folder() / "checkpoint.journal"));
+  EXPECT_FALSE(fs::exists(folder() / "best.json"));
+
+  std::vector<std::string> resume = runArgs(study, out());
+  resume.push_back("--resume");
+  const Output resumed = run(resume);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming: "), std::string::npos) << resumed.err;
+  EXPECT_EQ(withoutWallTimes(folder()), expected);
+  // A finished run needs no checkpoint.
+  EXPECT_FALSE(fs::exists(folder() / "checkpoint.journal"));
+
+  // Resumed once more, the finished run is kept as it is.
+  const std::string before = readFile(folder() / "best.json");
+  const Output kept = run(resume);
+  EXPECT_EQ(kept.status, 0) << kept.err;
+  EXPECT_NE(kept.err.find("kept from an earlier run"), std::string::npos) << kept.err;
+  EXPECT_EQ(readFile(folder() / "best.json"), before);
+}
+
+TEST_F(ResumeTest, AnInterruptedRunKeepsItsCheckpointAndResumesToTheSameFiles) {
+  const fs::path study = smallStudy();
+  const std::string expected = reference(study);
+  start(runArgs(study, out()));
+  ASSERT_TRUE(waitForStderr("gen   4", seconds(120))) << readFile(errPath());
+  ASSERT_EQ(::kill(child_, SIGINT), 0);
+  const auto interrupted = steady_clock::now();
+  const std::optional<int> status = waitForExit(seconds(60));
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 130);
+  EXPECT_LT(std::chrono::duration<double>(steady_clock::now() - interrupted).count(), 2.0);
+  EXPECT_EQ(json::parse(readFile(folder() / "best.json"))["stopped_early"], true);
+  ASSERT_TRUE(fs::exists(folder() / "checkpoint.journal"));
+
+  std::vector<std::string> resume = runArgs(study, out());
+  resume.push_back("--resume");
+  const Output resumed = run(resume);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(withoutWallTimes(folder()), expected);
+}
+
+TEST_F(ResumeTest, ACheckpointOfAnotherStudyTextIsRefusedBeforeAnythingRuns) {
+  const fs::path study = smallStudy();
+  start(runArgs(study, out()));
+  ASSERT_TRUE(waitForStderr("gen   2", seconds(120))) << readFile(errPath());
+  ASSERT_EQ(::kill(child_, SIGKILL), 0);
+  ASSERT_TRUE(waitForExit(seconds(30)).has_value());
+  const std::string journal = readFile(folder() / "checkpoint.journal");
+
+  // The study changed since: its checkpoint is no longer this run's.
+  smallStudy("\n# mutation rate to be tuned\n");
+  std::vector<std::string> resume = runArgs(study, out());
+  resume.push_back("--resume");
+  const Output refused = run(resume);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find((folder() / "checkpoint.journal").string()), std::string::npos)
+      << refused.err;
+  EXPECT_NE(refused.err.find("it was written for study "), std::string::npos) << refused.err;
+  EXPECT_EQ(readFile(folder() / "checkpoint.journal"), journal) << "nothing may be lost";
+}
+
+}  // namespace

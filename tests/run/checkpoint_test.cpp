@@ -1,0 +1,176 @@
+// Checkpoints (run/checkpoint.h): a run stopped or killed at any batch and then resumed ends
+// exactly where a run that was never stopped ends, for every optimizer a study can name.
+#include "gaitforge/run/checkpoint.h"
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "../opt/same_run.h"
+#include "gaitforge/opt/analytic.h"
+#include "gaitforge/opt/tracked_problem.h"
+#include "gaitforge/run/registry.h"
+
+namespace gaitforge {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Raises *stop once `after` evaluations have come back, as Ctrl-C would mid-run; counts the
+// evaluations it passes on.
+class StopAfter : public Problem {
+ public:
+  StopAfter(Problem& inner, long after, std::atomic<bool>& stop)
+      : inner_(inner), after_(after), stop_(stop) {}
+  const std::vector<Gene>& genes() const override { return inner_.genes(); }
+  double failureFitness() const override { return inner_.failureFitness(); }
+  std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& batch) override {
+    std::vector<Evaluation> out = inner_.evaluate(batch);
+    evaluated_ += static_cast<long>(batch.size());
+    if (after_ >= 0 && evaluated_ >= after_) stop_ = true;
+    return out;
+  }
+  long evaluated() const { return evaluated_; }
+
+ private:
+  Problem& inner_;
+  long after_;
+  std::atomic<bool>& stop_;
+  long evaluated_ = 0;
+};
+
+study::OptimizerSpec specFor(const study::OptimizerInfo& info) {
+  study::OptimizerSpec spec;
+  spec.name = info.name;
+  spec.algorithm = info.name;
+  spec.settings = info.settings.defaults();
+  if (info.name == "ga") {
+    spec.settings.numbers["population"] = 20;
+    spec.settings.numbers["generations"] = 0;
+  }
+  return spec;
+}
+
+const CheckpointIdentity kIdentity = {{"study", "0123456789abcdef"}, {"seed", "7"}};
+
+class CheckpointTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "gaitforge-checkpoint-XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  struct Outcome {
+    OptimizationResult result;
+    std::vector<std::pair<long, double>> improvements;
+    long evaluated = 0;  // evaluations that reached the problem (not replayed)
+    long replayed = 0;
+  };
+
+  // One run of `spec` on rosenbrock through a checkpoint at `path`; Ctrl-C after `stop_after`
+  // evaluations (-1: never).
+  Outcome runOnce(const study::OptimizerSpec& spec, const fs::path& path, bool resume,
+                  long stop_after, double upper = 6.0) {
+    AnalyticProblem analytic("rosenbrock", 4, -3.0, upper);
+    std::atomic<bool> stop{false};
+    StopAfter stopping(analytic, stop_after, stop);
+    CheckpointedProblem checkpoint(stopping, path.string(), kIdentity, resume, &stop);
+    TrackedProblem tracked(checkpoint);
+    RunOptions options;
+    options.budget = 300;
+    options.seed = 7;
+    options.stop = &stop;
+    Outcome out;
+    out.result = makeOptimizer(spec)->run(tracked, options);
+    out.improvements = tracked.improvements();
+    out.evaluated = stopping.evaluated();
+    out.replayed = checkpoint.replayedEvaluations();
+    return out;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CheckpointTest, EveryOptimizerStoppedThenResumedEndsAsIfNeverStopped) {
+  for (const auto& info : catalog().optimizers) {
+    SCOPED_TRACE(info.name);
+    const study::OptimizerSpec spec = specFor(info);
+    const Outcome reference = runOnce(spec, dir_ / (info.name + "-ref"), false, -1);
+    ASSERT_FALSE(reference.result.stopped);
+    for (const long at : {1L, 45L, 170L}) {
+      SCOPED_TRACE("stopped after " + std::to_string(at) + " evaluations");
+      const fs::path path = dir_ / (info.name + "-" + std::to_string(at));
+      const Outcome first = runOnce(spec, path, false, at);
+      ASSERT_TRUE(first.result.stopped);
+      const Outcome resumed = runOnce(spec, path, true, -1);
+      EXPECT_FALSE(resumed.result.stopped);
+      test_support::expectSameRun(reference.result, resumed.result);
+      EXPECT_EQ(reference.improvements, resumed.improvements);
+      // The batch during which the stop came is not kept, so it is evaluated again; nothing
+      // before it is.
+      if (at > 1) EXPECT_GT(resumed.replayed, 0);
+      EXPECT_LE(resumed.replayed, first.evaluated);
+      EXPECT_EQ(resumed.replayed + resumed.evaluated, reference.result.evaluations);
+    }
+  }
+}
+
+TEST_F(CheckpointTest, AJournalTornAtAnyByteResumesToTheSameRun) {
+  const study::OptimizerSpec spec = specFor(catalog().optimizers.front());
+  const Outcome reference = runOnce(spec, dir_ / "ref", false, -1);
+  std::ifstream in(dir_ / "ref", std::ios::binary);
+  std::ostringstream whole;
+  whole << in.rdbuf();
+  const std::string journal = whole.str();
+  // A kill mid-append leaves a prefix of the file: cut it at a spread of byte offsets.
+  for (int k = 1; k <= 12; ++k) {
+    const std::size_t cut = journal.size() * k / 13;
+    const fs::path path = dir_ / ("torn-" + std::to_string(k));
+    std::ofstream(path, std::ios::binary) << journal.substr(0, cut);
+    const Outcome resumed = runOnce(spec, path, true, -1);
+    SCOPED_TRACE("cut at byte " + std::to_string(cut));
+    test_support::expectSameRun(reference.result, resumed.result);
+    EXPECT_EQ(resumed.replayed + resumed.evaluated, reference.result.evaluations);
+  }
+}
+
+TEST_F(CheckpointTest, AJournalOfAnotherRunIsRefused) {
+  const study::OptimizerSpec spec = specFor(catalog().optimizers.front());
+  runOnce(spec, dir_ / "j", false, 50);
+  AnalyticProblem analytic("rosenbrock", 4, -3.0, 6.0);
+  const CheckpointIdentity other = {{"study", "0123456789abcdef"}, {"seed", "8"}};
+  try {
+    CheckpointedProblem checkpoint(analytic, (dir_ / "j").string(), other, true, nullptr);
+    FAIL() << "a checkpoint of seed 7 was accepted for seed 8";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("seed 7, this run's is 8"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(CheckpointTest, AnOptimizerThatAsksOtherPointsThanTheJournalEndsTheRun) {
+  // Same identity, other gene ranges: the optimizer's first request differs from the
+  // journal's. No optimizer may score that as a failed individual and go on.
+  for (const auto& info : catalog().optimizers) {
+    SCOPED_TRACE(info.name);
+    const fs::path path = dir_ / info.name;
+    runOnce(specFor(info), path, false, 60);
+    EXPECT_THROW(runOnce(specFor(info), path, true, -1, /*upper=*/5.0), ProblemBroken);
+  }
+}
+
+TEST_F(CheckpointTest, WithoutResumeAJournalIsReplaced) {
+  const study::OptimizerSpec spec = specFor(catalog().optimizers.front());
+  runOnce(spec, dir_ / "j", false, 50);
+  const Outcome fresh = runOnce(spec, dir_ / "j", false, -1);
+  EXPECT_EQ(fresh.replayed, 0);
+  EXPECT_EQ(readJournal((dir_ / "j").string()).evaluations(), fresh.result.evaluations);
+}
+
+}  // namespace
+}  // namespace gaitforge
