@@ -320,6 +320,57 @@ TEST_F(DamagedFolderTest, AHandOverGeneOutsideItsRecordedRangeIsRefused) {
   EXPECT_NE(result.err.find("is outside its range"), std::string::npos) << result.err;
 }
 
+// --- hand-overs checked when the study is read ----------------------------------------------
+
+// The walking case 1 study's text with its start_file line replaced by `start_file`.
+std::string walkingStudyStartingFrom(const std::string& start_file) {
+  return replaceOnce(readFile(kSource / "studies" / "thesis" / "ch5_forelimbs_walk_case1.toml"),
+                     "start_file = \"handover/ch4_intermediate.json\"",
+                     "start_file = \"" + start_file + "\"");
+}
+
+TEST_F(HostileInputTest, AHandOverFromAnotherModelIsRefusedAtTheStartFileLine) {
+  const fs::path quadruped = kSource / "studies" / "thesis" / "handover" / "ch6_standing.json";
+  const fs::path study = writeStudy(walkingStudyStartingFrom(quadruped.string()));
+  const int line = lineOf(readFile(study), "start_file =");
+  const Output result =
+      run({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "1"});
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find(study.string() + ":" + std::to_string(line) + ":"),
+            std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("of model 'quadruped'"), std::string::npos) << result.err;
+  EXPECT_TRUE(listsChoice(result.err, "forelimb_cart_rpy")) << result.err;
+  EXPECT_FALSE(fs::exists(out())) << "bad input must not create the results folder";
+
+  // evaluate --start: the same check, exit 2.
+  const fs::path shipped = kSource / "studies" / "thesis" / "ch5_forelimbs_walk_case1.toml";
+  const Output evaluated = run({"evaluate", shipped.string(), "--phase", "walking", "--genes",
+                                "0.94,0.05,2.415", "--start", quadruped.string()});
+  EXPECT_EQ(evaluated.status, 2) << evaluated.err;
+  EXPECT_NE(evaluated.err.find("of model 'quadruped'"), std::string::npos) << evaluated.err;
+}
+
+TEST_F(HostileInputTest, AnEmptyOrCutHandOverFileIsRefusedAtTheStartFileLine) {
+  const std::string whole =
+      readFile(kSource / "studies" / "thesis" / "handover" / "ch4_intermediate.json");
+  for (const std::string& content : {std::string(), whole.substr(0, whole.size() / 2)}) {
+    const fs::path broken = dir_ / "broken.json";
+    writeFile(broken, content);
+    const fs::path study = writeStudy(walkingStudyStartingFrom(broken.string()));
+    const int line = lineOf(readFile(study), "start_file =");
+    const Output result =
+        run({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "1"});
+    EXPECT_EQ(result.status, 2) << result.err;
+    EXPECT_NE(result.err.find(study.string() + ":" + std::to_string(line) + ":"),
+              std::string::npos)
+        << result.err;
+    EXPECT_NE(result.err.find("start_file"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find(broken.string()), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(out()));
+  }
+}
+
 // --- input files and arguments -------------------------------------------------------------
 
 TEST_F(HostileInputTest, ADeviceAsTheStudyFileIsRefusedAtOnce) {

@@ -22,6 +22,7 @@ TEST(CatalogMarkdown, ListsEveryModelOptionAndOptimizerSettingWithItsRangeAndDef
   hopper.costs = {{"height", {"leg_length", "push"}}};
   hopper.options.settings = {number("damping", 0, 10, 0.5, "N m s/rad")};
   hopper.handover = true;
+  hopper.starts_from = {"hopper"};
   catalog.models.push_back(hopper);
   SettingInfo integrator;
   integrator.key = "integrator";

@@ -96,6 +96,7 @@ Catalog testCatalog() {
   hopper.options.settings = {choice("ground", {"flat", "rough", "slope"}, "flat", "terrain"),
                             number("damping", 0, 10, 0.5, "joint damping, N m s/rad")};
   hopper.handover = true;
+  hopper.starts_from = {"hopper"};
   catalog.models.push_back(hopper);
   return catalog;
 }
@@ -963,6 +964,44 @@ TEST(StudyParserHopper, RefusesHandOverWithModelsThatCannot) {
   expectError(parseError(from), lineOf(from, "start_from"), 14,
               {"phase[1].start_from", "phase 'spring' has model 'two_link'",
                "cannot hand over"});
+}
+
+TEST(StudyParserHopper, RefusesAnEarlierPhaseOfAModelItCannotStartFrom) {
+  // Both phases hand over, but this catalog's hopper starts only from a walker's state.
+  Catalog catalog = testCatalog();
+  for (auto& model : catalog.models)
+    if (model.name == "hopper") model.starts_from = {"walker"};
+  const std::string text = relayStudy();
+  expectError(parseError(text, catalog), lineOf(text, "start_from"), 14,
+              {"phase[1].start_from: a phase of model 'hopper' cannot start from phase 'stand', "
+               "of model 'hopper'",
+               "valid models to start from: walker"});
+}
+
+TEST(StudyParserHopper, ReadsAStartFileWholeAndChecksItsModels) {
+  // The catalog's reader stands in for run/handover.h's: it names each step's model, or throws
+  // as a damaged file would.
+  const std::string path =
+      (std::filesystem::path(::testing::TempDir()) / "parser_handover.json").lexically_normal();
+  std::ofstream(path) << "{}";
+  Catalog catalog = testCatalog();
+  std::vector<std::string> models = {"hopper"};
+  catalog.handover_file_models = [&](const std::string& file) {
+    if (models.empty()) throw InputError(file, 0, 0, "not valid JSON: cut short");
+    return models;
+  };
+  const std::string text = replaced(relayStudy(), "start_from = \"stand\"",
+                                    "start_file = \"" + path + "\"");
+  EXPECT_EQ(parseStudyText(text, "test.toml", catalog).phases[1].start_file, path);
+
+  models = {"hopper", "two_link"};
+  const std::string foreign = "phase[1].start_file: a phase of model 'hopper' cannot start from "
+                              "step 2 of hand-over file '" + path + "', of model 'two_link'";
+  expectError(parseError(text, catalog), lineOf(text, "start_file"), 14,
+              {foreign.c_str(), "valid models to start from: hopper"});
+  models.clear();
+  const std::string damaged = "phase[1].start_file: " + path + ": not valid JSON: cut short";
+  expectError(parseError(text, catalog), lineOf(text, "start_file"), 14, {damaged.c_str()});
 }
 
 TEST(StudyParserHopper, RefusesStartFromWithStartFile) {

@@ -3,6 +3,7 @@
 // costs with their genes, its options, whether it hands over, and how to build it from a
 // validated PhaseSpec. Each phase class has its descriptor beside it; adding a phase type is
 // writing one and listing it in run/registry.cpp.
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
@@ -60,19 +61,21 @@ struct PreludeStep {
   std::vector<double> genes;
 };
 
-// The prelude of `phase` from the hand-over's steps: each step must be of a model `accepts`;
+// The prelude of `phase` from the hand-over's steps: each step must be of a model in
+// `starts_from` (the model's ModelInfo::starts_from, which the parser checks first);
 // `settingsOf` reads its settings and `canonicalGenes` names its genes in canonical order.
 template <typename Settings>
 std::vector<PreludeStep<Settings>> preludeSteps(
     const study::PhaseSpec& phase, const std::vector<HandoverStep>& handover,
-    const std::function<bool(const std::string& model)>& accepts,
+    const std::vector<std::string>& starts_from,
     const std::function<Settings(const study::PhaseSpec&)>& settingsOf,
     const std::function<std::vector<std::string>(const Settings&)>& canonicalGenes) {
   std::vector<PreludeStep<Settings>> steps;
   for (const auto& step : handover) {
-    GF_CHECK(accepts(step.spec.model), "phase '" << phase.name << "' cannot start from phase '"
-                                                 << step.spec.name << "' of model '"
-                                                 << step.spec.model << "'");
+    const bool accepted = std::find(starts_from.begin(), starts_from.end(), step.spec.model) !=
+                          starts_from.end();
+    GF_CHECK(accepted, "phase '" << phase.name << "' cannot start from phase '"
+                                 << step.spec.name << "' of model '" << step.spec.model << "'");
     PreludeStep<Settings> p{settingsOf(step.spec), {}};
     const GeneSlots slots(canonicalGenes(p.settings), geneNamesOf(step.spec), step.spec.model);
     p.genes = slots.canonical(step.genes);

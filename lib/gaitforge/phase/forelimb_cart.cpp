@@ -231,8 +231,11 @@ const std::vector<std::pair<std::string, CartTask>>& cartCosts() {
   return costs;
 }
 
-bool isCartModel(const std::string& model) {
-  return model == "forelimb_cart" || model == "forelimb_cart_rpy";
+// Either cart model starts from either's final state: the hand-over chain is re-simulated on
+// the later phase's model, whose extra scapula joints (roll, yaw) simply stay still.
+const std::vector<std::string>& cartModels() {
+  static const std::vector<std::string> models = {"forelimb_cart", "forelimb_cart_rpy"};
+  return models;
 }
 
 CartPhaseSettings settingsOf(const study::PhaseSpec& spec) {
@@ -256,13 +259,14 @@ std::vector<PhaseDescriptor> forelimbCartDescriptors() {
       d.info.costs.push_back({cost, ForelimbCartPhase::geneNames(task, scapula)});
     d.info.options = cartSettingsTable().schema();
     d.info.handover = true;
+    d.info.starts_from = cartModels();
     d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>& handover) {
       const CartPhaseSettings settings = settingsOf(spec);
       // Each earlier step is re-simulated on this phase's model, so its genes are named by
       // this model's scapula joint.
       const ScapulaJoint scapula = settings.model.limb.scapula_joint;
       const std::vector<CartPrelude> prelude = preludeSteps<CartPhaseSettings>(
-          spec, handover, isCartModel, settingsOf, [scapula](const CartPhaseSettings& s) {
+          spec, handover, cartModels(), settingsOf, [scapula](const CartPhaseSettings& s) {
             return ForelimbCartPhase::geneNames(s.task, scapula);
           });
       const std::vector<std::string> genes = geneNamesOf(spec);

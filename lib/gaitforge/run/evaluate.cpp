@@ -1,5 +1,6 @@
 #include "gaitforge/run/evaluate.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <cmath>
@@ -75,6 +76,21 @@ GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& ph
                      "', which evaluate does not run: give --start with its handover.json");
   const std::vector<HandoverStep> prelude =
       file.empty() ? std::vector<HandoverStep>{} : readHandoverFile(file).steps;
+  // The study's own start_file was checked when it was parsed; --start is checked here.
+  if (!file.empty()) {
+    const study::ModelInfo& model = phaseDescriptor(phase.model).info;
+    for (const auto& step : prelude) {
+      const auto& accepted = model.starts_from;
+      if (std::find(accepted.begin(), accepted.end(), step.spec.model) == accepted.end())
+        throw InputError(file, 0, 0,
+                         "phase '" + phase.name + "' (model '" + phase.model +
+                             "') cannot start from this hand-over's phase '" + step.spec.name +
+                             "', of model '" + step.spec.model + "'" +
+                             (accepted.empty() ? std::string("; its model takes no hand-over")
+                                               : "; valid models to start from: " +
+                                                     joinNames(accepted)));
+    }
+  }
 
   GeneEvaluation result;
   result.phase = phase.name;

@@ -1,5 +1,7 @@
 #include "gaitforge/run/registry.h"
 
+#include "gaitforge/run/handover.h"
+
 #include <functional>
 
 #include "gaitforge/core/error.h"
@@ -79,6 +81,11 @@ const study::Catalog& catalog() {
     for (const auto& d : phaseDescriptors()) c.models.push_back(d.info);
     for (const auto& d : optimizerDescriptors()) c.optimizers.push_back(d.info);
     c.simulation = integratorSettingsTable().schema();
+    c.handover_file_models = [](const std::string& path) {
+      std::vector<std::string> models;
+      for (const auto& step : readHandoverFile(path).steps) models.push_back(step.spec.model);
+      return models;
+    };
     return c;
   }();
   return c;

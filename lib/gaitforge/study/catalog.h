@@ -28,6 +28,9 @@ struct ModelInfo {
   bool analytic = false;
   // Phases of this model may start from another phase's final state (start_from, start_file).
   bool handover = false;
+  // The models whose final state a phase of this model can start from (its hand-over chain
+  // re-simulated on this model, run/handover.h).
+  std::vector<std::string> starts_from;
 };
 
 struct OptimizerInfo {
@@ -43,6 +46,11 @@ struct Catalog {
   std::vector<ModelInfo> models;
   std::vector<OptimizerInfo> optimizers;
   SettingsSchema simulation;        // [phase.simulation] of every simulated phase
+  // The model of each step of the hand-over file at `path`, oldest first, once the file has
+  // been read and checked whole (its genes within their recorded ranges, its state sizes);
+  // throws InputError naming the file and what is wrong. Empty: hand-over files are not read
+  // when parsing (a catalog without the run layer).
+  std::function<std::vector<std::string>(const std::string& path)> handover_file_models;
 };
 
 // The names of catalog entries (models, costs, optimizers), in order, for messages.

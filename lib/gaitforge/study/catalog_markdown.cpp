@@ -61,8 +61,10 @@ std::string catalogMarkdown(const Catalog& catalog) {
     if (model.analytic)
       out << "Analytic: no simulation; a phase gives `dimension`, `min` and `max`, and its genes "
              "are `x0` ... `x<dimension-1>`.\n\n";
-    out << "Hand-over (`start_from`, `start_file`): " << (model.handover ? "yes" : "no")
-        << ".\n\n| cost | genes |\n|---|---|\n";
+    out << "Hand-over (`start_from`, `start_file`): " << (model.handover ? "yes" : "no");
+    if (!model.starts_from.empty())
+      out << ", from the final state of a phase of " << codes(model.starts_from);
+    out << ".\n\n| cost | genes |\n|---|---|\n";
     for (const CostInfo& cost : model.costs)
       out << "| " << code(cost.name) << " | "
           << (cost.genes.empty() ? "by dimension" : codes(cost.genes)) << " |\n";

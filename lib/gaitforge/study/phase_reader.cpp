@@ -1,5 +1,6 @@
 #include "gaitforge/study/phase_reader.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "gaitforge/core/error.h"
@@ -177,6 +178,7 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
                         "', which cannot hand over its final state");
       }
     }
+    checkStartsFrom(*from, key, model, source->model, "phase '" + source->name + "'");
     return;
   }
 
@@ -193,6 +195,29 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
     fail(*file, key + ": hand-over file '" + resolved.string() + "' is not a regular file");
   }
   phase.start_file = resolved.string();
+  // The file is read whole now, so that a damaged or foreign hand-over is reported here and
+  // not after the run has started.
+  if (!catalog_.handover_file_models) return;
+  std::vector<std::string> models;
+  try {
+    models = catalog_.handover_file_models(phase.start_file);
+  } catch (const InputError& e) {
+    fail(*file, key + ": " + e.what());
+  }
+  for (std::size_t i = 0; i < models.size(); ++i)
+    checkStartsFrom(*file, key, model, models[i],
+                    "step " + std::to_string(i + 1) + " of hand-over file '" + phase.start_file +
+                        "'");
+}
+
+void PhaseReader::checkStartsFrom(const toml::node& node, const std::string& key,
+                                  const ModelInfo& model, const std::string& source_model,
+                                  const std::string& source) const {
+  const auto& accepted = model.starts_from;
+  if (std::find(accepted.begin(), accepted.end(), source_model) != accepted.end()) return;
+  fail(node, key + ": a phase of model '" + model.name + "' cannot start from " + source +
+                 ", of model '" + source_model + "'; valid models to start from: " +
+                 joinNames(accepted));
 }
 
 void PhaseReader::readAnalyticGenes(const toml::table& table, const std::string& path,

@@ -32,6 +32,10 @@ class PhaseReader : private CheckedToml {
                    const ModelInfo& model, PhaseSpec& phase) const;
   void readHandover(const toml::table& table, const std::string& path, const ModelInfo& model,
                     const std::vector<PhaseSpec>& earlier, PhaseSpec& phase) const;
+  // Fails at `node` unless `model`'s phases can start from the final state of `source_model`
+  // (`source` names where that state comes from, for the message).
+  void checkStartsFrom(const toml::node& node, const std::string& key, const ModelInfo& model,
+                       const std::string& source_model, const std::string& source) const;
   // dimension (integer 1..1000), min < max: genes x0..x{n-1}, each in [min, max].
   void readAnalyticGenes(const toml::table& table, const std::string& path,
                          const std::string& where, PhaseSpec& phase) const;

@@ -146,11 +146,12 @@ PhaseDescriptor quadrupedDescriptor() {
   // study file states (studies/thesis/ch6_quadruped_stand.toml); 0 holds a joint.
   d.info.options = quadrupedSettingsTable().schema();
   d.info.handover = true;
-  d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>& handover) {
+  d.info.starts_from = {"quadruped"};
+  d.phases = [starts_from = d.info.starts_from](const study::PhaseSpec& spec,
+                                                const std::vector<HandoverStep>& handover) {
     const QuadrupedPhaseSettings settings = settingsOf(spec);
     const std::vector<QuadrupedPrelude> prelude = preludeSteps<QuadrupedPhaseSettings>(
-        spec, handover, [](const std::string& model) { return model == "quadruped"; },
-        settingsOf,
+        spec, handover, starts_from, settingsOf,
         [](const QuadrupedPhaseSettings& s) { return quadrupedGeneNames(s.task); });
     const std::vector<std::string> genes = geneNamesOf(spec);
     return PhaseFactory([=]() -> std::unique_ptr<Phase> {
