@@ -46,12 +46,15 @@ for t in $(seq 1 "$trials"); do
   sleep "$at"
   kill -KILL "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
-  journaled=$(grep -c '^sum ' "$out"/*/*/seed-1/checkpoint.journal 2>/dev/null || echo 0)
+  journaled=$(cat "$out"/*/*/seed-1/checkpoint.journal 2>/dev/null | grep -c '^sum ' || true)
+  state="$journaled batches journaled"
+  [ -z "$(find "$out" -name checkpoint.journal)" ] && [ -n "$(find "$out" -name best.json)" ] &&
+    state="the run had finished"
   "$bin" run "$study" --out "$out" "${args[@]}" --resume >/dev/null 2>"$work/resume.err"
   got=$(fingerprint "$out")
   verdict=differs
   [ "$got" = "$reference" ] && verdict=identical && kill_ok=$((kill_ok + 1))
-  echo "KILL trial $t: at $(printf %.2f "$at") s, $journaled batches journaled; resumed: $verdict"
+  echo "KILL trial $t: at $(printf %.2f "$at") s, $state; resumed: $verdict"
 done
 
 int_ok=0
