@@ -4,7 +4,11 @@
 #     resumed folder must equal the uninterrupted one byte for byte, wall times aside;
 #   - INT trials: Ctrl-C (SIGINT) at a random moment; the run must exit with status 130 within
 #     2 s, leaving a complete folder (best.json, history.csv, timeseries.csv).
-# Moments are uniform over the uninterrupted run's wall time (the seed makes them repeatable).
+# A moment is drawn as a generation k, uniform over the uninterrupted run's generations, and a
+# delay uniform over one generation's mean wall time: the signal comes once k generations are
+# journaled, plus the delay, so that it lands inside the run however loaded the machine is (the
+# seed makes the draws repeatable). Studies whose optimizer evaluates a generation as one batch
+# (the GA, CMA-ES).
 #
 #   bench/interrupt_trials.sh STUDY [TRIALS] [SEED] [BUDGET]
 #   e.g. bench/interrupt_trials.sh studies/thesis/ch2_two_link.toml 10 1 quick
@@ -35,15 +39,30 @@ start=$(date +%s.%N)
 "$bin" run "$study" --out "$work/reference" "${args[@]}" >/dev/null 2>&1
 wall=$(echo "$(date +%s.%N) - $start" | bc)
 reference=$(fingerprint "$work/reference")
-echo "study $study, budget $budget: uninterrupted run $(printf %.1f "$wall") s, files $reference"
+generations=$(($(find "$work/reference" -name history.csv -exec cat {} + | wc -l) - 1))
+per_generation=$(echo "scale=3; $wall / $generations" | bc)
+echo "study $study, budget $budget: uninterrupted run $(printf %.1f "$wall") s, $generations generations, files $reference"
+
+# Starts the run into $1 in the background ($pid), and returns once it has journaled a random
+# number of generations and then slept a random part of one ($at: "generation k + d s").
+launch() {
+  local out=$1 k delay
+  k=$((RANDOM % generations))
+  delay=$(echo "scale=3; $per_generation * $RANDOM / 32768" | bc)
+  "$bin" run "$study" --out "$out" "${args[@]}" >/dev/null 2>&1 &
+  pid=$!
+  while kill -0 "$pid" 2>/dev/null &&
+        [ "$(cat "$out"/*/*/seed-1/checkpoint.journal 2>/dev/null | grep -c '^sum ' || true)" -lt "$k" ]; do
+    sleep 0.01
+  done
+  sleep "$delay"
+  at="after generation $k + $(printf %.2f "$delay") s"
+}
 
 kill_ok=0
 for t in $(seq 1 "$trials"); do
   out="$work/kill-$t"
-  at=$(echo "scale=3; $wall * $RANDOM / 32768" | bc)
-  "$bin" run "$study" --out "$out" "${args[@]}" >/dev/null 2>&1 &
-  pid=$!
-  sleep "$at"
+  launch "$out"
   kill -KILL "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
   journaled=$(cat "$out"/*/*/seed-1/checkpoint.journal 2>/dev/null | grep -c '^sum ' || true)
@@ -54,16 +73,13 @@ for t in $(seq 1 "$trials"); do
   got=$(fingerprint "$out")
   verdict=differs
   [ "$got" = "$reference" ] && verdict=identical && kill_ok=$((kill_ok + 1))
-  echo "KILL trial $t: at $(printf %.2f "$at") s, $state; resumed: $verdict"
+  echo "KILL trial $t: $at, $state; resumed: $verdict"
 done
 
 int_ok=0
 for t in $(seq 1 "$trials"); do
   out="$work/int-$t"
-  at=$(echo "scale=3; $wall * $RANDOM / 32768" | bc)
-  "$bin" run "$study" --out "$out" "${args[@]}" >/dev/null 2>&1 &
-  pid=$!
-  sleep "$at"
+  launch "$out"
   sent=$(date +%s.%N)
   kill -INT "$pid" 2>/dev/null || true
   status=0
@@ -81,7 +97,7 @@ for t in $(seq 1 "$trials"); do
      [ "$(echo "$took < 2" | bc)" = 1 ]; then
     pass=yes && int_ok=$((int_ok + 1))
   fi
-  echo "INT trial $t: at $(printf %.2f "$at") s, exit $status after $(printf %.2f "$took") s, files complete: $complete, pass: $pass"
+  echo "INT trial $t: $at, exit $status after $(printf %.2f "$took") s, files complete: $complete, pass: $pass"
 done
 echo "KILL then resume identical: $kill_ok/$trials; INT exit 130 within 2 s with complete files: $int_ok/$trials"
 [ "$kill_ok" = "$trials" ] && [ "$int_ok" = "$trials" ]

@@ -116,4 +116,55 @@ TEST_F(ResumeTest, ACheckpointOfAnotherStudyTextIsRefusedBeforeAnythingRuns) {
   EXPECT_EQ(readFile(folder() / "checkpoint.journal"), journal) << "nothing may be lost";
 }
 
+// comparison.csv without its wall-time column (wall_s, the seventh).
+std::string withoutWallColumn(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream cells_in(line);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    if (cells.size() > 6) cells.erase(cells.begin() + 6);
+    for (const auto& cell : cells) out += cell + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST_F(ResumeTest, AKilledComparisonContinuesItsUnfinishedRunToTheSameTables) {
+  // Two optimizers, one seed: the GA's run is cut by the kill, the CMA-ES run has not started.
+  std::string text = readFile(smallStudy("\n[[optimizer]]\nname = \"cmaes\"\npopulation = 10\n"));
+  text = replaceOnce(text, "seeds = [1, 2, 3]", "seeds = [1]");
+  text = replaceOnce(text, "quick = 400", "quick = 200");
+  const fs::path study = writeStudy(text);
+  auto compareArgs = [&](const fs::path& out) {
+    return std::vector<std::string>{"compare", study.string(), "--out", out.string(),
+                                    "--budget", "quick", "--jobs", "1"};
+  };
+  const Output reference = run(compareArgs(dir_ / "reference"));
+  ASSERT_EQ(reference.status, 0) << reference.err;
+
+  start(compareArgs(out()));
+  const fs::path journal = folder() / "checkpoint.journal";
+  const auto deadline = steady_clock::now() + seconds(120);
+  while (count(readFile(journal), "\nsum ") < 2 && steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(::kill(child_, SIGKILL), 0);
+  ASSERT_TRUE(waitForExit(seconds(30)).has_value());
+  ASSERT_GE(count(readFile(journal), "\nsum "), 2);
+  ASSERT_FALSE(fs::exists(out() / "spring" / "cmaes" / "seed-1" / "best.json"));
+
+  std::vector<std::string> resume = compareArgs(out());
+  resume.push_back("--resume");
+  const Output resumed = run(resume);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("[spring/ga/seed-1] resuming: "), std::string::npos) << resumed.err;
+  EXPECT_EQ(withoutWallColumn(readFile(out() / "comparison.csv")),
+            withoutWallColumn(readFile(dir_ / "reference" / "comparison.csv")));
+  EXPECT_EQ(readFile(out() / "convergence.csv"),
+            readFile(dir_ / "reference" / "convergence.csv"));
+  EXPECT_EQ(withoutWallTimes(folder()),
+            withoutWallTimes(dir_ / "reference" / "spring" / "ga" / "seed-1"));
+}
+
 }  // namespace

@@ -1,10 +1,11 @@
 #include "gaitforge/run/checkpoint.h"
 
+#include <algorithm>
 #include <cerrno>
-#include <cstdlib>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
-#include <sstream>
+#include <string_view>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -22,20 +23,31 @@ namespace {
 constexpr const char* kMagic = "gaitforge checkpoint 1";
 constexpr const char* kHeaderEnd = "---";
 
-// A double as C99 hexadecimal ("0x1.8p-1"): strtod reads back the same bits.
-std::string hex(double x) { return fmt::format("{:a}", x); }
-
-bool parseHex(const std::string& token, double& out) {
-  if (token.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(token.c_str(), &end);
-  return end == token.c_str() + token.size();
+// A double in hexadecimal without the 0x ("1.8p-1", "-0p+0", "inf", "nan"), appended to
+// `out`: std::from_chars reads back the same bits, and both are an order of magnitude faster
+// than printf's %a and strtod.
+void appendHex(std::string& out, double x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::hex);
+  out.append(buffer, result.ptr);
 }
 
-std::vector<std::string> words(const std::string& line) {
-  std::vector<std::string> out;
-  std::istringstream in(line);
-  for (std::string w; in >> w;) out.push_back(w);
+bool parseHex(std::string_view token, double& out) {
+  if (token.empty()) return false;
+  const auto result =
+      std::from_chars(token.data(), token.data() + token.size(), out, std::chars_format::hex);
+  return result.ec == std::errc() && result.ptr == token.data() + token.size();
+}
+
+// The space-separated words of a line.
+std::vector<std::string_view> words(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t pos = 0;
+  while (pos < line.size()) {
+    const std::size_t end = std::min(line.find(' ', pos), line.size());
+    if (end > pos) out.push_back(line.substr(pos, end - pos));
+    pos = end + 1;
+  }
   return out;
 }
 
@@ -51,10 +63,10 @@ std::string batchText(const std::vector<std::vector<double>>& batch,
   for (std::size_t i = 0; i < batch.size(); ++i) {
     text += outcomes[i].failed ? '1' : '0';
     text += ' ';
-    text += hex(outcomes[i].fitness);
+    appendHex(text, outcomes[i].fitness);
     for (double g : batch[i]) {
       text += ' ';
-      text += hex(g);
+      appendHex(text, g);
     }
     text += '\n';
   }
@@ -95,14 +107,14 @@ JournalContents readJournal(const std::string& path) {
   JournalContents out;
   std::size_t pos = 0;
   // The next whole line (without its newline) from `pos`, or false at a torn end.
-  auto nextLine = [&](std::string& line) {
+  auto nextLine = [&](std::string_view& line) {
     const std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) return false;
-    line = text.substr(pos, end - pos);
+    line = std::string_view(text).substr(pos, end - pos);
     pos = end + 1;
     return true;
   };
-  std::string line;
+  std::string_view line;
   if (!nextLine(line) || line != kMagic)
     throw InputError(path, 1, 0, std::string("not a gaitforge checkpoint (its first line is not '") +
                                      kMagic + "')");
@@ -111,7 +123,8 @@ JournalContents readJournal(const std::string& path) {
     if (line == kHeaderEnd) break;
     const std::size_t space = line.find(' ');
     if (space == std::string::npos) return out;
-    out.identity.emplace_back(line.substr(0, space), line.substr(space + 1));
+    out.identity.emplace_back(std::string(line.substr(0, space)),
+                              std::string(line.substr(space + 1)));
   }
   out.valid_bytes = pos;
 
@@ -119,16 +132,17 @@ JournalContents readJournal(const std::string& path) {
   for (;;) {
     const std::size_t batch_start = pos;
     if (!nextLine(line)) return out;
-    const std::vector<std::string> head = words(line);
+    const std::vector<std::string_view> head = words(line);
     if (head.size() != 2 || head[0] != "batch") return out;
-    char* end = nullptr;
-    const long count = std::strtol(head[1].c_str(), &end, 10);
-    if (*end != '\0' || count <= 0) return out;
+    long count = 0;
+    const auto parsed = std::from_chars(head[1].data(), head[1].data() + head[1].size(), count);
+    if (parsed.ec != std::errc() || parsed.ptr != head[1].data() + head[1].size() || count <= 0)
+      return out;
     std::vector<std::vector<double>> batch;
     std::vector<Evaluation> outcomes;
     for (long i = 0; i < count; ++i) {
       if (!nextLine(line)) return out;
-      const std::vector<std::string> cells = words(line);
+      const std::vector<std::string_view> cells = words(line);
       if (cells.size() < 2 || (cells[0] != "0" && cells[0] != "1")) return out;
       Evaluation e;
       e.failed = cells[0] == "1";
