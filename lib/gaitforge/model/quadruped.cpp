@@ -65,6 +65,7 @@ Quadruped buildQuadruped(const QuadrupedSpec& spec) {
                                                torso_size[2]))),
       Transform());
   m.shapes.push_back({"torso", model.torso, Transform(), torso_size / 2, false});
+  m.attitudes.push_back({"torso", model.torso});
 
   const double x = spec.torso_length / 2, z = spec.torso_width / 2;
   const LimbRestPosture front = limb.forelimbRestPosture();

@@ -45,6 +45,15 @@ Window analysisWindow(const std::vector<double>& times, double period_s, double 
   return {w0, std::min(w0 + periods * period_s, times.back())};
 }
 
+}  // namespace
+
+GaitWindow gaitWindow(const std::vector<double>& times, double period_s, double start_s) {
+  const Window w = analysisWindow(times, period_s, start_s, "gaitWindow");
+  return {w.w0, w.w1, static_cast<int>(std::lround((w.w1 - w.w0) / period_s))};
+}
+
+namespace {
+
 void checkContact(const std::vector<double>& times, const std::vector<double>& contact,
                   const char* what, const char* name) {
   GF_CHECK(contact.size() == times.size(), what << ": " << name << " has " << contact.size()

@@ -71,6 +71,15 @@ PhaseLag phaseLag(const std::vector<double>& times, const std::vector<double>& c
                   const std::vector<double>& contact_b, double period_s, double start_s = 0.0,
                   double min_amplitude = kMinPhaseLagAmplitude);
 
+// The analysis window W = [w0, w1] described above, and the whole periods it holds. Throws
+// Error as described at the top (times, period, start).
+struct GaitWindow {
+  double w0;
+  double w1;
+  int cycles;
+};
+GaitWindow gaitWindow(const std::vector<double>& times, double period_s, double start_s = 0.0);
+
 // The distance of x from y on the circle of circumference 1: with r = (x - y) mod 1,
 // min(r, 1 - r), in [0, 0.5]. x and y may be any finite reals (1.1 and 0.1 are 0 apart). For
 // asserting "in phase" (circularDistance(lag, 0) small: 0.98 is 0.02 from 0) or "half a cycle

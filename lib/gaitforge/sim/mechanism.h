@@ -43,6 +43,16 @@ struct Shape {
   bool may_touch_ground = false;
 };
 
+// A body whose attitude the Recorder writes (a quadruped's torso): <name>_yaw_rad,
+// _pitch_rad, _roll_rad, the body-fixed Y-Z-X angles of R_GB = Ry(yaw) Rz(pitch) Rx(roll) with
+// ground x forward, y up. Yaw is the heading of the body's x axis (positive turning from x
+// towards -z, as the quadruped's heading_deg), pitch its x axis above the horizontal, roll about
+// that axis. Yaw is wrapped to (-pi, pi]: unwrap it before taking differences.
+struct AttitudeBody {
+  std::string name;
+  SimTK::MobilizedBody body;
+};
+
 struct Foot {
   std::string name;
   SimTK::MobilizedBody body;
@@ -77,6 +87,7 @@ class Mechanism {
   std::vector<Suspension> springs;
   std::vector<Foot> feet;
   std::vector<Shape> shapes;
+  std::vector<AttitudeBody> attitudes;
 
   // A sphere of `radius` centred at `p_BC` on `body` that touches the ground (a foot, a
   // wheel), with the contact model chosen at construction.

@@ -34,6 +34,9 @@ Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
   for (const auto& spring : mechanism.springs)
     for (const char* end : {"_top", "_bottom"})
       for (const char* axis : {"_x_m", "_y_m", "_z_m"}) header_.push_back(spring.name + end + axis);
+  for (const auto& body : mechanism.attitudes)
+    for (const char* angle : {"_yaw_rad", "_pitch_rad", "_roll_rad"})
+      header_.push_back(body.name + angle);
   for (const char* name : {"com_x_m", "com_y_m", "com_z_m", "kinetic_J", "gravity_J", "spring_J",
                            "contact_elastic_J", "dissipated_J", "work_J"})
     header_.push_back(name);
@@ -143,6 +146,11 @@ void Recorder::onSample(const SimTK::State& s) {
         s, X_PF.p() - spring.rest_length * SimTK::Vec3(X_PF.R().x()));
     const SimTK::Vec3 bottom = spring.slider.getBodyOriginLocation(s);
     row.insert(row.end(), {top[0], top[1], top[2], bottom[0], bottom[1], bottom[2]});
+  }
+  for (const auto& body : m.attitudes) {
+    const SimTK::Vec3 angles = body.body.getBodyRotation(s).convertThreeAxesRotationToThreeAngles(
+        SimTK::BodyRotationSequence, SimTK::YAxis, SimTK::ZAxis, SimTK::XAxis);
+    row.insert(row.end(), {angles[0], angles[1], angles[2]});
   }
   const SimTK::Vec3 com = m.matter.calcSystemMassCenterLocationInGround(s);
   const double gravity = m.gravity.calcPotentialEnergyContribution(s);

@@ -6,6 +6,7 @@
 //   per foot:           <foot>_height_m (lowest point above ground), <foot>_contact (0/1)
 //   for stick figures:  <shape>_from/_to_{x,y,z}_m, <foot>_{x,y,z}_m (centre),
 //                       <spring>_top/_bottom_{x,y,z}_m
+//   per attitude body:  <body>_yaw_rad, _pitch_rad, _roll_rad (sim/mechanism.h AttitudeBody)
 //   com_x_m, com_y_m, com_z_m
 //   kinetic_J, gravity_J, spring_J (springs and bump stops), contact_elastic_J,
 //   dissipated_J (contact, friction and suspension dampers), work_J (all driven joints)

@@ -5,6 +5,7 @@
 
 #include "gaitforge/phase/quadruped/watchers.h"
 #include "gaitforge/report/gait_metrics.h"
+#include "gaitforge/report/touchdown_gait.h"
 
 namespace gaitforge {
 
@@ -12,6 +13,62 @@ namespace {
 
 void addNote(PhaseOutcome& outcome, const std::string& note) {
   outcome.note += (outcome.note.empty() ? "" : "; ") + note;
+}
+
+// The validation run's gait by footfalls (report/touchdown_gait.h), as td_* metrics, and the
+// touchdown trot rule as td_trot (1 or 0); the lag_* metrics above are between stance centres.
+void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
+                      const QuadrupedPhaseSettings& settings, PhaseOutcome& outcome) {
+  const Quadruped& model = rig.model();
+  GaitRecording r;
+  r.time = validation.channel("time_s");
+  const Forelimb* limbs[] = {&model.front_left, &model.front_right, &model.hind_left,
+                             &model.hind_right};
+  for (std::size_t f = 0; f < 4; ++f) {
+    const auto index = static_cast<std::size_t>(limbs[f]->foot_index);
+    const std::string& foot = rig.mechanism().feet.at(index).name;
+    r.feet[f] = {validation.footContact(index), validation.channel(foot + "_x_m"),
+                 validation.channel(foot + "_z_m")};
+  }
+  r.yaw = validation.channel("torso_yaw_rad");
+  r.pitch = validation.channel("torso_pitch_rad");
+  r.roll = validation.channel("torso_roll_rad");
+  r.com_x = validation.channel("com_x_m");
+  r.com_z = validation.channel("com_z_m");
+  // Hip height for the Froude number: the girdles' mean height where the run starts.
+  const double leg = 0.5 * (model.frontHeight(rig.start()) + model.hindHeight(rig.start()));
+  const GaitReport g = analyseGait(r, 1.0 / settings.frequency_hz, 0.0, leg);
+  static const char* const kFeet[] = {"front_left", "front_right", "hind_left", "hind_right"};
+  for (std::size_t f = 0; f < 4; ++f) {
+    const std::string foot = kFeet[f];
+    outcome.metrics.insert(outcome.metrics.end(),
+                           {{"td_touchdowns_per_cycle_" + foot, g.feet[f].touchdowns_per_cycle},
+                            {"td_slip_mean_m_" + foot, g.feet[f].slip_mean_m},
+                            {"td_slip_max_m_" + foot, g.feet[f].slip_max_m}});
+  }
+  outcome.metrics.insert(
+      outcome.metrics.end(),
+      {{"td_lag_front_left_hind_right", g.fl_hr.mean},
+       {"td_lag_front_left_hind_right_min", g.fl_hr.mean + g.fl_hr.min},
+       {"td_lag_front_left_hind_right_max", g.fl_hr.mean + g.fl_hr.max},
+       {"td_lag_front_right_hind_left", g.fr_hl.mean},
+       {"td_lag_front_right_hind_left_min", g.fr_hl.mean + g.fr_hl.min},
+       {"td_lag_front_right_hind_left_max", g.fr_hl.mean + g.fr_hl.max},
+       {"td_lag_front_left_right", g.front.mean},
+       {"td_lag_hind_left_right", g.hind.mean},
+       {"td_stride_period_s", g.stride_period_s},
+       {"td_stride_frequency_hz", g.stride_frequency_hz},
+       {"td_stride_length_m", g.stride_length_m},
+       {"td_speed_m_s", g.speed_m_s},
+       {"td_froude", g.froude},
+       {"td_heading_deg", g.heading_deg},
+       {"td_heading_drift_deg", g.heading_drift_deg},
+       {"td_yaw_amplitude_deg", g.yaw_amplitude_deg},
+       {"td_pitch_amplitude_deg", g.pitch_amplitude_deg},
+       {"td_roll_amplitude_deg", g.roll_amplitude_deg},
+       {"td_trot", touchdownTrotProblems(g).empty() ? 1.0 : 0.0}});
+  const std::string problems = touchdownTrotProblems(g);
+  if (!problems.empty()) addNote(outcome, "not a trot by touchdowns: " + problems);
 }
 
 void addValidation(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
@@ -53,6 +110,7 @@ void addValidation(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
                           {"lag_front_left_right", gait.front.lag},
                           {"lag_hind_left_right", gait.hind.lag},
                           {"lag_diagonal_pairs", gait.diagonals.lag}});
+  addTouchdownGait(rig, validation, settings, outcome);
 }
 
 }  // namespace

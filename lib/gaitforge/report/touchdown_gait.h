@@ -1,0 +1,95 @@
+#pragma once
+// A quadruped gait as locomotion research measures it, from footfalls rather than from the
+// first harmonics of report/gait_metrics.h (whose lags are between stance centres): per foot
+// its touchdowns and lift-offs, duty factor and slip; phase lags between touchdowns; stride
+// period, frequency and length; heading over whole cycles and its drift; the torso's yaw,
+// pitch and roll oscillation; the Froude number. Then the trot rule on touchdowns. Pure math
+// on recorded channels (the Recorder's or a timeseries.csv's); no Simbody.
+//
+// The analysis window is gait_metrics.h's: whole periods T of the drive from start_s. A foot
+// touches down where its contact goes from 0 to 1 between two samples (the later sample's
+// time), and lifts off where it goes from 1 to 0; contact values are thresholded at 0.5.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace gaitforge {
+
+// One foot's recording: contact (0/1) and its centre's horizontal position, m.
+struct FootTrack {
+  std::vector<double> contact;
+  std::vector<double> x;  // forward
+  std::vector<double> z;  // lateral
+};
+
+// What the analysis reads, every series as long as `time`. Feet in the order front left,
+// front right, hind left, hind right. Attitude in rad (sim/mechanism.h AttitudeBody: yaw may
+// be wrapped to (-pi, pi]; it is unwrapped here).
+struct GaitRecording {
+  std::vector<double> time;
+  std::array<FootTrack, 4> feet;
+  std::vector<double> yaw, pitch, roll;
+  std::vector<double> com_x, com_z;
+};
+
+// Touchdown and lift-off times of a contact series (see the top).
+struct FootEvents {
+  std::vector<double> touchdowns;
+  std::vector<double> liftoffs;
+};
+FootEvents footEvents(const std::vector<double>& time, const std::vector<double>& contact);
+
+struct FootGait {
+  double duty = 0.0;                  // fraction of the window in contact
+  double touchdowns_per_cycle = 0.0;  // touchdowns inside the window / its whole cycles
+  // Horizontal distance the foot's centre moves during a stance (touchdown to lift-off, both
+  // inside the window), m: the mean and the largest over its stances; NaN without a stance.
+  // A sphere foot that rolls moves its centre too, by radius x angle (1.5 cm per radian of
+  // the quadruped's 15 mm foot): slip beyond that is sliding.
+  double slip_mean_m = 0.0;
+  double slip_max_m = 0.0;
+};
+
+// Foot b's touchdowns against foot a's, as fractions of T: for every touchdown of a in the
+// window, the first touchdown of b in [t_a, t_a + T) gives (t_b - t_a) / T in [0, 1). `mean` is
+// their circular mean, `min`/`max` the extremes of their circular distances from it, signed
+// (mean + min .. mean + max spans them); `cycles` how many of a's touchdowns found a partner.
+// All NaN when none did.
+struct TouchdownLag {
+  double mean = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+  int cycles = 0;
+};
+
+struct GaitReport {
+  int cycles = 0;                          // whole periods in the window
+  std::array<FootGait, 4> feet;            // fl, fr, hl, hr
+  TouchdownLag fl_hr, fr_hl;               // the diagonal partners (hind after front)
+  TouchdownLag front, hind;                // right after left
+  TouchdownLag diagonals;                  // fr after fl: the second pair after the first
+  double stride_period_s = 0.0;            // median interval between a foot's touchdowns
+  double stride_frequency_hz = 0.0;
+  double speed_m_s = 0.0;                  // centre of mass, forward, over the window
+  double stride_length_m = 0.0;            // speed x stride period
+  double froude = 0.0;                     // speed^2 / (g leg length)
+  double heading_deg = 0.0;                // yaw averaged over the window's whole cycles
+  double heading_drift_deg = 0.0;          // last cycle's mean yaw minus the first's
+  double yaw_amplitude_deg = 0.0;          // median over cycles of half the peak-to-peak
+  double pitch_amplitude_deg = 0.0;
+  double roll_amplitude_deg = 0.0;
+};
+
+// Throws gaitforge::Error when a series' size differs from the times', or as gaitWindow()
+// does; leg_length_m (hip height, for the Froude number) must be positive.
+GaitReport analyseGait(const GaitRecording& recording, double period_s, double start_s,
+                       double leg_length_m);
+
+// The trot rule on touchdowns (issue 24): each diagonal pair's partners land within 1/8 cycle
+// of each other (circular mean of fl_hr and fr_hl within 1/8 of 0), the two pairs 0.5 +- 1/8
+// apart (diagonals), one touchdown per foot per cycle (each foot's count rounds to one per
+// cycle, within 0.1), and the four duty factors within 0.1 of each other. "" when the gait
+// passes, else every rule it breaks, with the figure.
+std::string touchdownTrotProblems(const GaitReport& report);
+
+}  // namespace gaitforge

@@ -1,0 +1,167 @@
+// Touchdown-based gait metrics and the trot rule (report/touchdown_gait.h) on synthetic
+// footfalls whose answers are known in closed form.
+#include "gaitforge/report/touchdown_gait.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/report/gait_metrics.h"
+
+namespace gaitforge {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDt = 0.001;   // 1 kHz, as the recorder's default
+constexpr double kPeriod = 1.0;
+
+// Four square waves of duty `duty`, each foot landing at its phase (fraction of the cycle),
+// shifted by 0.1 so that no foot is down at t = 0 (a foot already down there has no
+// touchdown to count);
+// 4 cycles; the centre of mass moves at `speed`; each stance slips `slip` forward; the torso
+// yaws `yaw_amplitude` rad around `heading` plus `drift` rad per cycle.
+struct Synthetic {
+  std::array<double, 4> phase = {0.0, 0.5, 0.5, 0.0};  // fl, fr, hl, hr: a trot
+  double duty = 0.6;
+  double speed = 0.2;
+  double slip = 0.0;
+  double yaw_amplitude = 0.0, heading = 0.0, drift = 0.0;
+  int extra_touchdown_foot = -1;  // this foot lifts briefly mid-stance
+
+  GaitRecording make() const {
+    GaitRecording r;
+    for (double t = 0.0; t <= 4.0 + 1e-9; t += kDt) {
+      const double now = std::round(t / kDt) * kDt;
+      r.time.push_back(now);
+      for (std::size_t f = 0; f < 4; ++f) {
+        double u = now / kPeriod - phase[f] - 0.1;
+        u -= std::floor(u);  // position in this foot's cycle, 0 = touchdown
+        bool down = u < duty;
+        if (static_cast<int>(f) == extra_touchdown_foot && u > 0.3 && u < 0.35) down = false;
+        r.feet[f].contact.push_back(down ? 1.0 : 0.0);
+        r.feet[f].x.push_back(down ? slip * u / duty : 0.0);
+        r.feet[f].z.push_back(0.0);
+      }
+      r.yaw.push_back(heading + drift * now / kPeriod +
+                      yaw_amplitude * std::sin(2 * kPi * now / kPeriod));
+      r.pitch.push_back(0.0);
+      r.roll.push_back(0.02 * std::cos(2 * kPi * now / kPeriod));
+      r.com_x.push_back(speed * now);
+      r.com_z.push_back(0.0);
+    }
+    return r;
+  }
+};
+
+// Events fall on samples: a touchdown is seen at the first sample in contact, up to one
+// sample (1 ms) late, so event-based figures are exact to about a sample.
+constexpr double kSample = 2 * kDt;
+
+TEST(TouchdownGait, AnIdealTrotPassesTheRuleWithItsFiguresExact) {
+  Synthetic trot;
+  trot.speed = 0.2;
+  const GaitReport g = analyseGait(trot.make(), kPeriod, 0.0, 0.12);
+  EXPECT_EQ(g.cycles, 4);
+  for (const FootGait& foot : g.feet) {
+    EXPECT_NEAR(foot.duty, 0.6, kSample);
+    EXPECT_DOUBLE_EQ(foot.touchdowns_per_cycle, 1.0);
+  }
+  EXPECT_NEAR(g.fl_hr.mean, 0.0, kSample);
+  EXPECT_NEAR(circularDistance(g.fr_hl.mean, 0.0), 0.0, kSample);
+  EXPECT_NEAR(g.diagonals.mean, 0.5, kSample);
+  EXPECT_NEAR(g.hind.mean, 0.5, kSample);
+  EXPECT_NEAR(g.stride_period_s, 1.0, kSample);
+  EXPECT_NEAR(g.speed_m_s, 0.2, 1e-9);
+  EXPECT_NEAR(g.stride_length_m, 0.2, 0.2 * kSample);
+  EXPECT_NEAR(g.froude, 0.04 / (9.81 * 0.12), 1e-9);
+  // Roll 0.02 cos: half its peak-to-peak, in degrees.
+  EXPECT_NEAR(g.roll_amplitude_deg, 0.02 * 180 / kPi, 1e-6);
+  EXPECT_EQ(touchdownTrotProblems(g), "");
+}
+
+TEST(TouchdownGait, LagsComeFromTouchdownsNotStanceCentres) {
+  // Hind right lands 0.2 of a cycle after front left, with a shorter stance that ends with
+  // front left's: stance centres 0.3 and 0.4 apart by 0.1, touchdowns by 0.2.
+  Synthetic late;
+  late.phase = {0.0, 0.5, 0.5, 0.2};
+  const GaitReport g = analyseGait(late.make(), kPeriod, 0.0, 0.12);
+  EXPECT_NEAR(g.fl_hr.mean, 0.2, kSample);
+  EXPECT_NEAR(g.fl_hr.min, 0.0, kSample);
+  EXPECT_NEAR(g.fl_hr.max, 0.0, kSample);
+  EXPECT_NE(touchdownTrotProblems(g).find("hind right lands 0.20 of a cycle after front left"),
+            std::string::npos)
+      << touchdownTrotProblems(g);
+}
+
+TEST(TouchdownGait, APaceAndAFootThatStepsTwiceAreNotTrots) {
+  Synthetic pace;
+  pace.phase = {0.0, 0.5, 0.0, 0.5};  // lateral pairs
+  const std::string pace_problems = touchdownTrotProblems(analyseGait(pace.make(), kPeriod, 0, 0.12));
+  EXPECT_NE(pace_problems.find("hind right lands 0.50"), std::string::npos) << pace_problems;
+
+  Synthetic twice;
+  twice.extra_touchdown_foot = 0;
+  const GaitReport g = analyseGait(twice.make(), kPeriod, 0.0, 0.12);
+  EXPECT_DOUBLE_EQ(g.feet[0].touchdowns_per_cycle, 2.0);
+  EXPECT_NE(touchdownTrotProblems(g).find("front left touches down 2.00 times per cycle"),
+            std::string::npos);
+}
+
+TEST(TouchdownGait, DutyFactorsApartAreNotATrot) {
+  Synthetic t;
+  t.duty = 0.6;
+  GaitRecording r = t.make();
+  // Hind feet down only the first 0.4 of their cycle.
+  Synthetic shorter = t;
+  shorter.duty = 0.4;
+  const GaitRecording s = shorter.make();
+  r.feet[2] = s.feet[2];
+  r.feet[3] = s.feet[3];
+  const std::string problems = touchdownTrotProblems(analyseGait(r, kPeriod, 0.0, 0.12));
+  EXPECT_NE(problems.find("duty factors from 0.40 to 0.60"), std::string::npos) << problems;
+}
+
+TEST(TouchdownGait, HeadingIsAveragedOverWholeCyclesAndDriftIsMeasuredAcrossThem) {
+  Synthetic yawing;
+  yawing.yaw_amplitude = 40.0 * kPi / 180;  // the stored trot swings about this much
+  yawing.heading = 0.3;                     // rad
+  yawing.drift = 1.0 * kPi / 180;           // 1 degree per cycle
+  const GaitReport g = analyseGait(yawing.make(), kPeriod, 0.0, 0.12);
+  // Mean over cycles of 0.3 rad + drift: cycles' mean drift terms 0.5, 1.5, 2.5, 3.5 degrees.
+  EXPECT_NEAR(g.heading_deg, 0.3 * 180 / kPi + 2.0, 0.01);
+  EXPECT_NEAR(g.heading_drift_deg, 3.0, 0.01);
+  // Within a cycle the extremes sit near a quarter and three quarters, where the drift has
+  // added 1/4 and 3/4 of a degree: half the range is 40 - 1/4.
+  EXPECT_NEAR(g.yaw_amplitude_deg, 40.0 - 0.25, 0.01);
+}
+
+TEST(TouchdownGait, SlipIsTheFootsTravelDuringAStance) {
+  Synthetic slipping;
+  slipping.slip = 0.01;
+  const GaitReport g = analyseGait(slipping.make(), kPeriod, 0.0, 0.12);
+  for (const FootGait& foot : g.feet) {
+    EXPECT_NEAR(foot.slip_mean_m, 0.01, 2e-4);  // up to the stance's last sample
+    EXPECT_NEAR(foot.slip_max_m, 0.01, 2e-4);
+  }
+}
+
+TEST(TouchdownGait, YawIsUnwrappedAcrossPlusMinusPi) {
+  Synthetic turning;
+  turning.heading = kPi - 0.05;
+  turning.yaw_amplitude = 0.2;
+  GaitRecording r = turning.make();
+  for (double& y : r.yaw) y = std::remainder(y, 2 * kPi);  // as the recorder writes it
+  const GaitReport g = analyseGait(r, kPeriod, 0.0, 0.12);
+  EXPECT_NEAR(g.yaw_amplitude_deg, 0.2 * 180 / kPi, 0.01);
+}
+
+TEST(TouchdownGait, RefusesSeriesOfTheWrongLength) {
+  GaitRecording r = Synthetic().make();
+  r.roll.pop_back();
+  EXPECT_THROW(analyseGait(r, kPeriod, 0.0, 0.12), Error);
+  EXPECT_THROW(analyseGait(Synthetic().make(), kPeriod, 0.0, 0.0), Error);
+}
+
+}  // namespace
+}  // namespace gaitforge
