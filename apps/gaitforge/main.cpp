@@ -15,6 +15,7 @@
 #include "gaitforge/core/error.h"
 #include "gaitforge/report/plots.h"
 #include "gaitforge/report/time_series_export.h"
+#include "gaitforge/report/animation.h"
 #include "gaitforge/run/compare.h"
 #include "gaitforge/run/evaluate.h"
 #include "gaitforge/run/registry.h"
@@ -129,6 +130,16 @@ int main(int argc, char** argv) {
       "plot", "draw the figures of a results folder (PNG beside their data, via gnuplot)");
   plot_cmd->add_option("results", plot_dir, "results folder of a run or comparison")->required();
 
+  std::string animate_dir;
+  gaitforge::AnimationOptions animation;
+  CLI::App* animate_cmd = app.add_subcommand(
+      "animate", "draw each run's best individual as an animated GIF at real time (side and top "
+                 "views, feet coloured by contact), RUN/animation.gif");
+  animate_cmd->add_option("results", animate_dir, "results folder of a run or comparison")
+      ->required();
+  animate_cmd->add_option("--fps", animation.fps, "frames per second: 10, 20, 25 or 50");
+  animate_cmd->add_option("--view", animation.view_m, "width of each view, m (default 0.8)");
+
   gaitforge::ReplayRequest replay_request;
   CLI::App* replay_cmd = app.add_subcommand(
       "replay", "show the best run of a results folder in Simbody's visualizer");
@@ -169,6 +180,11 @@ int main(int argc, char** argv) {
     }
     if (*replay_cmd) {
       gaitforge::replayBestRun(replay_request, std::cerr);
+      return 0;
+    }
+    if (*animate_cmd) {
+      for (const auto& path : gaitforge::animateResults(animate_dir, animation))
+        std::cout << path << "\n";
       return 0;
     }
     if (*plot_cmd) {

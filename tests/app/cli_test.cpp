@@ -480,9 +480,20 @@ TEST_F(CliTest, ReplayUnderXvfbShowsTheModelAndExitsCleanly) {
   start({"replay", (dir_ / "results").string(), "--speed", "2"});  // 6 s simulated: 3 s
   if (old_display.empty()) ::unsetenv("DISPLAY");
   else ::setenv("DISPLAY", old_display.c_str(), 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-  const std::size_t shown = xwdColours(screen);
-  const std::optional<int> status = waitForExit(std::chrono::seconds(60));
+  // The screen is read while the replay runs, the most colours seen kept: on a loaded machine
+  // the window may take more than a second or two to draw.
+  std::size_t shown = 0;
+  std::optional<int> status;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!status && std::chrono::steady_clock::now() < deadline) {
+    shown = std::max(shown, xwdColours(screen));
+    int raw = 0;
+    if (::waitpid(child_, &raw, WNOHANG) == child_) {
+      child_ = -1;
+      status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
   ::kill(server, SIGTERM);
   ::waitpid(server, nullptr, 0);
 
@@ -491,4 +502,27 @@ TEST_F(CliTest, ReplayUnderXvfbShowsTheModelAndExitsCleanly) {
   EXPECT_LE(blank, 2u);     // the empty screen
   EXPECT_GT(shown, 20u);    // ground, sky and the model: not blank
   EXPECT_NE(readFile(errPath()).find("replaying"), std::string::npos) << readFile(errPath());
+}
+
+// --- animate: the recorded run as a GIF ------------------------------------------------------
+
+TEST_F(CliTest, AnimateDrawsARealTimeGifOfTheRecordedRun) {
+  const fs::path folder = dir_ / "evaluated";
+  ASSERT_EQ(run({"evaluate", kStudy.string(), "--phase", "spring", "--genes", "1,0.8,0,1,0.8,0",
+                 "--out", folder.string()})
+                .status,
+            0);
+  const Output animated = run({"animate", folder.string()});
+  ASSERT_EQ(animated.status, 0) << animated.err;
+  const fs::path gif = folder / "animation.gif";
+  EXPECT_NE(animated.out.find(gif.string()), std::string::npos) << animated.out;
+  const std::string bytes = readFile(gif);
+  EXPECT_EQ(bytes.substr(0, 6), "GIF89a");
+  EXPECT_NE(bytes.find("NETSCAPE2.0"), std::string::npos) << "not an animation";
+  // The 6 s run at 25 frames per second, its first and last samples included.
+  EXPECT_EQ(count(readFile(folder / "animation.gp"), "set multiplot layout"), 151);
+
+  const Output refused = run({"animate", folder.string(), "--fps", "30"});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("10, 20, 25 or 50"), std::string::npos) << refused.err;
 }

@@ -30,14 +30,15 @@ std::string gnuplotQuoted(std::string text) {
   return gnuplotLiteral(text);
 }
 
-void runGnuplot(const fs::path& png, const std::string& body, int width, int height) {
+void runGnuplot(const fs::path& png, const std::string& body, int width, int height,
+                const std::string& terminal) {
   fs::path script = png;
   script.replace_extension(".gp");
   const std::string text =
-      fmt::format("set terminal pngcairo size {},{} font \"DejaVu Sans,10\"\nset output {}\n"
+      fmt::format("set terminal {} size {},{} font \"DejaVu Sans,10\"\nset output {}\n"
                   "set datafile separator \",\"\nset datafile columnheaders\n"
                   "set key outside right top\nset grid\n{}",
-                  width, height, gnuplotLiteral(png.filename().string()), body);
+                  terminal, width, height, gnuplotLiteral(png.filename().string()), body);
   writeFileAtomically(script.string(), text);
   // Run in the figure's folder so the script's relative file names work when re-run there.
   const std::string command = fmt::format("cd '{}' && gnuplot '{}' 2>&1",

@@ -14,8 +14,11 @@ std::string gnuplotLiteral(const std::string& text);
 // A gnuplot string for display: underscores would turn into subscripts, so they become spaces.
 std::string gnuplotQuoted(std::string text);
 
-// Writes <png without .png>.gp (terminal and output set, then `body`) and runs gnuplot on it in
-// the figure's folder. Throws Error when gnuplot is missing, fails or writes no image.
-void runGnuplot(const std::filesystem::path& png, const std::string& body, int width, int height);
+// Writes <image without its extension>.gp (terminal and output set, then `body`) and runs
+// gnuplot on it in the figure's folder. `terminal`: gnuplot's terminal and its options before
+// the size ("pngcairo", "gif animate delay 4"). Throws Error when gnuplot is missing, fails or
+// writes no image.
+void runGnuplot(const std::filesystem::path& image, const std::string& body, int width,
+                int height, const std::string& terminal = "pngcairo");
 
 }  // namespace gaitforge

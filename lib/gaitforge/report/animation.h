@@ -1,0 +1,41 @@
+#pragma once
+// `gaitforge animate`: a run's best individual (its timeseries.csv) as an animated GIF at real
+// time, to see a gait move without a screen. Two views side by side, both following the centre
+// of mass: from the side (x forward, y up) and from above (x forward, z lateral). Each drawn
+// shape is its long axis (the Recorder's <shape>_from/_to), each suspension its top to bottom,
+// each foot a disc, red while in contact and blue in the air; the time is in the title. Drawn by
+// gnuplot's gif terminal (libgd), which `gaitforge plot` already needs: no video tool. A GIF
+// frame lasts a whole number of hundredths of a second, so the frame rate divides 100.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "gaitforge/report/csv_table.h"
+
+namespace gaitforge {
+
+struct AnimationOptions {
+  int fps = 25;          // frames per second; one of 10, 20, 25, 50
+  double view_m = 0.8;   // width of each view around the centre of mass, m
+};
+
+// What a timeseries holds to draw, per frame: the segments (shape axes and suspensions) and the
+// feet. Throws InputError naming the table when it has no time_s, no com_x_m/com_z_m or nothing
+// to draw.
+struct AnimationFrames {
+  std::vector<double> times;                           // s, one per frame
+  std::vector<std::vector<std::array<double, 6>>> segments;  // per frame: x1 y1 z1 x2 y2 z2
+  std::vector<std::vector<std::array<double, 4>>> feet;      // per frame: x y z contact
+  std::vector<double> com_x, com_z;                    // per frame, m
+  double top = 0.0;                                    // highest point drawn over the run, m
+};
+AnimationFrames animationFrames(const CsvTable& timeseries, int fps);
+
+// Writes RUN/animation.gif for every run folder under (or at) `results_dir` that has a
+// timeseries.csv, and returns their paths. Every table is read and checked before the first GIF
+// is drawn (InputError naming the file and line, nothing written); options out of range are
+// InputError too.
+std::vector<std::string> animateResults(const std::string& results_dir,
+                                        const AnimationOptions& options);
+
+}  // namespace gaitforge
