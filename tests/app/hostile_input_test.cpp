@@ -331,17 +331,9 @@ std::string walkingStudyStartingFrom(const std::string& start_file) {
 
 TEST_F(HostileInputTest, AHandOverFromAnotherModelIsRefusedAtTheStartFileLine) {
   const fs::path quadruped = kSource / "studies" / "thesis" / "handover" / "ch6_standing.json";
-  const fs::path study = writeStudy(walkingStudyStartingFrom(quadruped.string()));
-  const int line = lineOf(readFile(study), "start_file =");
-  const Output result =
-      run({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "1"});
-  EXPECT_EQ(result.status, 2) << result.err;
-  EXPECT_NE(result.err.find(study.string() + ":" + std::to_string(line) + ":"),
-            std::string::npos)
-      << result.err;
-  EXPECT_NE(result.err.find("of model 'quadruped'"), std::string::npos) << result.err;
-  EXPECT_TRUE(listsChoice(result.err, "forelimb_cart_rpy")) << result.err;
-  EXPECT_FALSE(fs::exists(out())) << "bad input must not create the results folder";
+  const std::string text = walkingStudyStartingFrom(quadruped.string());
+  expectRefused(text, lineOf(text, "start_file ="), {"of model 'quadruped'"},
+                {"forelimb_cart_rpy"});
 
   // evaluate --start: the same check, exit 2.
   const fs::path shipped = kSource / "studies" / "thesis" / "ch5_forelimbs_walk_case1.toml";
@@ -357,17 +349,8 @@ TEST_F(HostileInputTest, AnEmptyOrCutHandOverFileIsRefusedAtTheStartFileLine) {
   for (const std::string& content : {std::string(), whole.substr(0, whole.size() / 2)}) {
     const fs::path broken = dir_ / "broken.json";
     writeFile(broken, content);
-    const fs::path study = writeStudy(walkingStudyStartingFrom(broken.string()));
-    const int line = lineOf(readFile(study), "start_file =");
-    const Output result =
-        run({"run", study.string(), "--out", out().string(), "--seed", "1", "--threads", "1"});
-    EXPECT_EQ(result.status, 2) << result.err;
-    EXPECT_NE(result.err.find(study.string() + ":" + std::to_string(line) + ":"),
-              std::string::npos)
-        << result.err;
-    EXPECT_NE(result.err.find("start_file"), std::string::npos) << result.err;
-    EXPECT_NE(result.err.find(broken.string()), std::string::npos) << result.err;
-    EXPECT_FALSE(fs::exists(out()));
+    const std::string text = walkingStudyStartingFrom(broken.string());
+    expectRefused(text, lineOf(text, "start_file ="), {"start_file", broken.string()});
   }
 }
 

@@ -13,6 +13,7 @@
 #include "gaitforge/opt/analytic.h"
 #include "gaitforge/opt/tracked_problem.h"
 #include "gaitforge/run/registry.h"
+#include "optimizer_specs.h"
 
 namespace gaitforge {
 namespace {
@@ -42,17 +43,7 @@ class StopAfter : public Problem {
   long evaluated_ = 0;
 };
 
-study::OptimizerSpec specFor(const study::OptimizerInfo& info) {
-  study::OptimizerSpec spec;
-  spec.name = info.name;
-  spec.algorithm = info.name;
-  spec.settings = info.settings.defaults();
-  if (info.name == "ga") {
-    spec.settings.numbers["population"] = 20;
-    spec.settings.numbers["generations"] = 0;
-  }
-  return spec;
-}
+using test_support::specFor;
 
 const CheckpointIdentity kIdentity = {{"study", "0123456789abcdef"}, {"seed", "7"}};
 

@@ -4,22 +4,12 @@
 
 #include "gaitforge/opt/analytic.h"
 #include "gaitforge/run/registry.h"
+#include "optimizer_specs.h"
 
 namespace gaitforge {
 namespace {
 
-study::OptimizerSpec specFor(const study::OptimizerInfo& info) {
-  study::OptimizerSpec spec;
-  spec.name = info.name;
-  spec.algorithm = info.name;
-  spec.settings = info.settings.defaults();
-  // A small GA population so that a 600-evaluation budget spans several generations.
-  if (info.name == "ga") {
-    spec.settings.numbers["population"] = 20;
-    spec.settings.numbers["generations"] = 0;
-  }
-  return spec;
-}
+using test_support::specFor;
 
 TEST(Optimizers, EveryOptimizerImprovesOnItsStartOnEveryAnalyticFunction) {
   for (const auto& info : catalog().optimizers) {

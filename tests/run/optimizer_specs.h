@@ -1,0 +1,21 @@
+#pragma once
+// The spec of a catalog optimizer with its default settings, as the tests that run every
+// optimizer on analytic problems use it: a small GA population, so that a budget of a few
+// hundred evaluations spans several generations.
+#include "gaitforge/run/registry.h"
+
+namespace gaitforge::test_support {
+
+inline study::OptimizerSpec specFor(const study::OptimizerInfo& info) {
+  study::OptimizerSpec spec;
+  spec.name = info.name;
+  spec.algorithm = info.name;
+  spec.settings = info.settings.defaults();
+  if (info.name == "ga") {
+    spec.settings.numbers["population"] = 20;
+    spec.settings.numbers["generations"] = 0;
+  }
+  return spec;
+}
+
+}  // namespace gaitforge::test_support
