@@ -172,6 +172,18 @@ TEST(Compare, SummaryStatisticsFromKnownRuns) {
       << convergence;
   const std::string csv = comparisonCsv(runs);
   EXPECT_NE(csv.find("sphere,cmaes,3,-0.5,300,,1,0,0\n"), std::string::npos) << csv;
+  EXPECT_EQ(summary.find("trots by touchdowns"), std::string::npos)
+      << "runs without the trot rule get no trot column";
+
+  // Runs judged by the touchdown trot rule: a column counts the trots among each optimizer's.
+  runs[0].best.metrics = {{"td_trot", 1.0}};
+  runs[1].best.metrics = {{"td_trot", 0.0}};
+  runs[3].best.metrics = {{"td_trot", 1.0}};
+  runs[4].best.metrics = {{"td_trot", 1.0}};
+  const std::string judged = summaryMarkdown(spec, "quick", runs);
+  EXPECT_NE(judged.find("| mean wall s | trots by touchdowns |"), std::string::npos) << judged;
+  EXPECT_NE(judged.find("| 1.0 | 1 of 3 |"), std::string::npos) << judged;  // ga
+  EXPECT_NE(judged.find("| 1.0 | 2 of 3 |"), std::string::npos) << judged;  // cmaes
 }
 
 }  // namespace

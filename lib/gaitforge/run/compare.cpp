@@ -256,11 +256,21 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       return v;
     };
     const std::vector<double> reference_finals = finals(reference);
+    // Gaits judged by the touchdown trot rule (report/touchdown_gait.h) get a column: how many
+    // of an optimizer's best runs are trots by it.
+    auto trotRule = [](const BestRun& r) -> std::optional<bool> {
+      for (const auto& [key, value] : r.metrics)
+        if (key == "td_trot") return value == 1.0;
+      return std::nullopt;
+    };
+    bool judged = false;
+    for (const auto& run : runs)
+      if (run.best.phase == phase.name && trotRule(run.best)) judged = true;
     out << "\n## Phase `" << phase.name << "` (" << phase.model << ", " << phase.cost
         << ")\n\n"
         << "| optimizer | runs | median | IQR | best | worst | success | aRT | to target | p vs "
-        << reference << " | failed evals | mean wall s |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        << reference << " | failed evals | mean wall s |" << (judged ? " trots by touchdowns |" : "")
+        << "\n|---|---|---|---|---|---|---|---|---|---|---|---|" << (judged ? "---|" : "") << "\n";
     for (const auto& optimizer : spec.optimizers) {
       if (!study::runsPhase(phase, optimizer.name)) continue;
       std::vector<double> v;
@@ -269,10 +279,12 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       std::vector<bool> success;
       long failed = 0;
       double wall = 0.0;
+      int trots = 0;
       for (const auto& run : runs) {
         const BestRun& r = run.best;
         if (r.phase != phase.name || r.optimizer != optimizer.name || r.stopped_early) continue;
         v.push_back(r.fitness);
+        if (trotRule(r).value_or(false)) ++trots;
         const bool ok = r.evaluations_to_target.has_value();
         success.push_back(ok);
         used.push_back(ok ? *r.evaluations_to_target : r.evaluations);
@@ -281,7 +293,8 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
         wall += r.wall_seconds;
       }
       if (v.empty()) {
-        out << "| " << optimizer.name << " | 0 | | | | | | | | | | |\n";
+        out << "| " << optimizer.name << " | 0 | | | | | | | | | | |" << (judged ? " |" : "")
+            << "\n";
         continue;
       }
       const Quartiles q = quartiles(v);
@@ -299,10 +312,11 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
               ? "-"
               : fmt::format("{:.3g}", wilcoxonRankSumPValue(v, reference_finals));
       out << fmt::format("| {} | {} | {:.6g} | {:.6g} – {:.6g} | {:.6g} | {:.6g} | {} | {} | {} "
-                         "| {} | {} | {:.1f} |\n",
+                         "| {} | {} | {:.1f} |",
                          optimizer.name, v.size(), q.median, q.q1, q.q3, best, worst,
                          success_text, art_text, to_target_text, p_text, failed,
-                         wall / double(v.size()));
+                         wall / double(v.size()))
+          << (judged ? fmt::format(" {} of {} |", trots, v.size()) : "") << "\n";
     }
   }
   return out.str();
