@@ -50,7 +50,13 @@ TEST(Animation, ATableWithNothingToDrawIsRefusedNamingIt) {
 TEST(Animation, FrameRatesThatAreNotRealTimeInAGifAreRefused) {
   AnimationOptions options;
   options.fps = 30;  // 3.33 hundredths of a second per frame
-  EXPECT_THROW(animateResults("/nonexistent", options), InputError);
+  // A folder that exists, so that only the rate can be what is refused.
+  try {
+    animateResults(::testing::TempDir(), options);
+    FAIL() << "30 frames per second was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--fps"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ TEST(TouchdownGait, AnIdealTrotPassesTheRuleWithItsFiguresExact) {
   }
   EXPECT_NEAR(g.fl_hr.mean, 0.0, kSample);
   EXPECT_NEAR(circularDistance(g.fr_hl.mean, 0.0), 0.0, kSample);
-  EXPECT_NEAR(g.diagonals.mean, 0.5, kSample);
+  EXPECT_NEAR(g.front.mean, 0.5, kSample);  // also the pairs' lag
   EXPECT_NEAR(g.hind.mean, 0.5, kSample);
   EXPECT_NEAR(g.stride_period_s, 1.0, kSample);
   EXPECT_NEAR(g.speed_m_s, 0.2, 1e-9);

@@ -184,7 +184,6 @@ GaitReport analyseGait(const GaitRecording& r, double period, double start_s,
   out.fr_hl = touchdownLag(fr, hl, period, w);
   out.front = touchdownLag(fl, fr, period, w);
   out.hind = touchdownLag(hl, hr, period, w);
-  out.diagonals = out.front;  // the second pair (fr, hl) after the first (fl, hr): fr after fl
 
   out.stride_period_s = median(intervals);
   out.stride_frequency_hz = 1.0 / out.stride_period_s;
@@ -220,9 +219,10 @@ std::string touchdownTrotProblems(const GaitReport& g) {
   if (!near(g.fr_hl.mean, 0.0))
     problems.push_back(fmt::format("hind left lands {:.2f} of a cycle after front right "
                                    "(trot: within {})", g.fr_hl.mean, kLagTolerance));
-  if (!near(g.diagonals.mean, 0.5))
+  // The second pair after the first: front right after front left.
+  if (!near(g.front.mean, 0.5))
     problems.push_back(fmt::format("the pairs land {:.2f} of a cycle apart (trot: 0.5 +- {})",
-                                   g.diagonals.mean, kLagTolerance));
+                                   g.front.mean, kLagTolerance));
   static const char* const kFeet[] = {"front left", "front right", "hind left", "hind right"};
   double duty_min = 1.0, duty_max = 0.0;
   for (std::size_t f = 0; f < 4; ++f) {

@@ -66,8 +66,9 @@ struct GaitReport {
   int cycles = 0;                          // whole periods in the window
   std::array<FootGait, 4> feet;            // fl, fr, hl, hr
   TouchdownLag fl_hr, fr_hl;               // the diagonal partners (hind after front)
-  TouchdownLag front, hind;                // right after left
-  TouchdownLag diagonals;                  // fr after fl: the second pair after the first
+  // Right after left. `front` is also the second diagonal pair (fr, hl) after the first
+  // (fl, hr): the trot rule's pair lag.
+  TouchdownLag front, hind;
   double stride_period_s = 0.0;            // median interval between a foot's touchdowns
   double stride_frequency_hz = 0.0;
   double speed_m_s = 0.0;                  // centre of mass, forward, over the window
@@ -87,7 +88,7 @@ GaitReport analyseGait(const GaitRecording& recording, double period_s, double s
 
 // The trot rule on touchdowns (issue 24): each diagonal pair's partners land within 1/8 cycle
 // of each other (circular mean of fl_hr and fr_hl within 1/8 of 0), the two pairs 0.5 +- 1/8
-// apart (diagonals), one touchdown per foot per cycle (each foot's count rounds to one per
+// apart (front: fr after fl), one touchdown per foot per cycle (each foot's count rounds to one per
 // cycle, within 0.1), and the four duty factors within 0.1 of each other. "" when the gait
 // passes, else every rule it breaks, with the figure.
 std::string touchdownTrotProblems(const GaitReport& report);

@@ -102,7 +102,7 @@ long JournalContents::evaluations() const {
   return n;
 }
 
-JournalContents readJournal(const std::string& path) {
+JournalContents readJournal(const std::string& path, bool header_only) {
   const std::string text = readTextFile(path, "checkpoint");
   JournalContents out;
   std::size_t pos = 0;
@@ -127,6 +127,7 @@ JournalContents readJournal(const std::string& path) {
                               std::string(line.substr(space + 1)));
   }
   out.valid_bytes = pos;
+  if (header_only) return out;
 
   // Batches, until the first that is torn or does not add up.
   for (;;) {
@@ -174,6 +175,16 @@ std::string identityMismatch(const CheckpointIdentity& journal,
   return "";
 }
 
+void refuseForeignJournal(const std::string& path, const JournalContents& journal,
+                          const CheckpointIdentity& identity) {
+  const std::string why = identityMismatch(journal.identity, identity);
+  if (!why.empty())
+    throw InputError(path, 0, 0,
+                     "this checkpoint does not belong to the run being resumed: " + why +
+                         "; resume with the study and budget that wrote it, or run without "
+                         "--resume to start the run over");
+}
+
 CheckpointedProblem::CheckpointedProblem(Problem& inner, std::string path,
                                          CheckpointIdentity identity, bool resume,
                                          const std::atomic<bool>* stop)
@@ -181,13 +192,7 @@ CheckpointedProblem::CheckpointedProblem(Problem& inner, std::string path,
   namespace fs = std::filesystem;
   if (resume && fs::exists(path_)) {
     journal_ = readJournal(path_);
-    if (journal_.valid_bytes > 0) {
-      const std::string why = identityMismatch(journal_.identity, identity);
-      if (!why.empty())
-        throw InputError(path_, 0, 0,
-                         "this checkpoint does not belong to the run being resumed: " + why +
-                             "; run without --resume to start the run over");
-    }
+    if (journal_.valid_bytes > 0) refuseForeignJournal(path_, journal_, identity);
   }
   if (journal_.valid_bytes == 0) {
     // A new journal (or one whose header was torn): the header goes down whole, atomically.

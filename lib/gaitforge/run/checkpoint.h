@@ -48,13 +48,19 @@ struct JournalContents {
 };
 
 // Reads a journal; throws InputError naming the file when its header is not one. A torn or
-// damaged batch ends what is read (valid_bytes says where).
-JournalContents readJournal(const std::string& path);
+// damaged batch ends what is read (valid_bytes says where). With `header_only`, the batches
+// are not read (valid_bytes then ends at the header).
+JournalContents readJournal(const std::string& path, bool header_only = false);
 
 // "" when `identity` agrees with the journal's, else which field differs and how. Fields of
 // `identity` the journal lacks count as different; fields only the journal has are ignored.
 std::string identityMismatch(const CheckpointIdentity& journal,
                              const CheckpointIdentity& identity);
+
+// Throws InputError naming the checkpoint at `path` and the field that differs when `journal`
+// (read from it, with a whole header) was written for another run than `identity`'s.
+void refuseForeignJournal(const std::string& path, const JournalContents& journal,
+                          const CheckpointIdentity& identity);
 
 class CheckpointedProblem : public Problem {
  public:

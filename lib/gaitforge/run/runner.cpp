@@ -52,16 +52,11 @@ void checkCheckpoints(const study::StudySpec& spec, const std::string& out_dir,
         const fs::path path =
             fs::path(runFolder(out_dir, phase.name, optimizer.name, seed)) / kCheckpointFile;
         if (!fs::exists(path)) continue;
-        const JournalContents journal = readJournal(path.string());
+        const JournalContents journal = readJournal(path.string(), /*header_only=*/true);
         if (journal.valid_bytes == 0) continue;  // a torn header: that run starts over
-        const std::string why = identityMismatch(
-            journal.identity,
-            checkpointIdentity(spec, phase.name, optimizer.name, seed, budget_name));
-        if (!why.empty())
-          throw InputError(path.string(), 0, 0,
-                           "this checkpoint does not belong to the run being resumed: " + why +
-                               "; resume with the study and budget that wrote it, or run "
-                               "without --resume to start over");
+        refuseForeignJournal(path.string(), journal,
+                             checkpointIdentity(spec, phase.name, optimizer.name, seed,
+                                                budget_name));
       }
     }
 }

@@ -38,6 +38,7 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
   // Hip height for the Froude number: the girdles' mean height where the run starts.
   const double leg = 0.5 * (model.frontHeight(rig.start()) + model.hindHeight(rig.start()));
   const GaitReport g = analyseGait(r, 1.0 / settings.frequency_hz, 0.0, leg);
+  const std::string problems = touchdownTrotProblems(g);
   static const char* const kFeet[] = {"front_left", "front_right", "hind_left", "hind_right"};
   for (std::size_t f = 0; f < 4; ++f) {
     const std::string foot = kFeet[f];
@@ -66,8 +67,7 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
        {"td_yaw_amplitude_deg", g.yaw_amplitude_deg},
        {"td_pitch_amplitude_deg", g.pitch_amplitude_deg},
        {"td_roll_amplitude_deg", g.roll_amplitude_deg},
-       {"td_trot", touchdownTrotProblems(g).empty() ? 1.0 : 0.0}});
-  const std::string problems = touchdownTrotProblems(g);
+       {"td_trot", problems.empty() ? 1.0 : 0.0}});
   if (!problems.empty()) addNote(outcome, "not a trot by touchdowns: " + problems);
 }
 
