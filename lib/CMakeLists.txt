@@ -15,7 +15,7 @@ target_link_libraries(gaitforge_base PUBLIC Threads::Threads fmt::fmt
 # gaitforge_sim: models, simulation, costs, the phase runner: everything on Simbody.
 file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS
   gaitforge/model/*.cpp gaitforge/sim/*.cpp gaitforge/phase/*.cpp gaitforge/cost/*.cpp gaitforge/run/*.cpp
-  gaitforge/simopt/*.cpp)
+  gaitforge/simopt/*.cpp gaitforge/control/*.cpp)
 list(REMOVE_ITEM sim_sources ${CMAKE_CURRENT_SOURCE_DIR}/gaitforge/sim/cvode_simulation.cpp)
 
 # The CVODE integrator, sealed off from Simbody's own SUNDIALS. libSimTKmath carries the

@@ -6,12 +6,13 @@ file(GLOB_RECURSE base_tests CONFIGURE_DEPENDS
   report/*_test.cpp)
 file(GLOB_RECURSE sim_tests CONFIGURE_DEPENDS
   model/*_test.cpp sim/*_test.cpp phase/*_test.cpp cost/*_test.cpp run/*_test.cpp
-  simopt/*_test.cpp)
+  simopt/*_test.cpp control/*_test.cpp)
 
 # The plot tests decode the PNGs they check.
 find_package(PNG REQUIRED)
 add_executable(base_tests ${base_tests})
 target_link_libraries(base_tests PRIVATE gaitforge_base GTest::gtest_main PNG::PNG)
+target_compile_definitions(base_tests PRIVATE "GAITFORGE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(base_tests DISCOVERY_TIMEOUT 60)
 
 if(sim_tests)

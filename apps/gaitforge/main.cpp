@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
 #include "gaitforge/report/plots.h"
 #include "gaitforge/report/time_series_export.h"
@@ -24,6 +25,7 @@
 #include "gaitforge/run/runner.h"
 #include "gaitforge/study/catalog_markdown.h"
 #include "gaitforge/study/parser.h"
+#include "gaitforge/study/trials_file.h"
 
 namespace {
 
@@ -102,7 +104,7 @@ int main(int argc, char** argv) {
                     "keep the finished runs of an earlier comparison of the same study in --out and "
                     "continue the unfinished ones");
 
-  std::string phase_name, gene_text, start_file, evaluate_out;
+  std::string phase_name, gene_text, start_file, evaluate_out, trials_file;
   CLI::App* evaluate = app.add_subcommand(
       "evaluate", "simulate one phase once with the given genes and print its fitness and metrics");
   evaluate->add_option("study", study_path, "study file (TOML)")->required();
@@ -113,7 +115,12 @@ int main(int argc, char** argv) {
                        "handover.json to start from (instead of the phase's start_file; needed "
                        "for a phase with start_from)");
   evaluate->add_option("--out", evaluate_out,
-                       "also write evaluation.json, timeseries.csv and handover.json here");
+                       "also write evaluation.json, timeseries.csv and handover.json here "
+                       "(with --trials: trials.csv)");
+  evaluate->add_option("--trials", trials_file,
+                       "instead of one run, replay the genes under each robustness trial of "
+                       "this file (pushes, slopes, bumps, friction) and print, per trial, "
+                       "survival, speed and heading");
 
   std::string export_dir, export_format = "csv";
   CLI::App* export_cmd = app.add_subcommand(
@@ -207,14 +214,26 @@ int main(int argc, char** argv) {
     if (*run) folder.emplace(request.out_dir);
     if (*compare) folder.emplace(compare_request.out_dir);
     std::vector<double> gene_values;
+    std::vector<gaitforge::TrialSpec> trials;
     if (*evaluate) {
       gene_values = gaitforge::parseGeneList(gene_text);
       gaitforge::checkGenes(spec, phase_name, gene_values);
+      if (!trials_file.empty()) trials = gaitforge::study::readTrialsFile(trials_file);
       if (evaluate->count("--out") > 0) folder.emplace(evaluate_out);
     }
 
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
+    if (*evaluate && !trials.empty()) {
+      const auto outcomes =
+          gaitforge::evaluateTrials(spec, phase_name, gene_values, start_file, trials);
+      if (!evaluate_out.empty())
+        gaitforge::writeFileAtomically(
+            (std::filesystem::path(evaluate_out) / "trials.csv").string(),
+            gaitforge::trialsCsv(outcomes));
+      std::cout << gaitforge::trialsTable(outcomes);
+      return 0;
+    }
     if (*evaluate) {
       const auto result = gaitforge::evaluateGenes(spec, phase_name, gene_values, start_file);
       if (!evaluate_out.empty()) gaitforge::writeEvaluationFolder(evaluate_out, result);

@@ -140,6 +140,38 @@ TEST_F(CliTest, EvaluateSimulatesGivenGenesOnceAndWritesTheFolderOnRequest) {
   EXPECT_FALSE(fs::exists(dir_ / "other"));
 }
 
+// --- evaluate --trials: a gait under pushes, slopes, bumps, friction -------------------------
+
+TEST_F(CliTest, EvaluateTrialsReportsEachTrialAndRefusesABadFileBeforeRunning) {
+  const fs::path study = kSource / "studies" / "thesis" / "ch6_quadruped_trot_closed_loop.toml";
+  const std::string genes =
+      "0.058,1.914,1.455,0.431,2.0,0.089,0.163,2.934,1.869,0.876,0,0,0,2,2";
+  const fs::path trials = dir_ / "trials.toml";
+  writeFile(trials, "[[trial]]\nname = \"flat\"\nduration = 1.0\n\n"
+                    "[[trial]]\nname = \"shoved\"\nduration = 1.0\npush_time = 0.3\n"
+                    "push_sideways = 8.0\n");
+  const Output done = run({"evaluate", study.string(), "--phase", "trot", "--genes", genes,
+                           "--trials", trials.string(), "--out", out().string()});
+  ASSERT_EQ(done.status, 0) << done.err;
+  EXPECT_NE(done.out.find("| flat | yes | yes |"), std::string::npos) << done.out;
+  EXPECT_NE(done.out.find("| shoved | no | no |"), std::string::npos) << done.out;
+  EXPECT_NE(done.out.find("survived 1 of 2 trials"), std::string::npos) << done.out;
+  const Csv table = readCsv(out() / "trials.csv");
+  ASSERT_EQ(table.rows.size(), 2u);
+  EXPECT_EQ(table.header.at(0), "trial");
+  EXPECT_EQ(table.header.at(1), "survived");
+
+  const fs::path bad = dir_ / "bad.toml";
+  writeFile(bad, "[[trial]]\nname = \"flat\"\nslope = 5\n");
+  const fs::path unused = dir_ / "unused";
+  const Output refused = run({"evaluate", study.string(), "--phase", "trot", "--genes", genes,
+                              "--trials", bad.string(), "--out", unused.string()});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find(bad.string() + ":3"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("slope_deg"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(unused));
+}
+
 // --- bad input: exit status 2, a message at file:line, no results folder ---------------------
 
 TEST_F(CliTest, UnknownKeyIsRefused) {
@@ -400,6 +432,16 @@ TEST_F(ThesisStudyTest, QuadrupedTrotQuickRunReportsGaitAndReplays) {
       readFile(out() / "trot" / "ga" / "seed-1" / "timeseries.csv");
   for (const char* foot : {"front_left", "front_right", "hind_left", "hind_right"})
     EXPECT_NE(timeseries.find(std::string(foot) + "_foot_contact"), std::string::npos) << foot;
+}
+
+TEST_F(ThesisStudyTest, QuadrupedClosedLoopTrotQuickRunScoresItsTerms) {
+  const auto bests = runQuick("ch6_quadruped_trot_closed_loop.toml", {"trot"});
+  ASSERT_EQ(bests.size(), 1u);
+  EXPECT_EQ(bests[0].at("genes").size(), 15u);
+  const json& metrics = bests[0].at("metrics");
+  for (const char* key : {"heading_term", "touchdown_term", "pattern_term", "td_trot",
+                          "td_yaw_amplitude_deg", "validation_forward_speed_m_s"})
+    EXPECT_TRUE(metrics.contains(key)) << key;
 }
 
 // --- replay: Simbody's visualizer ------------------------------------------------------------

@@ -1,5 +1,6 @@
-// Every study file shipped under studies/ parses against the real catalog: a wrong key, type,
-// range, gene or start_file in one of them is caught here instead of by a user's first run.
+// Every study file shipped under studies/ parses against the real catalog, and every trials
+// file under studies/trials/ as a trials file: a wrong key, type, range, gene or start_file in
+// one of them is caught here instead of by a user's first run.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "gaitforge/core/error.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/study/parser.h"
+#include "gaitforge/study/trials_file.h"
 
 namespace gaitforge {
 namespace {
@@ -25,6 +27,10 @@ TEST(ShippedStudies, EveryStudyFileParses) {
   EXPECT_GE(files.size(), 12u);
   for (const fs::path& file : files) {
     try {
+      if (file.parent_path().filename() == "trials") {
+        EXPECT_FALSE(study::readTrialsFile(file.string()).empty()) << file;
+        continue;
+      }
       const study::StudySpec spec = study::parseStudyFile(file.string(), catalog());
       EXPECT_FALSE(spec.phases.empty()) << file;
       EXPECT_FALSE(spec.optimizers.empty()) << file;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gaitforge/core/error.h"
 #include "gaitforge/sim/simulation.h"
 
 namespace gaitforge {
@@ -116,6 +117,32 @@ TEST(GroundContact, ALoadBeyondTheLimitSlidesAtTheDynamicCoefficient) {
   const double v2 = b.body.getBodyOriginVelocity(at2)[0];
   EXPECT_NEAR(v2 - v1, (push - 0.6 * kMass * kG) / kMass, 1e-3);
   EXPECT_NEAR(b.m->ground.frictionForce(at2, 0)[0], -0.6 * kMass * kG, 1e-3);
+}
+
+// A trial's friction (setFrictionScale) scales the sliding coefficient: half of 0.6.
+TEST(GroundContact, AScaledFrictionSlidesAtTheScaledCoefficient) {
+  const double push = 1.0 * kMass * kG;
+  const Ball b = ball(springContact(), false, push);
+  b.m->ground.setFrictionScale(0.5);
+  State at1, at2;
+  centreAt(b, 1.0, &at1);
+  centreAt(b, 2.0, &at2);
+  const double v1 = b.body.getBodyOriginVelocity(at1)[0];
+  const double v2 = b.body.getBodyOriginVelocity(at2)[0];
+  EXPECT_NEAR(v2 - v1, (push - 0.3 * kMass * kG) / kMass, 1e-3);
+  EXPECT_THROW(b.m->ground.setFrictionScale(0.0), Error);
+}
+
+// On a bump's crest the ground is `height` higher: the ball rests at the Hertz depth below it.
+TEST(GroundContact, ABallOnABumpRestsOnItsCrest) {
+  const Ball flat = ball(springContact(), false);
+  const double flat_y = centreAt(flat, 1.0)[1];
+  const Ball b = ball(springContact(), false, 0.0, 0.01);
+  b.m->ground.setRidges({{-0.1, 0.2, 0.01}});  // crest at x = 0
+  EXPECT_NEAR(b.m->ground.groundHeight(0.0), 0.01, 1e-12);
+  EXPECT_NEAR(b.m->ground.groundHeight(-0.05), 0.005, 1e-12);  // half way up: 1 - cos = 1
+  EXPECT_EQ(b.m->ground.groundHeight(0.2), 0.0);
+  EXPECT_NEAR(centreAt(b, 1.0)[1], flat_y + 0.01, 1e-7);
 }
 
 // A ball rolling without slipping strains no friction spring: it keeps its speed (a spring

@@ -75,6 +75,18 @@ Quadruped buildQuadruped(const QuadrupedSpec& spec) {
   model.hind_left = addLimb(m, model.torso, Vec3(-x, 0, -z), -1, "hind_left", limb, hind);
   model.hind_right = addLimb(m, model.torso, Vec3(-x, 0, z), +1, "hind_right", limb, hind);
 
+  model.pushes.emplace(m, model.torso);
+  if (spec.limb_clocks) {
+    GF_CHECK(spec.limb.contact.model == ContactModel::FrictionSpring,
+             "quadruped: the limb clocks read the feet's loads from the friction-spring contact");
+    std::array<std::size_t, 4> spheres{};
+    const auto limbs = model.limbs();
+    for (std::size_t i = 0; i < 4; ++i) spheres[i] = static_cast<std::size_t>(limbs[i]->foot_index);
+    // Front right and hind left lead the trot (phase/quadruped/rig.h): offset 0; the others pi.
+    model.clocks.emplace(m.forces, m.ground, spheres, std::array<double, 4>{Pi, 0.0, 0.0, Pi},
+                         spec.totalMass() * m.gravity.getDefaultMagnitude() / 4);
+  }
+
   // The torso at the scapula-body joints' rest height: the forelimbs' and, with hip_height 0,
   // the hind limbs' too, so it rests level. Another hip height pitches the torso, and the
   // limbs with it, so their feet then start a little off the ground and settle.

@@ -11,9 +11,13 @@
 // much as the cart model's torso and girdle did for each pair of limbs (doc/models.md).
 #include <array>
 #include <memory>
+#include <optional>
+
+#include "gaitforge/control/trot_cpg.h"
 
 #include "gaitforge/model/forelimb.h"
 #include "gaitforge/model/hind_rest_posture.h"
+#include "gaitforge/sim/body_pushes.h"
 
 namespace gaitforge {
 
@@ -25,6 +29,9 @@ struct QuadrupedSpec {
   double torso_height = 0.02;       // m
   double torso_mass = 0.2;          // kg: with four 0.95 kg limbs the quadruped weighs 4 kg
   double hip_height = 0.0;          // m, O above the ground at rest; 0 = the forelimbs' A
+  // The closed-loop trot's limb clocks (control/trot_cpg.h): four more states, built only for
+  // the phases that use them.
+  bool limb_clocks = false;
 
   // Throws gaitforge::Error naming the first invalid field.
   void validate() const;
@@ -37,6 +44,8 @@ struct Quadruped {
   std::unique_ptr<Mechanism> mechanism;
   SimTK::MobilizedBody torso;       // free body; origin at the torso's centre
   Forelimb front_left, front_right, hind_left, hind_right;
+  std::optional<BodyPushes> pushes;  // on the torso; none unless a trial sets them
+  std::optional<LimbClocks> clocks;  // when QuadrupedSpec::limb_clocks
 
   // Front left, front right, hind left, hind right.
   std::array<const Forelimb*, 4> limbs() const {

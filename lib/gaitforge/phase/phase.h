@@ -10,6 +10,7 @@
 #include "gaitforge/opt/problem.h"
 #include "gaitforge/sim/recorder.h"
 #include "gaitforge/sim/simulation.h"
+#include "gaitforge/study/trial_spec.h"
 
 namespace gaitforge {
 
@@ -29,6 +30,23 @@ PhaseOutcome failedOutcome(double failure_fitness, const std::string& why);
 void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
                         const SimTK::State& final_state);
 
+// One robustness trial's result (study/trial_spec.h): did the gait last, how fast and where
+// it went.
+constexpr double kCourseLimitDeg = 20.0;
+struct TrialOutcome {
+  std::string name;
+  bool survived = false;         // no fall and no failure through the whole trial
+  // Survived, went forward and ended heading within kCourseLimitDeg of where it started: a
+  // gait that survives by turning away is not holding its course.
+  bool kept_course = false;
+  double end_time = 0.0;         // s: the fall, or the trial's end
+  double forward_speed = 0.0;    // m/s, the torso's, from the start to end_time
+  double heading_deg = 0.0;      // the torso's yaw averaged over the last whole cycle
+  double max_yaw_deg = 0.0;      // the largest |yaw| on the way
+  double lateral_drift_m = 0.0;  // the torso's sideways displacement at end_time
+  std::string note;              // the fall or the failure, if any
+};
+
 class Phase {
  public:
   virtual ~Phase() = default;
@@ -41,6 +59,10 @@ class Phase {
   // The mechanism run(genes) will simulate: a recorder for that run must be made for it.
   // Phases whose genes change the model's geometry build it here.
   virtual const Mechanism& prepare(const std::vector<double>& /*genes*/) { return mechanism(); }
+  // `genes` replayed under each trial's conditions, from the phase's start. Throws
+  // gaitforge::Error for a model that has no trials (only the quadruped has them).
+  virtual std::vector<TrialOutcome> runTrials(const std::vector<double>& genes,
+                                              const std::vector<TrialSpec>& trials);
 };
 
 }  // namespace gaitforge

@@ -92,5 +92,10 @@ GaitReport analyseGait(const GaitRecording& recording, double period_s, double s
 // cycle, within 0.1), and the four duty factors within 0.1 of each other. "" when the gait
 // passes, else every rule it breaks, with the figure.
 std::string touchdownTrotProblems(const GaitReport& report);
+// The same rule graded for a search, in [0, 1]: the mean of four parts, each 1 where its rule
+// holds and falling linearly beyond it: the partners' lags (to 0 at 3/8 of a cycle off), the
+// pairs' lag (likewise), the touchdowns per cycle (to 0 at one touchdown off, per foot), the
+// duty spread (to 0 at 0.4). A lag that was not measured scores 0.
+double touchdownTrotScore(const GaitReport& report);
 
 }  // namespace gaitforge

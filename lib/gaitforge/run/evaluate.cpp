@@ -7,6 +7,8 @@
 #include <regex>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_format.h"
@@ -66,17 +68,17 @@ void checkGenes(const study::StudySpec& spec, const std::string& phase_name,
   if (!problem.empty()) throw InputError("--genes: " + problem + " in the study");
 }
 
-GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,
-                             const std::vector<double>& values, const std::string& start_file) {
-  checkGenes(spec, phase_name, values);
-  const study::PhaseSpec& phase = findPhase(spec, phase_name);
+namespace {
+
+// The hand-over steps `phase` starts from: `start_file`, else the study's; checked as the
+// study's own start_file was when it was parsed.
+std::vector<HandoverStep> preludeOf(const study::PhaseSpec& phase, const std::string& start_file) {
   const std::string& file = start_file.empty() ? phase.start_file : start_file;
   if (file.empty() && !phase.start_from.empty())
     throw InputError("phase '" + phase.name + "' starts from phase '" + phase.start_from +
                      "', which evaluate does not run: give --start with its handover.json");
   const std::vector<HandoverStep> prelude =
       file.empty() ? std::vector<HandoverStep>{} : readHandoverFile(file).steps;
-  // The study's own start_file was checked when it was parsed; --start is checked here.
   if (!file.empty()) {
     const study::ModelInfo& model = phaseDescriptor(phase.model).info;
     for (const auto& step : prelude) {
@@ -91,6 +93,16 @@ GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& ph
                                                      joinNames(accepted)));
     }
   }
+  return prelude;
+}
+
+}  // namespace
+
+GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,
+                             const std::vector<double>& values, const std::string& start_file) {
+  checkGenes(spec, phase_name, values);
+  const study::PhaseSpec& phase = findPhase(spec, phase_name);
+  const std::vector<HandoverStep> prelude = preludeOf(phase, start_file);
 
   GeneEvaluation result;
   result.phase = phase.name;
@@ -122,6 +134,54 @@ nlohmann::json evaluationJson(const GeneEvaluation& e) {
           {"note", e.outcome.note},
           {"failure", e.outcome.status.failure},
           {"metrics", metrics}};
+}
+
+std::vector<TrialOutcome> evaluateTrials(const study::StudySpec& spec,
+                                         const std::string& phase_name,
+                                         const std::vector<double>& values,
+                                         const std::string& start_file,
+                                         const std::vector<TrialSpec>& trials) {
+  checkGenes(spec, phase_name, values);
+  const study::PhaseSpec& phase = findPhase(spec, phase_name);
+  PhaseInstance instance = makePhaseInstance(phase, 1, preludeOf(phase, start_file));
+  if (!instance.simulated)
+    throw InputError("phase '" + phase.name + "' is analytic: it has no robustness trials");
+  return instance.simulated->phase(0).runTrials(values, trials);
+}
+
+std::string trialsCsv(const std::vector<TrialOutcome>& outcomes) {
+  std::ostringstream out;
+  out << "trial,survived,kept_course,end_time_s,forward_speed_m_s,heading_deg,max_yaw_deg,"
+         "lateral_drift_m,note\n";
+  for (const TrialOutcome& t : outcomes) {
+    std::string note = t.note;
+    std::replace(note.begin(), note.end(), '"', '\'');
+    out << t.name << ',' << (t.survived ? 1 : 0) << ',' << (t.kept_course ? 1 : 0) << ','
+        << formatNumber(t.end_time) << ','
+        << formatNumber(t.forward_speed) << ',' << formatNumber(t.heading_deg) << ','
+        << formatNumber(t.max_yaw_deg) << ',' << formatNumber(t.lateral_drift_m) << ",\""
+        << note << "\"\n";
+  }
+  return out.str();
+}
+
+std::string trialsTable(const std::vector<TrialOutcome>& outcomes) {
+  std::ostringstream out;
+  out << "| trial | survived | kept course | to s | speed m/s | heading deg | max yaw deg | "
+         "drift m | note |\n|---|---|---|---|---|---|---|---|---|\n";
+  int survived = 0, kept = 0;
+  for (const TrialOutcome& t : outcomes) {
+    survived += t.survived ? 1 : 0;
+    kept += t.kept_course ? 1 : 0;
+    out << "| " << t.name << " | " << (t.survived ? "yes" : "no") << " | "
+        << (t.kept_course ? "yes" : "no") << " | "
+        << fmt::format("{:.2f} | {:.3f} | {:.1f} | {:.1f} | {:.3f}", t.end_time, t.forward_speed,
+                       t.heading_deg, t.max_yaw_deg, t.lateral_drift_m)
+        << " | " << t.note << " |\n";
+  }
+  out << "\nsurvived " << survived << " of " << outcomes.size() << " trials; kept course (forward, "
+      << "heading within " << kCourseLimitDeg << " degrees at the end) in " << kept << "\n";
+  return out.str();
 }
 
 void writeEvaluationFolder(const std::string& dir, const GeneEvaluation& e) {

@@ -36,6 +36,19 @@ void checkGenes(const study::StudySpec& spec, const std::string& phase_name,
 // "a,b,c" -> numbers; throws InputError naming the item that is not a number.
 std::vector<double> parseGeneList(const std::string& text);
 
+// `values` replayed under each trial (study/trial_spec.h) from the phase's start; throws as
+// evaluateGenes, and InputError for an analytic phase or Error for a model without trials.
+std::vector<TrialOutcome> evaluateTrials(const study::StudySpec& spec,
+                                         const std::string& phase_name,
+                                         const std::vector<double>& values,
+                                         const std::string& start_file,
+                                         const std::vector<TrialSpec>& trials);
+// trials.csv: one row per trial (trial, survived, kept_course, end_time_s, forward_speed_m_s, heading_deg,
+// max_yaw_deg, lateral_drift_m, note); and the same as a Markdown table with the survivors'
+// count, for the terminal.
+std::string trialsCsv(const std::vector<TrialOutcome>& outcomes);
+std::string trialsTable(const std::vector<TrialOutcome>& outcomes);
+
 // evaluation.json: phase, genes by name, fitness, failed, note, metrics.
 nlohmann::json evaluationJson(const GeneEvaluation& evaluation);
 

@@ -168,8 +168,19 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
     double t = t0;
     SimulationGuard guard(settings, duration);
     long calls = 0;  // one internal step each (CV_ONE_STEP)
+    // CVODE stops at each of the mechanism's step breaks in turn (sim/mechanism.h).
+    std::size_t next_break = 0;
+    auto stopAtNextBreak = [&]() {
+      const auto& breaks = mechanism.step_breaks;
+      while (next_break < breaks.size() && breaks[next_break] <= t + 1e-12) ++next_break;
+      const bool before_end = next_break < breaks.size() && breaks[next_break] < t0 + duration;
+      check(CVodeSetStopTime(run.cvode, before_end ? breaks[next_break] : t0 + duration),
+            "CVodeSetStopTime");
+    };
+    stopAtNextBreak();
     while (true) {
       const int flag = CVode(run.cvode, t0 + duration, run.y, &t, CV_ONE_STEP);
+      if (flag == CV_TSTOP_RETURN) stopAtNextBreak();
       if (flag < 0) {
         status.outcome = SimulationOutcome::Failed;
         status.failure = std::string("CVODE: ") + CVodeGetReturnFlagName(flag);
@@ -201,7 +212,7 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
         o->onStep(seen);
         if (o->shouldTerminate(seen)) stop = true;
       }
-      const bool at_end = flag == CV_TSTOP_RETURN || t >= t0 + duration - 1e-12;
+      const bool at_end = t >= t0 + duration - 1e-12;
       if (std::abs(t - sampleTime(next_sample)) < 1e-12 || at_end) {
         for (auto* o : observers) o->onSample(seen);
         ++next_sample;

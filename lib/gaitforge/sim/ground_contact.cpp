@@ -54,6 +54,16 @@ class GroundContact::Impl : public Force::Custom::Implementation {
   explicit Impl(const GeneralForceSubsystem& forces) : forces_(forces) {}
 
   std::vector<Sphere> spheres;
+  double friction_scale = 1.0;
+  std::vector<GroundRidge> ridges;
+
+  double groundHeight(double x) const {
+    double h = 0.0;
+    for (const GroundRidge& r : ridges)
+      if (x > r.x && x < r.x + r.width)
+        h += 0.5 * r.height * (1.0 - std::cos(2 * Pi * (x - r.x) / r.width));
+    return h;
+  }
 
   void realizeTopology(State& s) const override {
     // 2 deflection states per sphere, then the work taken from the bodies.
@@ -76,7 +86,8 @@ class GroundContact::Impl : public Force::Custom::Implementation {
     SphereContact c;
     const Vec2 deflected = deflection(s, i);
     const Vec3 centre = sphere.body.findStationLocationInGround(s, sphere.p_BC);
-    c.depth = sphere.radius - centre[1];
+    const double ground = groundHeight(centre[0]);
+    c.depth = sphere.radius - (centre[1] - ground);
     if (!(c.depth > 0.0)) {
       c.deflection_rate = -deflected / kFlowTime;
       return c;
@@ -84,7 +95,7 @@ class GroundContact::Impl : public Force::Custom::Implementation {
     c.touching = true;
     // The force acts midway through the overlap, as Simbody's compliant contact applies it: a
     // sphere then rolls on r - d/2, between the rigid sphere's r and the depth's r - d.
-    c.p_G = Vec3(centre[0], -c.depth / 2, centre[2]);
+    c.p_G = Vec3(centre[0], ground - c.depth / 2, centre[2]);
     const Vec3 station_B = sphere.body.findStationAtGroundPoint(s, c.p_G);
     const Vec3 v_G = sphere.body.findStationVelocityInGround(s, station_B);
     const double depth_rate = -v_G[1];
@@ -95,8 +106,8 @@ class GroundContact::Impl : public Force::Custom::Implementation {
     const Vec2 spring = -m.tangential_stiffness * deflected - m.tangential_damping * slip;
     const double speed = slip.norm();
     const double ratio = speed / m.slip_speed;
-    const double mu =
-        m.friction_dynamic + (m.friction_static - m.friction_dynamic) * std::exp(-ratio * ratio);
+    const double mu = friction_scale * (m.friction_dynamic + (m.friction_static - m.friction_dynamic) *
+                                                                 std::exp(-ratio * ratio));
     const double limit = mu * c.normal;
     const double pull = spring.norm();
     Vec2 friction = spring;
@@ -127,8 +138,8 @@ class GroundContact::Impl : public Force::Custom::Implementation {
     double energy = 0.0;
     for (std::size_t i = 0; i < spheres.size(); ++i) {
       const Sphere& sphere = spheres[i];
-      const double depth =
-          sphere.radius - sphere.body.findStationLocationInGround(s, sphere.p_BC)[1];
+      const Vec3 centre = sphere.body.findStationLocationInGround(s, sphere.p_BC);
+      const double depth = sphere.radius - (centre[1] - groundHeight(centre[0]));
       if (depth > 0.0) energy += 0.4 * sphere.hertz * std::pow(depth, 2.5);
       energy += 0.5 * sphere.material.tangential_stiffness * deflection(s, i).normSqr();
     }
@@ -174,6 +185,22 @@ std::size_t GroundContact::addSphere(const MobilizedBody& body, const Vec3& p_BC
 }
 
 std::size_t GroundContact::sphereCount() const { return impl_->spheres.size(); }
+
+void GroundContact::setFrictionScale(double scale) {
+  GF_CHECK(scale > 0 && std::isfinite(scale),
+           "ground contact: the friction scale must be positive, got " << scale);
+  impl_->friction_scale = scale;
+}
+
+void GroundContact::setRidges(const std::vector<GroundRidge>& ridges) {
+  for (const GroundRidge& r : ridges)
+    GF_CHECK(r.width > 0 && std::isfinite(r.x) && std::isfinite(r.width) &&
+                 std::isfinite(r.height),
+             "ground contact: a ridge needs a positive width and finite values");
+  impl_->ridges = ridges;
+}
+
+double GroundContact::groundHeight(double x) const { return impl_->groundHeight(x); }
 
 double GroundContact::normalForce(const State& s, std::size_t i) const {
   return impl_->evaluate(s, i).normal;

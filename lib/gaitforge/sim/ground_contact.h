@@ -44,6 +44,14 @@ struct GroundContactMaterial {
   double tangential_damping = 20.0;   // N s/m, in parallel with it
 };
 
+// A smooth bump across the walking direction (a robustness trial's "1 cm bump"): the ground
+// rises to `height` as 1 - cos over [x, x + width] in ground x and is flat in z. The contact
+// force stays vertical over it: a 1 cm bump 20 cm wide slopes at most 9 degrees, and the feet
+// are what meets it.
+struct GroundRidge {
+  double x = 0.0, width = 0.2, height = 0.01;  // m
+};
+
 class GroundContact {
  public:
   // Adds the force to `forces` (which owns it). Spheres are added before the system's
@@ -54,6 +62,14 @@ class GroundContact {
   std::size_t addSphere(const SimTK::MobilizedBody& body, const SimTK::Vec3& p_BC, double radius,
                         const GroundContactMaterial& material);
   std::size_t sphereCount() const;
+
+  // Parameters of the runs to come (as the joints' functions), not state:
+  // every sphere's friction coefficients times `scale` (1 = as built; > 0);
+  void setFrictionScale(double scale);
+  // and the ground's bumps (none = flat). Throws gaitforge::Error for bad values.
+  void setRidges(const std::vector<GroundRidge>& ridges);
+  // The ground's height at x under the ridges, m.
+  double groundHeight(double x) const;
 
   // Normal force on sphere i, N (0 out of contact). Stage::Velocity.
   double normalForce(const SimTK::State& s, std::size_t i) const;

@@ -88,6 +88,10 @@ class Mechanism {
   std::vector<Foot> feet;
   std::vector<Shape> shapes;
   std::vector<AttitudeBody> attitudes;
+  // Times no integrator step may cross, where a force switches on or off (a push's start and
+  // end, sim/body_pushes.h): while the motion is smooth an error-controlled step could pass
+  // over a short pulse without once sampling it. Sorted; simulate() lands a step on each.
+  std::vector<double> step_breaks;
 
   // A sphere of `radius` centred at `p_BC` on `body` that touches the ground (a foot, a
   // wheel), with the contact model chosen at construction.

@@ -15,13 +15,29 @@
 
 namespace gaitforge {
 
+// A speed that reads the state: a closed-loop controller's output (control/trot_cpg.h). value
+// sees the state realized to Position (t, q and z); derivative, its exact time derivative, sees
+// it realized to Velocity, so it may use u and anything computed from it, never accelerations.
+class StateSpeed {
+ public:
+  virtual ~StateSpeed() = default;
+  virtual double value(const SimTK::State& s) const = 0;
+  virtual double derivative(const SimTK::State& s) const = 0;
+  virtual std::unique_ptr<StateSpeed> clone() const = 0;
+};
+
 class PrescribedSpeed : public SimTK::Motion::Custom::Implementation {
  public:
   // One function per mobility of the mobilizer (a Pin has 1, a Gimbal 3); starts at zero speed.
   explicit PrescribedSpeed(int mobilities);
 
+  // A function of time, or (below) of the state; setting one clears the other.
   void setFunction(int mobility, std::unique_ptr<JointFunction> function);
+  void setStateSpeed(int mobility, std::unique_ptr<StateSpeed> speed);
   const JointFunction* function(int mobility) const;
+  // The function of time at `mobility` removed and returned (null if none), for a controller
+  // that drives the joint through it.
+  std::unique_ptr<JointFunction> releaseFunction(int mobility);
   int mobilities() const { return static_cast<int>(functions_.size()); }
 
   Implementation* clone() const override;
@@ -33,6 +49,7 @@ class PrescribedSpeed : public SimTK::Motion::Custom::Implementation {
 
  private:
   std::vector<std::unique_ptr<JointFunction>> functions_;  // null = zero speed
+  std::vector<std::unique_ptr<StateSpeed>> state_speeds_;  // null = the function of time
 };
 
 // Attaches a PrescribedSpeed for the `mobilities` speeds of `mobod` (1 for a Pin, 3 for a

@@ -79,7 +79,11 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
     };
     while (true) {
       const double report_time = sampleTime(next_sample);
-      const auto result = integ->stepTo(report_time, duration);
+      // The next step break ahead (Mechanism::step_breaks), else the end.
+      double limit = duration;
+      for (double t : mechanism.step_breaks)
+        if (t > integ->getTime() + 1e-12 && t < duration) { limit = t; break; }
+      const auto result = integ->stepTo(report_time, limit);
       const SimTK::State& now = integ->getState();
       if (!stateIsFinite(now)) {
         status.outcome = SimulationOutcome::Failed;

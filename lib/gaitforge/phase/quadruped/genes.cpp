@@ -30,7 +30,19 @@ const std::vector<std::string>& quadrupedGeneNames(QuadrupedTask task) {
       "front_roll_amplitude",    "front_yaw_amplitude",      "hind_scapula_amplitude",
       "hind_shoulder_amplitude", "hind_elbow_amplitude",     "hind_roll_amplitude",
       "hind_yaw_amplitude"};
-  return task == QuadrupedTask::Stand ? stand : trot;
+  static const std::vector<std::string> closed_loop = [] {
+    std::vector<std::string> names = trot;
+    for (const char* gain :
+         {"contact_gain", "contact_phase", "coupling_gain", "heading_gain", "roll_gain"})
+      names.push_back(gain);
+    return names;
+  }();
+  switch (task) {
+    case QuadrupedTask::Stand: return stand;
+    case QuadrupedTask::Trot: return trot;
+    case QuadrupedTask::TrotClosedLoop: return closed_loop;
+  }
+  return trot;
 }
 
 LimbPulses hindPulses(const std::vector<double>& genes) {
@@ -39,12 +51,15 @@ LimbPulses hindPulses(const std::vector<double>& genes) {
 }
 
 TrotGenes trotGenes(const std::vector<double>& genes) {
-  GF_CHECK(genes.size() == 10, "quadruped: the trot takes 10 genes, got " << genes.size());
+  GF_CHECK(genes.size() == 10 || genes.size() == 15,
+           "quadruped: the trot takes 10 genes (15 closed loop), got " << genes.size());
   TrotGenes t;
   for (int j = 0; j < 5; ++j) {
     t.front.*kTrotJoints[j] = genes[j];
     t.hind.*kTrotJoints[j] = genes[5 + j];
   }
+  if (genes.size() == 15)
+    t.gains = {genes[10], genes[11], genes[12], genes[13], genes[14]};
   return t;
 }
 

@@ -3,6 +3,8 @@
 // - Stand: the hind limbs' standing pulses, hind_scapula_a ... hind_elbow_t2 (LimbPulses; the
 //   forelimbs' come from the settings, the forelimb study's solution);
 // - Trot: one amplitude per joint kind, front and hind, left and right sharing theirs.
+// - TrotClosedLoop: the trot's amplitudes, then the limb clocks' gains (control/trot_cpg.h):
+//   contact_gain, contact_phase, coupling_gain, heading_gain, roll_gain.
 #include <string>
 #include <vector>
 
@@ -10,15 +12,22 @@
 
 namespace gaitforge {
 
-enum class QuadrupedTask { Stand, Trot };
+enum class QuadrupedTask { Stand, Trot, TrotClosedLoop };
+// Trot and TrotClosedLoop: the same cost, joint families of their own.
+inline bool isTrot(QuadrupedTask task) { return task != QuadrupedTask::Stand; }
 
 // A limb's trot amplitudes (rad/s): magnitudes, except the shoulder's, whose direction Table 6.1
 // leaves "not determined".
 struct TrotLimbGenes {
   double scapula = 0.0, shoulder = 0.0, elbow = 0.0, roll = 0.0, yaw = 0.0;
 };
+// The closed-loop trot's gains (their units: control/trot_cpg.h TrotCpgGains).
+struct CpgGeneGains {
+  double contact = 0.0, contact_phase = 0.0, coupling = 0.0, heading = 0.0, roll = 0.0;
+};
 struct TrotGenes {
   TrotLimbGenes front, hind;
+  CpgGeneGains gains;  // zero for the open-loop trot
 };
 
 // The canonical gene names of a task, in the order of the groups above.
@@ -28,6 +37,7 @@ const std::vector<std::string>& frontPulseNames();
 
 // From canonical genes (throws Error for a vector of another length).
 LimbPulses hindPulses(const std::vector<double>& stand_genes);
+// Either trot's genes (10 open loop, 15 closed loop).
 TrotGenes trotGenes(const std::vector<double>& trot_genes);
 
 }  // namespace gaitforge

@@ -68,13 +68,13 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
     AttitudeRange attitude(model.torso);
     FootContactTrace feet(model);
     std::vector<SimulationObserver*> observers = {&touch, &tilt};
-    const bool trot = settings_.task == QuadrupedTask::Trot;
-    const bool scores_pattern = trot && settings_.pattern_weight > 0;
-    if (scores_pattern) observers.push_back(&feet);
-    if (recorder) {
-      observers.push_back(&attitude);
-      observers.push_back(recorder);
-    }
+    const bool trot = isTrot(settings_.task);
+    const bool watches_feet =
+        trot && (settings_.pattern_weight > 0 || settings_.touchdown_weight > 0);
+    const bool watches_attitude = recorder || (trot && settings_.heading_weight > 0);
+    if (watches_feet) observers.push_back(&feet);
+    if (watches_attitude) observers.push_back(&attitude);
+    if (recorder) observers.push_back(recorder);
     SimTK::State final_state;
     outcome.status =
         rig_.simulateFromStart(settings_.duration, settings_.integrator, observers, &final_state);
@@ -89,7 +89,7 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
     m.system.realize(final_state, SimTK::Stage::Velocity);
     const TermScore score =
         trot ? trotScore(rig_, settings_, p, scored, rig_.speedFromStart(scored), at.fell,
-                         scores_pattern ? &feet : nullptr)
+                         {watches_feet ? &feet : nullptr, watches_attitude ? &attitude : nullptr})
              : standingScore(model, settings_.model.limb, scored);
     outcome.metrics = score.terms;
     double fitness = score.fitness;
@@ -123,7 +123,9 @@ namespace {
 
 const std::vector<std::pair<std::string, QuadrupedTask>>& quadrupedCosts() {
   static const std::vector<std::pair<std::string, QuadrupedTask>> costs = {
-      {"stand_up", QuadrupedTask::Stand}, {"trot", QuadrupedTask::Trot}};
+      {"stand_up", QuadrupedTask::Stand},
+      {"trot", QuadrupedTask::Trot},
+      {"trot_closed_loop", QuadrupedTask::TrotClosedLoop}};
   return costs;
 }
 
@@ -132,6 +134,7 @@ QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   settings.task = taskOfCost(quadrupedCosts(), spec);
   settings.duration = spec.duration;
   settings.integrator = integratorOf(spec);
+  settings.model.limb_clocks = settings.task == QuadrupedTask::TrotClosedLoop;
   return settings;
 }
 

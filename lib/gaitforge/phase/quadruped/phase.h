@@ -25,6 +25,9 @@ class QuadrupedPhase : public Phase {
                  const std::vector<QuadrupedPrelude>& prelude);
 
   PhaseOutcome run(const std::vector<double>& genes, Recorder* recorder) override;
+  // phase/quadruped/trials.cpp.
+  std::vector<TrialOutcome> runTrials(const std::vector<double>& genes,
+                                      const std::vector<TrialSpec>& trials) override;
   double failureFitness() const override { return 0.0; }
   const Mechanism& mechanism() const override { return *rig_.model().mechanism; }
   const Quadruped& model() const { return rig_.model(); }

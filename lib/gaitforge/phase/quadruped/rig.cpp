@@ -34,14 +34,23 @@ QuadrupedRig::QuadrupedRig(const QuadrupedSpec& spec, const std::vector<Quadrupe
     start_ = end;
     start_.setTime(0.0);
   }
+  // Every run starts its limb clocks at 0, whatever the hand-over's steps left in them.
+  if (model_.clocks) model_.clocks->reset(start_);
 }
 
 SimulationStatus QuadrupedRig::simulateFromStart(double duration,
                                                  const IntegratorSettings& integrator,
                                                  const std::vector<SimulationObserver*>& observers,
                                                  SimTK::State* end) {
+  return simulateFrom(start_, duration, integrator, observers, end);
+}
+
+SimulationStatus QuadrupedRig::simulateFrom(const SimTK::State& start, double duration,
+                                            const IntegratorSettings& integrator,
+                                            const std::vector<SimulationObserver*>& observers,
+                                            SimTK::State* end) {
   Mechanism& m = *model_.mechanism;
-  m.setInitialState(start_);
+  m.setInitialState(start);
   return simulate(m, duration, integrator, observers, end);
 }
 
@@ -78,6 +87,7 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
   Mechanism& m = *model_.mechanism;
   for (auto& joint : m.joints)
     for (int i = 0; i < joint.motion->mobilities(); ++i) joint.motion->setFunction(i, nullptr);
+  if (model_.clocks) model_.clocks->setGains({});
   if (settings.task == QuadrupedTask::Stand) {
     const LimbPulses hind = hindPulses(genes);
     for (const Forelimb* limb : model_.limbs()) {
@@ -123,6 +133,35 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
                                         time_sign * kElbowSkew));
     scapula->setFunction(kRoll, sine(a.roll));           // + : the foot swings inward
     scapula->setFunction(kYaw, sine(-mirror * a.yaw));   // - : yaw back
+  }
+  if (settings.task == QuadrupedTask::TrotClosedLoop) closeTheLoop(settings, trot.gains);
+}
+
+void QuadrupedRig::closeTheLoop(const QuadrupedPhaseSettings& settings,
+                                const CpgGeneGains& genes) {
+  GF_CHECK(model_.clocks, "quadruped: the closed-loop trot needs a model built with limb clocks");
+  const LimbClocks& clocks = *model_.clocks;
+  model_.clocks->setGains({kTwoPi * settings.frequency_hz, genes.contact, genes.contact_phase,
+                           genes.coupling, genes.heading, genes.roll});
+  Mechanism& m = *model_.mechanism;
+  const auto limbs = model_.limbs();
+  for (int i = 0; i < 4; ++i) {
+    const Forelimb& limb = *limbs[static_cast<std::size_t>(i)];
+    // Right limbs sit at +z (model/quadruped.cpp); the sign makes a positive gain corrective
+    // (measured: doc/models.md "Closed-loop trot").
+    const double side = limb.side > 0 ? -1.0 : 1.0;
+    for (const int index : {limb.scapula_joint, limb.shoulder_joint, limb.elbow_joint}) {
+      PrescribedSpeed& motion = *m.joints[static_cast<std::size_t>(index)].motion;
+      for (int k = 0; k < motion.mobilities(); ++k) {
+        const bool scapula = index == limb.scapula_joint;
+        const CpgFeedback feedback = !scapula      ? CpgFeedback::None
+                                     : k == kYaw  ? CpgFeedback::Heading
+                                     : k == kRoll ? CpgFeedback::Roll
+                                                  : CpgFeedback::None;
+        motion.setStateSpeed(
+            k, cpgJointSpeed(clocks, i, motion.releaseFunction(k), feedback, side, model_.torso));
+      }
+    }
   }
 }
 

@@ -15,6 +15,9 @@
 //   joint frames. Settings beyond the thesis: mid_range_start, elbow_phase_deg, and the
 //   backward readings of `motion` (settings.h).
 //
+// - TrotClosedLoop: the trot's functions, each run on its limb's clock instead of time, and
+//   the heading and roll corrections on the yaw and roll joints (control/trot_cpg.h).
+//
 // Roll and yaw "act as passive joints" while standing (6.2.1). A Simbody Motion drives all
 // mobilities of its mobilizer, and the scapula-body joint is one Gimbal; leaving two of its
 // three free would take three pins and two massless bodies per limb, 1.7 times the cost per
@@ -46,6 +49,7 @@ class QuadrupedRig {
   QuadrupedRig(const QuadrupedSpec& spec, const std::vector<QuadrupedPrelude>& prelude);
 
   const Quadruped& model() const { return model_; }
+  Quadruped& updModel() { return model_; }  // for a trial's pushes
   Mechanism& mechanism() { return *model_.mechanism; }
   const SimTK::State& start() const { return start_; }
 
@@ -55,6 +59,11 @@ class QuadrupedRig {
   SimulationStatus simulateFromStart(double duration, const IntegratorSettings& integrator,
                                      const std::vector<SimulationObserver*>& observers,
                                      SimTK::State* end);
+  // The same from another start (start() with a trial's gravity, say).
+  SimulationStatus simulateFrom(const SimTK::State& start, double duration,
+                                const IntegratorSettings& integrator,
+                                const std::vector<SimulationObserver*>& observers,
+                                SimTK::State* end);
   // `genes` run for settings.duration with the joints moving in `motion` (a backward reading,
   // settings.h), stopping at a fall when `stop_at_fall`; the joints are left with settings'
   // own functions.
@@ -64,6 +73,10 @@ class QuadrupedRig {
   double speedFromStart(const SimTK::State& s) const;
 
  private:
+  // TrotClosedLoop: every limb's joints driven through its clock (control/trot_cpg.h), the
+  // functions setJointFunctions set becoming the clocks' shapes.
+  void closeTheLoop(const QuadrupedPhaseSettings& settings, const CpgGeneGains& genes);
+
   Quadruped model_;
   SimTK::State start_;
 };

@@ -1,8 +1,11 @@
 #include "gaitforge/phase/quadruped/scores.h"
 
+#include <algorithm>
+
 #include "gaitforge/cost/standing.h"
 #include "gaitforge/cost/target_score.h"
 #include "gaitforge/cost/walking.h"
+#include "gaitforge/report/touchdown_gait.h"
 
 namespace gaitforge {
 
@@ -42,9 +45,26 @@ TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
            {"level_term", level}}};
 }
 
+namespace {
+
+// The run's gait by touchdowns from its foot contacts alone (the slip, heading and torso
+// figures, which need positions, are not read), over whole cycles after the first.
+GaitReport touchdownGaitOf(const FootContactTrace& feet, double period) {
+  GaitRecording r;
+  r.time = feet.times;
+  const std::vector<double> zeros(feet.times.size(), 0.0);
+  const std::vector<double>* contacts[] = {&feet.contacts.front_left, &feet.contacts.front_right,
+                                           &feet.contacts.hind_left, &feet.contacts.hind_right};
+  for (std::size_t f = 0; f < 4; ++f) r.feet[f] = {*contacts[f], zeros, zeros};
+  r.yaw = r.pitch = r.roll = r.com_x = r.com_z = zeros;
+  return analyseGait(r, period, period, 1.0);
+}
+
+}  // namespace
+
 TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
                     const std::vector<double>& genes, const SimTK::State& scored, double speed,
-                    bool fell, FootContactTrace* feet) {
+                    bool fell, const TrotWatch& watch) {
   double height_term = 0.0;
   for (const Forelimb* limb : rig.model().limbs())
     height_term += standingHeightScore(limb->jointA(scored)[1], settings.standing_height) / 4;
@@ -53,11 +73,12 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
   score.terms = {{"height_term", height_term}, {"speed_term", speed_term}};
   // The optional terms beside the thesis's two, a weighted mean.
   double sum = height_term + speed_term, weights = 2.0;
-  if (feet != nullptr) {
+  const double period = 1.0 / settings.frequency_hz;
+  FootContactTrace* feet = watch.feet;
+  if (feet != nullptr) feet->truncateAfter(scored.getTime());  // a recorded run went on past a fall
+  if (settings.pattern_weight > 0) {
     // Over the last whole period before the scored instant; none fits in a run that fell
     // within its first period, which scores 0.
-    const double period = 1.0 / settings.frequency_hz;
-    feet->truncateAfter(scored.getTime());  // a recorded run went on past a fall
     const double pattern = scored.getTime() > period + 1e-6
                                ? trotPatternScore(feet->times, feet->contacts, period,
                                                   scored.getTime() - period - 1e-9)
@@ -65,6 +86,22 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     score.terms.push_back({"pattern_term", pattern});
     sum += settings.pattern_weight * pattern;
     weights += settings.pattern_weight;
+  }
+  if (settings.touchdown_weight > 0) {
+    // Whole cycles after the first (the start's transient); a run without two scores 0.
+    const double touchdown = scored.getTime() >= 3 * period - 1e-9
+                                 ? touchdownTrotScore(touchdownGaitOf(*feet, period))
+                                 : 0.0;
+    score.terms.push_back({"touchdown_term", touchdown});
+    sum += settings.touchdown_weight * touchdown;
+    weights += settings.touchdown_weight;
+  }
+  if (settings.heading_weight > 0) {
+    const double yaw = watch.attitude->yawAbsMaxUpTo(scored.getTime());
+    const double heading = std::max(0.0, 1.0 - yaw / settings.heading_scale_deg);
+    score.terms.push_back({"heading_term", heading});
+    sum += settings.heading_weight * heading;
+    weights += settings.heading_weight;
   }
   if (settings.backward_weight > 0) {
     // The same genes run backward should walk backward; a run that fell forward already

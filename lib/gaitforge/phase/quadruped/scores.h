@@ -8,8 +8,9 @@
 //   scored against the target on its own, the scores averaged: the mean height would let a
 //   torso pitched nose down, front low and hind high, score as level; doc/models.md) and
 //   forward speed against reference_speed; beside them, each with its weight, the diagonal
-//   pairs' contact pattern over the last whole period (pattern_weight) and the speed of the
-//   backward replay (backward_weight).
+//   pairs' contact pattern over the last whole period (pattern_weight), the trot rule on
+//   touchdowns graded over the whole cycles after the first (touchdown_weight), the largest
+//   torso yaw (heading_weight) and the speed of the backward replay (backward_weight).
 // A fall is scaled by the caller (phase.h).
 #include <string>
 #include <utility>
@@ -31,11 +32,16 @@ struct TermScore {
 TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
                         const SimTK::State& scored);
 
-// `speed`: the torso's mean forward speed to `scored`; `feet`: the run's foot contacts when
-// pattern_weight > 0 (else null); `fell`: a fallen run skips the backward replay (0).
-// Simulates the backward replay on `rig` when backward_weight > 0.
+// What a trot's run watched for its optional terms: the foot contacts when pattern_weight or
+// touchdown_weight > 0, the attitude when heading_weight > 0 (else null).
+struct TrotWatch {
+  FootContactTrace* feet = nullptr;
+  const AttitudeRange* attitude = nullptr;
+};
+// `speed`: the torso's mean forward speed to `scored`; `fell`: a fallen run skips the backward
+// replay (0). Simulates the backward replay on `rig` when backward_weight > 0.
 TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
                     const std::vector<double>& genes, const SimTK::State& scored, double speed,
-                    bool fell, FootContactTrace* feet);
+                    bool fell, const TrotWatch& watch);
 
 }  // namespace gaitforge

@@ -37,6 +37,13 @@ struct QuadrupedPhaseSettings {
   // the run's last whole period) beside height and speed, each of weight 1; 0 = the thesis's
   // two terms only.
   double pattern_weight = 0.0;
+  // Weight of the touchdown trot term (report/touchdown_gait.h touchdownTrotScore, over the
+  // run's whole cycles after the first); 0 = not scored.
+  double touchdown_weight = 0.0;
+  // Weight of the heading term: 1 - max |torso yaw| / heading_scale_deg over the run (0 at or
+  // beyond it), which holds both the heading and the yaw oscillation; 0 = not scored.
+  double heading_weight = 0.0;
+  double heading_scale_deg = 20.0;
   // Weight of a backward term: the speed of the backward replay in backward_reading (below)
   // scored against -reference_speed as the forward speed is, a fall scaled as a fall; 0 = not
   // scored (each evaluation then simulates once, not twice).
@@ -85,6 +92,14 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .number("pattern_weight", &S::pattern_weight, Range::closed(0, 10), "",
                 "weight of the trot contact-pattern term beside height and speed (1 each); "
                 "0 = the thesis's cost")
+        .number("touchdown_weight", &S::touchdown_weight, Range::closed(0, 10), "",
+                "weight of the trot rule on touchdowns, graded (report/touchdown_gait.h), "
+                "beside height and speed (1 each); 0 = not scored")
+        .number("heading_weight", &S::heading_weight, Range::closed(0, 10), "",
+                "weight of the heading term, 1 - max |torso yaw| / heading_scale_deg; 0 = not "
+                "scored")
+        .number("heading_scale_deg", &S::heading_scale_deg, Range::aboveUpTo(0, 180),
+                "degrees", "the torso yaw at which the heading term reaches 0")
         .number("backward_weight", &S::backward_weight, Range::closed(0, 10), "",
                 "weight of the trot's backward replay speed (against -reference_speed, or as "
                 "backward_required_speed); 0 = not scored")

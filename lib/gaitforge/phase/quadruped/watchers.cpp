@@ -24,6 +24,18 @@ void AttitudeRange::onStep(const SimTK::State& s) {
   pitch_max = std::max(pitch_max, pitch);
   roll_min = std::min(roll_min, roll);
   roll_max = std::max(roll_max, roll);
+  const double yaw = std::abs(torsoYaw(torso_, s)) * kDegreesPerRadian;
+  if (yaw_records_.empty() || yaw > yaw_records_.back().second)
+    yaw_records_.push_back({s.getTime(), yaw});
+}
+
+double AttitudeRange::yawAbsMaxUpTo(double t) const {
+  double largest = 0.0;
+  for (const auto& [time, yaw] : yaw_records_) {
+    if (time > t) break;
+    largest = yaw;
+  }
+  return largest;
 }
 
 void TiltMonitor::onStep(const SimTK::State& s) {

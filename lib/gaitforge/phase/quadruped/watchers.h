@@ -20,15 +20,19 @@ constexpr double kDegreesPerRadian = 57.29577951308232;  // 180 / pi
 // Torso pitch (+ nose up) and roll (+ right side down), degrees. Stage::Position.
 std::pair<double, double> torsoAttitude(const SimTK::MobilizedBody& torso, const SimTK::State& s);
 
-// The torso's pitch and roll extremes over every step of a run.
+// The torso's pitch and roll extremes, and its largest |yaw| (heading, control/trot_cpg.h),
+// over every step of a run, degrees.
 class AttitudeRange : public SimulationObserver {
  public:
   explicit AttitudeRange(const SimTK::MobilizedBody& torso) : torso_(torso) {}
   void onStep(const SimTK::State& s) override;
   double pitch_min = 1e9, pitch_max = -1e9, roll_min = 1e9, roll_max = -1e9;
+  // The largest |yaw| up to time t (a recorded run goes on past a fall; its score stops there).
+  double yawAbsMaxUpTo(double t) const;
 
  private:
   SimTK::MobilizedBody torso_;
+  std::vector<std::pair<double, double>> yaw_records_;  // (time, new largest |yaw|)
 };
 
 // The first instant the torso's pitch or roll exceeds a limit (0 = no limit): a fall for a

@@ -1,0 +1,182 @@
+#include "gaitforge/control/trot_cpg.h"
+
+#include <cmath>
+
+#include "gaitforge/core/error.h"
+
+namespace gaitforge {
+
+using namespace SimTK;
+
+namespace {
+constexpr double kCorrectionScale = 0.5;  // rad, E of S(e) = E tanh(e / E)
+}  // namespace
+
+class LimbClocks::Impl : public Force::Custom::Implementation {
+ public:
+  Impl(const GeneralForceSubsystem& forces, const GroundContact& ground,
+       const std::array<std::size_t, 4>& spheres, const std::array<double, 4>& offsets,
+       double quarter_weight)
+      : forces_(forces),
+        ground_(ground),
+        spheres_(spheres),
+        offsets_(offsets),
+        quarter_weight_(quarter_weight) {}
+
+  TrotCpgGains gains;
+
+  void realizeTopology(State& s) const override {
+    first_z_ = s.allocateZ(forces_.getMySubsystemIndex(), Vector(4, 0.0));
+  }
+  void calcForce(const State&, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector&) const override {}
+  Real calcPotentialEnergy(const State&) const override { return 0.0; }
+  void realizeAcceleration(const State& s) const override {
+    Vector& zdot = forces_.updZDot(s);
+    for (int i = 0; i < 4; ++i) zdot[first_z_ + i] = rate(s, i);
+  }
+
+  double clock(const State& s, int limb) const { return forces_.getZ(s)[first_z_ + limb]; }
+  void setClock(State& s, int limb, double tau) const { forces_.updZ(s)[first_z_ + limb] = tau; }
+
+  double rate(const State& s, int limb) const {
+    const double w = gains.omega;
+    if (w <= 0.0) return 1.0;
+    const double tau = clock(s, limb);
+    double x = 0.0;
+    if (gains.contact != 0.0) {
+      const double load = ground_.normalForce(s, spheres_[limb]) / quarter_weight_;
+      x += gains.contact * load * std::cos(w * tau + offsets_[limb] - gains.contact_phase);
+    }
+    if (gains.coupling != 0.0) {
+      double pull = 0.0;
+      for (int j = 0; j < 4; ++j)
+        if (j != limb) pull += std::sin(w * (clock(s, j) - tau));
+      x += gains.coupling / 3.0 * pull;
+    }
+    return 1.0 + std::tanh(x / w);
+  }
+
+ private:
+  const GeneralForceSubsystem& forces_;
+  const GroundContact& ground_;
+  std::array<std::size_t, 4> spheres_;
+  std::array<double, 4> offsets_;
+  double quarter_weight_;
+  mutable ZIndex first_z_;
+};
+
+LimbClocks::LimbClocks(GeneralForceSubsystem& forces, const GroundContact& ground,
+                       const std::array<std::size_t, 4>& spheres,
+                       const std::array<double, 4>& offsets, double quarter_weight)
+    : impl_(new Impl(forces, ground, spheres, offsets, quarter_weight)) {
+  GF_CHECK(quarter_weight > 0, "limb clocks: the weight must be positive");
+  Force::Custom(forces, impl_);  // the subsystem takes ownership
+}
+
+void LimbClocks::setGains(const TrotCpgGains& gains) {
+  GF_CHECK(std::isfinite(gains.omega) && std::isfinite(gains.contact) &&
+               std::isfinite(gains.contact_phase) && std::isfinite(gains.coupling) &&
+               std::isfinite(gains.heading) && std::isfinite(gains.roll),
+           "limb clocks: gains must be finite");
+  impl_->gains = gains;
+}
+const TrotCpgGains& LimbClocks::gains() const { return impl_->gains; }
+double LimbClocks::clock(const State& s, int limb) const { return impl_->clock(s, limb); }
+double LimbClocks::rate(const State& s, int limb) const { return impl_->rate(s, limb); }
+void LimbClocks::reset(State& s) const {
+  for (int i = 0; i < 4; ++i) impl_->setClock(s, i, 0.0);
+}
+void LimbClocks::setClock(State& s, int limb, double tau) const {
+  GF_CHECK(limb >= 0 && limb < 4, "limb clocks: limb " << limb << " out of range 0..3");
+  impl_->setClock(s, limb, tau);
+}
+
+double torsoYaw(const MobilizedBody& torso, const State& s) {
+  const Vec3 x = torso.getBodyRotation(s).x();
+  return std::atan2(-x[2], x[0]);
+}
+
+double torsoYawRate(const MobilizedBody& torso, const State& s) {
+  const Vec3 x = torso.getBodyRotation(s).x();
+  const Vec3 xdot = torso.getBodyAngularVelocity(s) % x;
+  return (-xdot[2] * x[0] + x[2] * xdot[0]) / (x[0] * x[0] + x[2] * x[2]);
+}
+
+double torsoRoll(const MobilizedBody& torso, const State& s) {
+  const Rotation& R = torso.getBodyRotation(s);
+  return std::atan2(-R.z()[1], R.y()[1]);
+}
+
+double torsoRollRate(const MobilizedBody& torso, const State& s) {
+  const Rotation& R = torso.getBodyRotation(s);
+  const Vec3 w = torso.getBodyAngularVelocity(s);
+  const Vec3 y = R.y(), z = R.z();
+  const double ydot = (w % y)[1], zdot = (w % z)[1];
+  return (-zdot * y[1] + z[1] * ydot) / (z[1] * z[1] + y[1] * y[1]);
+}
+
+namespace {
+
+class CpgJointSpeed : public StateSpeed {
+ public:
+  CpgJointSpeed(const LimbClocks& clocks, int limb, std::unique_ptr<JointFunction> shape,
+                CpgFeedback feedback, double side, const MobilizedBody& torso)
+      : clocks_(clocks),
+        limb_(limb),
+        shape_(std::move(shape)),
+        feedback_(feedback),
+        side_(side),
+        torso_(torso) {}
+
+  double value(const State& s) const override {
+    const double base = shape_ ? shape_->value(clocks_.clock(s, limb_)) : 0.0;
+    if (feedback_ == CpgFeedback::None) return base;
+    const double e = -error(s);
+    return base + side_ * gain() * kCorrectionScale * std::tanh(e / kCorrectionScale);
+  }
+
+  double derivative(const State& s) const override {
+    const double base =
+        shape_ ? shape_->derivative(clocks_.clock(s, limb_)) * clocks_.rate(s, limb_) : 0.0;
+    if (feedback_ == CpgFeedback::None) return base;
+    const double e = -error(s), e_dot = -errorRate(s);
+    const double t = std::tanh(e / kCorrectionScale);
+    return base + side_ * gain() * (1.0 - t * t) * e_dot;
+  }
+
+  std::unique_ptr<StateSpeed> clone() const override {
+    return std::make_unique<CpgJointSpeed>(clocks_, limb_, shape_ ? shape_->clone() : nullptr,
+                                           feedback_, side_, torso_);
+  }
+
+ private:
+  double gain() const {
+    return feedback_ == CpgFeedback::Heading ? clocks_.gains().heading : clocks_.gains().roll;
+  }
+  double error(const State& s) const {
+    return feedback_ == CpgFeedback::Heading ? torsoYaw(torso_, s) : torsoRoll(torso_, s);
+  }
+  double errorRate(const State& s) const {
+    return feedback_ == CpgFeedback::Heading ? torsoYawRate(torso_, s)
+                                             : torsoRollRate(torso_, s);
+  }
+
+  LimbClocks clocks_;  // a handle
+  int limb_;
+  std::unique_ptr<JointFunction> shape_;
+  CpgFeedback feedback_;
+  double side_;
+  MobilizedBody torso_;
+};
+
+}  // namespace
+
+std::unique_ptr<StateSpeed> cpgJointSpeed(const LimbClocks& clocks, int limb,
+                                          std::unique_ptr<JointFunction> shape,
+                                          CpgFeedback feedback, double side,
+                                          const MobilizedBody& torso) {
+  GF_CHECK(limb >= 0 && limb < 4, "limb clocks: limb " << limb << " out of range 0..3");
+  return std::make_unique<CpgJointSpeed>(clocks, limb, std::move(shape), feedback, side, torso);
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,89 @@
+#pragma once
+// The closed-loop trot (issue 24; doc/models.md "Closed-loop trot"): a central pattern
+// generator of four limb clocks, fed back from the feet's loads and the torso's heading and
+// roll. The open-loop trot drives every joint with a function of time f(t); here each limb's
+// joints run the same functions of their limb's clock instead, f(tau_i), and the yaw and roll
+// joints add a correction of the torso's heading and roll.
+//
+// Limb clock i (seconds, a state; 0 where every run starts):
+//   dtau_i/dt = 1 + tanh(x_i / omega),
+//   x_i = contact * L_i * cos(omega tau_i + o_i - contact_phase)
+//         + coupling / 3 * sum_{j != i} sin(omega (tau_j - tau_i)),
+// L_i the foot's normal force over a quarter of the weight, o_i the limb's place in the trot
+// (0 for front right and hind left, pi for the other pair). The load term is the "local load
+// feedback" of Owaki et al. (2013, Sci. Rep. 3:3644) on a clock: a foot loaded where its
+// cycle says it should be lifting holds its clock back, one loaded early (a touchdown before
+// its time) pushes it on, which is a phase reset made continuous. The coupling term pulls the
+// four clocks together (the trot's pattern kept by the oscillators, Kuramoto-style). tanh
+// bounds the rate to (0, 2): a clock never runs backwards, nor more than twice real time.
+// With every gain 0 the clocks are time itself and the gait is the open-loop one.
+//
+// Heading and roll: every yaw joint adds side * heading * S(-yaw), every roll joint
+// side * roll * S(-roll), with S(e) = E tanh(e / E), E = 0.5 rad (a bounded correction), side
+// of opposite signs left and right: the same correction in the ground's sense on both sides,
+// as the joint frames mirror left and right (phase/quadruped/rig.h, which picks the signs that
+// make positive gains corrective).
+//
+// Everything is a smooth function of the state, so the integrator's error control sees it
+// all; the joints' speeds stay continuous and their derivatives exact (sim/prescribed_speed.h).
+#include <array>
+#include <cstddef>
+#include <memory>
+
+#include <Simbody.h>
+
+#include "gaitforge/functions/joint_function.h"
+#include "gaitforge/sim/ground_contact.h"
+#include "gaitforge/sim/prescribed_speed.h"
+
+namespace gaitforge {
+
+struct TrotCpgGains {
+  double omega = 0.0;          // rad/s, the trot's 2 pi f
+  double contact = 0.0;        // rad/s per unit load
+  double contact_phase = 0.0;  // rad
+  double coupling = 0.0;       // rad/s
+  double heading = 0.0;        // rad/s per rad of heading
+  double roll = 0.0;           // rad/s per rad of roll
+};
+
+// Limbs in Quadruped::limbs() order: front left, front right, hind left, hind right.
+class LimbClocks {
+ public:
+  // Adds the clocks to `forces` (which owns them); before the topology is realized.
+  // `spheres`: each limb's foot among `ground`'s spheres; `offsets`: o_i above (rad);
+  // `quarter_weight`: N.
+  LimbClocks(SimTK::GeneralForceSubsystem& forces, const GroundContact& ground,
+             const std::array<std::size_t, 4>& spheres, const std::array<double, 4>& offsets,
+             double quarter_weight);
+
+  void setGains(const TrotCpgGains& gains);
+  const TrotCpgGains& gains() const;
+  double clock(const SimTK::State& s, int limb) const;  // s
+  double rate(const SimTK::State& s, int limb) const;   // dtau/dt; Stage::Velocity
+  void reset(SimTK::State& s) const;                    // every clock to 0
+  void setClock(SimTK::State& s, int limb, double tau) const;
+
+  class Impl;
+
+ private:
+  Impl* impl_;  // owned by the force subsystem
+};
+
+// The torso's heading (yaw of its x axis, positive from x towards -z) and roll (about its x
+// axis), as sim/mechanism.h AttitudeBody, and their rates. Stage::Position for the angles,
+// Velocity for the rates.
+double torsoYaw(const SimTK::MobilizedBody& torso, const SimTK::State& s);
+double torsoYawRate(const SimTK::MobilizedBody& torso, const SimTK::State& s);
+double torsoRoll(const SimTK::MobilizedBody& torso, const SimTK::State& s);
+double torsoRollRate(const SimTK::MobilizedBody& torso, const SimTK::State& s);
+
+// One joint mobility driven by the controller: `shape` (the open-loop function, or null for
+// none) of limb `limb`'s clock, plus the heading or roll correction.
+enum class CpgFeedback { None, Heading, Roll };
+std::unique_ptr<StateSpeed> cpgJointSpeed(const LimbClocks& clocks, int limb,
+                                          std::unique_ptr<JointFunction> shape,
+                                          CpgFeedback feedback, double side,
+                                          const SimTK::MobilizedBody& torso);
+
+}  // namespace gaitforge

@@ -1,0 +1,145 @@
+// QuadrupedPhase::runTrials: the gait replayed under each trial's push, slope, bumps and
+// friction (study/trial_spec.h), stopped at a fall (a touch, or a tilt beyond max_tilt_deg).
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "gaitforge/control/trot_cpg.h"
+#include "gaitforge/phase/quadruped/phase.h"
+#include "gaitforge/phase/quadruped/watchers.h"
+
+namespace gaitforge {
+
+namespace {
+
+// The torso's yaw after every step, unwrapped, for its mean over the last whole cycle and its
+// largest magnitude.
+class YawTrace : public SimulationObserver {
+ public:
+  explicit YawTrace(const SimTK::MobilizedBody& torso) : torso_(torso) {}
+  void onStep(const SimTK::State& s) override {
+    double yaw = torsoYaw(torso_, s);
+    if (!yaw_.empty()) yaw = yaw_.back() + std::remainder(yaw - yaw_.back(), 2 * SimTK::Pi);
+    time_.push_back(s.getTime());
+    yaw_.push_back(yaw);
+  }
+  double largestDeg() const {
+    double largest = 0.0;
+    for (double y : yaw_) largest = std::max(largest, std::abs(y));
+    return largest * kDegreesPerRadian;
+  }
+  // The time-weighted mean over [end - period, end] (all of it when shorter).
+  double meanOverLastDeg(double period) const {
+    if (time_.size() < 2) return yaw_.empty() ? 0.0 : yaw_.back() * kDegreesPerRadian;
+    const double from = std::max(time_.front(), time_.back() - period);
+    double area = 0.0;
+    for (std::size_t i = 1; i < time_.size(); ++i) {
+      if (time_[i] <= from) continue;
+      const double t0 = std::max(time_[i - 1], from);
+      area += 0.5 * (yaw_[i] + yaw_[i - 1]) * (time_[i] - t0);
+    }
+    return area / std::max(time_.back() - from, 1e-12) * kDegreesPerRadian;
+  }
+
+ private:
+  SimTK::MobilizedBody torso_;
+  std::vector<double> time_, yaw_;
+};
+
+// Gravity for a ground sloped up along x by `slope` and right side (+z) down by `cross`:
+// the ground frame stays level, gravity turns, Rx(-cross) Rz(-slope) (0, -1, 0).
+SimTK::UnitVec3 downOnSlope(double slope_deg, double cross_deg) {
+  const double a = slope_deg / kDegreesPerRadian, b = cross_deg / kDegreesPerRadian;
+  return SimTK::UnitVec3(-std::sin(a), -std::cos(a) * std::cos(b), std::cos(a) * std::sin(b));
+}
+
+// A trial's pushes, friction and bumps set on the model, undone when it goes out of scope.
+class TrialConditions {
+ public:
+  TrialConditions(Quadruped& model, const QuadrupedSpec& spec, const TrialSpec& trial,
+                  double start_x, double reach_m)
+      : model_(model) {
+    if (trial.push_forward != 0.0 || trial.push_sideways != 0.0)
+      model_.pushes->setPushes({{trial.push_time, trial.push_duration,
+                                 SimTK::Vec3(trial.push_forward, 0.0, trial.push_sideways)}});
+    if (trial.friction > 0.0)
+      model_.mechanism->ground.setFrictionScale(trial.friction /
+                                                spec.limb.contact.material.friction_dynamic);
+    if (trial.bump_height > 0.0) {
+      std::vector<GroundRidge> ridges;
+      for (double x = start_x + trial.bump_start; x < start_x + reach_m && ridges.size() < 10000;
+           x += trial.bump_spacing)
+        ridges.push_back({x, trial.bump_width, trial.bump_height});
+      model_.mechanism->ground.setRidges(ridges);
+    }
+  }
+  ~TrialConditions() {
+    model_.pushes->setPushes({});
+    model_.mechanism->ground.setFrictionScale(1.0);
+    model_.mechanism->ground.setRidges({});
+  }
+  TrialConditions(const TrialConditions&) = delete;
+  TrialConditions& operator=(const TrialConditions&) = delete;
+
+ private:
+  Quadruped& model_;
+};
+
+}  // namespace
+
+std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& genes,
+                                                    const std::vector<TrialSpec>& trials) {
+  const std::vector<double> p = slots_.canonical(genes);
+  rig_.setJointFunctions(settings_, p);
+  const Quadruped& model = rig_.model();
+  Mechanism& m = rig_.mechanism();
+  m.system.realize(rig_.start(), SimTK::Stage::Position);
+  const SimTK::Vec3 torso0 = model.torso.getBodyOriginLocation(rig_.start());
+  std::vector<TrialOutcome> outcomes;
+  for (const TrialSpec& trial : trials) {
+    TrialOutcome out;
+    out.name = trial.name;
+    try {
+      // Bumps as far as the gait could go at 1 m/s (five times the reference speed).
+      TrialConditions conditions(rig_.updModel(), settings_.model, trial, torso0[0], 1.0 * trial.duration);
+      SimTK::State start = rig_.start();
+      m.gravity.setDownDirection(start, downOnSlope(trial.slope_deg, trial.cross_slope_deg));
+      GroundTouchMonitor touch(m, true);
+      TiltMonitor tilt(model.torso, settings_.max_tilt_deg, true);
+      YawTrace yaw(model.torso);
+      SimTK::State end;
+      const SimulationStatus status =
+          rig_.simulateFrom(start, trial.duration, settings_.integrator, {&touch, &tilt, &yaw}, &end);
+      if (status.failed()) {
+        out.note = "the simulation failed: " + status.failure;
+        out.end_time = status.end_time;
+      } else {
+        const ScoredAt at = scoredAt(touch, tilt, end);
+        const SimTK::State& last = *at.state;
+        m.system.realize(last, SimTK::Stage::Position);
+        out.end_time = last.getTime();
+        out.survived = !at.fell;
+        const SimTK::Vec3 torso = model.torso.getBodyOriginLocation(last);
+        out.forward_speed = (torso[0] - torso0[0]) / std::max(out.end_time, 1e-9);
+        out.lateral_drift_m = torso[2] - torso0[2];
+        out.heading_deg = yaw.meanOverLastDeg(1.0 / settings_.frequency_hz);
+        out.max_yaw_deg = yaw.largestDeg();
+        out.kept_course = out.survived && out.forward_speed > 0 &&
+                          std::abs(out.heading_deg) <= kCourseLimitDeg;
+        if (at.fell)
+          out.note = at.tilt_first
+                         ? fmt::format("the torso tilted beyond {:g} degrees at {:.3f} s",
+                                       settings_.max_tilt_deg, tilt.tiltTime())
+                         : touchNote(touch);
+      }
+    } catch (const std::exception& e) {
+      out.note = std::string("the trial failed: ") + e.what();
+    }
+    outcomes.push_back(out);
+  }
+  return outcomes;
+}
+
+}  // namespace gaitforge

@@ -1,0 +1,69 @@
+#include "gaitforge/study/trials_file.h"
+
+#include <toml++/toml.h>
+
+#include <string_view>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
+#include "gaitforge/study/checked_toml.h"
+#include "gaitforge/study/settings_reader.h"
+
+namespace gaitforge::study {
+
+namespace {
+
+class TrialsReader : private CheckedToml {
+ public:
+  explicit TrialsReader(const std::string& file) : CheckedToml(file), settings_(file) {}
+
+  std::vector<TrialSpec> read(const toml::table& root) const {
+    checkKeys(root, "", "at the top level", {"trial"});
+    const toml::node* node = root.get("trial");
+    if (node == nullptr) fail(root, "no [[trial]] table: a trials file lists at least one");
+    const SettingsSchema schema = trialSettingsTable().schema();
+    std::vector<std::string> keys = {"name"};
+    for (const auto& key : schema.keys()) keys.push_back(key);
+    std::vector<TrialSpec> trials;
+    const auto tables = asTables(*node, "trial", "[[trial]]");
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      const toml::table& table = *tables[i];
+      const std::string path = item("trial", i);
+      const std::string where = "in [[trial]] " + std::to_string(i + 1);
+      checkKeys(table, path, where, keys);
+      const toml::node& name = required(table, path, "name", where);
+      const std::string text = asString(name, child(path, "name"));
+      if (text.empty()) fail(name, child(path, "name") + ": a trial's name must not be empty");
+      for (const TrialSpec& other : trials)
+        if (other.name == text) fail(name, child(path, "name") + ": trial '" + text +
+                                               "' is named twice");
+      TrialSpec trial = trialSettingsTable().read(settings_.read(&table, table, path, schema));
+      trial.name = text;
+      trials.push_back(trial);
+    }
+    return trials;
+  }
+
+ private:
+  SettingsReader settings_;
+};
+
+}  // namespace
+
+std::vector<TrialSpec> parseTrialsText(const std::string& text, const std::string& file_name) {
+  toml::table root;
+  try {
+    root = toml::parse(std::string_view(text), std::string_view(file_name));
+  } catch (const toml::parse_error& error) {
+    const auto& begin = error.source().begin;
+    throw InputError(file_name, static_cast<int>(begin.line), static_cast<int>(begin.column),
+                     std::string(error.description()));
+  }
+  return TrialsReader(file_name).read(root);
+}
+
+std::vector<TrialSpec> readTrialsFile(const std::string& path) {
+  return parseTrialsText(readTextFile(path, "trials file", std::size_t(1) << 20), path);
+}
+
+}  // namespace gaitforge::study
