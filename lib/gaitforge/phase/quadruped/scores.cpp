@@ -74,6 +74,8 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
   // The optional terms beside the thesis's two, a weighted mean.
   double sum = height_term + speed_term, weights = 2.0;
   const double period = 1.0 / settings.frequency_hz;
+  // The gait terms' factor (settings.h gait_terms_gated); the terms are reported ungated.
+  const double gate = settings.gait_terms_gated ? speed_term : 1.0;
   FootContactTrace* feet = watch.feet;
   if (feet != nullptr) feet->truncateAfter(scored.getTime());  // a recorded run went on past a fall
   if (settings.pattern_weight > 0) {
@@ -84,7 +86,7 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
                                                   scored.getTime() - period - 1e-9)
                                : 0.0;
     score.terms.push_back({"pattern_term", pattern});
-    sum += settings.pattern_weight * pattern;
+    sum += settings.pattern_weight * gate * pattern;
     weights += settings.pattern_weight;
   }
   if (settings.touchdown_weight > 0) {
@@ -93,14 +95,14 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
                                  ? touchdownTrotScore(touchdownGaitOf(*feet, period))
                                  : 0.0;
     score.terms.push_back({"touchdown_term", touchdown});
-    sum += settings.touchdown_weight * touchdown;
+    sum += settings.touchdown_weight * gate * touchdown;
     weights += settings.touchdown_weight;
   }
   if (settings.heading_weight > 0) {
     const double yaw = watch.attitude->yawAbsMaxUpTo(scored.getTime());
     const double heading = std::max(0.0, 1.0 - yaw / settings.heading_scale_deg);
     score.terms.push_back({"heading_term", heading});
-    sum += settings.heading_weight * heading;
+    sum += settings.heading_weight * gate * heading;
     weights += settings.heading_weight;
   }
   if (settings.backward_weight > 0) {

@@ -10,7 +10,8 @@
 //   forward speed against reference_speed; beside them, each with its weight, the diagonal
 //   pairs' contact pattern over the last whole period (pattern_weight), the trot rule on
 //   touchdowns graded over the whole cycles after the first (touchdown_weight), the largest
-//   torso yaw (heading_weight) and the speed of the backward replay (backward_weight).
+//   torso yaw (heading_weight), these three optionally gated by the speed term (gait_terms),
+//   and the speed of the backward replay (backward_weight).
 // A fall is scaled by the caller (phase.h).
 #include <string>
 #include <utility>

@@ -44,6 +44,10 @@ struct QuadrupedPhaseSettings {
   // beyond it), which holds both the heading and the yaw oscillation; 0 = not scored.
   double heading_weight = 0.0;
   double heading_scale_deg = 20.0;
+  // false: the pattern, touchdown and heading terms add to the mean as they are; true: each is
+  // first multiplied by the speed term, so a gait earns them only as far as it goes forward
+  // (else standing still in a neat pattern can outscore walking, measured: doc/models.md).
+  bool gait_terms_gated = false;
   // Weight of a backward term: the speed of the backward replay in backward_reading (below)
   // scored against -reference_speed as the forward speed is, a fall scaled as a fall; 0 = not
   // scored (each evaluation then simulates once, not twice).
@@ -100,6 +104,9 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "scored")
         .number("heading_scale_deg", &S::heading_scale_deg, Range::aboveUpTo(0, 180),
                 "degrees", "the torso yaw at which the heading term reaches 0")
+        .choice("gait_terms", &S::gait_terms_gated, {{"added", false}, {"gated_by_speed", true}},
+                "the pattern, touchdown and heading terms as they are, or each multiplied by "
+                "the speed term (earned only by going forward)")
         .number("backward_weight", &S::backward_weight, Range::closed(0, 10), "",
                 "weight of the trot's backward replay speed (against -reference_speed, or as "
                 "backward_required_speed); 0 = not scored")
