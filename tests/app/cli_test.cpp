@@ -191,6 +191,11 @@ TEST_F(CliTest, MissingFieldIsRefused) {
   expectRefused(text, lineOf(text, "[[phase]]"), {"duration", "missing"});
 }
 
+TEST_F(CliTest, TrialsOnAModelWithoutThemAreRefused) {
+  const std::string text = readFile(kStudy) + "\n[[phase.trial]]\nname = \"uphill\"\n";
+  expectRefused(text, lineOf(text, "[[phase.trial]]"), {"two_link", "no robustness trials"});
+}
+
 TEST_F(CliTest, GeneMinAboveMaxIsRefused) {
   const std::string gene = "name = \"top_amplitude\"\nmin = -2.0\nmax = 2.0";
   const std::string text =

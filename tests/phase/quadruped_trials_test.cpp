@@ -58,5 +58,44 @@ TEST(QuadrupedTrials, AFallEndsTheTrialWhereItHappens) {
   EXPECT_TRUE(out[1].survived) << out[1].note;  // the push is gone with its trial
 }
 
+// A phase with trials scores the unperturbed run and each trial: a trial that changes nothing
+// leaves the fitness as it was; one that topples the quadruped pulls the mean down and is the
+// worst.
+TEST(QuadrupedTrials, APhasesTrialsEnterItsFitnessAsTheMeanOrTheWorst) {
+  QuadrupedPhaseSettings s;
+  s.task = QuadrupedTask::Trot;
+  s.duration = 2.0;
+  s.max_tilt_deg = 20.0;
+  s.mid_range_start = true;
+  const auto genes = quadrupedGeneNames(QuadrupedTask::Trot);
+  const double plain = QuadrupedPhase(s, genes, {}).run(kTrotGenes, nullptr).evaluation.fitness;
+  ASSERT_GT(plain, 0.3);
+
+  QuadrupedPhaseSettings unchanged = s;
+  unchanged.trials = {trial("nothing", 20.0)};
+  const PhaseOutcome same = QuadrupedPhase(unchanged, genes, {}).run(kTrotGenes, nullptr);
+  EXPECT_EQ(same.evaluation.fitness, plain);
+
+  TrialSpec shove = trial("shove", 20.0);
+  shove.push_time = 0.5;
+  shove.push_sideways = 8.0;
+  QuadrupedPhaseSettings mean = s, worst = s;
+  mean.trials = worst.trials = {shove};
+  worst.trials_worst = true;
+  const PhaseOutcome m = QuadrupedPhase(mean, genes, {}).run(kTrotGenes, nullptr);
+  const PhaseOutcome w = QuadrupedPhase(worst, genes, {}).run(kTrotGenes, nullptr);
+  auto metric = [](const PhaseOutcome& o, const std::string& name) {
+    for (const auto& [key, value] : o.metrics)
+      if (key == name) return value;
+    return -1.0;
+  };
+  const double fallen = metric(w, "trials_worst_fitness");
+  EXPECT_LT(fallen, 0.5 * plain);  // a fall at about 0.6 s of 2: halved and scaled
+  EXPECT_EQ(metric(w, "trials_survived"), 0.0);
+  EXPECT_EQ(metric(w, "unperturbed_fitness"), plain);
+  EXPECT_EQ(w.evaluation.fitness, fallen);
+  EXPECT_NEAR(m.evaluation.fitness, (plain + fallen) / 2, 1e-15);
+}
+
 }  // namespace
 }  // namespace gaitforge

@@ -31,6 +31,8 @@ struct ModelInfo {
   // The models whose final state a phase of this model can start from (its hand-over chain
   // re-simulated on this model, run/handover.h).
   std::vector<std::string> starts_from;
+  // Its phases may list robustness trials ([[phase.trial]], study/trial_spec.h).
+  bool trials = false;
 };
 
 struct OptimizerInfo {

@@ -18,7 +18,7 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   const std::string where = "in [[phase]]";
   checkKeys(table, path, where,
             {"name", "model", "cost", "duration", "simulation", "gene", "options", "start_from",
-             "start_file", "start_optimizer", "optimizers", "dimension", "min", "max"});
+             "start_file", "start_optimizer", "optimizers", "dimension", "min", "max", "trial"});
   PhaseSpec phase;
   phase.where = locate(table);
 
@@ -81,6 +81,12 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   }
   readOptions(table, child(path, "options"), *model, phase);
   readHandover(table, path, *model, earlier, phase);
+  if (const toml::node* trials = table.get("trial")) {
+    if (!model->trials)
+      fail(*trials, child(path, "trial") + ": model '" + model->name +
+                        "' takes no robustness trials (the quadruped does)");
+    phase.trials = trials_.read(*trials, child(path, "trial"), "[[phase.trial]]");
+  }
   if (model->analytic) {
     readAnalyticGenes(table, path, where, phase);
     return phase;

@@ -13,6 +13,7 @@
 #include "gaitforge/study/checked_toml.h"
 #include "gaitforge/study/settings_reader.h"
 #include "gaitforge/study/study.h"
+#include "gaitforge/study/trials_file.h"
 
 namespace gaitforge::study {
 
@@ -21,7 +22,11 @@ class PhaseReader : private CheckedToml {
   // base_dir: the folder a relative start_file is resolved from ("" for a study given as
   // text, whose paths are taken as written).
   PhaseReader(std::string file, std::filesystem::path base_dir, const Catalog& catalog)
-      : CheckedToml(file), settings_(file), base_dir_(std::move(base_dir)), catalog_(catalog) {}
+      : CheckedToml(file),
+        settings_(file),
+        trials_(file),
+        base_dir_(std::move(base_dir)),
+        catalog_(catalog) {}
 
   // `path` is the table's key path (phase[2]); `earlier` the phases read before it.
   PhaseSpec read(const toml::table& table, const std::string& path,
@@ -43,6 +48,7 @@ class PhaseReader : private CheckedToml {
                 const CostInfo& cost) const;
 
   SettingsReader settings_;
+  TrialTablesReader trials_;
   std::filesystem::path base_dir_;
   const Catalog& catalog_;
 };

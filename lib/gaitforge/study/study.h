@@ -10,6 +10,7 @@
 
 #include "gaitforge/opt/problem.h"
 #include "gaitforge/settings/setting.h"
+#include "gaitforge/study/trial_spec.h"
 
 namespace gaitforge::study {
 
@@ -35,6 +36,8 @@ struct PhaseSpec {
   // With start_from: whose runs of that phase to start from ("" = each optimizer its own).
   std::string start_optimizer;
   std::vector<std::string> optimizers;  // the study's optimizers that run it ("" = all)
+  // [[phase.trial]]: robustness trials the fitness is also taken over (ModelInfo::trials).
+  std::vector<TrialSpec> trials;
   SourceLocation where;
 };
 

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "gaitforge/phase/quadruped/replays.h"
 #include "gaitforge/phase/quadruped/scores.h"
+#include "gaitforge/phase/quadruped/trial_conditions.h"
 #include "gaitforge/phase/quadruped/watchers.h"
 
 namespace gaitforge {
@@ -52,16 +54,65 @@ QuadrupedPhase::QuadrupedPhase(QuadrupedPhaseSettings settings,
       rig_(settings_.model, prelude),
       slots_(quadrupedGeneNames(settings_.task), gene_order, "quadruped") {}
 
+namespace {
+
+double metricOr(const PhaseOutcome& outcome, const std::string& name, double otherwise) {
+  for (const auto& [key, value] : outcome.metrics)
+    if (key == name) return value;
+  return otherwise;
+}
+
+}  // namespace
+
 PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* recorder) {
+  std::vector<double> p;
+  try {
+    p = slots_.canonical(genes);
+  } catch (const std::exception& e) {
+    return failedOutcome(failureFitness(), e.what());
+  }
+  PhaseOutcome outcome = runScored(p, recorder, nullptr);
+  if (settings_.trials.empty() || outcome.evaluation.countsAsFailed()) return outcome;
+  // The fitness over the unperturbed run and every trial: their mean or the worst.
+  const double nominal = outcome.evaluation.fitness;
+  double sum = nominal, worst = nominal;
+  int survived = 0;
+  for (const TrialSpec& trial : settings_.trials) {
+    const PhaseOutcome t = runScored(p, nullptr, &trial);
+    const double f = t.evaluation.countsAsFailed() ? failureFitness() : t.evaluation.fitness;
+    sum += f;
+    worst = std::min(worst, f);
+    const bool fell = t.evaluation.countsAsFailed() || metricOr(t, "touched_ground", 1) > 0 ||
+                      metricOr(t, "tilted", 1) > 0;
+    survived += fell ? 0 : 1;
+  }
+  const double mean = sum / static_cast<double>(settings_.trials.size() + 1);
+  outcome.evaluation.fitness = settings_.trials_worst ? worst : mean;
+  outcome.metrics.insert(outcome.metrics.end(),
+                         {{"unperturbed_fitness", nominal},
+                          {"trials_mean_fitness", mean},
+                          {"trials_worst_fitness", worst},
+                          {"trials_survived", static_cast<double>(survived)}});
+  return outcome;
+}
+
+PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* recorder,
+                                       const TrialSpec* trial) {
   PhaseOutcome outcome;
   try {
-    const std::vector<double> p = slots_.canonical(genes);
     rig_.setJointFunctions(settings_, p);
     const Quadruped& model = rig_.model();
     Mechanism& m = rig_.mechanism();
     const SimTK::State& s0 = rig_.start();
     m.system.realize(s0, SimTK::Stage::Position);
     const SimTK::Vec3 torso0 = model.torso.getBodyOriginLocation(s0);
+    // A trial's conditions for this run only (its duration is the phase's).
+    std::optional<TrialConditions> conditions;
+    std::optional<SimTK::State> trial_start;
+    if (trial) {
+      conditions.emplace(rig_.updModel(), settings_.model, *trial, torso0[0], settings_.duration);
+      trial_start = trialStart(model, s0, *trial);
+    }
 
     GroundTouchMonitor touch(m, recorder == nullptr);
     TiltMonitor tilt(model.torso, settings_.max_tilt_deg, recorder == nullptr);
@@ -76,8 +127,8 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
     if (watches_attitude) observers.push_back(&attitude);
     if (recorder) observers.push_back(recorder);
     SimTK::State final_state;
-    outcome.status =
-        rig_.simulateFromStart(settings_.duration, settings_.integrator, observers, &final_state);
+    outcome.status = rig_.simulateFrom(trial_start ? *trial_start : s0, settings_.duration,
+                                       settings_.integrator, observers, &final_state);
     if (outcome.status.failed()) {
       outcome.evaluation = {failureFitness(), true};
       return outcome;
@@ -135,6 +186,7 @@ QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   settings.duration = spec.duration;
   settings.integrator = integratorOf(spec);
   settings.model.limb_clocks = settings.task == QuadrupedTask::TrotClosedLoop;
+  settings.trials = spec.trials;
   return settings;
 }
 
@@ -149,6 +201,7 @@ PhaseDescriptor quadrupedDescriptor() {
   // study file states (studies/thesis/ch6_quadruped_stand.toml); 0 holds a joint.
   d.info.options = quadrupedSettingsTable().schema();
   d.info.handover = true;
+  d.info.trials = true;
   d.info.starts_from = {"quadruped"};
   d.phases = [starts_from = d.info.starts_from](const study::PhaseSpec& spec,
                                                 const std::vector<HandoverStep>& handover) {

@@ -34,6 +34,11 @@ class QuadrupedPhase : public Phase {
   const SimTK::State& startState() const { return rig_.start(); }
 
  private:
+  // One run from the start, scored (under `trial`'s conditions when given; the recorder's
+  // replays only for the unperturbed run).
+  PhaseOutcome runScored(const std::vector<double>& canonical_genes, Recorder* recorder,
+                         const TrialSpec* trial);
+
   QuadrupedPhaseSettings settings_;
   QuadrupedRig rig_;
   GeneSlots slots_;

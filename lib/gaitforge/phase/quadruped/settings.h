@@ -3,12 +3,14 @@
 // keys), the model, and the options a study sets in [phase.options], each bound to its key in
 // quadrupedSettingsTable() below. A new option is a member here and a row there.
 #include <string>
+#include <vector>
 
 #include "gaitforge/model/quadruped.h"
 #include "gaitforge/phase/gait_targets.h"
 #include "gaitforge/phase/quadruped/genes.h"
 #include "gaitforge/settings/settings_table.h"
 #include "gaitforge/sim/integrator_settings.h"
+#include "gaitforge/study/trial_spec.h"
 
 namespace gaitforge {
 
@@ -48,6 +50,10 @@ struct QuadrupedPhaseSettings {
   // first multiplied by the speed term, so a gait earns them only as far as it goes forward
   // (else standing still in a neat pattern can outscore walking, measured: doc/models.md).
   bool gait_terms_gated = false;
+  // The phase's robustness trials (its [[phase.trial]] tables; not an option) and how their
+  // fitnesses combine with the unperturbed run's: the mean (false) or the worst (true).
+  std::vector<TrialSpec> trials;
+  bool trials_worst = false;
   // Weight of a backward term: the speed of the backward replay in backward_reading (below)
   // scored against -reference_speed as the forward speed is, a fall scaled as a fall; 0 = not
   // scored (each evaluation then simulates once, not twice).
@@ -107,6 +113,9 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .choice("gait_terms", &S::gait_terms_gated, {{"added", false}, {"gated_by_speed", true}},
                 "the pattern, touchdown and heading terms as they are, or each multiplied by "
                 "the speed term (earned only by going forward)")
+        .choice("trials_fitness", &S::trials_worst, {{"mean", false}, {"worst", true}},
+                "with [[phase.trial]] tables: the fitness is the mean of the unperturbed run's "
+                "and the trials', or the worst of them")
         .number("backward_weight", &S::backward_weight, Range::closed(0, 10), "",
                 "weight of the trot's backward replay speed (against -reference_speed, or as "
                 "backward_required_speed); 0 = not scored")

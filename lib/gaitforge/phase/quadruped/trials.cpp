@@ -8,6 +8,7 @@
 
 #include "gaitforge/control/trot_cpg.h"
 #include "gaitforge/phase/quadruped/phase.h"
+#include "gaitforge/phase/quadruped/trial_conditions.h"
 #include "gaitforge/phase/quadruped/watchers.h"
 
 namespace gaitforge {
@@ -48,45 +49,6 @@ class YawTrace : public SimulationObserver {
   std::vector<double> time_, yaw_;
 };
 
-// Gravity for a ground sloped up along x by `slope` and right side (+z) down by `cross`:
-// the ground frame stays level, gravity turns, Rx(-cross) Rz(-slope) (0, -1, 0).
-SimTK::UnitVec3 downOnSlope(double slope_deg, double cross_deg) {
-  const double a = slope_deg / kDegreesPerRadian, b = cross_deg / kDegreesPerRadian;
-  return SimTK::UnitVec3(-std::sin(a), -std::cos(a) * std::cos(b), std::cos(a) * std::sin(b));
-}
-
-// A trial's pushes, friction and bumps set on the model, undone when it goes out of scope.
-class TrialConditions {
- public:
-  TrialConditions(Quadruped& model, const QuadrupedSpec& spec, const TrialSpec& trial,
-                  double start_x, double reach_m)
-      : model_(model) {
-    if (trial.push_forward != 0.0 || trial.push_sideways != 0.0)
-      model_.pushes->setPushes({{trial.push_time, trial.push_duration,
-                                 SimTK::Vec3(trial.push_forward, 0.0, trial.push_sideways)}});
-    if (trial.friction > 0.0)
-      model_.mechanism->ground.setFrictionScale(trial.friction /
-                                                spec.limb.contact.material.friction_dynamic);
-    if (trial.bump_height > 0.0) {
-      std::vector<GroundRidge> ridges;
-      for (double x = start_x + trial.bump_start; x < start_x + reach_m && ridges.size() < 10000;
-           x += trial.bump_spacing)
-        ridges.push_back({x, trial.bump_width, trial.bump_height});
-      model_.mechanism->ground.setRidges(ridges);
-    }
-  }
-  ~TrialConditions() {
-    model_.pushes->setPushes({});
-    model_.mechanism->ground.setFrictionScale(1.0);
-    model_.mechanism->ground.setRidges({});
-  }
-  TrialConditions(const TrialConditions&) = delete;
-  TrialConditions& operator=(const TrialConditions&) = delete;
-
- private:
-  Quadruped& model_;
-};
-
 }  // namespace
 
 std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& genes,
@@ -104,8 +66,7 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
     try {
       // Bumps as far as the gait could go at 1 m/s (five times the reference speed).
       TrialConditions conditions(rig_.updModel(), settings_.model, trial, torso0[0], 1.0 * trial.duration);
-      SimTK::State start = rig_.start();
-      m.gravity.setDownDirection(start, downOnSlope(trial.slope_deg, trial.cross_slope_deg));
+      const SimTK::State start = trialStart(model, rig_.start(), trial);
       GroundTouchMonitor touch(m, true);
       TiltMonitor tilt(model.torso, settings_.max_tilt_deg, true);
       YawTrace yaw(model.torso);

@@ -1,0 +1,52 @@
+#include "gaitforge/phase/quadruped/trial_conditions.h"
+
+#include <cmath>
+#include <vector>
+
+#include "gaitforge/phase/quadruped/watchers.h"
+
+namespace gaitforge {
+
+namespace {
+
+// Gravity for a ground sloped up along x by `slope` and right side (+z) down by `cross`:
+// the ground frame stays level, gravity turns, Rx(-cross) Rz(-slope) (0, -1, 0).
+SimTK::UnitVec3 downOnSlope(double slope_deg, double cross_deg) {
+  const double a = slope_deg / kDegreesPerRadian, b = cross_deg / kDegreesPerRadian;
+  return SimTK::UnitVec3(-std::sin(a), -std::cos(a) * std::cos(b), std::cos(a) * std::sin(b));
+}
+
+}  // namespace
+
+SimTK::State trialStart(const Quadruped& model, const SimTK::State& start, const TrialSpec& trial) {
+  SimTK::State s = start;
+  model.mechanism->gravity.setDownDirection(s, downOnSlope(trial.slope_deg, trial.cross_slope_deg));
+  return s;
+}
+
+TrialConditions::TrialConditions(Quadruped& model, const QuadrupedSpec& spec,
+                                 const TrialSpec& trial, double start_x, double reach_m)
+    : model_(model) {
+    if (trial.push_forward != 0.0 || trial.push_sideways != 0.0)
+      model_.pushes->setPushes({{trial.push_time, trial.push_duration,
+                                 SimTK::Vec3(trial.push_forward, 0.0, trial.push_sideways)}});
+    if (trial.friction > 0.0)
+      model_.mechanism->ground.setFrictionScale(trial.friction /
+                                                spec.limb.contact.material.friction_dynamic);
+    if (trial.bump_height > 0.0) {
+      std::vector<GroundRidge> ridges;
+      for (double x = start_x + trial.bump_start; x < start_x + reach_m && ridges.size() < 10000;
+           x += trial.bump_spacing)
+        ridges.push_back({x, trial.bump_width, trial.bump_height});
+      model_.mechanism->ground.setRidges(ridges);
+    }
+}
+
+TrialConditions::~TrialConditions() {
+  model_.pushes->setPushes({});
+  model_.mechanism->ground.setFrictionScale(1.0);
+  model_.mechanism->ground.setRidges({});
+}
+
+
+}  // namespace gaitforge
