@@ -3,6 +3,7 @@
 #include <cmath>
 #include <locale>
 #include <sstream>
+#include <string_view>
 
 #include "gaitforge/core/error.h"
 
@@ -158,6 +159,16 @@ std::vector<const toml::table*> CheckedToml::asTables(const toml::node& node,
     tables.push_back(element.as_table());
   }
   return tables;
+}
+
+toml::table parseToml(const std::string& text, const std::string& file_name) {
+  try {
+    return toml::parse(std::string_view(text), std::string_view(file_name));
+  } catch (const toml::parse_error& error) {
+    const auto& begin = error.source().begin;
+    throw InputError(file_name, static_cast<int>(begin.line), static_cast<int>(begin.column),
+                     std::string(error.description()));
+  }
 }
 
 }  // namespace gaitforge::study

@@ -26,6 +26,9 @@ bool isBareKey(const std::string& key);
 std::string child(const std::string& path, const std::string& key);
 // The path of an array element: item("study.seeds", 2) is "study.seeds[2]".
 std::string item(const std::string& path, std::size_t index);
+// `text` parsed as TOML; a syntax error is an InputError at its file, line and column.
+toml::table parseToml(const std::string& text, const std::string& file_name);
+
 // "a table", "an integer", ...: the kind of node, for messages.
 std::string typeName(const toml::node& node);
 

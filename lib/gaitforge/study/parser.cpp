@@ -285,14 +285,7 @@ class StudyReader : private CheckedToml {
 
 StudySpec parseText(const std::string& text, const std::string& file_name,
                     const std::filesystem::path& base_dir, const Catalog& catalog) {
-  toml::table root;
-  try {
-    root = toml::parse(std::string_view(text), std::string_view(file_name));
-  } catch (const toml::parse_error& error) {
-    const auto& begin = error.source().begin;
-    throw InputError(file_name, static_cast<int>(begin.line), static_cast<int>(begin.column),
-                     std::string(error.description()));
-  }
+  const toml::table root = parseToml(text, file_name);
   StudySpec spec = StudyReader(file_name, base_dir, catalog).read(root);
   spec.source = text;
   return spec;

@@ -2,7 +2,6 @@
 
 #include <toml++/toml.h>
 
-#include <string_view>
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_file.h"
@@ -56,14 +55,7 @@ class TrialsFileReader : private CheckedToml {
 }  // namespace
 
 std::vector<TrialSpec> parseTrialsText(const std::string& text, const std::string& file_name) {
-  toml::table root;
-  try {
-    root = toml::parse(std::string_view(text), std::string_view(file_name));
-  } catch (const toml::parse_error& error) {
-    const auto& begin = error.source().begin;
-    throw InputError(file_name, static_cast<int>(begin.line), static_cast<int>(begin.column),
-                     std::string(error.description()));
-  }
+  const toml::table root = parseToml(text, file_name);
   return TrialsFileReader(file_name).read(root);
 }
 
