@@ -126,9 +126,10 @@ TEST(TrotCpg, LoadFeedbackMovesOnlyALoadedFootsClock) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(rig.model.clocks->rate(lifted, i), 1.0);
 }
 
-// The joints' derivatives use the torso's yaw and roll rates: they must be the angles' rates.
-// A torso turned and spinning about all three axes, moved along its velocity by +-h.
-TEST(TrotCpg, HeadingAndRollRatesAreTheAnglesDerivatives) {
+// The joints' derivatives use the heading and roll errors' rates: they must be the errors'
+// true rates. A torso turned and spinning about all three axes, moved along its velocity by +-h;
+// near level each error is its angle to second order.
+TEST(TrotCpg, HeadingAndRollErrorRatesAreTheirDerivatives) {
   ClockRig rig;
   Mechanism& m = *rig.model.mechanism;
   const MobilizedBody& torso = rig.model.torso;
@@ -136,22 +137,27 @@ TEST(TrotCpg, HeadingAndRollRatesAreTheAnglesDerivatives) {
   torso.setQToFitRotation(s, Rotation(BodyRotationSequence, 0.4, YAxis, 0.2, ZAxis, -0.3, XAxis));
   torso.setUToFitAngularVelocity(s, Vec3(0.7, -1.1, 0.5));
   m.system.realize(s, Stage::Velocity);
+  const TorsoErrors e = torsoErrors(torso, s, true);
   EXPECT_NEAR(torsoYaw(torso, s), 0.4, 1e-12);
-  EXPECT_NEAR(torsoRoll(torso, s), -0.3, 1e-12);
-  const double yaw_rate = torsoYawRate(torso, s), roll_rate = torsoRollRate(torso, s);
+  EXPECT_NEAR(e.heading, std::sin(0.4) * std::cos(0.2), 1e-12);
+  EXPECT_NEAR(e.roll, std::sin(-0.3) * std::cos(0.2), 1e-12);
   const double h = 1e-6;
   auto moved = [&](double dt) {
     State t = s;
     const Rotation R = torso.getBodyRotation(s);
     const Vec3 w = torso.getBodyAngularVelocity(s);
     torso.setQToFitRotation(t, Rotation(dt * w.norm(), UnitVec3(w)) * R);
-    m.system.realize(t, Stage::Position);
-    return std::pair{torsoYaw(torso, t), torsoRoll(torso, t)};
+    m.system.realize(t, Stage::Velocity);
+    return torsoErrors(torso, t, true);
   };
-  const auto [yaw_plus, roll_plus] = moved(h);
-  const auto [yaw_minus, roll_minus] = moved(-h);
-  EXPECT_NEAR(yaw_rate, (yaw_plus - yaw_minus) / (2 * h), 1e-6);
-  EXPECT_NEAR(roll_rate, (roll_plus - roll_minus) / (2 * h), 1e-6);
+  const TorsoErrors plus = moved(h), minus = moved(-h);
+  EXPECT_NEAR(e.heading_rate, (plus.heading - minus.heading) / (2 * h), 1e-6);
+  EXPECT_NEAR(e.roll_rate, (plus.roll - minus.roll) / (2 * h), 1e-6);
+  // Upside down the errors are still finite and smooth (no atan2 jump to feed back).
+  State flipped = s;
+  torso.setQToFitRotation(flipped, Rotation(Pi, XAxis));
+  m.system.realize(flipped, Stage::Velocity);
+  EXPECT_NEAR(torsoErrors(torso, flipped, true).roll, 0.0, 1e-12);
 }
 
 }  // namespace

@@ -96,23 +96,18 @@ double torsoYaw(const MobilizedBody& torso, const State& s) {
   return std::atan2(-x[2], x[0]);
 }
 
-double torsoYawRate(const MobilizedBody& torso, const State& s) {
-  const Vec3 x = torso.getBodyRotation(s).x();
-  const Vec3 xdot = torso.getBodyAngularVelocity(s) % x;
-  return (-xdot[2] * x[0] + x[2] * xdot[0]) / (x[0] * x[0] + x[2] * x[2]);
-}
-
-double torsoRoll(const MobilizedBody& torso, const State& s) {
+TorsoErrors torsoErrors(const MobilizedBody& torso, const State& s, bool rates) {
   const Rotation& R = torso.getBodyRotation(s);
-  return std::atan2(-R.z()[1], R.y()[1]);
-}
-
-double torsoRollRate(const MobilizedBody& torso, const State& s) {
-  const Rotation& R = torso.getBodyRotation(s);
-  const Vec3 w = torso.getBodyAngularVelocity(s);
-  const Vec3 y = R.y(), z = R.z();
-  const double ydot = (w % y)[1], zdot = (w % z)[1];
-  return (-zdot * y[1] + z[1] * ydot) / (z[1] * z[1] + y[1] * y[1]);
+  const Vec3 x = R.x(), z = R.z();
+  TorsoErrors e;
+  e.heading = -x[2];
+  e.roll = -z[1];
+  if (rates) {
+    const Vec3 w = torso.getBodyAngularVelocity(s);
+    e.heading_rate = -(w % x)[2];
+    e.roll_rate = -(w % z)[1];
+  }
+  return e;
 }
 
 namespace {
@@ -131,7 +126,8 @@ class CpgJointSpeed : public StateSpeed {
   double value(const State& s) const override {
     const double base = shape_ ? shape_->value(clocks_.clock(s, limb_)) : 0.0;
     if (feedback_ == CpgFeedback::None) return base;
-    const double e = -error(s);
+    const TorsoErrors t = torsoErrors(torso_, s, false);
+    const double e = feedback_ == CpgFeedback::Heading ? -t.heading : -t.roll;
     return base + side_ * gain() * kCorrectionScale * std::tanh(e / kCorrectionScale);
   }
 
@@ -139,9 +135,12 @@ class CpgJointSpeed : public StateSpeed {
     const double base =
         shape_ ? shape_->derivative(clocks_.clock(s, limb_)) * clocks_.rate(s, limb_) : 0.0;
     if (feedback_ == CpgFeedback::None) return base;
-    const double e = -error(s), e_dot = -errorRate(s);
-    const double t = std::tanh(e / kCorrectionScale);
-    return base + side_ * gain() * (1.0 - t * t) * e_dot;
+    const TorsoErrors t = torsoErrors(torso_, s, true);
+    const bool heading = feedback_ == CpgFeedback::Heading;
+    const double e = heading ? -t.heading : -t.roll;
+    const double e_dot = heading ? -t.heading_rate : -t.roll_rate;
+    const double th = std::tanh(e / kCorrectionScale);
+    return base + side_ * gain() * (1.0 - th * th) * e_dot;
   }
 
   std::unique_ptr<StateSpeed> clone() const override {
@@ -152,13 +151,6 @@ class CpgJointSpeed : public StateSpeed {
  private:
   double gain() const {
     return feedback_ == CpgFeedback::Heading ? clocks_.gains().heading : clocks_.gains().roll;
-  }
-  double error(const State& s) const {
-    return feedback_ == CpgFeedback::Heading ? torsoYaw(torso_, s) : torsoRoll(torso_, s);
-  }
-  double errorRate(const State& s) const {
-    return feedback_ == CpgFeedback::Heading ? torsoYawRate(torso_, s)
-                                             : torsoRollRate(torso_, s);
   }
 
   LimbClocks clocks_;  // a handle

@@ -18,8 +18,9 @@
 // bounds the rate to (0, 2): a clock never runs backwards, nor more than twice real time.
 // With every gain 0 the clocks are time itself and the gait is the open-loop one.
 //
-// Heading and roll: every yaw joint adds side * heading * S(-yaw), every roll joint
-// side * roll * S(-roll), with S(e) = E tanh(e / E), E = 0.5 rad (a bounded correction), side
+// Heading and roll: every yaw joint adds side * heading * S(-h), every roll joint
+// side * roll * S(-r), h and r the heading and roll errors below (sin yaw and sin roll, times
+// cos pitch), with S(e) = E tanh(e / E), E = 0.5 (a bounded correction), side
 // of opposite signs left and right: the same correction in the ground's sense on both sides,
 // as the joint frames mirror left and right (phase/quadruped/rig.h, which picks the signs that
 // make positive gains corrective).
@@ -70,13 +71,20 @@ class LimbClocks {
   Impl* impl_;  // owned by the force subsystem
 };
 
-// The torso's heading (yaw of its x axis, positive from x towards -z) and roll (about its x
-// axis), as sim/mechanism.h AttitudeBody, and their rates. Stage::Position for the angles,
-// Velocity for the rates.
+// The torso's heading (yaw of its x axis, positive from x towards -z, as sim/mechanism.h
+// AttitudeBody), rad. Stage::Position.
 double torsoYaw(const SimTK::MobilizedBody& torso, const SimTK::State& s);
-double torsoYawRate(const SimTK::MobilizedBody& torso, const SimTK::State& s);
-double torsoRoll(const SimTK::MobilizedBody& torso, const SimTK::State& s);
-double torsoRollRate(const SimTK::MobilizedBody& torso, const SimTK::State& s);
+
+// What the corrections feed back, smooth in every attitude (an angle from atan2 jumps at
+// +-pi, and roll is undefined with the torso upright on its end, both where a fallen
+// quadruped's replay goes): the heading error sin(yaw) cos(pitch), the sideways component of
+// the torso's x axis, and the roll error sin(roll) cos(pitch), the height component of its z
+// axis, negated; each the angle itself to second order near level. Stage::Position; with
+// `rates`, their exact rates too (Stage::Velocity).
+struct TorsoErrors {
+  double heading = 0.0, heading_rate = 0.0, roll = 0.0, roll_rate = 0.0;
+};
+TorsoErrors torsoErrors(const SimTK::MobilizedBody& torso, const SimTK::State& s, bool rates);
 
 // One joint mobility driven by the controller: `shape` (the open-loop function, or null for
 // none) of limb `limb`'s clock, plus the heading or roll correction.
