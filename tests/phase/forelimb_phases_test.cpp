@@ -10,6 +10,7 @@
 #include "gaitforge/phase/forelimb_cart.h"
 #include "gaitforge/phase/single_forelimb_stand.h"
 #include "gaitforge/sim/recorder.h"
+#include "energy_ledger.h"
 
 namespace gaitforge {
 namespace {
@@ -109,6 +110,15 @@ TEST(ForelimbCartPhase, HandOverStartsTheNextPhaseInTheEarlierOnesFinalState) {
   for (int i = 0; i < start.getNU(); ++i)
     EXPECT_DOUBLE_EQ(start.getU()[i], stood.final_state->getU()[i]) << "u" << i;
 
+  // The next phase's ledger starts from zero: the standing's contact dissipation stays in it.
+  stand.mechanism().system.realize(*stood.final_state, SimTK::Stage::Velocity);
+  EXPECT_GT(stand.mechanism().contactDissipatedEnergy(*stood.final_state), 1e-3);
+  Recorder stepped(next.prepare({0.3, 0.3, 0.5}));
+  ASSERT_FALSE(next.run({0.3, 0.3, 0.5}, &stepped).evaluation.failed);
+  EXPECT_EQ(stepped.channel("dissipated_J").front(), 0.0);
+  EXPECT_EQ(stepped.channel("work_J").front(), 0.0);
+  EXPECT_GT(stepped.channel("dissipated_J").back(), 0.0);
+
   // On a roll-pitch-yaw model the same standing re-simulated leaves roll and yaw at zero and
   // the posture where the pitch-only model left it (the Gimbal's extra joints stay still).
   CartPhaseSettings rpy;
@@ -142,6 +152,65 @@ TEST(ForelimbCartPhase, StandingRaisesTheFrontAndRepeats) {
     if (name == "joint_A_height_m") height = value;
   EXPECT_GT(height, 0.21);  // from 0.170 m at rest
   EXPECT_GT(a.evaluation.fitness, 0.6);
+}
+
+// Walking on driven wheels (section 5.4, case 2): the wheels' motors work too, and the ledger
+// closes only with them: work of the joints and wheels = change in mechanical energy +
+// dissipation, within 0.1 % of the work (the trapezoid rule over the integrator's steps;
+// measured 0.004 %). The torso's pitch stop dissipates at the touchdowns (0.0066 J here).
+TEST(ForelimbCartPhase, DrivenWheelsWorkClosesTheEnergyLedger) {
+  CartPhaseSettings settings;
+  settings.task = CartTask::Walk;
+  settings.duration = 2.0;
+  settings.wheels_driven = true;
+  settings.integrator.accuracy = 1e-6;
+  ForelimbCartPhase walk(settings,
+                         ForelimbCartPhase::geneNames(CartTask::Walk, ScapulaJoint::Pitch), {});
+  const std::vector<double> genes = {0.9, 0.3, 2.4};
+  Recorder recorder(walk.prepare(genes));
+  const PhaseOutcome outcome = walk.run(genes, &recorder);
+  ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
+  const std::size_t last = recorder.rows().size() - 1;
+  const double work = recorder.channel("work_J").back();
+  const double change = mechanicalEnergy(recorder, last) - mechanicalEnergy(recorder, 0);
+  const double dissipated = recorder.channel("dissipated_J").back();
+  EXPECT_NEAR(work, change + dissipated, 1e-3 * std::abs(work));
+  // The wheels' share is far above the tolerance: without it the ledger would not close.
+  double wheels = 0.0;
+  int wheel_count = 0;
+  for (const Recorder::MobilityEnergy& e : recorder.mobilityEnergies())
+    if (e.name.find("_wheel_spin") != std::string::npos) {
+      wheels += e.positive_work_J + e.negative_work_J;
+      ++wheel_count;
+    }
+  EXPECT_EQ(wheel_count, 4);
+  EXPECT_GT(std::abs(wheels), 1e-2 * std::abs(work));
+  EXPECT_EQ(recorder.channel("front_left_wheel_spin_speed_rad_s").back(), 3.5);
+
+  // The cost of transport: positive work over the weight (the spec's mass) times the distance
+  // the centre of mass went; the absolute one counts the negative work too.
+  auto metric = [&](const std::string& name) {
+    for (const auto& [key, value] : outcome.metrics)
+      if (key == name) return value;
+    ADD_FAILURE() << "no metric " << name;
+    return 0.0;
+  };
+  double positive = 0.0, absolute = 0.0;
+  for (const Recorder::MobilityEnergy& e : recorder.mobilityEnergies()) {
+    positive += e.positive_work_J;
+    absolute += e.positive_work_J - e.negative_work_J;
+  }
+  const double moved = recorder.channel("com_x_m").back() - recorder.channel("com_x_m").front();
+  const double sideways =
+      recorder.channel("com_z_m").back() - recorder.channel("com_z_m").front();
+  const double distance = std::hypot(moved, sideways);
+  EXPECT_GT(moved, 0.05);
+  const double weight = ForelimbCartSpec{}.totalMass() * 9.81;
+  EXPECT_NEAR(metric("distance_m"), distance, 1e-12);
+  EXPECT_NEAR(metric("cot_positive"), positive / (weight * distance), 1e-9);
+  EXPECT_NEAR(metric("cot_absolute"), absolute / (weight * distance), 1e-9);
+  EXPECT_GT(metric("cot_absolute"), metric("cot_positive"));
+  EXPECT_NEAR(metric("positive_work_J"), positive, 1e-12);
 }
 
 // Section 4.3: the right limb is 180 degrees out of phase with the left. For the sines on the

@@ -5,6 +5,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/phase/two_link_spring.h"
+#include "energy_ledger.h"
 
 namespace gaitforge {
 namespace {
@@ -13,12 +14,6 @@ IntegratorSettings tight() {
   IntegratorSettings s;
   s.accuracy = 1e-7;
   return s;
-}
-
-double mechanicalEnergy(const Recorder& r, std::size_t row) {
-  const auto& v = r.rows()[row];
-  return v[r.column("kinetic_J")] + v[r.column("gravity_J")] + v[r.column("spring_J")] +
-         v[r.column("contact_elastic_J")];
 }
 
 // Work done by the motors = change in kinetic + gravitational + spring (+ contact elastic)

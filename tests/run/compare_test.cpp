@@ -184,6 +184,17 @@ TEST(Compare, SummaryStatisticsFromKnownRuns) {
   EXPECT_NE(judged.find("| mean wall s | trots by touchdowns |"), std::string::npos) << judged;
   EXPECT_NE(judged.find("| 1.0 | 1 of 3 |"), std::string::npos) << judged;  // ga
   EXPECT_NE(judged.find("| 1.0 | 2 of 3 |"), std::string::npos) << judged;  // cmaes
+  EXPECT_EQ(judged.find("median CoT"), std::string::npos) << "no run travelled: no CoT column";
+
+  // Runs that travelled carry a cost of transport: a column gives each optimizer's median.
+  runs[0].best.metrics.push_back({"cot_positive", 0.9});
+  runs[1].best.metrics.push_back({"cot_positive", 0.3});
+  runs[2].best.metrics.push_back({"cot_positive", 0.5});
+  runs[3].best.metrics.push_back({"cot_positive", 2.0});
+  const std::string costed = summaryMarkdown(spec, "quick", runs);
+  EXPECT_NE(costed.find("| trots by touchdowns | median CoT |"), std::string::npos) << costed;
+  EXPECT_NE(costed.find("| 1 of 3 | 0.5 |"), std::string::npos) << costed;  // ga: 0.3, 0.5, 0.9
+  EXPECT_NE(costed.find("| 2 of 3 | 2 |"), std::string::npos) << costed;    // cmaes: one run
 }
 
 }  // namespace

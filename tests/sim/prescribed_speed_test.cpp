@@ -1,5 +1,7 @@
 // Speed-controlled joints against closed forms: the angle a prescribed speed integrates to,
 // and the torque that holds a link still against gravity.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "gaitforge/functions/sine_speed.h"
@@ -103,6 +105,23 @@ TEST(PrescribedSpeed, TorqueAtConstantSpeedIsGravityOnlyAndPowerIsTorqueTimesSpe
   const double lift = mass * kG * l * std::sin(q.back());
   EXPECT_GT(lift, 1.0);
   EXPECT_NEAR(work.back(), lift, 1e-5 * lift);
+
+  // The link passes the vertical at q = pi/2 (t = 1.75 s): the motor lifts it by m g l up to
+  // there, then holds it back as it tips over (q = 1.8 at 2 s): negative work m g l (sin 1.8 - 1).
+  // The torque peaks at the start (m g l), the power with it (m g l w). The split integrand
+  // has a kink where the power changes sign: the tolerance allows 1e-4 of m g l.
+  const double mgl = mass * kG * l;
+  ASSERT_EQ(recorder.mobilityEnergies().size(), 1u);
+  const Recorder::MobilityEnergy& e = recorder.mobilityEnergies()[0];
+  EXPECT_EQ(e.name, "pin_pitch");
+  EXPECT_NEAR(q.back(), 1.8, 1e-9);
+  EXPECT_NEAR(e.positive_work_J, mgl, 1e-4 * mgl);
+  EXPECT_NEAR(e.negative_work_J, mgl * (std::sin(1.8) - 1.0), 1e-4 * mgl);
+  EXPECT_NEAR(e.energy(), mgl * (2.0 - std::sin(1.8)), 2e-4 * mgl);
+  EXPECT_NEAR(e.peak_torque_Nm, mgl, 1e-9);
+  EXPECT_NEAR(e.peak_power_W, mgl * w, 1e-9);
+  EXPECT_NEAR(recorder.mass(), mass, 1e-12);
+  EXPECT_NEAR(recorder.gravity(), kG, 1e-12);
 }
 
 }  // namespace

@@ -103,9 +103,11 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
     m.addGroundSphere(wheel, Vec3(0), r, wheel_material);
     model.wheels.push_back(wheel);
     model.wheel_drives.push_back(addPrescribedSpeed(wheel, 1));
-    m.shapes.push_back({std::string(i < 2 ? "front_" : "rear_") + (i % 2 ? "right" : "left") +
-                            "_wheel",
-                        wheel, Transform(), Vec3(r, r, spec.wheel_width / 2), true});
+    const std::string name =
+        std::string(i < 2 ? "front_" : "rear_") + (i % 2 ? "right" : "left") + "_wheel";
+    // Written and integrated like a joint: a driven wheel's work enters the energy ledger.
+    m.drives.push_back({name, wheel, model.wheel_drives.back(), {"spin"}});
+    m.shapes.push_back({name, wheel, Transform(), Vec3(r, r, spec.wheel_width / 2), true});
   }
 
   // Torso and girdle: one body on the hinge, its origin at the girdle's centre; q = 0 holds
@@ -118,8 +120,9 @@ ForelimbCart buildForelimbCart(const ForelimbCartSpec& spec) {
   m.shapes.push_back({"torso", model.girdle, Transform(Vec3(-spec.torso_length / 2, 0, 0)),
                       Vec3(spec.torso_length / 2, kPostWidth / 2, kPostWidth / 2), false});
   const double limit = spec.pitch_limit_deg * Pi / 180;
-  Force::MobilityLinearStop(m.forces, model.girdle, MobilizerQIndex(0), kStopStiffness,
-                            kStopDissipation, -limit, limit);
+  const Force::MobilityLinearStop stop(m.forces, model.girdle, MobilizerQIndex(0), kStopStiffness,
+                                      kStopDissipation, -limit, limit);
+  m.stops.push_back({model.girdle, MobilizerQIndex(0), stop});
 
   model.left = addForelimb(m, model.girdle, Vec3(0, 0, -spec.girdle_width / 2), -1, "left",
                            spec.limb);

@@ -31,6 +31,7 @@ MobilizedBody addSuspendedFoot(Mechanism& m, MobilizedBody& parent, const Vec3& 
                                  kStopStiffnessFactor * spec.stiffness, kStopDissipation,
                                  -(1.0 - spec.min_fraction) * l0, (spec.max_fraction - 1.0) * l0);
   m.springs.push_back({spring_name, foot, l0, spec.damping, spring, stop});
+  m.stops.push_back({foot, MobilizerQIndex(0), stop});
   m.feet.push_back({foot_name, foot, Vec3(0), spec.foot_radius});
   return foot;
 }

@@ -1,5 +1,7 @@
 #include "gaitforge/phase/phase.h"
 
+#include <cmath>
+
 #include "gaitforge/core/error.h"
 
 namespace gaitforge {
@@ -12,10 +14,41 @@ PhaseOutcome failedOutcome(double failure_fitness, const std::string& why) {
   return outcome;
 }
 
+namespace {
+// Below this the run went nowhere (a standing phase), and a cost of transport would be
+// a division by almost nothing: it is left out.
+constexpr double kLeastTransportDistance = 0.01;  // m
+}  // namespace
+
 void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
                         const SimTK::State& final_state) {
-  for (const auto& [name, energy] : recorder.jointEnergies())
-    outcome.metrics.push_back({name + "_energy_J", energy});
+  double positive = 0.0, absolute = 0.0;
+  for (const Recorder::MobilityEnergy& e : recorder.mobilityEnergies()) {
+    outcome.metrics.insert(outcome.metrics.end(),
+                           {{e.name + "_energy_J", e.energy()},
+                            {e.name + "_positive_work_J", e.positive_work_J},
+                            {e.name + "_negative_work_J", e.negative_work_J},
+                            {e.name + "_peak_torque_Nm", e.peak_torque_Nm},
+                            {e.name + "_peak_power_W", e.peak_power_W}});
+    positive += e.positive_work_J;
+    absolute += e.energy();
+  }
+  outcome.metrics.insert(outcome.metrics.end(),
+                         {{"positive_work_J", positive}, {"absolute_work_J", absolute}});
+  // Mechanical cost of transport (doc/models.md "Energy"): work over weight times the
+  // distance the centre of mass moved over the ground, start to end.
+  if (recorder.rows().size() >= 2) {
+    const auto& first = recorder.rows().front();
+    const auto& last = recorder.rows().back();
+    const std::size_t x = recorder.column("com_x_m"), z = recorder.column("com_z_m");
+    const double distance = std::hypot(last[x] - first[x], last[z] - first[z]);
+    outcome.metrics.push_back({"distance_m", distance});
+    const double weight = recorder.mass() * recorder.gravity();
+    if (distance >= kLeastTransportDistance && weight > 0) {
+      outcome.metrics.push_back({"cot_positive", positive / (weight * distance)});
+      outcome.metrics.push_back({"cot_absolute", absolute / (weight * distance)});
+    }
+  }
   outcome.final_state = final_state;
 }
 

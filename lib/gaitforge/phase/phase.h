@@ -25,8 +25,9 @@ struct PhaseOutcome {
 
 // The outcome of a run that threw: a failed evaluation at `failure_fitness`, with the reason.
 PhaseOutcome failedOutcome(double failure_fitness, const std::string& why);
-// For a recorded run: each joint's energy (<joint>_<axis>_energy_J) into the metrics and the
-// final state kept for a later phase.
+// For a recorded run: the energy metrics (phase.cpp: per driven mobility its energy, positive
+// and negative work, peak torque and power; in all, positive and absolute work, the distance
+// and the cost of transport) into the metrics, and the final state kept for a later phase.
 void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
                         const SimTK::State& final_state);
 

@@ -256,21 +256,30 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       return v;
     };
     const std::vector<double> reference_finals = finals(reference);
-    // Gaits judged by the touchdown trot rule (report/touchdown_gait.h) get a column: how many
-    // of an optimizer's best runs are trots by it.
-    auto trotRule = [](const BestRun& r) -> std::optional<bool> {
+    auto metric = [](const BestRun& r, const char* name) -> std::optional<double> {
       for (const auto& [key, value] : r.metrics)
-        if (key == "td_trot") return value == 1.0;
+        if (key == name) return value;
       return std::nullopt;
     };
-    bool judged = false;
-    for (const auto& run : runs)
-      if (run.best.phase == phase.name && trotRule(run.best)) judged = true;
+    // Gaits judged by the touchdown trot rule (report/touchdown_gait.h) get a column: how many
+    // of an optimizer's best runs are trots by it; gaits that travel, their bests' median cost
+    // of transport (positive work; phase/phase.h).
+    auto trotRule = [&](const BestRun& r) -> std::optional<bool> {
+      const std::optional<double> v = metric(r, "td_trot");
+      return v ? std::optional<bool>(*v == 1.0) : std::nullopt;
+    };
+    bool judged = false, travels = false;
+    for (const auto& run : runs) {
+      if (run.best.phase != phase.name) continue;
+      if (trotRule(run.best)) judged = true;
+      if (metric(run.best, "cot_positive")) travels = true;
+    }
     out << "\n## Phase `" << phase.name << "` (" << phase.model << ", " << phase.cost
         << ")\n\n"
         << "| optimizer | runs | median | IQR | best | worst | success | aRT | to target | p vs "
         << reference << " | failed evals | mean wall s |" << (judged ? " trots by touchdowns |" : "")
-        << "\n|---|---|---|---|---|---|---|---|---|---|---|---|" << (judged ? "---|" : "") << "\n";
+        << (travels ? " median CoT |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|---|---|"
+        << (judged ? "---|" : "") << (travels ? "---|" : "") << "\n";
     for (const auto& optimizer : spec.optimizers) {
       if (!study::runsPhase(phase, optimizer.name)) continue;
       std::vector<double> v;
@@ -280,11 +289,13 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       long failed = 0;
       double wall = 0.0;
       int trots = 0;
+      std::vector<double> cots;
       for (const auto& run : runs) {
         const BestRun& r = run.best;
         if (r.phase != phase.name || r.optimizer != optimizer.name || r.stopped_early) continue;
         v.push_back(r.fitness);
         if (trotRule(r).value_or(false)) ++trots;
+        if (const std::optional<double> cot = metric(r, "cot_positive")) cots.push_back(*cot);
         const bool ok = r.evaluations_to_target.has_value();
         success.push_back(ok);
         used.push_back(ok ? *r.evaluations_to_target : r.evaluations);
@@ -294,7 +305,7 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       }
       if (v.empty()) {
         out << "| " << optimizer.name << " | 0 | | | | | | | | | | |" << (judged ? " |" : "")
-            << "\n";
+            << (travels ? " |" : "") << "\n";
         continue;
       }
       const Quartiles q = quartiles(v);
@@ -316,7 +327,11 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
                          optimizer.name, v.size(), q.median, q.q1, q.q3, best, worst,
                          success_text, art_text, to_target_text, p_text, failed,
                          wall / double(v.size()))
-          << (judged ? fmt::format(" {} of {} |", trots, v.size()) : "") << "\n";
+          << (judged ? fmt::format(" {} of {} |", trots, v.size()) : "")
+          << (travels ? (cots.empty() ? std::string(" - |")
+                                      : fmt::format(" {:.3g} |", quartiles(cots).median))
+                      : "")
+          << "\n";
     }
   }
   return out.str();

@@ -33,6 +33,14 @@ struct Suspension {
   SimTK::Force::MobilityLinearStop stop; // bump stops at the compressed / extended limits
 };
 
+// A bump stop on one coordinate (Simbody's Hunt-Crossley-like stop: a joint limit, a
+// suspension's end), kept so that the Recorder can count what its dissipation takes out.
+struct BumpStop {
+  SimTK::MobilizedBody mobod;
+  SimTK::MobilizerQIndex q;
+  SimTK::Force::MobilityLinearStop stop;
+};
+
 // A box drawn for the model and checked for ground clearance: links, cart body, wheels. Feet
 // and wheels may touch the ground; anything else touching it is reported (a fall).
 struct Shape {
@@ -84,7 +92,12 @@ class Mechanism {
   std::unique_ptr<SimTK::CompliantContactSubsystem> compliant;
 
   std::vector<DrivenJoint> joints;
+  // Driven mobilities that are not the gait's joints (the cart's wheels): the Recorder writes
+  // and integrates them like joints, so the energy ledger holds their work, but a phase's
+  // joint functions never drive them.
+  std::vector<DrivenJoint> drives;
   std::vector<Suspension> springs;
+  std::vector<BumpStop> stops;  // every bump stop, the suspensions' among them
   std::vector<Foot> feet;
   std::vector<Shape> shapes;
   std::vector<AttitudeBody> attitudes;

@@ -1,5 +1,6 @@
 #include "gaitforge/sim/recorder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -10,10 +11,12 @@ namespace gaitforge {
 
 Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
   header_.push_back("time_s");
-  for (const auto& joint : mechanism.joints) {
-    for (const auto& axis : joint.axes) {
-      const std::string base = joint.name + "_" + axis;
-      mobility_names_.push_back(base);
+  for (const auto* list : {&mechanism.joints, &mechanism.drives})
+    for (const auto& joint : *list) driven_.push_back(&joint);
+  for (const DrivenJoint* joint : driven_) {
+    for (const auto& axis : joint->axes) {
+      const std::string base = joint->name + "_" + axis;
+      energies_.push_back({base});
       for (const char* suffix : {"_angle_rad", "_speed_rad_s", "_torque_Nm", "_power_W"})
         header_.push_back(base + suffix);
     }
@@ -40,16 +43,8 @@ Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
   for (const char* name : {"com_x_m", "com_y_m", "com_z_m", "kinetic_J", "gravity_J", "spring_J",
                            "contact_elastic_J", "dissipated_J", "work_J"})
     header_.push_back(name);
-  joint_energy_.assign(mobility_names_.size(), 0.0);
-  last_abs_power_.assign(mobility_names_.size(), 0.0);
-  mobility_power_.assign(mobility_names_.size(), 0.0);
-}
-
-std::vector<std::pair<std::string, double>> Recorder::jointEnergies() const {
-  std::vector<std::pair<std::string, double>> energies;
-  for (std::size_t i = 0; i < mobility_names_.size(); ++i)
-    energies.emplace_back(mobility_names_[i], joint_energy_[i]);
-  return energies;
+  last_power_of_.assign(energies_.size(), 0.0);
+  mobility_power_.assign(energies_.size(), 0.0);
 }
 
 double Recorder::damperPower(const SimTK::State& s) const {
@@ -57,6 +52,22 @@ double Recorder::damperPower(const SimTK::State& s) const {
   for (const auto& spring : mechanism_.springs) {
     const double v = spring.slider.getOneU(s, SimTK::MobilizerUIndex(0));
     power += spring.damping * v * v;
+  }
+  // A stop's force f (Simbody: min(0, -k x (1 + d qdot)) past the upper bound, x = q - bound,
+  // the mirror below the lower) less its elastic part -k x, whose energy is potential:
+  // dissipated power -qdot (f + k x).
+  for (const BumpStop& b : mechanism_.stops) {
+    const double q = b.mobod.getOneQ(s, b.q), qdot = b.mobod.getOneQDot(s, b.q);
+    const double k = b.stop.getStiffness(s), d = b.stop.getDissipation(s);
+    double x = 0.0, f = 0.0;
+    if (q > b.stop.getUpperBound(s)) {
+      x = q - b.stop.getUpperBound(s);
+      f = std::min(0.0, -k * x * (1 + d * qdot));
+    } else if (q < b.stop.getLowerBound(s)) {
+      x = q - b.stop.getLowerBound(s);
+      f = std::max(0.0, -k * x * (1 - d * qdot));
+    }
+    power += -qdot * (f + k * x);
   }
   return power;
 }
@@ -68,14 +79,22 @@ void Recorder::accumulate(const SimTK::State& s) {
   // Steps and samples arrive in time order; the state at t = 0 and at the end comes as both.
   if (started_ && t <= last_time_) return;
   mechanism_.system.realize(s, SimTK::Stage::Acceleration);
-  // Each motor's power once: summed for the work, its magnitude for the joint's energy.
+  if (!started_) {
+    contact_dissipated_at_start_ = mechanism_.contactDissipatedEnergy(s);
+    mass_ = mechanism_.matter.calcSystemMass(s);
+    gravity_ = mechanism_.gravity.getMagnitude(s);
+  }
+  // Each motor's power once: summed for the work, split by sign for the mobility's work.
   double power = 0.0;
   std::size_t k = 0;
-  for (const auto& joint : mechanism_.joints) {
-    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i, ++k) {
-      mobility_power_[k] = appliedJointTorque(s, joint.mobod, i) *
-                           joint.mobod.getOneU(s, SimTK::MobilizerUIndex(i));
+  for (const DrivenJoint* joint : driven_) {
+    for (int i = 0; i < static_cast<int>(joint->axes.size()); ++i, ++k) {
+      const double torque = appliedJointTorque(s, joint->mobod, i);
+      mobility_power_[k] = torque * joint->mobod.getOneU(s, SimTK::MobilizerUIndex(i));
       power += mobility_power_[k];
+      MobilityEnergy& e = energies_[k];
+      e.peak_torque_Nm = std::max(e.peak_torque_Nm, std::abs(torque));
+      e.peak_power_W = std::max(e.peak_power_W, std::abs(mobility_power_[k]));
     }
   }
   const double damper = damperPower(s);
@@ -85,9 +104,13 @@ void Recorder::accumulate(const SimTK::State& s) {
     damper_dissipated_ += 0.5 * (damper + last_damper_power_) * dt;
   }
   for (std::size_t m = 0; m < mobility_power_.size(); ++m) {
-    const double p = std::abs(mobility_power_[m]);
-    if (started_) joint_energy_[m] += 0.5 * (p + last_abs_power_[m]) * dt;
-    last_abs_power_[m] = p;
+    // The trapezoid rule on each sign's part: their sum is the trapezoid rule on |P|.
+    const double p = mobility_power_[m], last = last_power_of_[m];
+    if (started_) {
+      energies_[m].positive_work_J += 0.5 * (std::max(p, 0.0) + std::max(last, 0.0)) * dt;
+      energies_[m].negative_work_J += 0.5 * (std::min(p, 0.0) + std::min(last, 0.0)) * dt;
+    }
+    last_power_of_[m] = p;
   }
   started_ = true;
   last_time_ = t;
@@ -104,11 +127,11 @@ void Recorder::onSample(const SimTK::State& s) {
   std::vector<double> row;
   row.reserve(header_.size());
   row.push_back(s.getTime());
-  for (const auto& joint : m.joints) {
-    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i) {
-      const double u = joint.mobod.getOneU(s, SimTK::MobilizerUIndex(i));
-      const double tau = appliedJointTorque(s, joint.mobod, i);
-      row.push_back(joint.mobod.getOneQ(s, SimTK::MobilizerQIndex(i)));
+  for (const DrivenJoint* joint : driven_) {
+    for (int i = 0; i < static_cast<int>(joint->axes.size()); ++i) {
+      const double u = joint->mobod.getOneU(s, SimTK::MobilizerUIndex(i));
+      const double tau = appliedJointTorque(s, joint->mobod, i);
+      row.push_back(joint->mobod.getOneQ(s, SimTK::MobilizerQIndex(i)));
       row.push_back(u);
       row.push_back(tau);
       row.push_back(tau * u);
@@ -162,7 +185,8 @@ void Recorder::onSample(const SimTK::State& s) {
   row.push_back(gravity);
   row.push_back(spring_energy);
   row.push_back(potential - gravity - spring_energy);
-  row.push_back(m.contactDissipatedEnergy(s) + damper_dissipated_);
+  row.push_back(m.contactDissipatedEnergy(s) - contact_dissipated_at_start_ +
+                damper_dissipated_);
   row.push_back(work_);
   rows_.push_back(std::move(row));
 }

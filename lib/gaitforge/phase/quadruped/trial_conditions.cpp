@@ -27,19 +27,19 @@ SimTK::State trialStart(const Quadruped& model, const SimTK::State& start, const
 TrialConditions::TrialConditions(Quadruped& model, const QuadrupedSpec& spec,
                                  const TrialSpec& trial, double start_x, double reach_m)
     : model_(model) {
-    if (trial.push_forward != 0.0 || trial.push_sideways != 0.0)
-      model_.pushes->setPushes({{trial.push_time, trial.push_duration,
-                                 SimTK::Vec3(trial.push_forward, 0.0, trial.push_sideways)}});
-    if (trial.friction > 0.0)
-      model_.mechanism->ground.setFrictionScale(trial.friction /
-                                                spec.limb.contact.material.friction_dynamic);
-    if (trial.bump_height > 0.0) {
-      std::vector<GroundRidge> ridges;
-      for (double x = start_x + trial.bump_start; x < start_x + reach_m && ridges.size() < 10000;
-           x += trial.bump_spacing)
-        ridges.push_back({x, trial.bump_width, trial.bump_height});
-      model_.mechanism->ground.setRidges(ridges);
-    }
+  if (trial.push_forward != 0.0 || trial.push_sideways != 0.0)
+    model_.pushes->setPushes({{trial.push_time, trial.push_duration,
+                               SimTK::Vec3(trial.push_forward, 0.0, trial.push_sideways)}});
+  if (trial.friction > 0.0)
+    model_.mechanism->ground.setFrictionScale(trial.friction /
+                                              spec.limb.contact.material.friction_dynamic);
+  if (trial.bump_height > 0.0) {
+    std::vector<GroundRidge> ridges;
+    for (double x = start_x + trial.bump_start; x < start_x + reach_m && ridges.size() < 10000;
+         x += trial.bump_spacing)
+      ridges.push_back({x, trial.bump_width, trial.bump_height});
+    model_.mechanism->ground.setRidges(ridges);
+  }
 }
 
 TrialConditions::~TrialConditions() {
@@ -47,6 +47,5 @@ TrialConditions::~TrialConditions() {
   model_.mechanism->ground.setFrictionScale(1.0);
   model_.mechanism->ground.setRidges({});
 }
-
 
 }  // namespace gaitforge

@@ -65,14 +65,16 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
     out.name = trial.name;
     try {
       // Bumps as far as the gait could go at 1 m/s (five times the reference speed).
-      TrialConditions conditions(rig_.updModel(), settings_.model, trial, torso0[0], 1.0 * trial.duration);
+      TrialConditions conditions(rig_.updModel(), settings_.model, trial, torso0[0],
+                                 1.0 * trial.duration);
       const SimTK::State start = trialStart(model, rig_.start(), trial);
       GroundTouchMonitor touch(m, true);
       TiltMonitor tilt(model.torso, settings_.max_tilt_deg, true);
       YawTrace yaw(model.torso);
       SimTK::State end;
       const SimulationStatus status =
-          rig_.simulateFrom(start, trial.duration, settings_.integrator, {&touch, &tilt, &yaw}, &end);
+          rig_.simulateFrom(start, trial.duration, settings_.integrator, {&touch, &tilt, &yaw},
+                            &end);
       if (status.failed()) {
         out.note = "the simulation failed: " + status.failure;
         out.end_time = status.end_time;
