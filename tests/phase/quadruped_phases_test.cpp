@@ -94,6 +94,45 @@ TEST(QuadrupedStandPhase, ATorsoTiltedBeyondTheLimitIsAFall) {
 
 const std::vector<double> kTrotGenes = {0.8, -0.4, 1.5, 0.3, 0.2, 0.7, 0.5, 1.2, 0.25, 0.15};
 
+// An actuator limit on the speed-controlled joints (the monitor's timing against a closed
+// form: tests/sim/prescribed_speed_test.cpp): above the run's peak torque it changes nothing;
+// below the torque the stance needs, the run ends at once as a fall, with its note.
+TEST(QuadrupedTrotPhase, ATorqueLimitEndsTheRunAsAFall) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 1.4;
+  settings.validation_duration = 0.5;
+  const std::vector<double> genes = {0.2, 0.2, 0.3, 0.05, 0.05, 0.2, 0.2, 0.3, 0.05, 0.05};
+  QuadrupedPhase free_phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  Recorder recorder(free_phase.mechanism());
+  const double peak = metric(free_phase.run(genes, &recorder), "peak_torque_Nm");
+  ASSERT_GT(peak, 1.0);
+  const PhaseOutcome unlimited = free_phase.run(genes, nullptr);
+  ASSERT_FALSE(unlimited.evaluation.failed) << unlimited.status.failure;
+
+  settings.torque_limit = 1.01 * peak;
+  QuadrupedPhase loose(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome within = loose.run(genes, nullptr);
+  EXPECT_EQ(metric(within, "over_torque_limit"), 0.0);
+  EXPECT_EQ(within.evaluation.fitness, unlimited.evaluation.fitness);
+
+  settings.torque_limit = 0.1;  // N·m: far below what holding the stance takes
+  QuadrupedPhase tight(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome stalled = tight.run(genes, nullptr);
+  ASSERT_FALSE(stalled.evaluation.failed) << stalled.status.failure;
+  EXPECT_EQ(metric(stalled, "over_torque_limit"), 1.0);
+  const double t = metric(stalled, "torque_limit_time_s");
+  EXPECT_LT(t, 0.05);
+  EXPECT_NEAR(metric(stalled, "simulated_s"), t, 1e-12);
+  EXPECT_LE(stalled.evaluation.fitness, 0.5 * t / settings.duration + 1e-12);
+  EXPECT_LT(stalled.evaluation.fitness, unlimited.evaluation.fitness);
+  EXPECT_NE(stalled.note.find("motor needed more than its torque limit"), std::string::npos)
+      << stalled.note;
+}
+
+
+
+
 TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;

@@ -6,6 +6,7 @@
 
 #include "gaitforge/functions/sine_speed.h"
 #include "gaitforge/functions/smooth_pulse.h"
+#include "gaitforge/phase/quadruped/watchers.h"
 #include "gaitforge/sim/mechanism.h"
 #include "gaitforge/sim/recorder.h"
 #include "gaitforge/sim/simulation.h"
@@ -122,6 +123,30 @@ TEST(PrescribedSpeed, TorqueAtConstantSpeedIsGravityOnlyAndPowerIsTorqueTimesSpe
   EXPECT_NEAR(e.peak_power_W, mgl * w, 1e-9);
   EXPECT_NEAR(recorder.mass(), mass, 1e-12);
   EXPECT_NEAR(recorder.gravity(), kG, 1e-12);
+}
+
+// A torque limit on a speed-controlled joint: a link lowered at constant speed w from the
+// vertical needs m g l cos(q), rising from 0; the monitor stops the run at the first step past
+// the limit L, at q = acos(L / m g l), t = (pi/2 - acos(L / m g l)) / w, to one step.
+TEST(TorqueLimitMonitor, StopsWhereTheHoldingTorqueFirstExceedsTheLimit) {
+  const double mass = 1.0, l = 0.3, w = 0.8, limit = 2.0;
+  auto m = pinnedLink(mass, Vec3(l, 0, 0), Pi / 2);
+  m->joints[0].motion->setFunction(0, std::make_unique<SineSpeed>(-w, 0.0, Pi / 2));
+  TorqueLimitMonitor monitor(*m, limit, true);
+  IntegratorSettings settings;
+  settings.accuracy = 1e-6;
+  settings.fixed_step = 1e-3;
+  const SimulationStatus status = simulate(*m, 3.0, settings, {&monitor});
+  ASSERT_TRUE(monitor.exceeded());
+  EXPECT_EQ(status.outcome, SimulationOutcome::Terminated);
+  const double expected = (Pi / 2 - std::acos(limit / (mass * kG * l))) / w;
+  EXPECT_GE(monitor.exceededTime(), expected - 1e-9);
+  EXPECT_LT(monitor.exceededTime(), expected + 2e-3);
+  EXPECT_EQ(monitor.joint(), "pin_pitch");
+  // A limit above m g l is never reached.
+  TorqueLimitMonitor high(*m, 1.01 * mass * kG * l, true);
+  simulate(*m, 1.9, settings, {&high});
+  EXPECT_FALSE(high.exceeded());
 }
 
 }  // namespace

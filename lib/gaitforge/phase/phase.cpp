@@ -1,5 +1,6 @@
 #include "gaitforge/phase/phase.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gaitforge/core/error.h"
@@ -20,6 +21,13 @@ namespace {
 constexpr double kLeastTransportDistance = 0.01;  // m
 }  // namespace
 
+double peakTorque(const Recorder& recorder) {
+  double peak = 0.0;
+  for (const Recorder::MobilityEnergy& e : recorder.mobilityEnergies())
+    peak = std::max(peak, e.peak_torque_Nm);
+  return peak;
+}
+
 void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
                         const SimTK::State& final_state) {
   double positive = 0.0, absolute = 0.0;
@@ -33,8 +41,9 @@ void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
     positive += e.positive_work_J;
     absolute += e.energy();
   }
-  outcome.metrics.insert(outcome.metrics.end(),
-                         {{"positive_work_J", positive}, {"absolute_work_J", absolute}});
+  outcome.metrics.insert(outcome.metrics.end(), {{"positive_work_J", positive},
+                                                 {"absolute_work_J", absolute},
+                                                 {"peak_torque_Nm", peakTorque(recorder)}});
   // Mechanical cost of transport (doc/models.md "Energy"): work over weight times the
   // distance the centre of mass moved over the ground, start to end.
   if (recorder.rows().size() >= 2) {

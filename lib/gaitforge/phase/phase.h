@@ -30,6 +30,8 @@ PhaseOutcome failedOutcome(double failure_fitness, const std::string& why);
 // and the cost of transport) into the metrics, and the final state kept for a later phase.
 void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
                         const SimTK::State& final_state);
+// The largest |torque| any driven mobility applied in a recorded run, N·m.
+double peakTorque(const Recorder& recorder);
 
 // One robustness trial's result (study/trial_spec.h): did the gait last, how fast and where
 // it went.

@@ -116,9 +116,11 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
 
     GroundTouchMonitor touch(m, recorder == nullptr);
     TiltMonitor tilt(model.torso, settings_.max_tilt_deg, recorder == nullptr);
+    TorqueLimitMonitor torque(m, settings_.torque_limit, recorder == nullptr);
     AttitudeRange attitude(model.torso);
     FootContactTrace feet(model);
     std::vector<SimulationObserver*> observers = {&touch, &tilt};
+    if (settings_.torque_limit > 0) observers.push_back(&torque);
     const bool trot = isTrot(settings_.task);
     const bool watches_feet =
         trot && (settings_.pattern_weight > 0 || settings_.touchdown_weight > 0);
@@ -134,7 +136,7 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
       return outcome;
     }
 
-    const ScoredAt at = scoredAt(touch, tilt, final_state);
+    const ScoredAt at = scoredAt(touch, tilt, final_state, &torque);
     const SimTK::State& scored = *at.state;
     m.system.realize(scored, SimTK::Stage::Velocity);
     m.system.realize(final_state, SimTK::Stage::Velocity);
@@ -143,13 +145,15 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
                          {watches_feet ? &feet : nullptr, watches_attitude ? &attitude : nullptr})
              : standingScore(model, settings_.model.limb, scored);
     outcome.metrics = score.terms;
+    if (settings_.torque_limit > 0) {
+      outcome.metrics.push_back({"over_torque_limit", torque.exceeded() ? 1.0 : 0.0});
+      if (torque.exceeded())
+        outcome.metrics.push_back({"torque_limit_time_s", torque.exceededTime()});
+    }
     double fitness = score.fitness;
     if (at.fell) {
       fitness *= 0.5 * scored.getTime() / settings_.duration;
-      outcome.note = at.tilt_first
-                         ? fmt::format("the torso tilted beyond {:g} degrees at {:.3f} s",
-                                       settings_.max_tilt_deg, tilt.tiltTime())
-                         : touchNote(touch);
+      outcome.note = fallNote(at, touch, tilt, settings_.max_tilt_deg, &torque);
     }
     outcome.evaluation = {fitness, false};
 

@@ -91,6 +91,7 @@ void addValidation(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
       {"validation_lateral_drift_m", lateral - model.torso.getBodyOriginLocation(rig.start())[2]});
   outcome.metrics.push_back({"validation_touched_ground", touch.touched() ? 1.0 : 0.0});
   outcome.metrics.push_back({"validation_tilted", tilt.tilted() ? 1.0 : 0.0});
+  outcome.metrics.push_back({"validation_peak_torque_Nm", peakTorque(validation)});
   // The gait needs at least one whole cycle of the validation run.
   if (settings.validation_duration * settings.frequency_hz < 1.0) return;
   auto contact = [&](const Forelimb& limb) {

@@ -28,6 +28,8 @@ struct QuadrupedPhaseSettings {
   double validation_duration = 6.0;      // s, the trot's validation replay
   // Torso pitch or roll beyond this is a fall, scored as a touch (0 = no limit).
   double max_tilt_deg = 0.0;
+  // N·m: a joint motor that needs more stalls, a fall (watchers.h TorqueLimitMonitor; 0 = none).
+  double torque_limit = 0.0;
   // The elbow's speed function runs this far ahead of its limb's other joints (0 = the
   // thesis's 0 / 180 degree sequences; doc/models.md explains why a trot needs about 90).
   double elbow_phase_deg = 0.0;
@@ -96,6 +98,9 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "the best trot's validation replay")
         .number("max_tilt_deg", &S::max_tilt_deg, Range::closed(0, 90), "degrees",
                 "torso pitch or roll counted as a fall; 0 = none")
+        .number("torque_limit", &S::torque_limit, Range::closed(0, 1000), "N·m",
+                "largest |torque| of every joint motor: a run that needs more ends there as a "
+                "fall; 0 = none")
         .number("elbow_phase_deg", &S::elbow_phase_deg, Range::closed(-180, 180), "degrees",
                 "how far the elbows' speeds lead the other joints; 0 = Table 6.1's 0/180 "
                 "sequences")

@@ -70,16 +70,17 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
       const SimTK::State start = trialStart(model, rig_.start(), trial);
       GroundTouchMonitor touch(m, true);
       TiltMonitor tilt(model.torso, settings_.max_tilt_deg, true);
+      TorqueLimitMonitor torque(m, settings_.torque_limit, true);
       YawTrace yaw(model.torso);
       SimTK::State end;
       const SimulationStatus status =
-          rig_.simulateFrom(start, trial.duration, settings_.integrator, {&touch, &tilt, &yaw},
+          rig_.simulateFrom(start, trial.duration, settings_.integrator, {&touch, &tilt, &torque, &yaw},
                             &end);
       if (status.failed()) {
         out.note = "the simulation failed: " + status.failure;
         out.end_time = status.end_time;
       } else {
-        const ScoredAt at = scoredAt(touch, tilt, end);
+        const ScoredAt at = scoredAt(touch, tilt, end, &torque);
         const SimTK::State& last = *at.state;
         m.system.realize(last, SimTK::Stage::Position);
         out.end_time = last.getTime();
@@ -91,11 +92,7 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
         out.max_yaw_deg = yaw.largestDeg();
         out.kept_course = out.survived && out.forward_speed > 0 &&
                           std::abs(out.heading_deg) <= kCourseLimitDeg;
-        if (at.fell)
-          out.note = at.tilt_first
-                         ? fmt::format("the torso tilted beyond {:g} degrees at {:.3f} s",
-                                       settings_.max_tilt_deg, tilt.tiltTime())
-                         : touchNote(touch);
+        out.note = fallNote(at, touch, tilt, settings_.max_tilt_deg, &torque);
       }
     } catch (const std::exception& e) {
       out.note = std::string("the trial failed: ") + e.what();

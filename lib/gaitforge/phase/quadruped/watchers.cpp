@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 namespace gaitforge {
 
 namespace {
@@ -44,13 +46,45 @@ void TiltMonitor::onStep(const SimTK::State& s) {
   if (std::abs(pitch) > max_tilt_deg_ || std::abs(roll) > max_tilt_deg_) state_ = s;
 }
 
+void TorqueLimitMonitor::onStep(const SimTK::State& s) {
+  if (exceeded() || limit_ <= 0) return;
+  mechanism_.system.realize(s, SimTK::Stage::Acceleration);
+  for (const DrivenJoint& joint : mechanism_.joints)
+    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i)
+      if (std::abs(appliedJointTorque(s, joint.mobod, i)) > limit_) {
+        state_ = s;
+        joint_ = joint.name + "_" + joint.axes[static_cast<std::size_t>(i)];
+        return;
+      }
+}
+
 ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
-                  const SimTK::State& end) {
-  const bool fell = touch.touched() || tilt.tilted();
-  const bool tilt_first =
-      tilt.tilted() && (!touch.touched() || tilt.tiltTime() < touch.touchTime());
-  return {fell, tilt_first,
-          !fell ? &end : (tilt_first ? &tilt.tiltState() : &touch.touchState())};
+                  const SimTK::State& end, const TorqueLimitMonitor* torque) {
+  // The earliest of the causes that happened; on equal times touch, then tilt, then torque.
+  ScoredAt at{false, FallCause::None, &end};
+  auto consider = [&](bool happened, FallCause cause, const SimTK::State& s) {
+    if (happened && (!at.fell || s.getTime() < at.state->getTime())) at = {true, cause, &s};
+  };
+  if (touch.touched()) consider(true, FallCause::Touch, touch.touchState());
+  if (tilt.tilted()) consider(true, FallCause::Tilt, tilt.tiltState());
+  if (torque && torque->exceeded())
+    consider(true, FallCause::TorqueLimit, torque->exceededState());
+  return at;
+}
+
+std::string fallNote(const ScoredAt& at, const GroundTouchMonitor& touch, const TiltMonitor& tilt,
+                     double max_tilt_deg, const TorqueLimitMonitor* torque) {
+  switch (at.cause) {
+    case FallCause::None: return "";
+    case FallCause::Touch: return touchNote(touch);
+    case FallCause::Tilt:
+      return fmt::format("the torso tilted beyond {:g} degrees at {:.3f} s", max_tilt_deg,
+                         tilt.tiltTime());
+    case FallCause::TorqueLimit:
+      return fmt::format("the {} motor needed more than its torque limit at {:.3f} s",
+                         torque->joint(), torque->exceededTime());
+  }
+  return "";
 }
 
 FootContactTrace::FootContactTrace(const Quadruped& model) {

@@ -5,6 +5,7 @@
 // recorder).
 #include <array>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -54,14 +55,41 @@ class TiltMonitor : public SimulationObserver {
   std::optional<SimTK::State> state_;
 };
 
-// A fall is the earlier of a touch and a tilt; a run is scored there, or at its end.
+// The first instant a joint motor needs more torque than its limit (0 = no limit): an
+// actuator limit on a speed-controlled model (doc/models.md "Actuator limits"). A real motor
+// would stall there and the prescribed motion no longer happen, so the run ends as a fall.
+class TorqueLimitMonitor : public SimulationObserver {
+ public:
+  TorqueLimitMonitor(const Mechanism& mechanism, double limit_Nm, bool stop_at_limit)
+      : mechanism_(mechanism), limit_(limit_Nm), stop_(stop_at_limit) {}
+  void onStep(const SimTK::State& s) override;
+  bool shouldTerminate(const SimTK::State&) override { return stop_ && exceeded(); }
+  bool exceeded() const { return state_.has_value(); }
+  const SimTK::State& exceededState() const { return *state_; }
+  double exceededTime() const { return exceeded() ? state_->getTime() : 0.0; }
+  const std::string& joint() const { return joint_; }  // "<joint>_<axis>" that exceeded it
+
+ private:
+  const Mechanism& mechanism_;
+  double limit_;
+  bool stop_;
+  std::optional<SimTK::State> state_;
+  std::string joint_;
+};
+
+// A fall is the earliest of a touch, a tilt and a motor over its torque limit; a run is
+// scored there, or at its end.
+enum class FallCause { None, Touch, Tilt, TorqueLimit };
 struct ScoredAt {
   bool fell;
-  bool tilt_first;
+  FallCause cause;
   const SimTK::State* state;
 };
 ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
-                  const SimTK::State& end);
+                  const SimTK::State& end, const TorqueLimitMonitor* torque = nullptr);
+// Why a run that fell fell, for its note.
+std::string fallNote(const ScoredAt& at, const GroundTouchMonitor& touch, const TiltMonitor& tilt,
+                     double max_tilt_deg, const TorqueLimitMonitor* torque = nullptr);
 
 // Each foot's contact after every step (Foot::touchesGround, as the Recorder's <foot>_contact).
 class FootContactTrace : public SimulationObserver {
