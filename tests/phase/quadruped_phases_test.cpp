@@ -94,6 +94,39 @@ TEST(QuadrupedStandPhase, ATorsoTiltedBeyondTheLimitIsAFall) {
 
 const std::vector<double> kTrotGenes = {0.8, -0.4, 1.5, 0.3, 0.2, 0.7, 0.5, 1.2, 0.25, 0.15};
 
+// The energy term: 1 - CoT / cot_reference, CoT the motors' positive work (metered on the
+// optimizer's runs over its steps; the recorded run's positive_work_J also takes the samples)
+// over the model's weight times the torso's forward distance; it joins the mean with its weight.
+TEST(QuadrupedTrotPhase, TheEnergyTermScoresTheCostOfTransport) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 2.0;
+  settings.mid_range_start = true;
+  settings.max_tilt_deg = 20.0;
+  settings.validation_duration = 0.5;
+  settings.cot_weight = 2.0;
+  settings.cot_reference = 50.0;
+  // A trot that lasts (the open-loop comparison's best, rounded; doc/results.md).
+  const std::vector<double> genes = {0.058, 1.914, 1.455, 0.431, 2.0,
+                                     0.089, 0.163, 2.934, 1.869, 0.876};
+  QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome run = phase.run(genes, nullptr);
+  ASSERT_FALSE(run.evaluation.failed) << run.status.failure;
+  ASSERT_EQ(metric(run, "touched_ground"), 0.0) << run.note;
+  Recorder recorder(phase.mechanism());
+  const PhaseOutcome recorded = phase.run(genes, &recorder);
+  EXPECT_EQ(recorded.evaluation.fitness, run.evaluation.fitness);
+  const double distance = metric(run, "forward_speed_m_s") * settings.duration;
+  ASSERT_GT(distance, 0.02);
+  const double weight = settings.model.totalMass() * 9.81;
+  const double cot = metric(recorded, "positive_work_J") / (weight * distance);
+  const double term = metric(run, "cot_term");
+  EXPECT_GT(term, 0.0);
+  EXPECT_NEAR(term, 1.0 - cot / settings.cot_reference, 0.01 * cot / settings.cot_reference);
+  EXPECT_NEAR(run.evaluation.fitness,
+              (metric(run, "height_term") + metric(run, "speed_term") + 2.0 * term) / 4.0, 1e-12);
+}
+
 // An actuator limit on the speed-controlled joints (the monitor's timing against a closed
 // form: tests/sim/prescribed_speed_test.cpp): above the run's peak torque it changes nothing;
 // below the torque the stance needs, the run ends at once as a fall, with its note.

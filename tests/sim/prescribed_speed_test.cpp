@@ -10,6 +10,7 @@
 #include "gaitforge/sim/mechanism.h"
 #include "gaitforge/sim/recorder.h"
 #include "gaitforge/sim/simulation.h"
+#include "gaitforge/sim/work_meter.h"
 
 namespace gaitforge {
 namespace {
@@ -89,9 +90,10 @@ TEST(PrescribedSpeed, TorqueAtConstantSpeedIsGravityOnlyAndPowerIsTorqueTimesSpe
   auto m = pinnedLink(mass, Vec3(l, 0, 0), 0.0);
   m->joints[0].motion->setFunction(0, std::make_unique<SineSpeed>(w, 0.0, Pi / 2));
   Recorder recorder(*m);
+  WorkMeter meter(*m);
   IntegratorSettings settings;
   settings.accuracy = 1e-9;
-  simulate(*m, 2.0, settings, {&recorder});
+  simulate(*m, 2.0, settings, {&recorder, &meter});
   const auto q = recorder.channel("pin_pitch_angle_rad");
   const auto tau = recorder.channel("pin_pitch_torque_Nm");
   const auto power = recorder.channel("pin_pitch_power_W");
@@ -122,6 +124,10 @@ TEST(PrescribedSpeed, TorqueAtConstantSpeedIsGravityOnlyAndPowerIsTorqueTimesSpe
   EXPECT_NEAR(e.peak_torque_Nm, mgl, 1e-9);
   EXPECT_NEAR(e.peak_power_W, mgl * w, 1e-9);
   EXPECT_NEAR(recorder.mass(), mass, 1e-12);
+  // The meter of the optimizer's runs, over steps alone: the same positive work, to a step.
+  EXPECT_NEAR(meter.positiveWorkUpTo(2.0), mgl, 2e-3 * mgl);
+  EXPECT_NEAR(meter.positiveWorkUpTo(1.0), mgl * std::sin(w * 1.0), 2e-2 * mgl);
+  EXPECT_NEAR(meter.mass(), mass, 1e-12);
   EXPECT_NEAR(recorder.gravity(), kG, 1e-12);
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/sim/work_meter.h"
 
 namespace gaitforge {
 
@@ -52,10 +53,11 @@ void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
     const std::size_t x = recorder.column("com_x_m"), z = recorder.column("com_z_m");
     const double distance = std::hypot(last[x] - first[x], last[z] - first[z]);
     outcome.metrics.push_back({"distance_m", distance});
-    const double weight = recorder.mass() * recorder.gravity();
-    if (distance >= kLeastTransportDistance && weight > 0) {
-      outcome.metrics.push_back({"cot_positive", positive / (weight * distance)});
-      outcome.metrics.push_back({"cot_absolute", absolute / (weight * distance)});
+    if (distance >= kLeastTransportDistance && recorder.mass() * recorder.gravity() > 0) {
+      outcome.metrics.push_back(
+          {"cot_positive", costOfTransport(positive, recorder.mass(), recorder.gravity(), distance)});
+      outcome.metrics.push_back(
+          {"cot_absolute", costOfTransport(absolute, recorder.mass(), recorder.gravity(), distance)});
     }
   }
   outcome.final_state = final_state;

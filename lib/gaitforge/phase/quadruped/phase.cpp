@@ -121,6 +121,9 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     FootContactTrace feet(model);
     std::vector<SimulationObserver*> observers = {&touch, &tilt};
     if (settings_.torque_limit > 0) observers.push_back(&torque);
+    WorkMeter work(m);
+    const bool meters_work = isTrot(settings_.task) && settings_.cot_weight > 0;
+    if (meters_work) observers.push_back(&work);
     const bool trot = isTrot(settings_.task);
     const bool watches_feet =
         trot && (settings_.pattern_weight > 0 || settings_.touchdown_weight > 0);
@@ -142,7 +145,8 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     m.system.realize(final_state, SimTK::Stage::Velocity);
     const TermScore score =
         trot ? trotScore(rig_, settings_, p, scored, rig_.speedFromStart(scored), at.fell,
-                         {watches_feet ? &feet : nullptr, watches_attitude ? &attitude : nullptr})
+                         {watches_feet ? &feet : nullptr, watches_attitude ? &attitude : nullptr,
+                          meters_work ? &work : nullptr})
              : standingScore(model, settings_.model.limb, scored);
     outcome.metrics = score.terms;
     if (settings_.torque_limit > 0) {

@@ -1,6 +1,7 @@
 #include "gaitforge/phase/quadruped/scores.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "gaitforge/cost/standing.h"
 #include "gaitforge/cost/target_score.h"
@@ -104,6 +105,17 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     score.terms.push_back({"heading_term", heading});
     sum += settings.heading_weight * gate * heading;
     weights += settings.heading_weight;
+  }
+  if (settings.cot_weight > 0) {
+    const double distance = speed * scored.getTime();
+    const double cot =
+        costOfTransport(watch.work->positiveWorkUpTo(scored.getTime()), watch.work->mass(),
+                        watch.work->gravity(), distance);
+    const double cot_term = std::isfinite(cot) ? std::max(0.0, 1.0 - cot / settings.cot_reference)
+                                               : 0.0;
+    score.terms.push_back({"cot_term", cot_term});
+    sum += settings.cot_weight * cot_term;
+    weights += settings.cot_weight;
   }
   if (settings.backward_weight > 0) {
     // The same genes run backward should walk backward; a run that fell forward already

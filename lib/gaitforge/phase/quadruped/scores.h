@@ -11,7 +11,8 @@
 //   pairs' contact pattern over the last whole period (pattern_weight), the trot rule on
 //   touchdowns graded over the whole cycles after the first (touchdown_weight), the largest
 //   torso yaw (heading_weight), these three optionally gated by the speed term (gait_terms),
-//   and the speed of the backward replay (backward_weight).
+//   the cost of transport (cot_weight), and the speed of the backward replay
+//   (backward_weight).
 // A fall is scaled by the caller (phase.h).
 #include <string>
 #include <utility>
@@ -19,6 +20,7 @@
 
 #include "gaitforge/phase/quadruped/rig.h"
 #include "gaitforge/phase/quadruped/watchers.h"
+#include "gaitforge/sim/work_meter.h"
 
 namespace gaitforge {
 
@@ -34,10 +36,12 @@ TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
                         const SimTK::State& scored);
 
 // What a trot's run watched for its optional terms: the foot contacts when pattern_weight or
-// touchdown_weight > 0, the attitude when heading_weight > 0 (else null).
+// touchdown_weight > 0, the attitude when heading_weight > 0, the motors' work when
+// cot_weight > 0 (else null).
 struct TrotWatch {
   FootContactTrace* feet = nullptr;
   const AttitudeRange* attitude = nullptr;
+  const WorkMeter* work = nullptr;  // when cot_weight > 0
 };
 // `speed`: the torso's mean forward speed to `scored`; `fell`: a fallen run skips the backward
 // replay (0). Simulates the backward replay on `rig` when backward_weight > 0.

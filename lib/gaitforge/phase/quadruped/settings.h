@@ -52,6 +52,11 @@ struct QuadrupedPhaseSettings {
   // first multiplied by the speed term, so a gait earns them only as far as it goes forward
   // (else standing still in a neat pattern can outscore walking, measured: doc/models.md).
   bool gait_terms_gated = false;
+  // Weight of the energy term: 1 - CoT / cot_reference (0 at or beyond it, and for a run that
+  // goes nowhere forward), CoT the motors' positive work over weight times the torso's forward
+  // distance (sim/work_meter.h; doc/models.md "Energy"); 0 = not scored.
+  double cot_weight = 0.0;
+  double cot_reference = 5.0;
   // The phase's robustness trials (its [[phase.trial]] tables; not an option) and how their
   // fitnesses combine with the unperturbed run's: the mean (false) or the worst (true).
   std::vector<TrialSpec> trials;
@@ -118,6 +123,11 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .choice("gait_terms", &S::gait_terms_gated, {{"added", false}, {"gated_by_speed", true}},
                 "the pattern, touchdown and heading terms as they are, or each multiplied by "
                 "the speed term (earned only by going forward)")
+        .number("cot_weight", &S::cot_weight, Range::closed(0, 10), "",
+                "weight of the energy term, 1 - cost of transport / cot_reference (positive "
+                "work over weight times forward distance); 0 = not scored")
+        .number("cot_reference", &S::cot_reference, Range::aboveUpTo(0, 1000), "",
+                "the cost of transport at which the energy term reaches 0")
         .choice("trials_fitness", &S::trials_worst, {{"mean", false}, {"worst", true}},
                 "with [[phase.trial]] tables: the fitness is the mean of the unperturbed run's "
                 "and the trials', or the worst of them")
