@@ -35,6 +35,13 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
+// A member of a multi-objective run's final non-dominated set.
+struct FrontPoint {
+  std::vector<double> genes;       // decoded values
+  std::vector<double> objectives;  // each maximized
+  double fitness = 0.0;            // the scalar fitness of the same evaluation
+};
+
 struct OptimizationResult {
   std::vector<double> best_genes;   // decoded values, in the genes' units
   std::vector<double> best_encoded; // the same individual in the [-1, 1] encoding
@@ -43,6 +50,7 @@ struct OptimizationResult {
   long failed_evaluations = 0;
   bool stopped = false;             // true when RunOptions::stop ended the run early
   std::vector<GenerationRecord> history;
+  std::vector<FrontPoint> front;    // multi-objective optimizers only, else empty
 };
 
 class Optimizer {

@@ -34,8 +34,14 @@ std::vector<double> decodeGenes(const std::vector<Gene>& genes, const std::vecto
 std::string geneRangeProblem(const std::vector<Gene>& genes, const std::vector<double>& values);
 
 struct Evaluation {
+  Evaluation() = default;
+  Evaluation(double fitness_, bool failed_) : fitness(fitness_), failed(failed_) {}
+
   double fitness = 0.0;  // maximized
   bool failed = false;   // simulation blew up, threw or went NaN; fitness is then the worst
+  // For multi-objective optimizers (opt/nsga2.h): the objectives, each maximized; empty = the
+  // fitness is the one objective. Single-objective optimizers read the fitness only.
+  std::vector<double> objectives;
 
   // Failed, or a NaN fitness that slipped through (it would break every ranking).
   bool countsAsFailed() const { return failed || fitness != fitness; }

@@ -8,6 +8,7 @@
 #include "gaitforge/opt/cmaes.h"
 #include "gaitforge/opt/ga.h"
 #include "gaitforge/opt/nlopt_optimizer.h"
+#include "gaitforge/opt/nsga2.h"
 #include "gaitforge/phase/analytic.h"
 #include "gaitforge/phase/forelimb_cart.h"
 #include "gaitforge/phase/quadruped/phase.h"
@@ -40,7 +41,8 @@ const std::vector<OptimizerDescriptor>& optimizerDescriptors() {
     std::vector<OptimizerDescriptor> d = {
         optimizer<GeneticAlgorithm>("ga", gaSettingsTable()),
         optimizer<Cmaes>("cmaes", cmaesSettingsTable()),
-        optimizer<SimbodyCmaes>("simbody-cmaes", simbodyCmaesSettingsTable())};
+        optimizer<SimbodyCmaes>("simbody-cmaes", simbodyCmaesSettingsTable()),
+        optimizer<Nsga2>("nsga2", nsga2SettingsTable())};
     for (const auto& algorithm : nloptAlgorithmNames()) {
       d.push_back({{"nlopt:" + algorithm, nloptSettingsTable().schema(),
                     [algorithm](const SettingValues& v, std::size_t n, long budget) {
