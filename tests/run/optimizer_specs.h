@@ -1,7 +1,7 @@
 #pragma once
 // The spec of a catalog optimizer with its default settings, as the tests that run every
-// optimizer on analytic problems use it: a small GA population, so that a budget of a few
-// hundred evaluations spans several generations.
+// optimizer on analytic problems use it: small GA and NSGA-II populations, so that a budget of
+// a few hundred evaluations spans several generations.
 #include "gaitforge/run/registry.h"
 
 namespace gaitforge::test_support {
@@ -15,6 +15,7 @@ inline study::OptimizerSpec specFor(const study::OptimizerInfo& info) {
     spec.settings.numbers["population"] = 20;
     spec.settings.numbers["generations"] = 0;
   }
+  if (info.name == "nsga2") spec.settings.numbers["population"] = 20;
   return spec;
 }
 
