@@ -449,6 +449,70 @@ TEST_F(ThesisStudyTest, QuadrupedClosedLoopTrotQuickRunScoresItsTerms) {
     EXPECT_TRUE(metrics.contains(key)) << key;
 }
 
+// The energy study (issue 25) cut to 2 seeds of 40 evaluations: both optimizers keep the front
+// of their evaluations, its hypervolume lands in best.json and in the comparison's summary,
+// and plot draws it.
+TEST_F(CliTest, EnergyStudyComparesFrontsByHypervolume) {
+  const fs::path source = kSource / "studies" / "energy" / "quadruped_trot_speed_cot.toml";
+  std::string text = readFile(source);
+  text = replaceOnce(text, "seeds = [1, 2, 3, 4, 5]", "seeds = [1, 2]");
+  text = replaceOnce(text, "quick = 200", "quick = 40");
+  text = replaceOnce(text, "population = 100", "population = 20");
+  text = replaceOnce(text, "population = 50 ", "population = 10 ");
+  text = replaceOnce(text, "\"../thesis/handover/ch6_standing.json\"",
+                     "\"" + (kSource / "studies/thesis/handover/ch6_standing.json").string() +
+                         "\"");
+  const fs::path study = dir_ / "energy.toml";
+  writeFile(study, text);
+  const Output result = run({"compare", study.string(), "--out", out().string(), "--budget",
+                             "quick", "--jobs", "2"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  for (const char* optimizer : {"ga", "nsga2"}) {
+    for (const char* seed : {"seed-1", "seed-2"}) {
+      SCOPED_TRACE(std::string(optimizer) + "/" + seed);
+      const fs::path folder = out() / "trot" / optimizer / seed;
+      ASSERT_TRUE(fs::exists(folder / "front.csv"));
+      const json best = json::parse(readFile(folder / "best.json"));
+      const double hv = best.at("metrics").at("front_hypervolume").get<double>();
+      // Read the front back: each point's objectives in [0, 1]; the hypervolume at least each
+      // point's own box above (0, 0) and at most the box of the best of each objective.
+      std::istringstream rows(readFile(folder / "front.csv"));
+      std::string header, line;
+      std::getline(rows, header);
+      ASSERT_EQ(header.rfind("evaluation,fitness,objective_1,objective_2,", 0), 0u) << header;
+      for (const char* column : {"forward_speed_m_s", "scored_cot_positive", "scored_td_trot"})
+        EXPECT_NE(header.find(column), std::string::npos) << column;
+      double best1 = 0, best2 = 0, largest_box = 0;
+      int points = 0;
+      while (std::getline(rows, line)) {
+        std::istringstream cells(line);
+        std::string cell;
+        std::vector<double> v;
+        for (int k = 0; k < 4 && std::getline(cells, cell, ','); ++k) v.push_back(std::stod(cell));
+        ASSERT_EQ(v.size(), 4u);
+        EXPECT_GE(v[2], 0.0);
+        EXPECT_LE(v[2], 1.0);
+        EXPECT_GE(v[3], 0.0);
+        EXPECT_LE(v[3], 1.0);
+        best1 = std::max(best1, v[2]);
+        best2 = std::max(best2, v[3]);
+        largest_box = std::max(largest_box, v[2] * v[3]);
+        ++points;
+      }
+      EXPECT_EQ(points, best.at("metrics").at("front_points").get<double>());
+      EXPECT_GE(hv, largest_box - 1e-12);
+      EXPECT_LE(hv, best1 * best2 + 1e-12);
+    }
+  }
+  const std::string summary = readFile(out() / "summary.md");
+  EXPECT_NE(summary.find("front hypervolume (median, IQR) | hypervolume p vs ga"),
+            std::string::npos)
+      << summary;
+  const Output plotted = run({"plot", out().string()});
+  ASSERT_EQ(plotted.status, 0) << plotted.err;
+  EXPECT_TRUE(fs::exists(out() / "trot" / "nsga2" / "seed-1" / "front.png"));
+}
+
 // --- replay: Simbody's visualizer ------------------------------------------------------------
 
 namespace {

@@ -127,6 +127,55 @@ TEST(QuadrupedTrotPhase, TheEnergyTermScoresTheCostOfTransport) {
               (metric(run, "height_term") + metric(run, "speed_term") + 2.0 * term) / 4.0, 1e-12);
 }
 
+// The energy objectives for multi-objective optimizers: the gait (every term but the energy
+// one, weighted as in the fitness) and the energy term; the scalar fitness is still their
+// weighted mean, and the scored cost of transport is the one the energy term was made from.
+TEST(QuadrupedTrotPhase, EnergyObjectivesSplitTheFitnessIntoGaitAndEnergy) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 4.0;  // three cycles at 0.8 Hz, for the trot rule's scored_td_trot
+  settings.mid_range_start = true;
+  settings.max_tilt_deg = 20.0;
+  settings.touchdown_weight = 1.0;
+  settings.cot_weight = 0.5;
+  settings.cot_reference = 50.0;
+  settings.energy_objectives = true;
+  const std::vector<double> genes = {0.058, 1.914, 1.455, 0.431, 2.0,
+                                     0.089, 0.163, 2.934, 1.869, 0.876};
+  QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome run = phase.run(genes, nullptr);
+  ASSERT_FALSE(run.evaluation.failed) << run.status.failure;
+  ASSERT_EQ(metric(run, "touched_ground"), 0.0) << run.note;
+  const std::vector<double>& objectives = run.evaluation.objectives;
+  ASSERT_EQ(objectives.size(), 2u);
+  const double gait = (metric(run, "height_term") + metric(run, "speed_term") +
+                       metric(run, "touchdown_term")) / 3.0;
+  EXPECT_NEAR(objectives[0], gait, 1e-12);
+  EXPECT_EQ(objectives[1], metric(run, "cot_term"));
+  EXPECT_GT(objectives[1], 0.0);
+  EXPECT_NEAR(run.evaluation.fitness, (3.0 * gait + 0.5 * objectives[1]) / 3.5, 1e-12);
+  EXPECT_NEAR(objectives[1], 1.0 - metric(run, "scored_cot_positive") / 50.0, 1e-12);
+  const double trot = metric(run, "scored_td_trot");
+  EXPECT_TRUE(trot == 0.0 || trot == 1.0);
+
+  // Without cot_weight the energy is an objective only: the fitness leaves it out.
+  settings.cot_weight = 0.0;
+  QuadrupedPhase objective_only(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome same = objective_only.run(genes, nullptr);
+  EXPECT_EQ(same.evaluation.objectives, objectives);
+  EXPECT_NEAR(same.evaluation.fitness, gait, 1e-12);
+
+  // A fall scales both objectives as it scales the fitness.
+  settings.torque_limit = 0.1;
+  QuadrupedPhase stalled(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome fell = stalled.run(genes, nullptr);
+  ASSERT_EQ(metric(fell, "over_torque_limit"), 1.0);
+  const double factor = 0.5 * metric(fell, "torque_limit_time_s") / settings.duration;
+  ASSERT_EQ(fell.evaluation.objectives.size(), 2u);
+  EXPECT_LE(fell.evaluation.objectives[0], factor + 1e-12);
+  EXPECT_LE(fell.evaluation.objectives[1], factor + 1e-12);
+}
+
 // An actuator limit on the speed-controlled joints (the monitor's timing against a closed
 // form: tests/sim/prescribed_speed_test.cpp): above the run's peak torque it changes nothing;
 // below the torque the stance needs, the run ends at once as a fall, with its note.

@@ -3,6 +3,7 @@
 #include "gaitforge/run/checkpoint.h"
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,7 @@
 
 #include "../opt/same_run.h"
 #include "gaitforge/opt/analytic.h"
+#include "gaitforge/opt/nsga2.h"
 #include "gaitforge/opt/tracked_problem.h"
 #include "gaitforge/run/registry.h"
 #include "optimizer_specs.h"
@@ -153,6 +155,66 @@ TEST_F(CheckpointTest, AnOptimizerThatAsksOtherPointsThanTheJournalEndsTheRun) {
     runOnce(specFor(info), path, false, 60);
     EXPECT_THROW(runOnce(specFor(info), path, true, -1, /*upper=*/5.0), ProblemBroken);
   }
+}
+
+// Two objectives of four genes (a ZDT1-like trade-off, both maximized), for the journal's
+// objectives.
+class TradeOff : public Problem {
+ public:
+  const std::vector<Gene>& genes() const override { return genes_; }
+  std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& batch) override {
+    std::vector<Evaluation> out;
+    for (const auto& x : batch) {
+      const double g = 1 + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
+      Evaluation e(-g, false);
+      e.objectives = {x[0], g * (1 - std::sqrt(std::abs(x[0]) / g))};
+      e.objectives[1] = -e.objectives[1];
+      out.push_back(e);
+    }
+    return out;
+  }
+  double failureFitness() const override { return -1e9; }
+
+ private:
+  std::vector<Gene> genes_ = {{"a", 0, 1}, {"b", -1, 1}, {"c", -1, 1}, {"d", -1, 1}};
+};
+
+// NSGA-II stopped and resumed on a problem with objectives: the journal gives them back bit
+// for bit, so the resumed run ends on the same population front and the same archive.
+TEST_F(CheckpointTest, ObjectivesComeBackFromTheJournal) {
+  study::OptimizerSpec spec;
+  spec.name = spec.algorithm = "nsga2";
+  spec.settings = nsga2SettingsTable().schema().defaults();
+  spec.settings.numbers["population"] = 20;
+  auto once = [&](const fs::path& path, bool resume, long stop_after) {
+    TradeOff problem;
+    std::atomic<bool> stop{false};
+    StopAfter stopping(problem, stop_after, stop);
+    CheckpointedProblem checkpoint(stopping, path.string(), kIdentity, resume, &stop);
+    TrackedProblem tracked(checkpoint);
+    RunOptions options;
+    options.budget = 200;
+    options.seed = 5;
+    options.stop = &stop;
+    const OptimizationResult result = makeOptimizer(spec)->run(tracked, options);
+    return std::make_pair(result, tracked.front());
+  };
+  const auto [reference, reference_front] = once(dir_ / "ref", false, -1);
+  ASSERT_GT(reference.front.size(), 3u);
+  const auto [stopped, stopped_front] = once(dir_ / "cut", false, 90);
+  ASSERT_TRUE(stopped.stopped);
+  const auto [resumed, resumed_front] = once(dir_ / "cut", true, -1);
+  ASSERT_EQ(resumed.front.size(), reference.front.size());
+  for (std::size_t i = 0; i < reference.front.size(); ++i)
+    EXPECT_EQ(resumed.front[i].objectives, reference.front[i].objectives);
+  ASSERT_EQ(resumed_front.size(), reference_front.size());
+  for (std::size_t i = 0; i < reference_front.size(); ++i) {
+    EXPECT_EQ(resumed_front[i].objectives, reference_front[i].objectives);
+    EXPECT_EQ(resumed_front[i].evaluation, reference_front[i].evaluation);
+  }
+  const JournalContents journal = readJournal((dir_ / "ref").string());
+  EXPECT_EQ(journal.evaluations(), 200);
+  EXPECT_EQ(journal.outcomes[0][0].objectives.size(), 2u);
 }
 
 TEST_F(CheckpointTest, WithoutResumeAJournalIsReplaced) {

@@ -274,7 +274,8 @@ OptimizationResult Nsga2::run(Problem& problem, const RunOptions& options) {
   }
 
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (rank[i] == 0) result.front.push_back({decodeGenes(genes, points[i]), objectives[i], fitness[i]});
+    if (rank[i] == 0)
+      result.front.push_back({decodeGenes(genes, points[i]), objectives[i], fitness[i], 0});
   result.best_genes = decodeGenes(genes, result.best_encoded);
   return result;
 }

@@ -40,6 +40,7 @@ struct FrontPoint {
   std::vector<double> genes;       // decoded values
   std::vector<double> objectives;  // each maximized
   double fitness = 0.0;            // the scalar fitness of the same evaluation
+  long evaluation = 0;             // its number in the run (1 = first); 0 = not known
 };
 
 struct OptimizationResult {

@@ -8,8 +8,10 @@ TrackedProblem::TrackedProblem(Problem& inner, std::optional<double> target)
 
 std::vector<Evaluation> TrackedProblem::evaluate(const std::vector<std::vector<double>>& batch) {
   std::vector<Evaluation> results = inner_.evaluate(batch);
-  for (const Evaluation& e : results) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const Evaluation& e = results[i];
     ++evaluations_;
+    front_.add(batch[i], e, evaluations_);
     // A failure scores the failure fitness, as the optimizers themselves count it.
     const bool failed = e.countsAsFailed();
     if (failed) ++failed_;

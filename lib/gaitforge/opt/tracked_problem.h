@@ -1,11 +1,13 @@
 #pragma once
 // Wraps a Problem and remembers, evaluation by evaluation, the best fitness so far: the common
 // axis on which optimizers with different generation sizes (or none, as NLopt) are compared.
-// Evaluations are numbered in batch order, which every optimizer makes deterministic.
+// Evaluations are numbered in batch order, which every optimizer makes deterministic. For a
+// problem whose evaluations carry objectives it also keeps their non-dominated set (front()).
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "gaitforge/opt/pareto_archive.h"
 #include "gaitforge/opt/problem.h"
 
 namespace gaitforge {
@@ -25,6 +27,8 @@ class TrackedProblem : public Problem {
   const std::vector<std::pair<long, double>>& improvements() const { return improvements_; }
   // Evaluations up to and including the first one at or above the target; empty if never.
   std::optional<long> evaluationsToTarget() const { return to_target_; }
+  // The non-dominated evaluations so far (opt/pareto_archive.h); empty when none had objectives.
+  std::vector<FrontPoint> front() const { return front_.points(); }
 
  private:
   Problem& inner_;
@@ -33,6 +37,7 @@ class TrackedProblem : public Problem {
   long failed_ = 0;
   std::vector<std::pair<long, double>> improvements_;
   std::optional<long> to_target_;
+  ParetoArchive front_;
 };
 
 }  // namespace gaitforge

@@ -68,6 +68,50 @@ void plotFitness(const fs::path& run, const RunLabel& label, std::vector<std::st
   out.push_back(png.string());
 }
 
+// A run's front (front.csv, run/front.h): for a trot's, cost of transport against forward
+// speed, trots by the touchdown rule filled and the rest open; else objective 2 against 1.
+void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
+  const CsvTable front = readCsvFile((run / "front.csv").string());
+  if (front.rows.empty()) return;
+  const fs::path png = run / "front.png";
+  std::string body;
+  if (front.has("forward_speed_m_s") && front.has("scored_cot_positive")) {
+    // A CoT of 0 marks a run that went nowhere forward (undefined): not drawn.
+    const std::string cot =
+        "(column(\"scored_cot_positive\") > 0 ? column(\"scored_cot_positive\") : 1/0)";
+    body = fmt::format(
+        "set title {}\nset xlabel \"forward speed (m/s)\"\nset ylabel \"cost of transport "
+        "(positive work / m g d)\"\nset key top left\n",
+        gnuplotQuoted("Front, speed against cost of transport: " + label.text()));
+    // Three kinds of point: a trot by the touchdown rule, a gait that is none, and a run that
+    // fell (touched the ground with another body, or tilted), whose speed is up to the fall.
+    const std::string fell =
+        front.has("touched_ground") && front.has("tilted")
+            ? "(column(\"touched_ground\") + column(\"tilted\") > 0)"
+            : "0";
+    const std::string trot =
+        front.has("scored_td_trot") ? "(column(\"scored_td_trot\") == 1)" : "0";
+    auto series = [&](const std::string& when, const char* style, const char* title) {
+      return fmt::format("\"front.csv\" using ({} ? column(\"forward_speed_m_s\") : 1/0):{} "
+                         "with points {} ps 1.5 title \"{}\"",
+                         when, cot, style, title);
+    };
+    body += "plot " + series("!" + fell + " && " + trot, "pt 7", "trot by touchdowns") +
+            ", \\\n     " + series("!" + fell + " && !" + trot, "pt 6", "not a trot") +
+            ", \\\n     " + series(fell, "pt 2", "fell") + "\n";
+  } else if (front.has("objective_1") && front.has("objective_2")) {
+    body = fmt::format(
+        "set title {}\nset xlabel \"objective 1 (maximized)\"\nset ylabel \"objective 2 "
+        "(maximized)\"\nplot \"front.csv\" using (column(\"objective_1\")):"
+        "(column(\"objective_2\")) with points pt 7 ps 1.5 notitle\n",
+        gnuplotQuoted("Front: " + label.text()));
+  } else {
+    return;
+  }
+  runGnuplot(png, body, 900, 550);
+  out.push_back(png.string());
+}
+
 // The joint mobilities of a time series: "<joint>_<axis>" with _angle_rad, _speed_rad_s,
 // _torque_Nm and _power_W columns, in column order.
 std::vector<std::string> mobilities(const CsvTable& series) {
@@ -365,6 +409,7 @@ std::vector<std::string> plotResults(const std::string& results_dir) {
     readBestRun((run / "best.json").string());  // throws, naming it, when damaged
     tables.push_back(run / "history.csv");
     if (fs::exists(run / "timeseries.csv")) tables.push_back(run / "timeseries.csv");
+    if (fs::exists(run / "front.csv")) tables.push_back(run / "front.csv");
   }
   for (const fs::path& table : tables) checkNumericTable(table);
 
@@ -374,6 +419,7 @@ std::vector<std::string> plotResults(const std::string& results_dir) {
     const RunLabel label = runLabel(run);
     plotFitness(run, label, written);
     if (fs::exists(run / "timeseries.csv")) plotTimeSeries(run, label, written);
+    if (fs::exists(run / "front.csv")) plotFront(run, label, written);
   }
   if (written.empty())
     throw InputError(results_dir + ": nothing to plot (no run folder with history.csv, no "

@@ -12,6 +12,9 @@
 //   angles.png    joint angles against time (as Fig. 5.6)
 //   gait.png      each foot's ground contact against time (as Figs. 5.7, 5.8, 6.7), when the
 //                 series has <foot>_contact columns
+// and, where the run has a front.csv (run/front.h):
+//   front.png     the front: a trot's cost of transport against speed (trots by the touchdown
+//                 rule filled), else objective 2 against objective 1
 // Per comparison folder (convergence.csv and comparison.csv at its top):
 //   convergence.png       best so far against evaluations: median and interquartile band per
 //                         optimizer (data: convergence_bands.csv)

@@ -61,9 +61,15 @@ std::string batchText(const std::vector<std::vector<double>>& batch,
                       const std::vector<Evaluation>& outcomes) {
   std::string text = fmt::format("batch {}\n", batch.size());
   for (std::size_t i = 0; i < batch.size(); ++i) {
+    // "0" or "1" (failed); with objectives "0:K", the K objectives after the fitness.
     text += outcomes[i].failed ? '1' : '0';
+    if (!outcomes[i].objectives.empty()) text += fmt::format(":{}", outcomes[i].objectives.size());
     text += ' ';
     appendHex(text, outcomes[i].fitness);
+    for (double o : outcomes[i].objectives) {
+      text += ' ';
+      appendHex(text, o);
+    }
     for (double g : batch[i]) {
       text += ' ';
       appendHex(text, g);
@@ -144,13 +150,26 @@ JournalContents readJournal(const std::string& path, bool header_only) {
     for (long i = 0; i < count; ++i) {
       if (!nextLine(line)) return out;
       const std::vector<std::string_view> cells = words(line);
-      if (cells.size() < 2 || (cells[0] != "0" && cells[0] != "1")) return out;
+      if (cells.size() < 2 || cells[0].empty() || (cells[0][0] != '0' && cells[0][0] != '1'))
+        return out;
       Evaluation e;
-      e.failed = cells[0] == "1";
+      e.failed = cells[0][0] == '1';
+      std::size_t objective_count = 0;
+      if (cells[0].size() > 1) {
+        const std::string_view k = cells[0].substr(2);
+        const auto read = std::from_chars(k.data(), k.data() + k.size(), objective_count);
+        if (cells[0][1] != ':' || read.ec != std::errc() || read.ptr != k.data() + k.size() ||
+            objective_count == 0 || cells.size() < 2 + objective_count)
+          return out;
+      }
       if (!parseHex(cells[1], e.fitness)) return out;
-      std::vector<double> genes(cells.size() - 2);
+      e.objectives.resize(objective_count);
+      for (std::size_t o = 0; o < objective_count; ++o)
+        if (!parseHex(cells[2 + o], e.objectives[o])) return out;
+      const std::size_t first_gene = 2 + objective_count;
+      std::vector<double> genes(cells.size() - first_gene);
       for (std::size_t g = 0; g < genes.size(); ++g)
-        if (!parseHex(cells[g + 2], genes[g])) return out;
+        if (!parseHex(cells[g + first_gene], genes[g])) return out;
       batch.push_back(std::move(genes));
       outcomes.push_back(e);
     }

@@ -237,7 +237,9 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
          "runs (a successful run counted up to the target) / successful runs (COCO's average "
          "running time); to target = the median evaluations of the successful runs. p = "
          "two-sided Wilcoxon rank-sum p-value of the final best against the reference "
-         "optimizer.\n";
+         "optimizer. Front hypervolume (runs whose evaluations have objectives, run/front.h): "
+         "the area the run's non-dominated evaluations dominate above the reference point "
+         "where every objective scores as a failed evaluation.\n";
   for (const auto& phase : spec.phases) {
     // The study's reference, or the first optimizer of a phase the reference does not run.
     std::string reference = spec.reference;
@@ -268,18 +270,34 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       const std::optional<double> v = metric(r, "td_trot");
       return v ? std::optional<bool>(*v == 1.0) : std::nullopt;
     };
-    bool judged = false, travels = false;
+    // Runs with a front (run/front.h): its hypervolume's median and IQR, and the rank-sum p
+    // against the reference optimizer's.
+    bool judged = false, travels = false, fronts = false;
     for (const auto& run : runs) {
       if (run.best.phase != phase.name) continue;
       if (trotRule(run.best)) judged = true;
       if (metric(run.best, "cot_positive")) travels = true;
+      if (metric(run.best, "front_hypervolume")) fronts = true;
     }
+    auto hypervolumes = [&](const std::string& optimizer) {
+      std::vector<double> v;
+      for (const auto& run : runs) {
+        const BestRun& r = run.best;
+        if (r.phase != phase.name || r.optimizer != optimizer || r.stopped_early) continue;
+        if (const std::optional<double> hv = metric(r, "front_hypervolume")) v.push_back(*hv);
+      }
+      return v;
+    };
+    const std::vector<double> reference_hypervolumes = hypervolumes(reference);
     out << "\n## Phase `" << phase.name << "` (" << phase.model << ", " << phase.cost
         << ")\n\n"
         << "| optimizer | runs | median | IQR | best | worst | success | aRT | to target | p vs "
         << reference << " | failed evals | mean wall s |" << (judged ? " trots by touchdowns |" : "")
-        << (travels ? " median CoT |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|---|---|"
-        << (judged ? "---|" : "") << (travels ? "---|" : "") << "\n";
+        << (travels ? " median CoT |" : "")
+        << (fronts ? " front hypervolume (median, IQR) | hypervolume p vs " + reference + " |"
+                   : "")
+        << "\n|---|---|---|---|---|---|---|---|---|---|---|---|" << (judged ? "---|" : "")
+        << (travels ? "---|" : "") << (fronts ? "---|---|" : "") << "\n";
     for (const auto& optimizer : spec.optimizers) {
       if (!study::runsPhase(phase, optimizer.name)) continue;
       std::vector<double> v;
@@ -305,7 +323,7 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       }
       if (v.empty()) {
         out << "| " << optimizer.name << " | 0 | | | | | | | | | | |" << (judged ? " |" : "")
-            << (travels ? " |" : "") << "\n";
+            << (travels ? " |" : "") << (fronts ? " | |" : "") << "\n";
         continue;
       }
       const Quartiles q = quartiles(v);
@@ -330,8 +348,21 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
           << (judged ? fmt::format(" {} of {} |", trots, v.size()) : "")
           << (travels ? (cots.empty() ? std::string(" - |")
                                       : fmt::format(" {:.3g} |", quartiles(cots).median))
-                      : "")
-          << "\n";
+                      : "");
+      if (fronts) {
+        const std::vector<double> hv = hypervolumes(optimizer.name);
+        if (hv.empty()) {
+          out << " - | - |";
+        } else {
+          const Quartiles h = quartiles(hv);
+          out << fmt::format(" {:.4g} ({:.4g} – {:.4g}) | {} |", h.median, h.q1, h.q3,
+                             optimizer.name == reference || reference_hypervolumes.empty()
+                                 ? std::string("-")
+                                 : fmt::format("{:.3g}", wilcoxonRankSumPValue(
+                                                             hv, reference_hypervolumes)));
+        }
+      }
+      out << "\n";
     }
   }
   return out.str();

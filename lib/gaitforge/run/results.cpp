@@ -119,6 +119,8 @@ void writeRunFolder(const std::string& folder, const RunRecord& record,
   writeFileAtomically((dir / "improvements.csv").string(), improvementsCsv(record.improvements));
   if (record.simulated) writeFileAtomically((dir / "timeseries.csv").string(), timeseries_csv);
   writeFileAtomically((dir / "study.toml").string(), study_source);
+  if (!record.front.empty())
+    writeFileAtomically((dir / "front.csv").string(), frontCsv(record.genes, record.front));
   if (record.handover)
     writeFileAtomically((dir / "handover.json").string(),
                         handoverJson(*record.handover).dump(1) + "\n");

@@ -7,6 +7,7 @@
 //   study.toml       a copy of the study file
 //   handover.json    phases that support hand-over: the chain of phases that led to the best
 //                    run's final state, and that state (run/handover.h)
+//   front.csv        problems with objectives: the run's non-dominated evaluations (run/front.h)
 // Every file is written atomically (core/atomic_file.h).
 #include <cstdint>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "gaitforge/opt/optimizer.h"
 #include "gaitforge/phase/phase.h"
 #include "gaitforge/report/best_run.h"
+#include "gaitforge/run/front.h"
 #include "gaitforge/run/handover.h"
 #include "gaitforge/study/study.h"
 
@@ -39,6 +41,7 @@ struct RunRecord {
   std::vector<std::pair<long, double>> improvements;  // (evaluation, best so far)
   double wall_seconds = 0.0;
   std::optional<Handover> handover;  // where the best run ended, for a later phase
+  std::vector<FrontRow> front;       // the non-dominated evaluations, when they had objectives
 };
 
 std::string runFolder(const std::string& out_dir, const std::string& phase,
@@ -60,8 +63,8 @@ struct FinishedRun {
 FinishedRun finishedRunOf(const RunRecord& record);
 // Reads best.json and improvements.csv of a run folder; throws InputError naming the file.
 FinishedRun readFinishedRun(const std::string& folder);
-// Writes best.json, history.csv, timeseries.csv (simulated phases) and study.toml into
-// `folder`.
+// Writes best.json, history.csv, timeseries.csv (simulated phases), front.csv (a front) and
+// study.toml into `folder`.
 void writeRunFolder(const std::string& folder, const RunRecord& record,
                     const std::string& timeseries_csv, const std::string& study_source);
 

@@ -168,6 +168,14 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
     record.replay.evaluation = {record.result.best_fitness, false};
     record.replay.metrics = {{"f", -record.result.best_fitness}};
   }
+  // The front of a problem with objectives, its points run again for their figures.
+  const std::vector<FrontPoint> front = tracked.front();
+  if (!front.empty()) {
+    record.front = frontRows(instance.simulated ? &instance.simulated->phase(0) : nullptr, front);
+    record.replay.metrics.push_back({"front_points", static_cast<double>(front.size())});
+    if (const auto hv = frontHypervolume(front, tracked.failureFitness()))
+      record.replay.metrics.push_back({"front_hypervolume", *hv});
+  }
   writeRunFolder(folder, record, timeseries, spec.source);
   // A stopped run keeps its checkpoint, to be resumed.
   if (!record.result.stopped) checkpoint.discard();

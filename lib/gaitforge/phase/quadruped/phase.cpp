@@ -76,18 +76,32 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
   // The fitness over the unperturbed run and every trial: their mean or the worst.
   const double nominal = outcome.evaluation.fitness;
   double sum = nominal, worst = nominal;
+  // The objectives combine as the fitness does, each on its own.
+  std::vector<double> objective_sum = outcome.evaluation.objectives,
+                      objective_worst = outcome.evaluation.objectives;
   int survived = 0;
   for (const TrialSpec& trial : settings_.trials) {
     const PhaseOutcome t = runScored(p, nullptr, &trial);
-    const double f = t.evaluation.countsAsFailed() ? failureFitness() : t.evaluation.fitness;
+    const bool failed = t.evaluation.countsAsFailed();
+    const double f = failed ? failureFitness() : t.evaluation.fitness;
     sum += f;
     worst = std::min(worst, f);
+    for (std::size_t k = 0; k < objective_sum.size(); ++k) {
+      const double o = failed ? failureFitness() : t.evaluation.objectives[k];
+      objective_sum[k] += o;
+      objective_worst[k] = std::min(objective_worst[k], o);
+    }
     const bool fell = t.evaluation.countsAsFailed() || metricOr(t, "touched_ground", 1) > 0 ||
                       metricOr(t, "tilted", 1) > 0;
     survived += fell ? 0 : 1;
   }
   const double mean = sum / static_cast<double>(settings_.trials.size() + 1);
   outcome.evaluation.fitness = settings_.trials_worst ? worst : mean;
+  for (std::size_t k = 0; k < objective_sum.size(); ++k)
+    outcome.evaluation.objectives[k] =
+        settings_.trials_worst
+            ? objective_worst[k]
+            : objective_sum[k] / static_cast<double>(settings_.trials.size() + 1);
   outcome.metrics.insert(outcome.metrics.end(),
                          {{"unperturbed_fitness", nominal},
                           {"trials_mean_fitness", mean},
@@ -122,7 +136,8 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     std::vector<SimulationObserver*> observers = {&touch, &tilt};
     if (settings_.torque_limit > 0) observers.push_back(&torque);
     WorkMeter work(m);
-    const bool meters_work = isTrot(settings_.task) && settings_.cot_weight > 0;
+    const bool meters_work =
+        isTrot(settings_.task) && (settings_.cot_weight > 0 || settings_.energy_objectives);
     if (meters_work) observers.push_back(&work);
     const bool trot = isTrot(settings_.task);
     const bool watches_feet =
@@ -154,12 +169,19 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
       if (torque.exceeded())
         outcome.metrics.push_back({"torque_limit_time_s", torque.exceededTime()});
     }
-    double fitness = score.fitness;
-    if (at.fell) {
-      fitness *= 0.5 * scored.getTime() / settings_.duration;
-      outcome.note = fallNote(at, touch, tilt, settings_.max_tilt_deg, &torque);
-    }
-    outcome.evaluation = {fitness, false};
+    // The figures a front's points are read by (run/front.h), from the run as scored. The
+    // cost of transport is infinite for a run that went nowhere forward: JSON has no infinity,
+    // so 0 stands for "not defined" there (the energy term is 0 too).
+    if (meters_work)
+      outcome.metrics.push_back(
+          {"scored_cot_positive", std::isfinite(score.cot) ? score.cot : 0.0});
+    if (score.trot_by_touchdowns >= 0)
+      outcome.metrics.push_back({"scored_td_trot", score.trot_by_touchdowns});
+    const double fall_factor = at.fell ? 0.5 * scored.getTime() / settings_.duration : 1.0;
+    if (at.fell) outcome.note = fallNote(at, touch, tilt, settings_.max_tilt_deg, &torque);
+    outcome.evaluation = {score.fitness * fall_factor, false};
+    for (double objective : score.objectives)
+      outcome.evaluation.objectives.push_back(objective * fall_factor);
 
     const auto physical = endMetrics(model, torso0, final_state, touch, tilt, outcome.status);
     outcome.metrics.insert(outcome.metrics.end(), physical.begin(), physical.end());

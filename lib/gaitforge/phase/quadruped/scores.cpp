@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "gaitforge/cost/standing.h"
 #include "gaitforge/cost/target_score.h"
@@ -38,12 +39,14 @@ TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
                     model.massCenter(scored));
   const double level =
       targetScore(model.frontHeight(scored) - model.hindHeight(scored), 0.0, kLevelHeightScale);
-  return {(4 * terms.fitness() + level) / 5,
-          {{"scapula_stretch_term", terms.scapula_stretch},
-           {"humerus_stretch_term", terms.humerus_stretch},
-           {"stillness_term", terms.stillness},
-           {"balance_term", terms.balance},
-           {"level_term", level}}};
+  TermScore score;
+  score.fitness = (4 * terms.fitness() + level) / 5;
+  score.terms = {{"scapula_stretch_term", terms.scapula_stretch},
+                 {"humerus_stretch_term", terms.humerus_stretch},
+                 {"stillness_term", terms.stillness},
+                 {"balance_term", terms.balance},
+                 {"level_term", level}};
+  return score;
 }
 
 namespace {
@@ -90,11 +93,16 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     sum += settings.pattern_weight * gate * pattern;
     weights += settings.pattern_weight;
   }
+  // Whole cycles after the first (the start's transient); a run without two scores 0.
+  const bool whole_cycles = feet != nullptr && scored.getTime() >= 3 * period - 1e-9;
+  std::optional<GaitReport> by_touchdowns;
+  if (feet != nullptr) score.trot_by_touchdowns = 0.0;  // a run too short to tell is no trot
+  if (whole_cycles) {
+    by_touchdowns = touchdownGaitOf(*feet, period);
+    score.trot_by_touchdowns = touchdownTrotProblems(*by_touchdowns).empty() ? 1.0 : 0.0;
+  }
   if (settings.touchdown_weight > 0) {
-    // Whole cycles after the first (the start's transient); a run without two scores 0.
-    const double touchdown = scored.getTime() >= 3 * period - 1e-9
-                                 ? touchdownTrotScore(touchdownGaitOf(*feet, period))
-                                 : 0.0;
+    const double touchdown = whole_cycles ? touchdownTrotScore(*by_touchdowns) : 0.0;
     score.terms.push_back({"touchdown_term", touchdown});
     sum += settings.touchdown_weight * gate * touchdown;
     weights += settings.touchdown_weight;
@@ -106,17 +114,6 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     sum += settings.heading_weight * gate * heading;
     weights += settings.heading_weight;
   }
-  if (settings.cot_weight > 0) {
-    const double distance = speed * scored.getTime();
-    const double cot =
-        costOfTransport(watch.work->positiveWorkUpTo(scored.getTime()), watch.work->mass(),
-                        watch.work->gravity(), distance);
-    const double cot_term = std::isfinite(cot) ? std::max(0.0, 1.0 - cot / settings.cot_reference)
-                                               : 0.0;
-    score.terms.push_back({"cot_term", cot_term});
-    sum += settings.cot_weight * cot_term;
-    weights += settings.cot_weight;
-  }
   if (settings.backward_weight > 0) {
     // The same genes run backward should walk backward; a run that fell forward already
     // scores as a fall and skips it.
@@ -124,6 +121,19 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     score.terms.push_back({"backward_term", backward});
     sum += settings.backward_weight * backward;
     weights += settings.backward_weight;
+  }
+  // The energy term last: the gait objective is the mean of every term before it.
+  const double gait = sum / weights;
+  if (settings.cot_weight > 0 || settings.energy_objectives) {
+    const double distance = speed * scored.getTime();
+    score.cot = costOfTransport(watch.work->positiveWorkUpTo(scored.getTime()),
+                                watch.work->mass(), watch.work->gravity(), distance);
+    const double cot_term =
+        std::isfinite(score.cot) ? std::max(0.0, 1.0 - score.cot / settings.cot_reference) : 0.0;
+    score.terms.push_back({"cot_term", cot_term});
+    sum += settings.cot_weight * cot_term;
+    weights += settings.cot_weight;
+    if (settings.energy_objectives) score.objectives = {gait, cot_term};
   }
   score.fitness = sum / weights;
   return score;

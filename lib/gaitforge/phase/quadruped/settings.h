@@ -57,6 +57,11 @@ struct QuadrupedPhaseSettings {
   // distance (sim/work_meter.h; doc/models.md "Energy"); 0 = not scored.
   double cot_weight = 0.0;
   double cot_reference = 5.0;
+  // true: each evaluation also gives two objectives for multi-objective optimizers
+  // (opt/nsga2.h) and every run's front (opt/pareto_archive.h): the gait (the fitness of every
+  // term but the energy one) and the energy term; a fall scales both as it scales the fitness.
+  // The scalar fitness stays the weighted mean (with the energy term only when cot_weight > 0).
+  bool energy_objectives = false;
   // The phase's robustness trials (its [[phase.trial]] tables; not an option) and how their
   // fitnesses combine with the unperturbed run's: the mean (false) or the worst (true).
   std::vector<TrialSpec> trials;
@@ -128,6 +133,11 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "work over weight times forward distance); 0 = not scored")
         .number("cot_reference", &S::cot_reference, Range::aboveUpTo(0, 1000), "",
                 "the cost of transport at which the energy term reaches 0")
+        .choice("objectives", &S::energy_objectives,
+                {{"fitness", false}, {"gait_and_energy", true}},
+                "what a multi-objective optimizer maximizes: the fitness alone, or the gait "
+                "(every term but the energy one) and the energy term (1 - cost of transport / "
+                "cot_reference) as two objectives")
         .choice("trials_fitness", &S::trials_worst, {{"mean", false}, {"worst", true}},
                 "with [[phase.trial]] tables: the fitness is the mean of the unperturbed run's "
                 "and the trials', or the worst of them")

@@ -1,0 +1,70 @@
+#include "gaitforge/run/front.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gaitforge/core/text_format.h"
+#include "gaitforge/report/hypervolume.h"
+
+namespace gaitforge {
+
+std::vector<FrontRow> frontRows(Phase* phase, const std::vector<FrontPoint>& front) {
+  std::vector<FrontRow> rows;
+  for (const FrontPoint& p : front) {
+    FrontRow row{p, {}};
+    if (phase) row.metrics = phase->run(p.genes, nullptr).metrics;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+namespace {
+
+bool hasMetric(const FrontRow& row, const std::string& name) {
+  return std::any_of(row.metrics.begin(), row.metrics.end(),
+                     [&](const auto& m) { return m.first == name; });
+}
+
+double metricOf(const FrontRow& row, const std::string& name) {
+  for (const auto& [key, value] : row.metrics)
+    if (key == name) return value;
+  return NAN;
+}
+
+}  // namespace
+
+std::string frontCsv(const std::vector<Gene>& genes, const std::vector<FrontRow>& rows) {
+  if (rows.empty()) return "";
+  std::vector<std::string> shared;
+  for (const auto& [name, value] : rows.front().metrics)
+    if (std::all_of(rows.begin(), rows.end(),
+                    [&](const FrontRow& r) { return hasMetric(r, name); }))
+      shared.push_back(name);
+  std::string out = "evaluation,fitness";
+  for (std::size_t k = 0; k < rows.front().point.objectives.size(); ++k)
+    out += ",objective_" + std::to_string(k + 1);
+  for (const std::string& name : shared) out += "," + name;
+  for (const Gene& g : genes) out += "," + g.name;
+  out += "\n";
+  for (const FrontRow& row : rows) {
+    out += std::to_string(row.point.evaluation) + "," + formatNumber(row.point.fitness);
+    for (double o : row.point.objectives) out += "," + formatNumber(o);
+    for (const std::string& name : shared) out += "," + formatNumber(metricOf(row, name));
+    for (double g : row.point.genes) out += "," + formatNumber(g);
+    out += "\n";
+  }
+  return out;
+}
+
+std::optional<double> frontHypervolume(const std::vector<FrontPoint>& front,
+                                       double failure_fitness) {
+  if (front.empty() || !std::isfinite(failure_fitness)) return std::nullopt;
+  std::vector<Objectives2> points;
+  for (const FrontPoint& p : front) {
+    if (p.objectives.size() != 2) return std::nullopt;
+    points.push_back({p.objectives[0], p.objectives[1]});
+  }
+  return hypervolume2(points, {failure_fitness, failure_fitness});
+}
+
+}  // namespace gaitforge
