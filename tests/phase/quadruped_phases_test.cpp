@@ -94,21 +94,28 @@ TEST(QuadrupedStandPhase, ATorsoTiltedBeyondTheLimitIsAFall) {
 
 const std::vector<double> kTrotGenes = {0.8, -0.4, 1.5, 0.3, 0.2, 0.7, 0.5, 1.2, 0.25, 0.15};
 
+// A trot that lasts (the open-loop comparison's best, rounded; doc/results.md), with the
+// settings it was found under and an energy term's reference of 50.
+const std::vector<double> kLastingTrotGenes = {0.058, 1.914, 1.455, 0.431, 2.0,
+                                               0.089, 0.163, 2.934, 1.869, 0.876};
+QuadrupedPhaseSettings lastingTrotSettings(double duration) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = duration;
+  settings.mid_range_start = true;
+  settings.max_tilt_deg = 20.0;
+  settings.cot_reference = 50.0;
+  return settings;
+}
+
 // The energy term: 1 - CoT / cot_reference, CoT the motors' positive work (metered on the
 // optimizer's runs over its steps; the recorded run's positive_work_J also takes the samples)
 // over the model's weight times the torso's forward distance; it joins the mean with its weight.
 TEST(QuadrupedTrotPhase, TheEnergyTermScoresTheCostOfTransport) {
-  QuadrupedPhaseSettings settings;
-  settings.task = QuadrupedTask::Trot;
-  settings.duration = 2.0;
-  settings.mid_range_start = true;
-  settings.max_tilt_deg = 20.0;
+  QuadrupedPhaseSettings settings = lastingTrotSettings(2.0);
   settings.validation_duration = 0.5;
   settings.cot_weight = 2.0;
-  settings.cot_reference = 50.0;
-  // A trot that lasts (the open-loop comparison's best, rounded; doc/results.md).
-  const std::vector<double> genes = {0.058, 1.914, 1.455, 0.431, 2.0,
-                                     0.089, 0.163, 2.934, 1.869, 0.876};
+  const std::vector<double>& genes = kLastingTrotGenes;
   QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
   const PhaseOutcome run = phase.run(genes, nullptr);
   ASSERT_FALSE(run.evaluation.failed) << run.status.failure;
@@ -131,17 +138,12 @@ TEST(QuadrupedTrotPhase, TheEnergyTermScoresTheCostOfTransport) {
 // one, weighted as in the fitness) and the energy term; the scalar fitness is still their
 // weighted mean, and the scored cost of transport is the one the energy term was made from.
 TEST(QuadrupedTrotPhase, EnergyObjectivesSplitTheFitnessIntoGaitAndEnergy) {
-  QuadrupedPhaseSettings settings;
-  settings.task = QuadrupedTask::Trot;
-  settings.duration = 4.0;  // three cycles at 0.8 Hz, for the trot rule's scored_td_trot
-  settings.mid_range_start = true;
-  settings.max_tilt_deg = 20.0;
+  // Three cycles at 0.8 Hz, for the trot rule's scored_td_trot.
+  QuadrupedPhaseSettings settings = lastingTrotSettings(4.0);
   settings.touchdown_weight = 1.0;
   settings.cot_weight = 0.5;
-  settings.cot_reference = 50.0;
   settings.energy_objectives = true;
-  const std::vector<double> genes = {0.058, 1.914, 1.455, 0.431, 2.0,
-                                     0.089, 0.163, 2.934, 1.869, 0.876};
+  const std::vector<double>& genes = kLastingTrotGenes;
   QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
   const PhaseOutcome run = phase.run(genes, nullptr);
   ASSERT_FALSE(run.evaluation.failed) << run.status.failure;
