@@ -109,6 +109,41 @@ TEST(Nsga2, ApproachesTheZdt1FrontAndRepeats) {
     EXPECT_EQ(again.front[i].objectives, r.front[i].objectives);
 }
 
+// ZDT1 whose evaluations fail (no objectives, as a simulation that blew up reports) wherever
+// x0 < 0.2, the whole first point included: the run goes on, counts them, and keeps them off
+// the front.
+class FailingZdt1 : public Zdt1 {
+ public:
+  FailingZdt1() : Zdt1(10) {}
+  std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& batch) override {
+    std::vector<Evaluation> out = Zdt1::evaluate(batch);
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      if (batch[i][0] < 0.2 || calls_ == 0) out[i] = Evaluation(failureFitness(), true);
+    ++calls_;
+    return out;
+  }
+
+ private:
+  int calls_ = 0;
+};
+
+TEST(Nsga2, FailedEvaluationsWithoutObjectivesAreCountedAndNeverOnTheFront) {
+  FailingZdt1 problem;
+  Nsga2Settings settings;
+  settings.population = 20;
+  RunOptions options;
+  options.budget = 2000;
+  options.seed = 4;
+  const OptimizationResult r = Nsga2(settings).run(problem, options);
+  EXPECT_EQ(r.evaluations, 2000);
+  EXPECT_GE(r.failed_evaluations, 20);  // the whole first generation, and more
+  ASSERT_GE(r.front.size(), 5u);
+  for (const FrontPoint& p : r.front) {
+    ASSERT_EQ(p.objectives.size(), 2u);
+    EXPECT_GE(-p.objectives[0], 0.2);  // none from the failing region
+  }
+}
+
 TEST(Nsga2, RandomSearchOfTheSameBudgetIsFarBehind) {
   // The floor the test above is measured against: 25 000 uniform points.
   Zdt1 problem(30);

@@ -167,6 +167,14 @@ TEST(QuadrupedTrotPhase, EnergyObjectivesSplitTheFitnessIntoGaitAndEnergy) {
   EXPECT_EQ(same.evaluation.objectives, objectives);
   EXPECT_NEAR(same.evaluation.fitness, gait, 1e-12);
 
+  // Standing still goes nowhere forward (less than 1 cm): the energy term is 0, not the
+  // 1 that almost no work over almost no distance would give.
+  const PhaseOutcome still = objective_only.run(std::vector<double>(genes.size(), 0.0), nullptr);
+  ASSERT_FALSE(still.evaluation.failed) << still.status.failure;
+  ASSERT_LT(std::abs(metric(still, "forward_distance_m")), 0.01);
+  EXPECT_EQ(metric(still, "cot_term"), 0.0);
+  EXPECT_EQ(still.evaluation.objectives[1], 0.0);
+
   // A fall scales both objectives as it scales the fitness.
   settings.torque_limit = 0.1;
   QuadrupedPhase stalled(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});

@@ -183,18 +183,27 @@ OptimizationResult Nsga2::run(Problem& problem, const RunOptions& options) {
     for (std::size_t j = 0; j < evaluations.size(); ++j) {
       const Evaluation& e = evaluations[j];
       const double f = ledger.record(e, points[from + j]);
-      std::vector<double> o = e.objectives.empty() ? std::vector<double>{e.fitness} : e.objectives;
-      if (objective_count == 0) objective_count = o.size();
-      GF_CHECK(o.size() == objective_count,
-               "nsga2: an evaluation has " << o.size() << " objectives, the first had "
-                                           << objective_count);
-      if (e.countsAsFailed()) o.assign(objective_count, problem.failureFitness());
-      for (double& v : o)
-        if (v != v) v = problem.failureFitness();
+      // A failed evaluation carries no objectives (a problem cannot score what did not run):
+      // it gets the failure fitness in each, once their number is known (below).
+      std::vector<double> o;
+      if (!e.countsAsFailed()) {
+        o = e.objectives.empty() ? std::vector<double>{e.fitness} : e.objectives;
+        if (objective_count == 0) objective_count = o.size();
+        GF_CHECK(o.size() == objective_count,
+                 "nsga2: an evaluation has " << o.size() << " objectives, the first had "
+                                             << objective_count);
+        for (double& v : o)
+          if (v != v) v = problem.failureFitness();
+      }
       objectives.push_back(std::move(o));
       fitness.push_back(f);
       generation_fitness.push_back(f);
     }
+    // Only failed points can differ in size from objective_count (the successes are checked):
+    // they get the failure fitness in every objective; one while no evaluation has succeeded.
+    const std::size_t count = objective_count > 0 ? objective_count : 1;
+    for (std::vector<double>& o : objectives)
+      if (o.size() != count) o.assign(count, problem.failureFitness());
     return generation_fitness;
   };
 

@@ -8,6 +8,9 @@ namespace gaitforge {
 
 void ParetoArchive::add(const std::vector<double>& genes, const Evaluation& e, long evaluation) {
   if (e.objectives.empty() || e.countsAsFailed()) return;
+  // A NaN objective is never dominated nor equal: it would pile up.
+  for (double o : e.objectives)
+    if (o != o) return;
   for (const FrontPoint& p : points_)
     if (p.objectives == e.objectives || nsga2::dominates(p.objectives, e.objectives)) return;
   points_.erase(std::remove_if(points_.begin(), points_.end(),

@@ -16,12 +16,6 @@ PhaseOutcome failedOutcome(double failure_fitness, const std::string& why) {
   return outcome;
 }
 
-namespace {
-// Below this the run went nowhere (a standing phase), and a cost of transport would be
-// a division by almost nothing: it is left out.
-constexpr double kLeastTransportDistance = 0.01;  // m
-}  // namespace
-
 double peakTorque(const Recorder& recorder) {
   double peak = 0.0;
   for (const Recorder::MobilityEnergy& e : recorder.mobilityEnergies())
@@ -53,6 +47,7 @@ void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
     const std::size_t x = recorder.column("com_x_m"), z = recorder.column("com_z_m");
     const double distance = std::hypot(last[x] - first[x], last[z] - first[z]);
     outcome.metrics.push_back({"distance_m", distance});
+    // Below kLeastTransportDistance (sim/work_meter.h) the costs of transport are left out.
     if (distance >= kLeastTransportDistance && recorder.mass() * recorder.gravity() > 0) {
       outcome.metrics.push_back(
           {"cot_positive", costOfTransport(positive, recorder.mass(), recorder.gravity(), distance)});

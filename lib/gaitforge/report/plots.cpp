@@ -84,11 +84,12 @@ void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::stri
         "(positive work / m g d)\"\nset key top left\n",
         gnuplotQuoted("Front, speed against cost of transport: " + label.text()));
     // Three kinds of point: a trot by the touchdown rule, a gait that is none, and a run that
-    // fell (touched the ground with another body, or tilted), whose speed is up to the fall.
-    const std::string fell =
-        front.has("touched_ground") && front.has("tilted")
-            ? "(column(\"touched_ground\") + column(\"tilted\") > 0)"
-            : "0";
+    // fell (touched the ground with another body, tilted, or needed more than a torque
+    // limit), whose speed is up to the fall.
+    std::string fell = "0";
+    for (const char* flag : {"touched_ground", "tilted", "over_torque_limit"})
+      if (front.has(flag)) fell += fmt::format(" + column(\"{}\")", flag);
+    fell = "(" + fell + " > 0)";
     const std::string trot =
         front.has("scored_td_trot") ? "(column(\"scored_td_trot\") == 1)" : "0";
     auto series = [&](const std::string& when, const char* style, const char* title) {

@@ -159,7 +159,7 @@ JournalContents readJournal(const std::string& path, bool header_only) {
         const std::string_view k = cells[0].substr(2);
         const auto read = std::from_chars(k.data(), k.data() + k.size(), objective_count);
         if (cells[0][1] != ':' || read.ec != std::errc() || read.ptr != k.data() + k.size() ||
-            objective_count == 0 || cells.size() < 2 + objective_count)
+            objective_count == 0 || objective_count > cells.size() - 2)
           return out;
       }
       if (!parseHex(cells[1], e.fitness)) return out;

@@ -237,7 +237,9 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
          "runs (a successful run counted up to the target) / successful runs (COCO's average "
          "running time); to target = the median evaluations of the successful runs. p = "
          "two-sided Wilcoxon rank-sum p-value of the final best against the reference "
-         "optimizer. Front hypervolume (runs whose evaluations have objectives, run/front.h): "
+         "optimizer. Median CoT: the bests' cost of transport from their recorded runs "
+         "(cot_positive, over the whole run; a front's scored_cot_positive stops at a fall). "
+         "Front hypervolume (runs whose evaluations have objectives, run/front.h): "
          "the area the run's non-dominated evaluations dominate above the reference point "
          "where every objective scores as a failed evaluation.\n";
   for (const auto& phase : spec.phases) {

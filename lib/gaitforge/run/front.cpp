@@ -8,12 +8,16 @@
 
 namespace gaitforge {
 
-std::vector<FrontRow> frontRows(Phase* phase, const std::vector<FrontPoint>& front) {
+std::vector<FrontRow> frontRows(PhaseProblem* problem, const std::vector<FrontPoint>& front) {
   std::vector<FrontRow> rows;
+  std::vector<std::vector<double>> genes;
   for (const FrontPoint& p : front) {
-    FrontRow row{p, {}};
-    if (phase) row.metrics = phase->run(p.genes, nullptr).metrics;
-    rows.push_back(std::move(row));
+    rows.push_back({p, {}});
+    genes.push_back(p.genes);
+  }
+  if (problem) {
+    std::vector<PhaseOutcome> outcomes = problem->outcomes(genes);
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i].metrics = std::move(outcomes[i].metrics);
   }
   return rows;
 }

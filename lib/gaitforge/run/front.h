@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gaitforge/opt/optimizer.h"
-#include "gaitforge/phase/phase.h"
+#include "gaitforge/run/phase_problem.h"
 
 namespace gaitforge {
 
@@ -19,8 +19,9 @@ struct FrontRow {
   std::vector<std::pair<std::string, double>> metrics;  // of its run again; empty for analytic
 };
 
-// Each point of `front` run again on `phase` (null: analytic, no metrics), in order.
-std::vector<FrontRow> frontRows(Phase* phase, const std::vector<FrontPoint>& front);
+// Each point of `front` run again on `problem`'s workers (null: analytic, no metrics), in
+// order.
+std::vector<FrontRow> frontRows(PhaseProblem* problem, const std::vector<FrontPoint>& front);
 
 // evaluation, fitness, objective_1.., the metrics every row has (in the first row's order),
 // then the genes by name; "" for an empty front.

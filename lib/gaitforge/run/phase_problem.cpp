@@ -18,4 +18,12 @@ std::vector<Evaluation> PhaseProblem::evaluate(const std::vector<std::vector<dou
   return results;
 }
 
+std::vector<PhaseOutcome> PhaseProblem::outcomes(const std::vector<std::vector<double>>& batch) {
+  std::vector<PhaseOutcome> results(batch.size());
+  pool_.parallelFor(batch.size(), [&](std::size_t i, int worker) {
+    results[i] = workers_[worker]->run(batch[i], nullptr);
+  });
+  return results;
+}
+
 }  // namespace gaitforge

@@ -21,6 +21,9 @@ class PhaseProblem : public Problem {
   std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& batch) override;
   double failureFitness() const override { return workers_.front()->failureFitness(); }
 
+  // Each gene vector run unrecorded on the pool, with its metrics (a front's points again,
+  // run/front.h); not while evaluate() runs.
+  std::vector<PhaseOutcome> outcomes(const std::vector<std::vector<double>>& batch);
   // A worker's Phase, for replays between batches (not while evaluate() runs).
   Phase& phase(int worker = 0) { return *workers_.at(worker); }
   int threads() const { return pool_.size(); }

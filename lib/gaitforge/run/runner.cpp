@@ -171,7 +171,7 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
   // The front of a problem with objectives, its points run again for their figures.
   const std::vector<FrontPoint> front = tracked.front();
   if (!front.empty()) {
-    record.front = frontRows(instance.simulated ? &instance.simulated->phase(0) : nullptr, front);
+    record.front = frontRows(instance.simulated, front);
     record.replay.metrics.push_back({"front_points", static_cast<double>(front.size())});
     if (const auto hv = frontHypervolume(front, tracked.failureFitness()))
       record.replay.metrics.push_back({"front_hypervolume", *hv});

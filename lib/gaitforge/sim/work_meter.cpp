@@ -37,7 +37,8 @@ double WorkMeter::positiveWorkUpTo(double t) const {
 }
 
 double costOfTransport(double work, double mass, double gravity, double distance) {
-  if (!(distance > 0.0) || !(mass * gravity > 0.0)) return std::numeric_limits<double>::infinity();
+  if (!(distance >= kLeastTransportDistance) || !(mass * gravity > 0.0))
+    return std::numeric_limits<double>::infinity();
   return work / (mass * gravity * distance);
 }
 

@@ -33,8 +33,12 @@ class WorkMeter : public SimulationObserver {
   double mass_ = 0.0, gravity_ = 0.0;
 };
 
+// Below this distance a run went nowhere (a standing phase, a gait that settles a millimetre
+// forward), and a cost of transport would be a division by almost nothing.
+constexpr double kLeastTransportDistance = 0.01;  // m
+
 // The mechanical cost of transport: `work` over the weight times `distance` (doc/models.md
-// "Energy"); infinite where the run went nowhere forward (distance <= 0).
+// "Energy"); infinite where the run went less than kLeastTransportDistance forward.
 double costOfTransport(double work, double mass, double gravity, double distance);
 
 }  // namespace gaitforge
