@@ -148,18 +148,20 @@ TEST_F(CliTest, EvaluateTrialsReportsEachTrialAndRefusesABadFileBeforeRunning) {
       "0.058,1.914,1.455,0.431,2.0,0.089,0.163,2.934,1.869,0.876,0,0,0,2,2";
   const fs::path trials = dir_ / "trials.toml";
   writeFile(trials, "[[trial]]\nname = \"flat\"\nduration = 1.0\n\n"
-                    "[[trial]]\nname = \"shoved\"\nduration = 1.0\npush_time = 0.3\n"
+                    "[[trial]]\nname = \"shoved, sideways\"\nduration = 1.0\npush_time = 0.3\n"
                     "push_sideways = 8.0\n");
   const Output done = run({"evaluate", study.string(), "--phase", "trot", "--genes", genes,
                            "--trials", trials.string(), "--out", out().string()});
   ASSERT_EQ(done.status, 0) << done.err;
   EXPECT_NE(done.out.find("| flat | yes | yes |"), std::string::npos) << done.out;
-  EXPECT_NE(done.out.find("| shoved | no | no |"), std::string::npos) << done.out;
+  EXPECT_NE(done.out.find("| shoved, sideways | no | no |"), std::string::npos) << done.out;
   EXPECT_NE(done.out.find("survived 1 of 2 trials"), std::string::npos) << done.out;
   const Csv table = readCsv(out() / "trials.csv");
   ASSERT_EQ(table.rows.size(), 2u);
   EXPECT_EQ(table.header.at(0), "trial");
   EXPECT_EQ(table.header.at(1), "survived");
+  // A name with a comma stays one cell: quoted.
+  EXPECT_NE(readFile(out() / "trials.csv").find("\n\"shoved, sideways\",0,0,"), std::string::npos);
 
   const fs::path bad = dir_ / "bad.toml";
   writeFile(bad, "[[trial]]\nname = \"flat\"\nslope = 5\n");

@@ -154,9 +154,11 @@ std::string trialsCsv(const std::vector<TrialOutcome>& outcomes) {
   out << "trial,survived,kept_course,end_time_s,forward_speed_m_s,heading_deg,max_yaw_deg,"
          "lateral_drift_m,note\n";
   for (const TrialOutcome& t : outcomes) {
-    std::string note = t.note;
+    // Names and notes are free text: quoted, their double quotes made single.
+    std::string name = t.name, note = t.note;
+    std::replace(name.begin(), name.end(), '"', '\'');
     std::replace(note.begin(), note.end(), '"', '\'');
-    out << t.name << ',' << (t.survived ? 1 : 0) << ',' << (t.kept_course ? 1 : 0) << ','
+    out << '"' << name << "\"," << (t.survived ? 1 : 0) << ',' << (t.kept_course ? 1 : 0) << ','
         << formatNumber(t.end_time) << ','
         << formatNumber(t.forward_speed) << ',' << formatNumber(t.heading_deg) << ','
         << formatNumber(t.max_yaw_deg) << ',' << formatNumber(t.lateral_drift_m) << ",\""
