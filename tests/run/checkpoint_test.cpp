@@ -61,29 +61,37 @@ class CheckpointTest : public ::testing::Test {
   struct Outcome {
     OptimizationResult result;
     std::vector<std::pair<long, double>> improvements;
+    std::vector<FrontPoint> front;  // of every evaluation (TrackedProblem)
     long evaluated = 0;  // evaluations that reached the problem (not replayed)
     long replayed = 0;
   };
 
-  // One run of `spec` on rosenbrock through a checkpoint at `path`; Ctrl-C after `stop_after`
+  // One run of `spec` on `problem` through a checkpoint at `path`; Ctrl-C after `stop_after`
   // evaluations (-1: never).
-  Outcome runOnce(const study::OptimizerSpec& spec, const fs::path& path, bool resume,
-                  long stop_after, double upper = 6.0) {
-    AnalyticProblem analytic("rosenbrock", 4, -3.0, upper);
+  Outcome runOn(Problem& problem, const study::OptimizerSpec& spec, const fs::path& path,
+                bool resume, long stop_after, long budget, std::uint64_t seed) {
     std::atomic<bool> stop{false};
-    StopAfter stopping(analytic, stop_after, stop);
+    StopAfter stopping(problem, stop_after, stop);
     CheckpointedProblem checkpoint(stopping, path.string(), kIdentity, resume, &stop);
     TrackedProblem tracked(checkpoint);
     RunOptions options;
-    options.budget = 300;
-    options.seed = 7;
+    options.budget = budget;
+    options.seed = seed;
     options.stop = &stop;
     Outcome out;
     out.result = makeOptimizer(spec)->run(tracked, options);
     out.improvements = tracked.improvements();
+    out.front = tracked.front();
     out.evaluated = stopping.evaluated();
     out.replayed = checkpoint.replayedEvaluations();
     return out;
+  }
+
+  // The same on rosenbrock, 300 evaluations, seed 7.
+  Outcome runOnce(const study::OptimizerSpec& spec, const fs::path& path, bool resume,
+                  long stop_after, double upper = 6.0) {
+    AnalyticProblem analytic("rosenbrock", 4, -3.0, upper);
+    return runOn(analytic, spec, path, resume, stop_after, 300, 7);
   }
 
   fs::path dir_;
@@ -188,29 +196,20 @@ TEST_F(CheckpointTest, ObjectivesComeBackFromTheJournal) {
   spec.settings.numbers["population"] = 20;
   auto once = [&](const fs::path& path, bool resume, long stop_after) {
     TradeOff problem;
-    std::atomic<bool> stop{false};
-    StopAfter stopping(problem, stop_after, stop);
-    CheckpointedProblem checkpoint(stopping, path.string(), kIdentity, resume, &stop);
-    TrackedProblem tracked(checkpoint);
-    RunOptions options;
-    options.budget = 200;
-    options.seed = 5;
-    options.stop = &stop;
-    const OptimizationResult result = makeOptimizer(spec)->run(tracked, options);
-    return std::make_pair(result, tracked.front());
+    return runOn(problem, spec, path, resume, stop_after, 200, 5);
   };
-  const auto [reference, reference_front] = once(dir_ / "ref", false, -1);
-  ASSERT_GT(reference.front.size(), 3u);
-  const auto [stopped, stopped_front] = once(dir_ / "cut", false, 90);
-  ASSERT_TRUE(stopped.stopped);
-  const auto [resumed, resumed_front] = once(dir_ / "cut", true, -1);
+  const Outcome reference = once(dir_ / "ref", false, -1);
+  ASSERT_GT(reference.result.front.size(), 3u);
+  const Outcome stopped = once(dir_ / "cut", false, 90);
+  ASSERT_TRUE(stopped.result.stopped);
+  const Outcome resumed = once(dir_ / "cut", true, -1);
+  ASSERT_EQ(resumed.result.front.size(), reference.result.front.size());
+  for (std::size_t i = 0; i < reference.result.front.size(); ++i)
+    EXPECT_EQ(resumed.result.front[i].objectives, reference.result.front[i].objectives);
   ASSERT_EQ(resumed.front.size(), reference.front.size());
-  for (std::size_t i = 0; i < reference.front.size(); ++i)
+  for (std::size_t i = 0; i < reference.front.size(); ++i) {
     EXPECT_EQ(resumed.front[i].objectives, reference.front[i].objectives);
-  ASSERT_EQ(resumed_front.size(), reference_front.size());
-  for (std::size_t i = 0; i < reference_front.size(); ++i) {
-    EXPECT_EQ(resumed_front[i].objectives, reference_front[i].objectives);
-    EXPECT_EQ(resumed_front[i].evaluation, reference_front[i].evaluation);
+    EXPECT_EQ(resumed.front[i].evaluation, reference.front[i].evaluation);
   }
   const JournalContents journal = readJournal((dir_ / "ref").string());
   EXPECT_EQ(journal.evaluations(), 200);

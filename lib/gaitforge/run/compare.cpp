@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <mutex>
 #include <set>
@@ -250,21 +251,24 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       for (const auto& o : spec.optimizers)
         if (reference.empty() && study::runsPhase(phase, o.name)) reference = o.name;
     }
-    auto finals = [&](const std::string& optimizer) {
-      std::vector<double> v;
-      for (const auto& run : runs) {
-        const BestRun& r = run.best;
-        if (r.phase == phase.name && r.optimizer == optimizer && !r.stopped_early)
-          v.push_back(r.fitness);
-      }
-      return v;
-    };
-    const std::vector<double> reference_finals = finals(reference);
     auto metric = [](const BestRun& r, const char* name) -> std::optional<double> {
       for (const auto& [key, value] : r.metrics)
         if (key == name) return value;
       return std::nullopt;
     };
+    // A value of each finished run of `optimizer` on this phase, where `of` gives one.
+    auto perRun = [&](const std::string& optimizer,
+                      const std::function<std::optional<double>(const BestRun&)>& of) {
+      std::vector<double> v;
+      for (const auto& run : runs) {
+        const BestRun& r = run.best;
+        if (r.phase != phase.name || r.optimizer != optimizer || r.stopped_early) continue;
+        if (const std::optional<double> x = of(r)) v.push_back(*x);
+      }
+      return v;
+    };
+    const std::vector<double> reference_finals =
+        perRun(reference, [](const BestRun& r) { return std::optional<double>(r.fitness); });
     // Gaits judged by the touchdown trot rule (report/touchdown_gait.h) get a column: how many
     // of an optimizer's best runs are trots by it; gaits that travel, their bests' median cost
     // of transport (positive work; phase/phase.h).
@@ -282,13 +286,7 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       if (metric(run.best, "front_hypervolume")) fronts = true;
     }
     auto hypervolumes = [&](const std::string& optimizer) {
-      std::vector<double> v;
-      for (const auto& run : runs) {
-        const BestRun& r = run.best;
-        if (r.phase != phase.name || r.optimizer != optimizer || r.stopped_early) continue;
-        if (const std::optional<double> hv = metric(r, "front_hypervolume")) v.push_back(*hv);
-      }
-      return v;
+      return perRun(optimizer, [&](const BestRun& r) { return metric(r, "front_hypervolume"); });
     };
     const std::vector<double> reference_hypervolumes = hypervolumes(reference);
     out << "\n## Phase `" << phase.name << "` (" << phase.model << ", " << phase.cost

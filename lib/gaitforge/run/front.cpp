@@ -24,15 +24,10 @@ std::vector<FrontRow> frontRows(PhaseProblem* problem, const std::vector<FrontPo
 
 namespace {
 
-bool hasMetric(const FrontRow& row, const std::string& name) {
-  return std::any_of(row.metrics.begin(), row.metrics.end(),
-                     [&](const auto& m) { return m.first == name; });
-}
-
-double metricOf(const FrontRow& row, const std::string& name) {
+std::optional<double> metricOf(const FrontRow& row, const std::string& name) {
   for (const auto& [key, value] : row.metrics)
     if (key == name) return value;
-  return NAN;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -42,7 +37,7 @@ std::string frontCsv(const std::vector<Gene>& genes, const std::vector<FrontRow>
   std::vector<std::string> shared;
   for (const auto& [name, value] : rows.front().metrics)
     if (std::all_of(rows.begin(), rows.end(),
-                    [&](const FrontRow& r) { return hasMetric(r, name); }))
+                    [&](const FrontRow& r) { return metricOf(r, name).has_value(); }))
       shared.push_back(name);
   std::string out = "evaluation,fitness";
   for (std::size_t k = 0; k < rows.front().point.objectives.size(); ++k)
@@ -53,7 +48,7 @@ std::string frontCsv(const std::vector<Gene>& genes, const std::vector<FrontRow>
   for (const FrontRow& row : rows) {
     out += std::to_string(row.point.evaluation) + "," + formatNumber(row.point.fitness);
     for (double o : row.point.objectives) out += "," + formatNumber(o);
-    for (const std::string& name : shared) out += "," + formatNumber(metricOf(row, name));
+    for (const std::string& name : shared) out += "," + formatNumber(*metricOf(row, name));
     for (double g : row.point.genes) out += "," + formatNumber(g);
     out += "\n";
   }

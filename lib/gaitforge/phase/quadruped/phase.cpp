@@ -91,7 +91,7 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
       objective_sum[k] += o;
       objective_worst[k] = std::min(objective_worst[k], o);
     }
-    const bool fell = t.evaluation.countsAsFailed() || metricOr(t, "touched_ground", 1) > 0 ||
+    const bool fell = failed || metricOr(t, "touched_ground", 1) > 0 ||
                       metricOr(t, "tilted", 1) > 0;
     survived += fell ? 0 : 1;
   }

@@ -93,14 +93,15 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     sum += settings.pattern_weight * gate * pattern;
     weights += settings.pattern_weight;
   }
-  // Whole cycles after the first (the start's transient); a run without two scores 0.
+  // The gait by touchdowns, for the touchdown term and for a front's trot rule only: whole
+  // cycles after the first (the start's transient); a run without two scores 0.
   const bool whole_cycles = feet != nullptr && scored.getTime() >= 3 * period - 1e-9;
   std::optional<GaitReport> by_touchdowns;
-  if (feet != nullptr) score.trot_by_touchdowns = 0.0;  // a run too short to tell is no trot
-  if (whole_cycles) {
+  if (whole_cycles && (settings.touchdown_weight > 0 || settings.energy_objectives))
     by_touchdowns = touchdownGaitOf(*feet, period);
-    score.trot_by_touchdowns = touchdownTrotProblems(*by_touchdowns).empty() ? 1.0 : 0.0;
-  }
+  if (feet != nullptr && settings.energy_objectives)  // a run too short to tell is no trot
+    score.trot_by_touchdowns =
+        by_touchdowns && touchdownTrotProblems(*by_touchdowns).empty() ? 1.0 : 0.0;
   if (settings.touchdown_weight > 0) {
     const double touchdown = whole_cycles ? touchdownTrotScore(*by_touchdowns) : 0.0;
     score.terms.push_back({"touchdown_term", touchdown});

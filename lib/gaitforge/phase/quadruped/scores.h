@@ -33,8 +33,9 @@ struct TermScore {
   // energy one) and the energy term; else empty.
   std::vector<double> objectives;
   double cot = 0.0;  // the positive-work cost of transport to the scored instant, when metered
-  // The trot rule on touchdowns over the whole cycles after the first, when the feet were
-  // watched (else -1): 1 a trot, 0 not, or a run shorter than three cycles (a fall).
+  // The trot rule on touchdowns over the whole cycles after the first, with
+  // energy_objectives and the feet watched (else -1): 1 a trot, 0 not, or a run shorter than
+  // three cycles (a fall).
   double trot_by_touchdowns = -1.0;
 };
 

@@ -53,8 +53,9 @@ struct QuadrupedPhaseSettings {
   // (else standing still in a neat pattern can outscore walking, measured: doc/models.md).
   bool gait_terms_gated = false;
   // Weight of the energy term: 1 - CoT / cot_reference (0 at or beyond it, and for a run that
-  // goes less than kLeastTransportDistance forward), CoT the motors' positive work over weight times the torso's forward
-  // distance (sim/work_meter.h; doc/models.md "Energy"); 0 = not scored.
+  // goes less than kLeastTransportDistance forward), CoT the motors' positive work over weight
+  // times the torso's forward distance (sim/work_meter.h; doc/models.md "Energy"); 0 = not
+  // scored.
   double cot_weight = 0.0;
   double cot_reference = 5.0;
   // true: each evaluation also gives two objectives for multi-objective optimizers
