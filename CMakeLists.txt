@@ -60,6 +60,18 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+# MPI is optional (doc/distributed.md): with it, `mpirun -np N gaitforge run|compare` spreads
+# the work over N processes; without it the program builds and behaves the same on one.
+# -DGAITFORGE_MPI=OFF builds without it even where it is installed.
+option(GAITFORGE_MPI "Build with MPI when it is found" ON)
+set(GAITFORGE_MPI_BUILD "without MPI")
+if(GAITFORGE_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(GAITFORGE_MPI_BUILD "with MPI ${MPI_CXX_VERSION}")
+  endif()
+endif()
+message(STATUS "gaitforge: ${GAITFORGE_MPI_BUILD}")
 
 add_subdirectory(lib)
 add_subdirectory(apps)

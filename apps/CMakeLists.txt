@@ -1,7 +1,8 @@
 add_executable(gaitforge gaitforge/main.cpp)
 target_link_libraries(gaitforge PRIVATE gaitforge_sim CLI11::CLI11)
 target_compile_definitions(gaitforge PRIVATE GAITFORGE_VERSION="${PROJECT_VERSION}"
-  GAITFORGE_SIMBODY_BUILD="Simbody ${Simbody_VERSION}, ${GAITFORGE_SIMBODY_BUILD}")
+  GAITFORGE_SIMBODY_BUILD="Simbody ${Simbody_VERSION}, ${GAITFORGE_SIMBODY_BUILD}"
+  GAITFORGE_MPI_BUILD="${GAITFORGE_MPI_BUILD}")
 
 # Debian's Simbody (built without NDEBUG) spawns the visualizer under its debug name and looks
 # beside the program first: a link to the visualizer Debian ships is enough (engine notes).

@@ -15,7 +15,7 @@ target_link_libraries(gaitforge_base PUBLIC Threads::Threads fmt::fmt
 # gaitforge_sim: models, simulation, costs, the phase runner: everything on Simbody.
 file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS
   gaitforge/model/*.cpp gaitforge/sim/*.cpp gaitforge/phase/*.cpp gaitforge/cost/*.cpp gaitforge/run/*.cpp
-  gaitforge/simopt/*.cpp gaitforge/control/*.cpp)
+  gaitforge/simopt/*.cpp gaitforge/control/*.cpp gaitforge/distributed/*.cpp)
 list(REMOVE_ITEM sim_sources ${CMAKE_CURRENT_SOURCE_DIR}/gaitforge/sim/cvode_simulation.cpp)
 
 # The CVODE integrator, sealed off from Simbody's own SUNDIALS. libSimTKmath carries the
@@ -54,3 +54,9 @@ target_include_directories(gaitforge_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_compile_options(gaitforge_sim PRIVATE -Wall -Wextra)
 target_link_libraries(gaitforge_sim PUBLIC gaitforge_base ${Simbody_LIBRARIES}
   nlohmann_json::nlohmann_json)
+
+# The cluster transport (distributed/cluster.cpp) speaks MPI only when the build found it.
+if(MPI_CXX_FOUND)
+  target_link_libraries(gaitforge_sim PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(gaitforge_sim PRIVATE GAITFORGE_WITH_MPI=1)
+endif()

@@ -16,6 +16,7 @@ packages=(
   libgtest-dev googletest # tests
   gnuplot-nox fonts-dejavu-core libpng-dev  # gaitforge plot; the plot tests decode its PNGs
   xvfb libgl1-mesa-dri    # the replay test runs Simbody's visualizer on a virtual display
+  libopenmpi-dev openmpi-bin  # optional MPI build: mpirun -np N gaitforge run|compare
   liblapack-dev libblas-dev dpkg-dev xz-utils  # scripts/build-simbody.sh (Release Simbody)
 )
 

@@ -17,7 +17,10 @@
 #include "gaitforge/report/plots.h"
 #include "gaitforge/report/time_series_export.h"
 #include "gaitforge/report/animation.h"
+#include "gaitforge/distributed/cluster.h"
 #include "gaitforge/run/compare.h"
+#include "gaitforge/run/distributed_compare.h"
+#include "gaitforge/run/distributed_run.h"
 #include "gaitforge/run/evaluate.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/replay.h"
@@ -67,13 +70,23 @@ std::uint64_t parseSeed(const std::string& text) {
                               ": must be a whole number from 0 to 9223372036854775807 (2^63 - 1)");
 }
 
+// Ends the program on an error: alone, with the message and `status`; in an MPI job, the whole
+// job, since the other ranks would otherwise wait for this one forever.
+int fail(const std::string& message, int status) {
+  if (gaitforge::distributed::size() > 1) gaitforge::distributed::abortJob(message, status);
+  std::cerr << "error: " << message << "\n";
+  return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // MPI opens only when an MPI launcher started the program (doc/distributed.md).
+  const gaitforge::distributed::ClusterSession cluster(argc, argv);
   CLI::App app{"gaitforge: evolve legged gaits in Simbody and compare optimizers"};
   app.require_subcommand(1);
   // Which Simbody the program was linked against matters for speed (doc/performance.md).
-  app.set_version_flag("--version", "gaitforge " GAITFORGE_VERSION "\n" GAITFORGE_SIMBODY_BUILD);
+  app.set_version_flag("--version", "gaitforge " GAITFORGE_VERSION "\n" GAITFORGE_SIMBODY_BUILD "\n" GAITFORGE_MPI_BUILD);
 
   std::string study_path;
   gaitforge::RunRequest request;
@@ -208,6 +221,21 @@ int main(int argc, char** argv) {
     checkWorkers("--jobs", compare_request.jobs);
     if (*seed_option) request.seed = parseSeed(seed_text);
     const auto spec = gaitforge::study::parseStudyFile(study_path, gaitforge::catalog());
+    // In an MPI job, rank 0 alone claims the results folder and writes results; the others
+    // serve it (run/distributed_run.h, run/distributed_compare.h).
+    namespace mpi = gaitforge::distributed;
+    const bool spread = mpi::size() > 1 && (*run || *compare);
+    if (spread) {
+      std::signal(SIGINT, onInterrupt);
+      std::signal(SIGTERM, onInterrupt);
+    }
+    if (spread && !mpi::isRoot()) {
+      if (*run) gaitforge::serveEvaluations(spec, request.threads, &g_stop);
+      else gaitforge::runDistributedComparison(spec, compare_request, &g_stop, std::cerr);
+      return g_stop.load() ? kExitInterrupted : 0;
+    }
+    std::optional<gaitforge::EvaluationService> evaluation_service;
+    if (spread && *run) evaluation_service.emplace();
     // The results folder is claimed (created, locked, test-written) before the first
     // evaluation, so that a run never ends by finding it cannot keep its results.
     std::optional<gaitforge::ResultsFolder> folder;
@@ -241,7 +269,9 @@ int main(int argc, char** argv) {
       return result.outcome.evaluation.countsAsFailed() ? kExitFailure : 0;
     }
     if (*compare) {
-      const auto runs = gaitforge::runComparison(spec, compare_request, &g_stop, std::cerr);
+      const auto runs =
+          spread ? gaitforge::runDistributedComparison(spec, compare_request, &g_stop, std::cerr)
+                 : gaitforge::runComparison(spec, compare_request, &g_stop, std::cerr);
       std::cout << gaitforge::summaryMarkdown(spec, compare_request.budget, runs);
     } else {
       const auto runs = gaitforge::runStudy(spec, request, &g_stop, std::cerr);
@@ -251,10 +281,8 @@ int main(int argc, char** argv) {
     }
     return g_stop.load() ? kExitInterrupted : 0;
   } catch (const gaitforge::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
+    return fail(e.what(), kExitBadInput);
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitFailure;
+    return fail(e.what(), kExitFailure);
   }
 }

@@ -138,8 +138,16 @@ class CliTest : public ::testing::Test {
 
   // Runs gaitforge with `args`, its stdout and stderr captured to files in the test folder.
   Output run(const std::vector<std::string>& args) {
-    std::string command = shellQuote(GAITFORGE_BIN);
-    for (const auto& arg : args) command += " " + shellQuote(arg);
+    std::vector<std::string> words = {GAITFORGE_BIN};
+    words.insert(words.end(), args.begin(), args.end());
+    return runCommand(words);
+  }
+
+  // Runs the program words[0] (searched on PATH) with the other words as its arguments, output
+  // captured as by run(): for gaitforge under a launcher such as mpirun.
+  Output runCommand(const std::vector<std::string>& words) {
+    std::string command;
+    for (const auto& word : words) command += (command.empty() ? "" : " ") + shellQuote(word);
     command += " >" + shellQuote(outPath()) + " 2>" + shellQuote(errPath());
     const int raw = std::system(command.c_str());
     Output output;
@@ -153,6 +161,11 @@ class CliTest : public ::testing::Test {
   void start(const std::vector<std::string>& args) {
     std::vector<std::string> words = {GAITFORGE_BIN};
     words.insert(words.end(), args.begin(), args.end());
+    startCommand(words);
+  }
+
+  // Starts the program words[0] (searched on PATH) in the background, as start() does.
+  void startCommand(std::vector<std::string> words) {
     std::vector<char*> argv;
     for (auto& word : words) argv.push_back(word.data());
     argv.push_back(nullptr);
@@ -167,7 +180,7 @@ class CliTest : public ::testing::Test {
       const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (out_fd < 0 || err_fd < 0 || ::dup2(out_fd, 1) < 0 || ::dup2(err_fd, 2) < 0) _exit(127);
-      ::execv(argv[0], argv.data());
+      ::execvp(argv[0], argv.data());
       _exit(127);
     }
   }

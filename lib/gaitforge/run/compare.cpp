@@ -56,15 +56,6 @@ void sortRuns(std::vector<FinishedRun>& runs, const study::StudySpec* spec = nul
 
 std::string number(double x) { return fmt::format("{:.10g}", x); }
 
-void writeTables(const study::StudySpec& spec, const CompareRequest& request,
-                 const std::vector<FinishedRun>& runs) {
-  const std::filesystem::path dir(request.out_dir);
-  writeFileAtomically((dir / "comparison.csv").string(), comparisonCsv(runs));
-  writeFileAtomically((dir / "convergence.csv").string(), convergenceCsv(runs));
-  writeFileAtomically((dir / "summary.md").string(),
-                      summaryMarkdown(spec, request.budget, runs));
-}
-
 // Run folders in `out_dir` that the study no longer has (an optimizer, phase or seed removed
 // since an earlier comparison there) are moved to out_dir/.stale/, so that export and plot,
 // which skip folders whose name starts with a dot (report/result_folders.h), never pick them.
@@ -97,23 +88,19 @@ void moveStaleRuns(const std::string& out_dir, const std::set<std::string>& expe
 
 }  // namespace
 
-std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
-                                      const CompareRequest& request,
-                                      const std::atomic<bool>* stop, std::ostream& progress) {
-  const long budget = studyBudget(spec, request.budget);
-  struct Task {
-    const study::PhaseSpec* phase;
-    const study::OptimizerSpec* optimizer;
-    std::uint64_t seed;
-  };
-  std::vector<Task> tasks;
+std::vector<ComparisonTask> comparisonTasks(const study::StudySpec& spec) {
+  std::vector<ComparisonTask> tasks;
   for (const auto& phase : spec.phases)
     for (const auto& optimizer : spec.optimizers)
       if (study::runsPhase(phase, optimizer.name))
         for (const std::uint64_t seed : spec.seeds) tasks.push_back({&phase, &optimizer, seed});
+  return tasks;
+}
 
+void prepareComparisonFolder(const study::StudySpec& spec, const CompareRequest& request,
+                             const std::vector<ComparisonTask>& tasks, std::ostream& progress) {
   progress << fmt::format("compare {}: {} runs of {} evaluations\n", spec.name, tasks.size(),
-                          budget)
+                          studyBudget(spec, request.budget))
            << std::flush;
   std::set<std::string> expected;
   for (const auto& task : tasks)
@@ -123,17 +110,55 @@ std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
                         .string());
   if (request.resume) checkCheckpoints(spec, request.out_dir, request.budget, spec.seeds);
   moveStaleRuns(request.out_dir, expected, progress);
+}
+
+RunRecord runComparisonTask(const study::StudySpec& spec, const CompareRequest& request,
+                            const ComparisonTask& task, const std::vector<HandoverStep>& prelude,
+                            const std::atomic<bool>* stop, std::ostream& progress) {
+  // Each run owns its problem (its own Simbody systems) and runs single-threaded.
+  PhaseInstance instance = makePhaseInstance(*task.phase, 1, prelude);
+  RunControl control;
+  control.stop = stop;
+  control.resume = request.resume;
+  control.log = &progress;  // one line per resumed run, before it starts
+  return executeRun(spec, *task.phase, *task.optimizer, task.seed, request.budget, instance,
+                    request.out_dir, prelude, control);
+}
+
+std::string comparisonProgressLine(const BestRun& done, std::size_t finished, std::size_t runs) {
+  return fmt::format("[{}/{}/seed-{}] best {:.6g}  evals {}  to target {}  {:.1f} s{}"
+                     "  ({}/{} runs)\n",
+                     done.phase, done.optimizer, done.seed, done.fitness, done.evaluations,
+                     done.evaluations_to_target ? std::to_string(*done.evaluations_to_target)
+                                                : std::string("-"),
+                     done.wall_seconds, done.stopped_early ? "  (stopped)" : "", finished, runs);
+}
+
+void writeComparisonTables(const study::StudySpec& spec, const CompareRequest& request,
+                           const std::vector<FinishedRun>& runs) {
+  const std::filesystem::path dir(request.out_dir);
+  writeFileAtomically((dir / "comparison.csv").string(), comparisonCsv(runs));
+  writeFileAtomically((dir / "convergence.csv").string(), convergenceCsv(runs));
+  writeFileAtomically((dir / "summary.md").string(),
+                      summaryMarkdown(spec, request.budget, runs));
+}
+
+std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
+                                      const CompareRequest& request,
+                                      const std::atomic<bool>* stop, std::ostream& progress) {
+  const std::vector<ComparisonTask> tasks = comparisonTasks(spec);
+  prepareComparisonFolder(spec, request, tasks, progress);
   std::vector<FinishedRun> runs;
   std::mutex mutex;
   HandoverBook book;
   ThreadPool pool(request.jobs);
   // Phase by phase: a phase may start where an earlier phase's runs ended.
   for (const auto& phase : spec.phases) {
-    std::vector<const Task*> phase_tasks;
+    std::vector<const ComparisonTask*> phase_tasks;
     for (const auto& task : tasks)
       if (task.phase == &phase) phase_tasks.push_back(&task);
     pool.parallelFor(phase_tasks.size(), [&](std::size_t i, int) {
-      const Task& task = *phase_tasks[i];
+      const ComparisonTask& task = *phase_tasks[i];
       if (stop && stop->load()) return;
       if (request.resume) {
         std::optional<Handover> handover;
@@ -157,35 +182,18 @@ std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
         const std::lock_guard<std::mutex> lock(mutex);
         prelude = book.preludeFor(*task.phase, task.optimizer->name, task.seed);
       }
-      // Each run owns its problem (its own Simbody systems) and runs single-threaded.
-      PhaseInstance instance = makePhaseInstance(*task.phase, 1, prelude);
-      RunControl control;
-      control.stop = stop;
-      control.resume = request.resume;
-      control.log = &progress;  // one line per resumed run, before it starts
-      const RunRecord record = executeRun(spec, *task.phase, *task.optimizer, task.seed,
-                                          request.budget, instance, request.out_dir, prelude,
-                                          control);
+      const RunRecord record = runComparisonTask(spec, request, task, prelude, stop, progress);
       const std::lock_guard<std::mutex> lock(mutex);
       if (record.handover)
         book.add(task.phase->name, task.optimizer->name, task.seed, *record.handover);
       runs.push_back(finishedRunOf(record));
-      const BestRun& done = runs.back().best;
-      progress << fmt::format("[{}/{}/seed-{}] best {:.6g}  evals {}  to target {}  {:.1f} s{}"
-                              "  ({}/{} runs)\n",
-                              done.phase, done.optimizer, done.seed, done.fitness,
-                              done.evaluations,
-                              done.evaluations_to_target
-                                  ? std::to_string(*done.evaluations_to_target)
-                                  : std::string("-"),
-                              done.wall_seconds, done.stopped_early ? "  (stopped)" : "",
-                              runs.size(), tasks.size())
+      progress << comparisonProgressLine(runs.back().best, runs.size(), tasks.size())
                << std::flush;
-      writeTables(spec, request, runs);
+      writeComparisonTables(spec, request, runs);
     });
   }
   // Once more with every run, kept ones included (a kept run does not rewrite the tables).
-  if (!runs.empty()) writeTables(spec, request, runs);
+  if (!runs.empty()) writeComparisonTables(spec, request, runs);
   sortRuns(runs, &spec);
   return runs;
 }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "gaitforge/run/results.h"
+#include "gaitforge/run/runner.h"
 #include "gaitforge/study/study.h"
 
 namespace gaitforge {
@@ -36,9 +37,33 @@ struct CompareRequest {
   bool resume = false;
 };
 
+// Under MPI the runs are handed out to the job's ranks instead (run/distributed_compare.h).
 std::vector<FinishedRun> runComparison(const study::StudySpec& spec,
                                       const CompareRequest& request,
                                       const std::atomic<bool>* stop, std::ostream& progress);
+
+// The parts of a comparison, shared by runComparison and its MPI form.
+// One run of a comparison: a phase x optimizer x seed.
+struct ComparisonTask {
+  const study::PhaseSpec* phase;
+  const study::OptimizerSpec* optimizer;
+  std::uint64_t seed;
+};
+// Every run of the study, phase by phase, in study order (the same list on every rank).
+std::vector<ComparisonTask> comparisonTasks(const study::StudySpec& spec);
+// Says what will run; with `resume`, refuses checkpoints of another study (InputError); moves
+// the folders of runs the study no longer has to OUT/.stale/.
+void prepareComparisonFolder(const study::StudySpec& spec, const CompareRequest& request,
+                             const std::vector<ComparisonTask>& tasks, std::ostream& progress);
+// Runs one task single-threaded after `prelude` and writes its folder (runner.h executeRun).
+RunRecord runComparisonTask(const study::StudySpec& spec, const CompareRequest& request,
+                            const ComparisonTask& task, const std::vector<HandoverStep>& prelude,
+                            const std::atomic<bool>* stop, std::ostream& progress);
+// "[phase/optimizer/seed-N] best …  (finished/runs runs)", for each run as it ends.
+std::string comparisonProgressLine(const BestRun& done, std::size_t finished, std::size_t runs);
+// comparison.csv, convergence.csv and summary.md of `runs`, each written atomically.
+void writeComparisonTables(const study::StudySpec& spec, const CompareRequest& request,
+                           const std::vector<FinishedRun>& runs);
 
 // The three tables, from runs in any order (they are sorted by phase, optimizer, seed).
 std::string comparisonCsv(std::vector<FinishedRun> runs);

@@ -82,12 +82,30 @@ Handover handoverAfter(const std::vector<HandoverStep>& prelude, const study::Ph
   return handover;
 }
 
-nlohmann::json handoverJson(const Handover& h) {
+nlohmann::json preludeJson(const std::vector<HandoverStep>& prelude) {
   nlohmann::json steps = nlohmann::json::array();
-  for (const auto& step : h.steps)
+  for (const auto& step : prelude)
     steps.push_back({{"phase", phaseJson(step.spec)}, {"genes", step.genes}});
+  return steps;
+}
+
+std::vector<HandoverStep> preludeFromJson(const nlohmann::json& steps) {
+  std::vector<HandoverStep> prelude;
+  for (const auto& step : steps) {
+    HandoverStep s;
+    s.spec = phaseFromJson(step.at("phase"));
+    s.genes = step.at("genes").get<std::vector<double>>();
+    // The chain is re-simulated: genes outside the ranges it records were never optimized.
+    const std::string problem = geneRangeProblem(s.spec.genes, s.genes);
+    GF_CHECK(problem.empty(), "step '" << s.spec.name << "': " << problem);
+    prelude.push_back(std::move(s));
+  }
+  return prelude;
+}
+
+nlohmann::json handoverJson(const Handover& h) {
   return {{"format", "gaitforge-handover-1"},
-          {"steps", steps},
+          {"steps", preludeJson(h.steps)},
           {"final_state", {{"time_s", h.time}, {"q", h.q}, {"u", h.u}}}};
 }
 
@@ -96,15 +114,7 @@ Handover handoverFromJson(const nlohmann::json& j, const std::string& where) {
     GF_CHECK(j.value("format", "") == "gaitforge-handover-1",
              "not a gaitforge hand-over (format 'gaitforge-handover-1' expected)");
     Handover h;
-    for (const auto& step : j.at("steps")) {
-      HandoverStep s;
-      s.spec = phaseFromJson(step.at("phase"));
-      s.genes = step.at("genes").get<std::vector<double>>();
-      // The chain is re-simulated: genes outside the ranges it records were never optimized.
-      const std::string problem = geneRangeProblem(s.spec.genes, s.genes);
-      GF_CHECK(problem.empty(), "step '" << s.spec.name << "': " << problem);
-      h.steps.push_back(std::move(s));
-    }
+    h.steps = preludeFromJson(j.at("steps"));
     GF_CHECK(!h.steps.empty(), "a hand-over needs at least one step");
     const auto& state = j.at("final_state");
     h.time = state.at("time_s").get<double>();

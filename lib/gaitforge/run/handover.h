@@ -30,6 +30,10 @@ Handover handoverAfter(const std::vector<HandoverStep>& prelude, const study::Ph
                        const std::vector<double>& genes, const SimTK::State& end);
 
 nlohmann::json handoverJson(const Handover& handover);
+// A hand-over's chain alone (its "steps"), e.g. sent to the other ranks of an MPI job;
+// preludeFromJson throws Error for genes outside a step's ranges, json exceptions for the rest.
+nlohmann::json preludeJson(const std::vector<HandoverStep>& prelude);
+std::vector<HandoverStep> preludeFromJson(const nlohmann::json& steps);
 // Reads a handover.json file; throws InputError naming the file and what is wrong.
 Handover readHandoverFile(const std::string& path);
 Handover handoverFromJson(const nlohmann::json& json, const std::string& where);

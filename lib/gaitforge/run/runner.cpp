@@ -9,6 +9,7 @@
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/report/csv_table.h"
 #include "gaitforge/opt/tracked_problem.h"
+#include "gaitforge/run/distributed_run.h"
 #include "gaitforge/run/phase_problem.h"
 
 namespace gaitforge {
@@ -61,6 +62,25 @@ void checkCheckpoints(const study::StudySpec& spec, const std::string& out_dir,
     }
 }
 
+FinishedRun readRunFolder(const std::string& folder, std::optional<Handover>* handover) {
+  namespace fs = std::filesystem;
+  const fs::path dir(folder);
+  FinishedRun run{readBestRun((dir / "best.json").string()),
+                  readImprovementsCsv((dir / "improvements.csv").string())};
+  const BestRun& best = run.best;
+  // The tables must agree with best.json: a table cut at a row boundary still parses.
+  if (run.improvements.empty() || run.improvements.back().second != best.fitness ||
+      run.improvements.back().first > best.evaluations)
+    throw Error("improvements.csv does not end at best.json's fitness");
+  const CsvTable history = readCsvFile((dir / "history.csv").string());
+  if (static_cast<long>(history.rows.size()) != best.generations)
+    throw Error("history.csv has " + std::to_string(history.rows.size()) +
+                " generations, best.json says " + std::to_string(best.generations));
+  if (fs::exists(dir / "handover.json"))
+    *handover = readHandoverFile((dir / "handover.json").string());
+  return run;
+}
+
 std::optional<FinishedRun> keptRun(const study::StudySpec& spec, const std::string& budget,
                                    const std::string& folder, std::optional<Handover>* handover,
                                    std::ostream& log) {
@@ -75,17 +95,7 @@ std::optional<FinishedRun> keptRun(const study::StudySpec& spec, const std::stri
     if (readTextFile((dir / "study.toml").string()) != spec.source) return std::nullopt;
     const BestRun best = readBestRun((dir / "best.json").string());
     if (best.budget != budget || best.stopped_early) return std::nullopt;
-    FinishedRun run{best, readImprovementsCsv((dir / "improvements.csv").string())};
-    // The tables must agree with best.json: a table cut at a row boundary still parses.
-    if (run.improvements.empty() || run.improvements.back().second != best.fitness ||
-        run.improvements.back().first > best.evaluations)
-      throw Error("improvements.csv does not end at best.json's fitness");
-    const CsvTable history = readCsvFile((dir / "history.csv").string());
-    if (static_cast<long>(history.rows.size()) != best.generations)
-      throw Error("history.csv has " + std::to_string(history.rows.size()) +
-                  " generations, best.json says " + std::to_string(best.generations));
-    if (fs::exists(dir / "handover.json"))
-      *handover = readHandoverFile((dir / "handover.json").string());
+    FinishedRun run = readRunFolder(folder, handover);
     log << fmt::format("[{}/{}/seed-{}] kept from an earlier run\n", best.phase, best.optimizer,
                        best.seed)
         << std::flush;
@@ -148,6 +158,10 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
   if (instance.simulated) instance.simulated->setStop(control.stop);
   const auto start = std::chrono::steady_clock::now();
   record.result = optimizer->run(tracked, options);
+  // A run that reached its budget while Ctrl-C was ending its evaluations has failures that
+  // are no outcome of their genes: it counts as stopped, keeps its checkpoint, and a resume
+  // redoes the cut evaluations (seen as a kept run with 6 failed evaluations otherwise).
+  if (control.stop && control.stop->load()) record.result.stopped = true;
   record.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   record.evaluations_to_target = tracked.evaluationsToTarget();
@@ -218,7 +232,9 @@ std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest
     std::vector<HandoverStep> shared_prelude;
     if (phase_spec.start_from.empty()) {
       shared_prelude = book.preludeFor(phase_spec, "", 0);
-      shared = makePhaseInstance(phase_spec, request.threads, shared_prelude);
+      // Under MPI each batch is split over the job's ranks (run/distributed_run.h).
+      shared = spreadOverRanks(makePhaseInstance(phase_spec, request.threads, shared_prelude),
+                               phase_spec, shared_prelude);
     }
     for (const auto& optimizer_spec : spec.optimizers) {
       if (!study::runsPhase(phase_spec, optimizer_spec.name)) continue;
@@ -240,7 +256,8 @@ std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest
         std::vector<HandoverStep> prelude = shared_prelude;
         if (!shared) {
           prelude = book.preludeFor(phase_spec, optimizer_spec.name, seed);
-          own = makePhaseInstance(phase_spec, request.threads, prelude);
+          own = spreadOverRanks(makePhaseInstance(phase_spec, request.threads, prelude),
+                                phase_spec, prelude);
         }
         PhaseInstance& instance = shared ? *shared : *own;
         const std::string label =

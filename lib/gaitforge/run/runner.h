@@ -60,6 +60,11 @@ void checkCheckpoints(const study::StudySpec& spec, const std::string& out_dir,
                       const std::string& budget_name,
                       const std::vector<std::uint64_t>& seeds);
 
+// The run `folder` holds, as executeRun wrote it (on this or another rank of an MPI job), with
+// its hand-over if it has one. Throws Error for a missing or damaged file, or tables that
+// disagree with best.json.
+FinishedRun readRunFolder(const std::string& folder, std::optional<Handover>* handover);
+
 // For --resume: the finished run in `folder` to keep as it is, with its hand-over if it has
 // one; nullopt when the run must still run (no run there, a checkpoint to continue, a stopped
 // run, another study text or budget, or damaged files, which `log` is told about).

@@ -1,0 +1,46 @@
+#pragma once
+// `gaitforge run` over MPI (doc/distributed.md). Rank 0 runs the study as one process would;
+// the only difference is its phase's Problem: each batch is split into contiguous blocks, one
+// per rank (rank 0 evaluates the first), every rank evaluates its block on its own threads,
+// and the evaluations come back to rank 0 in batch order. The other ranks build the same
+// phase from the same study file and hand-over chain, and every simulation depends only on
+// its genes, so the results are bit-identical to a one-process run for any number of ranks
+// and threads.
+//
+// What goes over the wire per batch of n individuals of g genes: the batch to every other rank,
+// 25 + 8·n·(g + 1) bytes, and back from each its block's evaluations, 17 bytes each plus 8 per
+// objective, plus 12 bytes per rank (bench/distributed_overhead.cpp measures the time).
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "gaitforge/run/registry.h"
+#include "gaitforge/study/study.h"
+
+namespace gaitforge {
+
+// Rank 0: `local` with its batches spread over every rank of the job; the other ranks build
+// `phase` after `prelude` now. With one rank, `local` is returned as it is.
+PhaseInstance spreadOverRanks(PhaseInstance local, const study::PhaseSpec& phase,
+                              const std::vector<HandoverStep>& prelude);
+
+// Every rank but 0: builds and evaluates what rank 0's spread phases ask for, each on
+// `threads` threads (0 = one per core), until rank 0's EvaluationService ends. Once *stop is
+// true, evaluations in flight end at their next step and score as failed, as on rank 0. A
+// phase that cannot be built here ends the whole job, naming this rank.
+void serveEvaluations(const study::StudySpec& spec, int threads, const std::atomic<bool>* stop);
+
+// Rank 0, for the life of a distributed `run`: when it ends (the study finished, stopped or
+// threw), the other ranks' serveEvaluations return.
+class EvaluationService {
+ public:
+  EvaluationService() = default;
+  ~EvaluationService();
+  EvaluationService(const EvaluationService&) = delete;
+  EvaluationService& operator=(const EvaluationService&) = delete;
+};
+
+// Which ranks evaluate which individuals of a batch of `n`: rank r takes [first(r), first(r+1)).
+std::size_t blockStart(std::size_t n, int rank, int ranks);
+
+}  // namespace gaitforge

@@ -1,0 +1,228 @@
+// `run` and `compare` over MPI (issue 26, doc/distributed.md): under `mpirun --oversubscribe`
+// with 1, 2 and 3 ranks the results are those of one process, byte for byte (wall times
+// aside); a rank killed mid-comparison ends the job naming it, and a resumed comparison redoes
+// only the runs that had not finished. Skipped, saying why, where gaitforge was built without
+// MPI or mpirun is missing.
+#include "cli_harness.h"
+
+namespace {
+
+using std::chrono::seconds;
+
+const fs::path kForelimbStudy = kSource / "studies" / "thesis" / "ch3_single_forelimb.toml";
+const fs::path kCompareStudy = kSource / "studies" / "compare" / "two_link.toml";
+
+class DistributedTest : public CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    const Output version = run({"--version"});
+    if (version.out.find("with MPI") == std::string::npos)
+      GTEST_SKIP() << "gaitforge was built without MPI (" << version.out << ")";
+    if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
+      GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
+    // Open MPI refuses to start as root without these; CI machines often run as root.
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    // A single machine: no network transport to look for.
+    ::setenv("OMPI_MCA_btl", "self,vader", 1);
+  }
+
+  std::vector<std::string> mpirun(int ranks, const std::vector<std::string>& args) const {
+    std::vector<std::string> words = {"mpirun", "--oversubscribe", "-np", std::to_string(ranks),
+                                      GAITFORGE_BIN};
+    words.insert(words.end(), args.begin(), args.end());
+    return words;
+  }
+
+  // best.json without its wall_seconds line and history.csv without its wall_s column.
+  static std::string withoutWallTimes(const fs::path& folder) {
+    std::string all;
+    for (const char* file : {"best.json", "history.csv"}) {
+      EXPECT_TRUE(fs::exists(folder / file)) << "missing " << folder / file;
+      std::istringstream in(readFile(folder / file));
+      all += std::string("== ") + file + "\n";
+      for (std::string line; std::getline(in, line);) {
+        if (line.find("\"wall_seconds\"") != std::string::npos) continue;
+        if (std::string(file) == "history.csv") line = line.substr(0, line.rfind(','));
+        all += line + "\n";
+      }
+    }
+    return all;
+  }
+
+  // comparison.csv without its wall_s column (the 7th).
+  static std::string comparisonWithoutWallTimes(const fs::path& out) {
+    const Csv csv = readCsv(out / "comparison.csv");
+    std::string all;
+    const std::size_t wall = csv.column("wall_s");
+    for (auto row : std::vector<std::vector<std::string>>{csv.header}) {
+      row.erase(row.begin() + static_cast<long>(wall));
+      for (const auto& cell : row) all += cell + ",";
+      all += "\n";
+    }
+    for (auto row : csv.rows) {
+      if (row.size() > wall) row.erase(row.begin() + static_cast<long>(wall));
+      for (const auto& cell : row) all += cell + ",";
+      all += "\n";
+    }
+    return all;
+  }
+
+  // The two-link comparison at 2 seeds and 100 evaluations per run: 14 short runs.
+  fs::path smallComparison() {
+    std::string text = readFile(kCompareStudy);
+    text = replaceOnce(text, "seeds = [1, 2, 3, 4, 5]", "seeds = [1, 2]");
+    text = replaceOnce(text, "quick = 500", "quick = 100");
+    return writeStudy(text);
+  }
+
+  // The first study of `study` at 1, 2 and 3 ranks gives one process's files.
+  void expectSameRunForAnyRanks(const fs::path& study, const std::string& run_folder) {
+    const std::vector<std::string> args = {"run", study.string(), "--seed", "1", "--budget",
+                                           "quick", "--threads", "1", "--out"};
+    auto with_out = [&](std::vector<std::string> a, const fs::path& out) {
+      a.push_back(out.string());
+      return a;
+    };
+    const Output alone = run(with_out(args, dir_ / "alone"));
+    ASSERT_EQ(alone.status, 0) << alone.err;
+    const std::string reference = withoutWallTimes(dir_ / "alone" / run_folder);
+    for (const int ranks : {1, 2, 3}) {
+      const fs::path out = dir_ / ("np" + std::to_string(ranks));
+      const Output spread = runCommand(mpirun(ranks, with_out(args, out)));
+      ASSERT_EQ(spread.status, 0) << spread.err;
+      EXPECT_EQ(withoutWallTimes(out / run_folder), reference) << ranks << " ranks";
+      EXPECT_EQ(readFile(out / run_folder / "improvements.csv"),
+                readFile(dir_ / "alone" / run_folder / "improvements.csv"))
+          << ranks << " ranks";
+    }
+  }
+};
+
+TEST_F(DistributedTest, VersionSaysMpiIsIn) {
+  EXPECT_NE(run({"--version"}).out.find("with MPI"), std::string::npos);
+}
+
+// The two-link study at 300 evaluations in generations of 30.
+std::string smallTwoLink() {
+  std::string text = readFile(kStudy);
+  text = replaceOnce(text, "quick = 1000", "quick = 300");
+  return replaceOnce(text, "population = 100", "population = 30");
+}
+
+TEST_F(DistributedTest, TwoLinkRunIsTheSameOnOneTwoAndThreeRanks) {
+  expectSameRunForAnyRanks(writeStudy(smallTwoLink()), "spring/ga/seed-1");
+}
+
+TEST_F(DistributedTest, CtrlCOnMpirunKeepsTheStoppedRunWhichResumesToTheSameFiles) {
+  const fs::path study = writeStudy(smallTwoLink());
+  std::vector<std::string> args = {"run", study.string(), "--seed", "1", "--budget", "quick",
+                                   "--threads", "1", "--out"};
+  const Output alone = run([&] {
+    auto a = args;
+    a.push_back((dir_ / "alone").string());
+    return a;
+  }());
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  args.push_back(out().string());
+  startCommand(mpirun(2, args));
+  ASSERT_TRUE(waitForStderr("gen   2", seconds(60))) << readFile(errPath());
+  ::kill(child_, SIGINT);
+  const std::optional<int> status = waitForExit(seconds(20));
+  ASSERT_TRUE(status.has_value()) << "mpirun did not end within 20 s of Ctrl-C";
+  const fs::path folder = out() / "spring" / "ga" / "seed-1";
+  ASSERT_TRUE(fs::exists(folder / "checkpoint.journal")) << readFile(errPath());
+  EXPECT_EQ(json::parse(readFile(folder / "best.json"))["stopped_early"], true);
+
+  args.push_back("--resume");
+  const Output resumed = runCommand(mpirun(2, args));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming"), std::string::npos) << resumed.err;
+  EXPECT_EQ(withoutWallTimes(folder), withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
+  EXPECT_EQ(readFile(folder / "timeseries.csv"),
+            readFile(dir_ / "alone" / "spring" / "ga" / "seed-1" / "timeseries.csv"));
+}
+
+TEST_F(DistributedTest, SingleForelimbRunIsTheSameOnOneTwoAndThreeRanks) {
+  expectSameRunForAnyRanks(kForelimbStudy, "standing/ga/seed-1");
+}
+
+TEST_F(DistributedTest, ComparisonOverThreeRanksGivesTheOneProcessTables) {
+  const fs::path study = smallComparison();
+  const Output alone = run({"compare", study.string(), "--out", (dir_ / "alone").string(),
+                            "--budget", "quick", "--jobs", "1"});
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  const Output spread =
+      runCommand(mpirun(3, {"compare", study.string(), "--out", (dir_ / "np3").string(),
+                            "--budget", "quick", "--jobs", "1"}));
+  ASSERT_EQ(spread.status, 0) << spread.err;
+  EXPECT_NE(spread.err.find("3 ranks"), std::string::npos) << spread.err;
+  EXPECT_EQ(comparisonWithoutWallTimes(dir_ / "np3"), comparisonWithoutWallTimes(dir_ / "alone"));
+  EXPECT_EQ(readFile(dir_ / "np3" / "convergence.csv"),
+            readFile(dir_ / "alone" / "convergence.csv"));
+  EXPECT_EQ(readCsv(dir_ / "np3" / "comparison.csv").rows.size(), 14u);
+}
+
+// The pid of the process of rank `rank` that mpirun (`launcher`) started, or -1.
+pid_t rankPid(pid_t launcher, int rank) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::istringstream stat(readFile(entry.path() / "stat"));
+    std::string pid, comm, state;
+    long parent = 0;
+    stat >> pid >> comm >> state >> parent;
+    if (parent != launcher) continue;
+    const std::string environ = readFile(entry.path() / "environ");
+    if (environ.find("OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + '\0') != std::string::npos)
+      return static_cast<pid_t>(std::stol(name));
+  }
+  return -1;
+}
+
+TEST_F(DistributedTest, AKilledRankEndsTheJobAndAResumeRedoesOnlyTheUnfinishedRuns) {
+  const fs::path study = smallComparison();
+  const Output reference = run({"compare", study.string(), "--out", (dir_ / "alone").string(),
+                                "--budget", "quick", "--jobs", "2"});
+  ASSERT_EQ(reference.status, 0) << reference.err;
+
+  const std::vector<std::string> args = {"compare", study.string(), "--out", out().string(),
+                                         "--budget", "quick", "--jobs", "1"};
+  startCommand(mpirun(3, args));
+  ASSERT_TRUE(waitForStderr("(4/14 runs)", seconds(120))) << readFile(errPath());
+  const pid_t victim = rankPid(child_, 1);
+  ASSERT_GT(victim, 0) << "rank 1's process not found";
+  ::kill(victim, SIGKILL);
+  const std::optional<int> status = waitForExit(seconds(60));
+  ASSERT_TRUE(status.has_value());
+  EXPECT_NE(*status, 0);
+  const std::string killed_err = readFile(errPath());
+  EXPECT_NE(killed_err.find("rank 1"), std::string::npos) << killed_err;
+
+  // What survived: finished runs (best.json, no checkpoint, not stopped).
+  int finished = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(out())) {
+    if (entry.path().filename() != "best.json") continue;
+    const fs::path run_folder = entry.path().parent_path();
+    if (fs::exists(run_folder / "checkpoint.journal")) continue;
+    if (json::parse(readFile(entry.path()))["stopped_early"] == true) continue;
+    ++finished;
+  }
+  ASSERT_GE(finished, 4);
+  ASSERT_LT(finished, 14) << "the kill came too late to test anything";
+
+  const Output resumed = runCommand(mpirun(3, [&] {
+    auto a = args;
+    a.push_back("--resume");
+    return a;
+  }()));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(count(resumed.err, "kept from an earlier run"), finished) << resumed.err;
+  // Runs run again print a progress line of their own; kept runs do not.
+  EXPECT_EQ(count(resumed.err, " runs)\n"), 14 - finished) << resumed.err;
+  EXPECT_EQ(comparisonWithoutWallTimes(out()), comparisonWithoutWallTimes(dir_ / "alone"));
+  EXPECT_EQ(readFile(out() / "convergence.csv"), readFile(dir_ / "alone" / "convergence.csv"));
+}
+
+}  // namespace
