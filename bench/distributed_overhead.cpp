@@ -1,8 +1,8 @@
 // What spreading a batch over MPI ranks costs (run/distributed_run.h), apart from any
 // simulation: batches of an analytic function that costs microseconds, sent through the same
 // spread Problem `gaitforge run` uses. Rank 0 times each batch; with one rank the time is the
-// evaluation alone, with more it adds the broadcast of the batch, every rank's block and the
-// gather of the evaluations. Prints the median and quartiles per batch over BATCHES batches,
+// evaluation alone, with more it adds the broadcast of the batch, the claims of its parts and
+// the evaluations sent back. Prints the median and quartiles per batch over BATCHES batches,
 // and the bytes sent per batch.
 //
 //   mpirun -np N build/bin/bench_distributed_overhead [GENES] [BATCH] [BATCHES]
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   const int genes = argc > 1 ? std::atoi(argv[1]) : 40;
   const int batch_size = argc > 2 ? std::atoi(argv[2]) : 100;
   const int batches = argc > 3 ? std::atoi(argv[3]) : 2000;
-  const std::string text = "[study]\nname = \"overhead\"\nseeds = [1]\n[budget]\nquick = 100\n"
+  const std::string text = "[study]\nname = \"overhead\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
                            "[[phase]]\nname = \"sphere\"\nmodel = \"analytic\"\n"
                            "cost = \"sphere\"\ndimension = " +
                            std::to_string(genes) +
@@ -59,13 +59,12 @@ int main(int argc, char** argv) {
   }
   std::sort(micros.begin(), micros.end());
   const auto at = [&](double q) { return micros[static_cast<std::size_t>(q * (micros.size() - 1))]; };
-  // As run/distributed_run.h counts them.
+  // The batch as run/distributed_run.h counts it; the parts' messages depend on the claims.
   const long sent = 25 + 8L * batch_size * (genes + 1);
-  const long others = batch_size - static_cast<long>(blockStart(batch_size, 1, distributed::size()));
-  const long back = 17L * others + 12L * (distributed::size() - 1);
   std::printf("ranks %d  genes %d  batch %d  batches %d\n", distributed::size(), genes,
               batch_size, batches);
   std::printf("per batch: median %.1f us (quartiles %.1f - %.1f)\n", at(0.5), at(0.25), at(0.75));
-  std::printf("bytes per batch: %ld to each other rank, %ld back in all\n", sent, back);
+  std::printf("bytes per batch: %ld to each other rank, then per claimed part 36 and 17 per "
+              "evaluation\n", sent);
   return 0;
 }

@@ -24,7 +24,6 @@ bool startedByLauncher() {
   return false;
 }
 
-bool g_open = false;
 int g_rank = 0;
 int g_size = 1;
 
@@ -34,21 +33,32 @@ int g_size = 1;
 
 namespace {
 
-// Waits for `request` without spinning a core: a few hundred microseconds of yielding (an
-// answer is often that close), then short sleeps, then 1 ms sleeps for long waits (a rank
-// waiting for the root's next batch while the root records its best run).
-void await(MPI_Request& request, MPI_Status* status = MPI_STATUS_IGNORE) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  for (;;) {
-    int done = 0;
-    MPI_Test(&request, &done, status);
-    if (done) return;
-    const auto waited = Clock::now() - start;
+bool g_open = false;  // MPI_Init_thread succeeded and MPI_Finalize is due
+
+// Waiting without spinning a core: a few hundred microseconds of yielding (an answer is often
+// that close), then short sleeps, then 1 ms sleeps for long waits (a rank waiting for the
+// root's next batch while the root records its best run).
+class PoliteWait {
+ public:
+  void pause() {
+    const auto waited = std::chrono::steady_clock::now() - start_;
     if (waited < std::chrono::microseconds(300)) std::this_thread::yield();
     else if (waited < std::chrono::milliseconds(20))
       std::this_thread::sleep_for(std::chrono::microseconds(50));
     else std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+void await(MPI_Request& request, MPI_Status* status = MPI_STATUS_IGNORE) {
+  PoliteWait wait;
+  for (;;) {
+    int done = 0;
+    MPI_Test(&request, &done, status);
+    if (done) return;
+    wait.pause();
   }
 }
 
@@ -139,13 +149,14 @@ std::string receiveProbed(MPI_Status& status) {
 }  // namespace
 
 std::string receive(int from, int tag) {
-  // Probe politely first: the message's length is not known before it arrives.
+  // Probe first: the message's length is not known before it arrives.
+  PoliteWait wait;
   for (;;) {
     int arrived = 0;
     MPI_Status status;
     MPI_Iprobe(from, tag, MPI_COMM_WORLD, &arrived, &status);
     if (arrived) return receiveProbed(status);
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    wait.pause();
   }
 }
 

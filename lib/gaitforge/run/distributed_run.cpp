@@ -1,8 +1,14 @@
 #include "gaitforge/run/distributed_run.h"
 
+#include <algorithm>
+#include <chrono>
+#include <future>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
 
 #include "gaitforge/distributed/cluster.h"
 #include "gaitforge/distributed/wire.h"
@@ -15,8 +21,11 @@ namespace {
 
 namespace mpi = distributed;
 
-// What rank 0 broadcasts; every other rank answers kEvaluate with its block's evaluations.
+// What rank 0 broadcasts. After a kEvaluate, every rank claims parts of the batch from rank 0
+// (kClaim, answered kPart) and sends each part's evaluations back (kEvaluations) until a claim
+// finds nothing left.
 enum Command : std::uint8_t { kSetUp = 1, kEvaluate = 2, kRelease = 3, kQuit = 4 };
+enum Tag : int { kClaim = 21, kPart = 22, kEvaluations = 23 };
 
 void putEvaluation(mpi::WireWriter& out, const Evaluation& e) {
   out.put(e.fitness).put<std::uint8_t>(e.failed ? 1 : 0).put(e.objectives);
@@ -30,17 +39,47 @@ Evaluation getEvaluation(mpi::WireReader& in) {
   return e;
 }
 
-std::vector<std::vector<double>> block(const std::vector<std::vector<double>>& batch, int rank,
-                                       int ranks) {
-  return {batch.begin() + static_cast<long>(blockStart(batch.size(), rank, ranks)),
-          batch.begin() + static_cast<long>(blockStart(batch.size(), rank + 1, ranks))};
+std::vector<std::vector<double>> part(const std::vector<std::vector<double>>& batch,
+                                      std::size_t first, std::size_t count) {
+  return {batch.begin() + static_cast<long>(first),
+          batch.begin() + static_cast<long>(first + count)};
 }
+
+int threadsOf(const PhaseInstance& instance) {
+  return instance.simulated ? instance.simulated->threads() : 1;
+}
+
+// The parts of one batch still to hand out, by guided self-scheduling: each claim takes half
+// of an even share of what is left, and at least one individual per thread of the claimer.
+// Big parts first keep the messages few; small ones at the end let a rank whose individuals
+// happened to be slow (long walks against early falls) finish with the others.
+class BatchClaims {
+ public:
+  BatchClaims(std::size_t size, int ranks) : size_(size), ranks_(ranks) {}
+
+  // (first, count) of the claimed part; count 0 once the batch is all handed out.
+  std::pair<std::size_t, std::size_t> claim(int threads) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t left = size_ - next_;
+    const std::size_t share = (left + 2 * ranks_ - 1) / (2 * static_cast<std::size_t>(ranks_));
+    const std::size_t count = std::min(left, std::max(share, static_cast<std::size_t>(threads)));
+    const std::size_t first = next_;
+    next_ += count;
+    return {first, count};
+  }
+
+ private:
+  std::mutex mutex_;
+  std::size_t size_;
+  std::size_t ranks_;
+  std::size_t next_ = 0;
+};
 
 // Rank 0's side of a spread phase.
 class DistributedProblem : public Problem {
  public:
-  DistributedProblem(std::unique_ptr<Problem> local, std::uint64_t id)
-      : local_(std::move(local)), id_(id) {}
+  DistributedProblem(std::unique_ptr<Problem> local, int threads, std::uint64_t id)
+      : local_(std::move(local)), threads_(threads), id_(id) {}
 
   ~DistributedProblem() override {
     std::string message = mpi::WireWriter().put<std::uint8_t>(kRelease).put(id_).bytes();
@@ -57,31 +96,66 @@ class DistributedProblem : public Problem {
     std::string message = out.bytes();
     mpi::broadcast(message);
 
-    std::vector<Evaluation> results = local_->evaluate(block(batch, 0, mpi::size()));
-    const std::vector<std::string> blocks = mpi::gather("");
-    for (int r = 1; r < mpi::size(); ++r) {
-      mpi::WireReader in(blocks[static_cast<std::size_t>(r)]);
-      const auto count = in.get<std::uint64_t>();
-      GF_CHECK(count == blockStart(batch.size(), r + 1, mpi::size()) -
-                            blockStart(batch.size(), r, mpi::size()),
-               "rank " << r << " answered " << count << " evaluations for its block");
-      for (std::uint64_t i = 0; i < count; ++i) results.push_back(getEvaluation(in));
+    std::vector<Evaluation> results(batch.size());
+    BatchClaims claims(batch.size(), mpi::size());
+    // Rank 0's own share runs beside the loop below, which serves the other ranks (only this
+    // thread calls MPI).
+    std::future<void> own = std::async(std::launch::async, [&] {
+      for (;;) {
+        const auto [first, count] = claims.claim(threads_);
+        if (count == 0) return;
+        const std::vector<Evaluation> done = local_->evaluate(part(batch, first, count));
+        std::copy(done.begin(), done.end(), results.begin() + static_cast<long>(first));
+      }
+    });
+    int ranks_done = 0;
+    std::size_t received = 0;  // evaluations back from other ranks
+    std::size_t handed_out = 0;
+    // Idle looks back soon after a message (the next claim tends to follow) and ever less
+    // often, to 1 ms, while the ranks compute: this loop shares the cores with them.
+    auto pause = std::chrono::microseconds(10);
+    while (ranks_done < mpi::size() - 1 || received < handed_out) {
+      bool busy = false;
+      while (const std::optional<mpi::Message> ask = mpi::poll(kClaim)) {
+        busy = true;
+        mpi::WireReader in(ask->bytes);
+        const auto [first, count] = claims.claim(in.get<std::int32_t>());
+        mpi::send(ask->from, kPart,
+                  mpi::WireWriter().put<std::uint64_t>(first).put<std::uint64_t>(count).bytes());
+        handed_out += count;
+        if (count == 0) ++ranks_done;
+      }
+      while (const std::optional<mpi::Message> back = mpi::poll(kEvaluations)) {
+        busy = true;
+        mpi::WireReader in(back->bytes);
+        const auto first = in.get<std::uint64_t>();
+        const auto count = in.get<std::uint64_t>();
+        GF_CHECK(first + count <= batch.size(), "rank " << back->from << " sent evaluations "
+                                                        << first << "+" << count << " of a batch of "
+                                                        << batch.size());
+        for (std::uint64_t i = 0; i < count; ++i) results[first + i] = getEvaluation(in);
+        received += count;
+      }
+      if (busy) {
+        pause = std::chrono::microseconds(10);
+      } else {
+        std::this_thread::sleep_for(pause);
+        pause = std::min<std::chrono::microseconds>(2 * pause, std::chrono::milliseconds(1));
+      }
     }
+    own.get();
     return results;
   }
 
  private:
   std::unique_ptr<Problem> local_;
+  int threads_;
   std::uint64_t id_;
 };
 
 std::uint64_t g_next_id = 1;
 
 }  // namespace
-
-std::size_t blockStart(std::size_t n, int rank, int ranks) {
-  return n * static_cast<std::size_t>(rank) / static_cast<std::size_t>(ranks);
-}
 
 PhaseInstance spreadOverRanks(PhaseInstance local, const study::PhaseSpec& phase,
                               const std::vector<HandoverStep>& prelude) {
@@ -96,7 +170,8 @@ PhaseInstance spreadOverRanks(PhaseInstance local, const study::PhaseSpec& phase
   mpi::broadcast(message);
   PhaseInstance spread;
   spread.simulated = local.simulated;  // still inside local.problem, now owned by the wrapper
-  spread.problem = std::make_unique<DistributedProblem>(std::move(local.problem), id);
+  spread.problem =
+      std::make_unique<DistributedProblem>(std::move(local.problem), threadsOf(local), id);
   return spread;
 }
 
@@ -129,12 +204,23 @@ void serveEvaluations(const study::StudySpec& spec, int threads, const std::atom
         for (std::uint64_t i = 0; i < n; ++i) batch.push_back(in.getDoubles());
         const auto it = phases.find(id);
         GF_CHECK(it != phases.end(), "rank 0 asked for phase " << id << ", never set up here");
-        const auto mine = block(batch, mpi::rank(), mpi::size());
-        const std::vector<Evaluation> results = it->second.problem->evaluate(mine);
-        mpi::WireWriter out;
-        out.put<std::uint64_t>(results.size());
-        for (const auto& e : results) putEvaluation(out, e);
-        mpi::gather(out.bytes());
+        const std::int32_t threads = threadsOf(it->second);
+        for (;;) {
+          mpi::send(0, kClaim, mpi::WireWriter().put(threads).bytes());
+          const std::string answer = mpi::receive(0, kPart);
+          mpi::WireReader part_in(answer);
+          const auto first = part_in.get<std::uint64_t>();
+          const auto count = part_in.get<std::uint64_t>();
+          if (count == 0) break;
+          GF_CHECK(first + count <= n, "rank 0 handed out " << first << "+" << count
+                                                             << " of a batch of " << n);
+          const std::vector<Evaluation> results =
+              it->second.problem->evaluate(part(batch, first, count));
+          mpi::WireWriter out;
+          out.put<std::uint64_t>(first).put<std::uint64_t>(results.size());
+          for (const auto& e : results) putEvaluation(out, e);
+          mpi::send(0, kEvaluations, out.bytes());
+        }
       } else {
         throw Error("unknown command " + std::to_string(command) + " from rank 0");
       }

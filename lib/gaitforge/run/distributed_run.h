@@ -1,15 +1,17 @@
 #pragma once
 // `gaitforge run` over MPI (doc/distributed.md). Rank 0 runs the study as one process would;
-// the only difference is its phase's Problem: each batch is split into contiguous blocks, one
-// per rank (rank 0 evaluates the first), every rank evaluates its block on its own threads,
-// and the evaluations come back to rank 0 in batch order. The other ranks build the same
-// phase from the same study file and hand-over chain, and every simulation depends only on
-// its genes, so the results are bit-identical to a one-process run for any number of ranks
-// and threads.
+// the only difference is its phase's Problem: each batch goes to every rank, and the ranks
+// (rank 0 too) claim parts of it from rank 0 until none is left, evaluate each part on their
+// own threads and send the evaluations back, which rank 0 puts in batch order. Parts shrink
+// as the batch runs out (guided self-scheduling), so a rank that drew slow individuals does
+// not hold the others up. The other ranks build the same phase from the same study file and
+// hand-over chain, and every simulation depends only on its genes, so the results are
+// bit-identical to a one-process run for any number of ranks and threads.
 //
 // What goes over the wire per batch of n individuals of g genes: the batch to every other rank,
-// 25 + 8·n·(g + 1) bytes, and back from each its block's evaluations, 17 bytes each plus 8 per
-// objective, plus 12 bytes per rank (bench/distributed_overhead.cpp measures the time).
+// 25 + 8·n·(g + 1) bytes; per claimed part a 4-byte claim, a 16-byte answer and 16 bytes plus
+// 17 per evaluation (and 8 per objective) back; one more claim per rank, answered "none".
+// bench/distributed_overhead.cpp measures the time.
 #include <atomic>
 #include <cstdint>
 #include <vector>
@@ -39,8 +41,5 @@ class EvaluationService {
   EvaluationService(const EvaluationService&) = delete;
   EvaluationService& operator=(const EvaluationService&) = delete;
 };
-
-// Which ranks evaluate which individuals of a batch of `n`: rank r takes [first(r), first(r+1)).
-std::size_t blockStart(std::size_t n, int rank, int ranks);
 
 }  // namespace gaitforge
