@@ -113,6 +113,25 @@ Csv readCsv(const fs::path& path) {
   return csv;
 }
 
+// A run folder's files as a run that was never stopped, on any number of threads or MPI ranks,
+// would write them, without the wall times (best.json's wall_seconds line, history.csv's wall_s
+// column); a missing file fails the test.
+std::string withoutWallTimes(const fs::path& folder) {
+  std::string all;
+  for (const char* file :
+       {"best.json", "history.csv", "improvements.csv", "timeseries.csv", "study.toml"}) {
+    EXPECT_TRUE(fs::exists(folder / file)) << "missing " << (folder / file);
+    std::istringstream in(readFile(folder / file));
+    all += std::string("== ") + file + "\n";
+    for (std::string line; std::getline(in, line);) {
+      if (line.find("\"wall_seconds\"") != std::string::npos) continue;
+      if (std::string(file) == "history.csv") line = line.substr(0, line.rfind(','));
+      all += line + "\n";
+    }
+  }
+  return all;
+}
+
 struct Output {
   int status = -1;  // the exit status, or -1 when the program did not exit normally
   std::string out;

@@ -35,22 +35,6 @@ class DistributedTest : public CliTest {
     return words;
   }
 
-  // best.json without its wall_seconds line and history.csv without its wall_s column.
-  static std::string withoutWallTimes(const fs::path& folder) {
-    std::string all;
-    for (const char* file : {"best.json", "history.csv"}) {
-      EXPECT_TRUE(fs::exists(folder / file)) << "missing " << folder / file;
-      std::istringstream in(readFile(folder / file));
-      all += std::string("== ") + file + "\n";
-      for (std::string line; std::getline(in, line);) {
-        if (line.find("\"wall_seconds\"") != std::string::npos) continue;
-        if (std::string(file) == "history.csv") line = line.substr(0, line.rfind(','));
-        all += line + "\n";
-      }
-    }
-    return all;
-  }
-
   // comparison.csv without its wall_s column (the 7th).
   static std::string comparisonWithoutWallTimes(const fs::path& out) {
     const Csv csv = readCsv(out / "comparison.csv");
@@ -93,9 +77,6 @@ class DistributedTest : public CliTest {
       const Output spread = runCommand(mpirun(ranks, with_out(args, out)));
       ASSERT_EQ(spread.status, 0) << spread.err;
       EXPECT_EQ(withoutWallTimes(out / run_folder), reference) << ranks << " ranks";
-      EXPECT_EQ(readFile(out / run_folder / "improvements.csv"),
-                readFile(dir_ / "alone" / run_folder / "improvements.csv"))
-          << ranks << " ranks";
     }
   }
 };
@@ -140,8 +121,6 @@ TEST_F(DistributedTest, CtrlCOnMpirunKeepsTheStoppedRunWhichResumesToTheSameFile
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("resuming"), std::string::npos) << resumed.err;
   EXPECT_EQ(withoutWallTimes(folder), withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
-  EXPECT_EQ(readFile(folder / "timeseries.csv"),
-            readFile(dir_ / "alone" / "spring" / "ga" / "seed-1" / "timeseries.csv"));
 }
 
 TEST_F(DistributedTest, SingleForelimbRunIsTheSameOnOneTwoAndThreeRanks) {

@@ -22,23 +22,6 @@ class ResumeTest : public CliTest {
             "--threads", "2"};
   }
 
-  // The run folder's files as a run that was never stopped would write them, without the
-  // wall times (best.json's wall_seconds line, history.csv's wall_s column).
-  static std::string withoutWallTimes(const fs::path& folder) {
-    std::string all;
-    for (const char* file : {"best.json", "history.csv", "improvements.csv", "timeseries.csv",
-                             "study.toml"}) {
-      std::istringstream in(readFile(folder / file));
-      all += std::string("== ") + file + "\n";
-      for (std::string line; std::getline(in, line);) {
-        if (line.find("\"wall_seconds\"") != std::string::npos) continue;
-        if (std::string(file) == "history.csv") line = line.substr(0, line.rfind(','));
-        all += line + "\n";
-      }
-    }
-    return all;
-  }
-
   fs::path folder() const { return out() / "spring" / "ga" / "seed-1"; }
 
   std::string reference(const fs::path& study) {
