@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   }
   std::vector<double> micros;
   {
-    const EvaluationService service;
+    const EvaluationService service(spec, nullptr);
     PhaseInstance instance =
         spreadOverRanks(makePhaseInstance(spec.phases[0], 1), spec.phases[0], {});
     Rng rng(1);

@@ -70,11 +70,16 @@ std::uint64_t parseSeed(const std::string& text) {
                               ": must be a whole number from 0 to 9223372036854775807 (2^63 - 1)");
 }
 
-// Ends the program on an error: alone, with the message and `status`; in an MPI job, the whole
-// job, since the other ranks would otherwise wait for this one forever.
+// Set once the ranks of an MPI job start talking to each other.
+bool g_ranks_talking = false;
+
+// Ends the program on an error. Alone, or in an MPI job before its ranks talk (every rank
+// reads the same study and arguments, and meets the same error), with the message (printed by
+// rank 0 only) and `status`; once the ranks talk, the whole job, since the others would wait
+// for this one forever.
 int fail(const std::string& message, int status) {
-  if (gaitforge::distributed::size() > 1) gaitforge::distributed::abortJob(message, status);
-  std::cerr << "error: " << message << "\n";
+  if (g_ranks_talking) gaitforge::distributed::abortJob(message, status);
+  if (gaitforge::distributed::isRoot()) std::cerr << "error: " << message << "\n";
   return status;
 }
 
@@ -194,6 +199,10 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (gaitforge::distributed::size() > 1 && !*run && !*compare)
+      throw gaitforge::InputError(
+          "only run and compare spread over the processes of an MPI job: start '" +
+          app.get_subcommands().front()->get_name() + "' without mpirun");
     if (*catalog_cmd) {
       std::cout << gaitforge::study::catalogMarkdown(gaitforge::catalog());
       return 0;
@@ -229,13 +238,14 @@ int main(int argc, char** argv) {
       std::signal(SIGINT, onInterrupt);
       std::signal(SIGTERM, onInterrupt);
     }
+    g_ranks_talking = spread;
     if (spread && !mpi::isRoot()) {
       if (*run) gaitforge::serveEvaluations(spec, request.threads, &g_stop);
       else gaitforge::runDistributedComparison(spec, compare_request, &g_stop, std::cerr);
       return g_stop.load() ? kExitInterrupted : 0;
     }
     std::optional<gaitforge::EvaluationService> evaluation_service;
-    if (spread && *run) evaluation_service.emplace();
+    if (spread && *run) evaluation_service.emplace(spec, &g_stop);
     // The results folder is claimed (created, locked, test-written) before the first
     // evaluation, so that a run never ends by finding it cannot keep its results.
     std::optional<gaitforge::ResultsFolder> folder;

@@ -204,4 +204,38 @@ TEST_F(DistributedTest, AKilledRankEndsTheJobAndAResumeRedoesOnlyTheUnfinishedRu
   EXPECT_EQ(readFile(out() / "convergence.csv"), readFile(dir_ / "alone" / "convergence.csv"));
 }
 
+TEST_F(DistributedTest, CtrlCOnAnotherRankAloneStopsTheRunAsRankZerosWould) {
+  const fs::path study = writeStudy(smallTwoLink());
+  std::vector<std::string> args = {"run", study.string(), "--seed", "1", "--budget", "quick",
+                                   "--threads", "1", "--out"};
+  const Output alone = run([&] {
+    auto a = args;
+    a.push_back((dir_ / "alone").string());
+    return a;
+  }());
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  args.push_back(out().string());
+  startCommand(mpirun(2, args));
+  ASSERT_TRUE(waitForStderr("gen   2", seconds(60))) << readFile(errPath());
+  const pid_t other = rankPid(child_, 1);
+  ASSERT_GT(other, 0) << "rank 1's process not found";
+  ::kill(other, SIGINT);  // rank 0 never sees a signal
+  ASSERT_TRUE(waitForExit(seconds(30)).has_value()) << "the job did not end after rank 1's Ctrl-C";
+  const fs::path folder = out() / "spring" / "ga" / "seed-1";
+  // Its cut evaluations were not journaled as outcomes: the run is stopped and resumes whole.
+  ASSERT_TRUE(fs::exists(folder / "checkpoint.journal")) << readFile(errPath());
+  EXPECT_EQ(json::parse(readFile(folder / "best.json"))["stopped_early"], true);
+  args.push_back("--resume");
+  const Output resumed = runCommand(mpirun(2, args));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(withoutWallTimes(folder), withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
+}
+
+TEST_F(DistributedTest, OtherCommandsAreRefusedOnceUnderMpirun) {
+  const Output refused = runCommand(mpirun(2, {"catalog"}));
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_EQ(count(refused.err, "only run and compare spread over"), 1) << refused.err;
+  EXPECT_TRUE(refused.out.empty()) << refused.out;
+}
+
 }  // namespace

@@ -101,32 +101,6 @@ void broadcast(std::string& bytes) {
   await(request);
 }
 
-std::vector<std::string> gather(const std::string& mine) {
-  if (g_size == 1) return {mine};
-  GF_CHECK(mine.size() <= static_cast<std::size_t>(INT32_MAX), "a gathered message is too long");
-  int length = static_cast<int>(mine.size());
-  std::vector<int> lengths(g_rank == 0 ? g_size : 0);
-  MPI_Request request;
-  MPI_Igather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD, &request);
-  await(request);
-  std::vector<int> offsets(lengths.size(), 0);
-  std::int64_t total = 0;
-  for (std::size_t r = 0; r < lengths.size(); ++r) {
-    offsets[r] = static_cast<int>(total);
-    total += lengths[r];
-  }
-  GF_CHECK(total <= INT32_MAX, "gathered messages are too long together");
-  std::string all(static_cast<std::size_t>(total), '\0');
-  MPI_Igatherv(mine.data(), length, MPI_BYTE, all.data(), lengths.data(), offsets.data(),
-               MPI_BYTE, 0, MPI_COMM_WORLD, &request);
-  await(request);
-  std::vector<std::string> parts;
-  for (std::size_t r = 0; r < lengths.size(); ++r)
-    parts.push_back(all.substr(static_cast<std::size_t>(offsets[r]),
-                               static_cast<std::size_t>(lengths[r])));
-  return parts;
-}
-
 void send(int to, int tag, const std::string& bytes) {
   GF_CHECK(bytes.size() <= static_cast<std::size_t>(INT32_MAX), "a message is too long");
   MPI_Request request;
@@ -190,7 +164,6 @@ ClusterSession::ClusterSession(int&, char**&) {
 ClusterSession::~ClusterSession() = default;
 
 void broadcast(std::string&) {}
-std::vector<std::string> gather(const std::string& mine) { return {mine}; }
 void send(int, int, const std::string&) {
   throw Error("gaitforge was built without MPI: there is no other rank to send to");
 }

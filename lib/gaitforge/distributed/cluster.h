@@ -9,7 +9,6 @@
 // Only the thread that opened the ClusterSession may call these functions.
 #include <optional>
 #include <string>
-#include <vector>
 
 namespace gaitforge::distributed {
 
@@ -33,11 +32,9 @@ inline bool isRoot() { return rank() == 0; }
 
 // Rank 0's `bytes` to every rank (collective: every rank calls it, in the same order).
 void broadcast(std::string& bytes);
-// Every rank's `mine` to rank 0, in rank order; other ranks get an empty vector (collective).
-std::vector<std::string> gather(const std::string& mine);
 
-// Point-to-point, for handing out whole runs (run/distributed_compare.h). `tag` tells the
-// kinds of message apart.
+// Point-to-point, for claiming parts of a batch (run/distributed_run.h) and handing out whole
+// runs (run/distributed_compare.h). `tag` tells the kinds of message apart.
 void send(int to, int tag, const std::string& bytes);
 struct Message {
   int from = 0;

@@ -45,19 +45,22 @@ bool ready(const Slot& slot) {
   return slot.record.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
 }
 
+// The run goes on in its own thread. What it captures by reference (the study, the request,
+// the stream) lives in main; the task itself is copied, as the list of tasks belongs to the
+// caller.
 Slot startRun(const study::StudySpec& spec, const CompareRequest& request,
               const std::vector<ComparisonTask>& tasks, std::size_t index,
               std::vector<HandoverStep> prelude, const std::atomic<bool>* stop,
               std::ostream& progress) {
-  return {index, std::async(std::launch::async, [&spec, &request, &tasks, index,
+  return {index, std::async(std::launch::async, [&spec, &request, task = tasks[index],
                                                  prelude = std::move(prelude), stop,
                                                  &progress] {
-            return runComparisonTask(spec, request, tasks[index], prelude, stop, progress);
+            return runComparisonTask(spec, request, task, prelude, stop, progress);
           })};
 }
 
 std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const CompareRequest& request,
-                                      const std::atomic<bool>* stop, std::ostream& progress,
+                                      std::atomic<bool>* stop, std::ostream& progress,
                                       std::vector<Slot>& local) {
   const std::vector<ComparisonTask> tasks = comparisonTasks(spec);
   prepareComparisonFolder(spec, request, tasks, progress);
@@ -83,6 +86,10 @@ std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const Compar
     std::deque<std::size_t> pending;
     for (std::size_t i = 0; i < tasks.size(); ++i)
       if (tasks[i].phase == &phase) pending.push_back(i);
+    // No rank runs more than its share of the phase at once, so that the first ranks to ask
+    // (rank 0 first of all) do not take every run while other ranks sit idle.
+    const int share = static_cast<int>((pending.size() + mpi::size() - 1) / mpi::size());
+    std::vector<int> running(static_cast<std::size_t>(mpi::size()), 0);  // per rank but 0
     long handed_out = 0;  // runs on other ranks not yet reported done
     // The next run to hand out; kept runs (resume) are taken as they are on the way.
     auto next = [&]() -> std::optional<std::size_t> {
@@ -118,7 +125,7 @@ std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const Compar
         it = local.erase(it);
         record(finishedRunOf(done), done.handover);
       }
-      while (static_cast<int>(local.size()) < slotCount(request)) {
+      while (static_cast<int>(local.size()) < std::min(slotCount(request), share)) {
         const std::optional<std::size_t> i = next();
         if (!i) break;
         const ComparisonTask& task = tasks[*i];
@@ -127,14 +134,20 @@ std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const Compar
                                  stop, progress));
       }
       while (const std::optional<mpi::Message> ask = mpi::poll(kAsk)) {
+        // A rank that had its Ctrl-C stops the comparison, as rank 0's own would.
+        if (mpi::WireReader(ask->bytes).get<std::uint8_t>() != 0) stop->store(true);
         mpi::WireWriter answer;
-        if (const std::optional<std::size_t> i = next()) {
+        const std::size_t asker = static_cast<std::size_t>(ask->from);
+        std::optional<std::size_t> i;
+        if (running[asker] < share) i = next();
+        if (i) {
           const ComparisonTask& task = tasks[*i];
           answer.put<std::uint8_t>(kRun).put<std::uint64_t>(*i).put(
               preludeJson(book.preludeFor(*task.phase, task.optimizer->name, task.seed))
                   .dump());
           ++handed_out;
-        } else if (stop && stop->load()) {
+          ++running[asker];
+        } else if (stop->load()) {
           answer.put<std::uint8_t>(kOver);
           ++ranks_told_over;
         } else {
@@ -144,6 +157,7 @@ std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const Compar
       }
       while (const std::optional<mpi::Message> done = mpi::poll(kDone)) {
         --handed_out;
+        --running[static_cast<std::size_t>(done->from)];
         mpi::WireReader in(done->bytes);
         const auto i = in.get<std::uint64_t>();
         const bool ok = in.get<std::uint8_t>() != 0;
@@ -155,6 +169,7 @@ std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const Compar
         std::optional<Handover> handover;
         try {
           FinishedRun run = readRunFolder(folder, &handover);
+          if (run.best.stopped_early) stop->store(true);  // that rank had its Ctrl-C
           record(std::move(run), handover);
         } catch (const Error& e) {
           throw Error(fmt::format("rank {} ran {}, but rank 0 cannot read it back ({}): is the "
@@ -166,6 +181,8 @@ std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const Compar
       std::this_thread::sleep_for(kLoopPause);
     }
   }
+  // Once more with every run: runs kept on the way (resume) do not rewrite the tables.
+  if (!runs.empty()) writeComparisonTables(spec, request, runs);
   // Every other rank is told the comparison is over the next time it asks.
   while (ranks_told_over < mpi::size() - 1) {
     if (const std::optional<mpi::Message> ask = mpi::poll(kAsk)) {
@@ -201,9 +218,12 @@ void takeRuns(const study::StudySpec& spec, const CompareRequest& request,
       mpi::send(0, kDone, done.bytes());
     }
     if (over && local.empty()) return;
-    if (!over && static_cast<int>(local.size()) < slotCount(request) &&
+    // After this rank's Ctrl-C it asks once more, saying so, and is told the comparison is
+    // over (rank 0 stops handing out runs to anyone).
+    const bool stopping = stop && stop->load();
+    if (!over && (static_cast<int>(local.size()) < slotCount(request) || stopping) &&
         std::chrono::steady_clock::now() >= ask_after) {
-      mpi::send(0, kAsk, "");
+      mpi::send(0, kAsk, mpi::WireWriter().put<std::uint8_t>(stopping ? 1 : 0).bytes());
       const std::string answer = mpi::receive(0, kAnswer);
       mpi::WireReader in(answer);
       const auto what = in.get<std::uint8_t>();
@@ -226,7 +246,7 @@ void takeRuns(const study::StudySpec& spec, const CompareRequest& request,
 
 std::vector<FinishedRun> runDistributedComparison(const study::StudySpec& spec,
                                                   const CompareRequest& request,
-                                                  const std::atomic<bool>* stop,
+                                                  std::atomic<bool>* stop,
                                                   std::ostream& progress) {
   // The runs in flight outlive the handlers below: a rank that fails ends the whole job at
   // once (finished runs are on disk, the others keep their checkpoints) instead of waiting

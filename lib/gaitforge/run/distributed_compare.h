@@ -3,7 +3,8 @@
 // as `--jobs` hands them to threads. Every rank, rank 0 included, runs `--jobs` runs side by
 // side; a rank with a free slot asks rank 0 for the next unfinished run of the current phase
 // and is told which (with the hand-over chain it starts from), to wait (the phase's last runs
-// are still going), or that the comparison is over. Phases go in order, as locally.
+// are still going, or the rank already runs its share of the phase), or that the comparison is
+// over. Phases go in order, as locally.
 //
 // Each rank writes the folders of the runs it ran, so the results folder must be one shared
 // file system for all ranks (as a cluster's home or scratch is); rank 0 reads a finished run
@@ -20,10 +21,11 @@
 
 namespace gaitforge {
 
-// Called on every rank; returns the runs on rank 0 and nothing on the others.
+// Called on every rank; returns the runs on rank 0 and nothing on the others. *stop is this
+// rank's Ctrl-C; another rank's stops the whole comparison too, so rank 0 raises its own.
 std::vector<FinishedRun> runDistributedComparison(const study::StudySpec& spec,
                                                   const CompareRequest& request,
-                                                  const std::atomic<bool>* stop,
+                                                  std::atomic<bool>* stop,
                                                   std::ostream& progress);
 
 }  // namespace gaitforge

@@ -12,6 +12,7 @@
 
 #include "gaitforge/distributed/cluster.h"
 #include "gaitforge/distributed/wire.h"
+#include "gaitforge/run/checkpoint.h"  // fingerprint
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/phase_problem.h"
 
@@ -44,6 +45,12 @@ std::vector<std::vector<double>> part(const std::vector<std::vector<double>>& ba
   return {batch.begin() + static_cast<long>(first),
           batch.begin() + static_cast<long>(first + count)};
 }
+
+// Rank 0's stop flag (EvaluationService): a part cut by another rank's Ctrl-C raises it, so
+// the batch is not journaled and the run ends as stopped, as when rank 0's own Ctrl-C comes.
+std::atomic<bool>* g_job_stop = nullptr;
+// Rank 0's study text's fingerprint, for the other ranks to check theirs against.
+std::string g_study_fingerprint;
 
 int threadsOf(const PhaseInstance& instance) {
   return instance.simulated ? instance.simulated->threads() : 1;
@@ -82,6 +89,9 @@ class DistributedProblem : public Problem {
       : local_(std::move(local)), threads_(threads), id_(id) {}
 
   ~DistributedProblem() override {
+    // While an exception unwinds, the other ranks may be anywhere; the MPI_Abort that follows
+    // ends them (apps/gaitforge/main.cpp).
+    if (std::uncaught_exceptions() > 0) return;
     std::string message = mpi::WireWriter().put<std::uint8_t>(kRelease).put(id_).bytes();
     mpi::broadcast(message);
   }
@@ -108,6 +118,21 @@ class DistributedProblem : public Problem {
         std::copy(done.begin(), done.end(), results.begin() + static_cast<long>(first));
       }
     });
+    try {
+      serveClaims(batch, claims, results);
+    } catch (const std::exception& e) {
+      // The other ranks wait for answers this rank will not give: end the job now.
+      mpi::abortJob(e.what());
+    }
+    own.get();
+    return results;
+  }
+
+ private:
+  // Answers the other ranks' claims and files their evaluations until every rank has been
+  // told the batch is all handed out and every part has come back.
+  void serveClaims(const std::vector<std::vector<double>>& batch, BatchClaims& claims,
+                   std::vector<Evaluation>& results) {
     int ranks_done = 0;
     std::size_t received = 0;  // evaluations back from other ranks
     std::size_t handed_out = 0;
@@ -134,6 +159,7 @@ class DistributedProblem : public Problem {
                                                         << first << "+" << count << " of a batch of "
                                                         << batch.size());
         for (std::uint64_t i = 0; i < count; ++i) results[first + i] = getEvaluation(in);
+        if (in.get<std::uint8_t>() != 0 && g_job_stop) g_job_stop->store(true);
         received += count;
       }
       if (busy) {
@@ -143,11 +169,8 @@ class DistributedProblem : public Problem {
         pause = std::min<std::chrono::microseconds>(2 * pause, std::chrono::milliseconds(1));
       }
     }
-    own.get();
-    return results;
   }
 
- private:
   std::unique_ptr<Problem> local_;
   int threads_;
   std::uint64_t id_;
@@ -166,6 +189,7 @@ PhaseInstance spreadOverRanks(PhaseInstance local, const study::PhaseSpec& phase
                             .put(id)
                             .put(phase.name)
                             .put(preludeJson(prelude).dump())
+                            .put(g_study_fingerprint)
                             .bytes();
   mpi::broadcast(message);
   PhaseInstance spread;
@@ -195,6 +219,9 @@ void serveEvaluations(const study::StudySpec& spec, int threads, const std::atom
         GF_CHECK(phase != nullptr, "rank 0 set up phase '" << name
                                                            << "', which this study file lacks");
         const auto prelude = preludeFromJson(nlohmann::json::parse(in.getString()));
+        GF_CHECK(in.getString() == fingerprint(spec.source),
+                 "this rank's study file differs from rank 0's (same path, other text): every "
+                 "rank must read the same study");
         PhaseInstance instance = makePhaseInstance(*phase, threads, prelude);
         if (instance.simulated) instance.simulated->setStop(stop);
         phases[id] = std::move(instance);
@@ -219,6 +246,8 @@ void serveEvaluations(const study::StudySpec& spec, int threads, const std::atom
           mpi::WireWriter out;
           out.put<std::uint64_t>(first).put<std::uint64_t>(results.size());
           for (const auto& e : results) putEvaluation(out, e);
+          // Whether this rank's Ctrl-C may have cut these evaluations short.
+          out.put<std::uint8_t>(stop && stop->load() ? 1 : 0);
           mpi::send(0, kEvaluations, out.bytes());
         }
       } else {
@@ -230,8 +259,14 @@ void serveEvaluations(const study::StudySpec& spec, int threads, const std::atom
   }
 }
 
+EvaluationService::EvaluationService(const study::StudySpec& spec, std::atomic<bool>* stop) {
+  g_job_stop = stop;
+  g_study_fingerprint = fingerprint(spec.source);
+}
+
 EvaluationService::~EvaluationService() {
-  if (mpi::size() == 1 || !mpi::isRoot()) return;
+  g_job_stop = nullptr;
+  if (mpi::size() == 1 || !mpi::isRoot() || std::uncaught_exceptions() > 0) return;
   std::string message = distributed::WireWriter().put<std::uint8_t>(kQuit).bytes();
   distributed::broadcast(message);
 }

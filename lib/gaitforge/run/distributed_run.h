@@ -28,15 +28,19 @@ PhaseInstance spreadOverRanks(PhaseInstance local, const study::PhaseSpec& phase
 
 // Every rank but 0: builds and evaluates what rank 0's spread phases ask for, each on
 // `threads` threads (0 = one per core), until rank 0's EvaluationService ends. Once *stop is
-// true, evaluations in flight end at their next step and score as failed, as on rank 0. A
-// phase that cannot be built here ends the whole job, naming this rank.
+// true (this rank's Ctrl-C), evaluations in flight end at their next step and score as failed,
+// and rank 0 is told so: it then stops the run as if its own Ctrl-C had come. A phase that
+// cannot be built here, or a study file that differs from rank 0's, ends the whole job, naming
+// this rank.
 void serveEvaluations(const study::StudySpec& spec, int threads, const std::atomic<bool>* stop);
 
-// Rank 0, for the life of a distributed `run`: when it ends (the study finished, stopped or
-// threw), the other ranks' serveEvaluations return.
+// Rank 0, for the life of a distributed `run` of `spec`: `stop` is the flag the run stops on, raised
+// when another rank reports its evaluations were cut by its Ctrl-C; when the service ends
+// normally, the other ranks' serveEvaluations return. (Ending by an exception, it leaves them
+// to the MPI_Abort that follows: they may not be listening.)
 class EvaluationService {
  public:
-  EvaluationService() = default;
+  EvaluationService(const study::StudySpec& spec, std::atomic<bool>* stop);
   ~EvaluationService();
   EvaluationService(const EvaluationService&) = delete;
   EvaluationService& operator=(const EvaluationService&) = delete;
