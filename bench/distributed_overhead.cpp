@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   const int genes = argc > 1 ? std::atoi(argv[1]) : 40;
   const int batch_size = argc > 2 ? std::atoi(argv[2]) : 100;
   const int batches = argc > 3 ? std::atoi(argv[3]) : 2000;
-  const std::string text = "[study]\nname = \"overhead\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
+  const std::string text = "[study]\nname = \"overhead\"\nseeds = [1]\n"
+                           "[budget]\nquick = 100\nfull = 100\n"
                            "[[phase]]\nname = \"sphere\"\nmodel = \"analytic\"\n"
                            "cost = \"sphere\"\ndimension = " +
                            std::to_string(genes) +
@@ -58,7 +59,9 @@ int main(int argc, char** argv) {
     }
   }
   std::sort(micros.begin(), micros.end());
-  const auto at = [&](double q) { return micros[static_cast<std::size_t>(q * (micros.size() - 1))]; };
+  const auto at = [&](double q) {
+    return micros[static_cast<std::size_t>(q * static_cast<double>(micros.size() - 1))];
+  };
   // The batch as run/distributed_run.h counts it; the parts' messages depend on the claims.
   const long sent = 25 + 8L * batch_size * (genes + 1);
   std::printf("ranks %d  genes %d  batch %d  batches %d\n", distributed::size(), genes,

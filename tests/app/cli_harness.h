@@ -132,6 +132,21 @@ std::string withoutWallTimes(const fs::path& folder) {
   return all;
 }
 
+// comparison.csv without its wall-time column (wall_s, the seventh).
+std::string withoutWallColumn(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream cells_in(line);
+    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
+    if (cells.size() > 6) cells.erase(cells.begin() + 6);
+    for (const auto& cell : cells) out += cell + ",";
+    out += "\n";
+  }
+  return out;
+}
+
 struct Output {
   int status = -1;  // the exit status, or -1 when the program did not exit normally
   std::string out;

@@ -35,24 +35,6 @@ class DistributedTest : public CliTest {
     return words;
   }
 
-  // comparison.csv without its wall_s column (the 7th).
-  static std::string comparisonWithoutWallTimes(const fs::path& out) {
-    const Csv csv = readCsv(out / "comparison.csv");
-    std::string all;
-    const std::size_t wall = csv.column("wall_s");
-    for (auto row : std::vector<std::vector<std::string>>{csv.header}) {
-      row.erase(row.begin() + static_cast<long>(wall));
-      for (const auto& cell : row) all += cell + ",";
-      all += "\n";
-    }
-    for (auto row : csv.rows) {
-      if (row.size() > wall) row.erase(row.begin() + static_cast<long>(wall));
-      for (const auto& cell : row) all += cell + ",";
-      all += "\n";
-    }
-    return all;
-  }
-
   // The two-link comparison at 2 seeds and 100 evaluations per run: 14 short runs.
   fs::path smallComparison() {
     std::string text = readFile(kCompareStudy);
@@ -120,7 +102,8 @@ TEST_F(DistributedTest, CtrlCOnMpirunKeepsTheStoppedRunWhichResumesToTheSameFile
   const Output resumed = runCommand(mpirun(2, args));
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("resuming"), std::string::npos) << resumed.err;
-  EXPECT_EQ(withoutWallTimes(folder), withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
+  EXPECT_EQ(withoutWallTimes(folder),
+            withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
 }
 
 TEST_F(DistributedTest, SingleForelimbRunIsTheSameOnOneTwoAndThreeRanks) {
@@ -137,7 +120,8 @@ TEST_F(DistributedTest, ComparisonOverThreeRanksGivesTheOneProcessTables) {
                             "--budget", "quick", "--jobs", "1"}));
   ASSERT_EQ(spread.status, 0) << spread.err;
   EXPECT_NE(spread.err.find("3 ranks"), std::string::npos) << spread.err;
-  EXPECT_EQ(comparisonWithoutWallTimes(dir_ / "np3"), comparisonWithoutWallTimes(dir_ / "alone"));
+  EXPECT_EQ(withoutWallColumn(readFile(dir_ / "np3" / "comparison.csv")),
+            withoutWallColumn(readFile(dir_ / "alone" / "comparison.csv")));
   EXPECT_EQ(readFile(dir_ / "np3" / "convergence.csv"),
             readFile(dir_ / "alone" / "convergence.csv"));
   EXPECT_EQ(readCsv(dir_ / "np3" / "comparison.csv").rows.size(), 14u);
@@ -200,7 +184,8 @@ TEST_F(DistributedTest, AKilledRankEndsTheJobAndAResumeRedoesOnlyTheUnfinishedRu
   EXPECT_EQ(count(resumed.err, "kept from an earlier run"), finished) << resumed.err;
   // Runs run again print a progress line of their own; kept runs do not.
   EXPECT_EQ(count(resumed.err, " runs)\n"), 14 - finished) << resumed.err;
-  EXPECT_EQ(comparisonWithoutWallTimes(out()), comparisonWithoutWallTimes(dir_ / "alone"));
+  EXPECT_EQ(withoutWallColumn(readFile(out() / "comparison.csv")),
+            withoutWallColumn(readFile(dir_ / "alone" / "comparison.csv")));
   EXPECT_EQ(readFile(out() / "convergence.csv"), readFile(dir_ / "alone" / "convergence.csv"));
 }
 
@@ -228,7 +213,8 @@ TEST_F(DistributedTest, CtrlCOnAnotherRankAloneStopsTheRunAsRankZerosWould) {
   args.push_back("--resume");
   const Output resumed = runCommand(mpirun(2, args));
   ASSERT_EQ(resumed.status, 0) << resumed.err;
-  EXPECT_EQ(withoutWallTimes(folder), withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
+  EXPECT_EQ(withoutWallTimes(folder),
+            withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
 }
 
 TEST_F(DistributedTest, OtherCommandsAreRefusedOnceUnderMpirun) {

@@ -99,19 +99,26 @@ TEST_F(ResumeTest, ACheckpointOfAnotherStudyTextIsRefusedBeforeAnythingRuns) {
   EXPECT_EQ(readFile(folder() / "checkpoint.journal"), journal) << "nothing may be lost";
 }
 
-// comparison.csv without its wall-time column (wall_s, the seventh).
-std::string withoutWallColumn(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream cells_in(line);
-    for (std::string cell; std::getline(cells_in, cell, ',');) cells.push_back(cell);
-    if (cells.size() > 6) cells.erase(cells.begin() + 6);
-    for (const auto& cell : cells) out += cell + ",";
-    out += "\n";
-  }
-  return out;
+TEST_F(ResumeTest, ACheckpointOfAnotherBuildIsRefusedBeforeAnythingRuns) {
+  const fs::path study = smallStudy();
+  start(runArgs(study, out()));
+  ASSERT_TRUE(waitForStderr("gen   2", seconds(120))) << readFile(errPath());
+  ASSERT_EQ(::kill(child_, SIGKILL), 0);
+  ASSERT_TRUE(waitForExit(seconds(30)).has_value());
+  const std::string journal = readFile(folder() / "checkpoint.journal");
+
+  // Another build: the same program with one byte more at its end, which runs as before.
+  const fs::path other = dir_ / "gaitforge-other-build";
+  fs::copy_file(GAITFORGE_BIN, other);
+  std::ofstream(other, std::ios::binary | std::ios::app) << '\0';
+  fs::permissions(other, fs::perms::owner_exec, fs::perm_options::add);
+  std::vector<std::string> resume = runArgs(study, out());
+  resume.push_back("--resume");
+  resume.insert(resume.begin(), other.string());
+  const Output refused = runCommand(resume);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("another build of gaitforge"), std::string::npos) << refused.err;
+  EXPECT_EQ(readFile(folder() / "checkpoint.journal"), journal) << "nothing may be lost";
 }
 
 TEST_F(ResumeTest, AKilledComparisonContinuesItsUnfinishedRunToTheSameTables) {

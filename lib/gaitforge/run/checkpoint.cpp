@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string_view>
 
 #include <fcntl.h>
@@ -102,6 +104,17 @@ std::string fingerprint(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
+const std::string& programFingerprint() {
+  static const std::string value = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    GF_CHECK(in, "cannot read this program's own executable (/proc/self/exe)");
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return fingerprint(bytes.str());
+  }();
+  return value;
+}
+
 long JournalContents::evaluations() const {
   long n = 0;
   for (const auto& b : batches) n += static_cast<long>(b.size());
@@ -188,6 +201,9 @@ std::string identityMismatch(const CheckpointIdentity& journal,
     for (const auto& entry : journal)
       if (entry.first == key) found = &entry.second;
     if (found == nullptr) return "it records no " + key;
+    if (*found != value && key == "program")
+      return "it was written by another build of gaitforge (program " + *found +
+             ", this one is " + value + "), whose fitness values need not be this build's";
     if (*found != value)
       return "it was written for " + key + " " + *found + ", this run's is " + value;
   }

@@ -28,7 +28,7 @@
 namespace gaitforge {
 
 // What a journal belongs to: (field, value) pairs written in its header and compared on
-// resume (study text and prelude as hashes, phase, optimizer, seed, budget).
+// resume (study text, prelude and program as hashes, phase, optimizer, seed, budget).
 using CheckpointIdentity = std::vector<std::pair<std::string, std::string>>;
 
 // The checkpoint's file name in a run folder.
@@ -37,6 +37,11 @@ inline constexpr const char* kCheckpointFile = "checkpoint.journal";
 // 64-bit FNV-1a of `text` as 16 hex digits: a fingerprint for the identity, not a security
 // hash.
 std::string fingerprint(const std::string& text);
+
+// The fingerprint of the running program's own executable file (read once): a checkpoint
+// written by another build is refused, since its fitness values may not be this build's
+// physics; the ranks of an MPI job check they run one build.
+const std::string& programFingerprint();
 
 // The batches of a journal, as read back.
 struct JournalContents {

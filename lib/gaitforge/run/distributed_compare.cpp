@@ -12,6 +12,7 @@
 #include "gaitforge/core/error.h"
 #include "gaitforge/distributed/cluster.h"
 #include "gaitforge/distributed/wire.h"
+#include "gaitforge/run/checkpoint.h"  // fingerprint, programFingerprint
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/results_folder.h"
 
@@ -142,9 +143,12 @@ std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const Compar
         if (running[asker] < share) i = next();
         if (i) {
           const ComparisonTask& task = tasks[*i];
-          answer.put<std::uint8_t>(kRun).put<std::uint64_t>(*i).put(
-              preludeJson(book.preludeFor(*task.phase, task.optimizer->name, task.seed))
-                  .dump());
+          answer.put<std::uint8_t>(kRun)
+              .put<std::uint64_t>(*i)
+              .put(preludeJson(book.preludeFor(*task.phase, task.optimizer->name, task.seed))
+                       .dump())
+              .put(fingerprint(spec.source))
+              .put(programFingerprint());
           ++handed_out;
           ++running[asker];
         } else if (stop->load()) {
@@ -230,9 +234,14 @@ void takeRuns(const study::StudySpec& spec, const CompareRequest& request,
       if (what == kRun) {
         const auto i = in.get<std::uint64_t>();
         GF_CHECK(i < tasks.size(), "rank 0 handed out run " << i << " of only " << tasks.size());
-        local.push_back(startRun(spec, request, tasks, i,
-                                 preludeFromJson(nlohmann::json::parse(in.getString())), stop,
-                                 progress));
+        auto prelude = preludeFromJson(nlohmann::json::parse(in.getString()));
+        GF_CHECK(in.getString() == fingerprint(spec.source),
+                 "this rank's study file differs from rank 0's (same path, other text): every "
+                 "rank must read the same study");
+        GF_CHECK(in.getString() == programFingerprint(),
+                 "this rank runs another build of gaitforge than rank 0: every rank must run "
+                 "the same one");
+        local.push_back(startRun(spec, request, tasks, i, std::move(prelude), stop, progress));
         continue;  // another free slot asks at once
       }
       if (what == kOver) over = true;

@@ -155,9 +155,9 @@ class DistributedProblem : public Problem {
         mpi::WireReader in(back->bytes);
         const auto first = in.get<std::uint64_t>();
         const auto count = in.get<std::uint64_t>();
-        GF_CHECK(first + count <= batch.size(), "rank " << back->from << " sent evaluations "
-                                                        << first << "+" << count << " of a batch of "
-                                                        << batch.size());
+        GF_CHECK(first + count <= batch.size(),
+                 "rank " << back->from << " sent evaluations " << first << "+" << count
+                         << " of a batch of " << batch.size());
         for (std::uint64_t i = 0; i < count; ++i) results[first + i] = getEvaluation(in);
         if (in.get<std::uint8_t>() != 0 && g_job_stop) g_job_stop->store(true);
         received += count;
@@ -190,6 +190,7 @@ PhaseInstance spreadOverRanks(PhaseInstance local, const study::PhaseSpec& phase
                             .put(phase.name)
                             .put(preludeJson(prelude).dump())
                             .put(g_study_fingerprint)
+                            .put(programFingerprint())
                             .bytes();
   mpi::broadcast(message);
   PhaseInstance spread;
@@ -222,6 +223,9 @@ void serveEvaluations(const study::StudySpec& spec, int threads, const std::atom
         GF_CHECK(in.getString() == fingerprint(spec.source),
                  "this rank's study file differs from rank 0's (same path, other text): every "
                  "rank must read the same study");
+        GF_CHECK(in.getString() == programFingerprint(),
+                 "this rank runs another build of gaitforge than rank 0: every rank must run "
+                 "the same one");
         PhaseInstance instance = makePhaseInstance(*phase, threads, prelude);
         if (instance.simulated) instance.simulated->setStop(stop);
         phases[id] = std::move(instance);

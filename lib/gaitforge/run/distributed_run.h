@@ -34,8 +34,8 @@ PhaseInstance spreadOverRanks(PhaseInstance local, const study::PhaseSpec& phase
 // this rank.
 void serveEvaluations(const study::StudySpec& spec, int threads, const std::atomic<bool>* stop);
 
-// Rank 0, for the life of a distributed `run` of `spec`: `stop` is the flag the run stops on, raised
-// when another rank reports its evaluations were cut by its Ctrl-C; when the service ends
+// Rank 0, for the life of a distributed `run` of `spec`: `stop` is the flag the run stops on,
+// raised when another rank reports its evaluations were cut by its Ctrl-C; when the service ends
 // normally, the other ranks' serveEvaluations return. (Ending by an exception, it leaves them
 // to the MPI_Abort that follows: they may not be listening.)
 class EvaluationService {

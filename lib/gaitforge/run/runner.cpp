@@ -39,7 +39,8 @@ CheckpointIdentity checkpointIdentity(const study::StudySpec& spec, const std::s
           {"phase", phase},
           {"optimizer", optimizer},
           {"seed", std::to_string(seed)},
-          {"budget", budget_name + " " + std::to_string(studyBudget(spec, budget_name))}};
+          {"budget", budget_name + " " + std::to_string(studyBudget(spec, budget_name))},
+          {"program", programFingerprint()}};
 }
 
 void checkCheckpoints(const study::StudySpec& spec, const std::string& out_dir,
