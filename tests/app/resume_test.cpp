@@ -24,6 +24,15 @@ class ResumeTest : public CliTest {
 
   fs::path folder() const { return out() / "spring" / "ga" / "seed-1"; }
 
+  // The checkpoint journal of a run of `study` into out() killed (SIGKILL) after 2 generations.
+  std::string killedRunJournal(const fs::path& study) {
+    start(runArgs(study, out()));
+    EXPECT_TRUE(waitForStderr("gen   2", seconds(120))) << readFile(errPath());
+    EXPECT_EQ(::kill(child_, SIGKILL), 0);
+    EXPECT_TRUE(waitForExit(seconds(30)).has_value());
+    return readFile(folder() / "checkpoint.journal");
+  }
+
   std::string reference(const fs::path& study) {
     const Output done = run(runArgs(study, dir_ / "reference"));
     EXPECT_EQ(done.status, 0) << done.err;
@@ -81,11 +90,7 @@ TEST_F(ResumeTest, AnInterruptedRunKeepsItsCheckpointAndResumesToTheSameFiles) {
 
 TEST_F(ResumeTest, ACheckpointOfAnotherStudyTextIsRefusedBeforeAnythingRuns) {
   const fs::path study = smallStudy();
-  start(runArgs(study, out()));
-  ASSERT_TRUE(waitForStderr("gen   2", seconds(120))) << readFile(errPath());
-  ASSERT_EQ(::kill(child_, SIGKILL), 0);
-  ASSERT_TRUE(waitForExit(seconds(30)).has_value());
-  const std::string journal = readFile(folder() / "checkpoint.journal");
+  const std::string journal = killedRunJournal(study);
 
   // The study changed since: its checkpoint is no longer this run's.
   smallStudy("\n# mutation rate to be tuned\n");
@@ -101,11 +106,7 @@ TEST_F(ResumeTest, ACheckpointOfAnotherStudyTextIsRefusedBeforeAnythingRuns) {
 
 TEST_F(ResumeTest, ACheckpointOfAnotherBuildIsRefusedBeforeAnythingRuns) {
   const fs::path study = smallStudy();
-  start(runArgs(study, out()));
-  ASSERT_TRUE(waitForStderr("gen   2", seconds(120))) << readFile(errPath());
-  ASSERT_EQ(::kill(child_, SIGKILL), 0);
-  ASSERT_TRUE(waitForExit(seconds(30)).has_value());
-  const std::string journal = readFile(folder() / "checkpoint.journal");
+  const std::string journal = killedRunJournal(study);
 
   // Another build: the same program with one byte more at its end, which runs as before.
   const fs::path other = dir_ / "gaitforge-other-build";

@@ -12,7 +12,8 @@
 #include "gaitforge/core/error.h"
 #include "gaitforge/distributed/cluster.h"
 #include "gaitforge/distributed/wire.h"
-#include "gaitforge/run/checkpoint.h"  // fingerprint, programFingerprint
+#include "gaitforge/run/checkpoint.h"  // fingerprint
+#include "gaitforge/run/distributed_run.h"  // putJobIdentity, checkJobIdentity
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/results_folder.h"
 
@@ -146,9 +147,8 @@ std::vector<FinishedRun> scheduleRuns(const study::StudySpec& spec, const Compar
           answer.put<std::uint8_t>(kRun)
               .put<std::uint64_t>(*i)
               .put(preludeJson(book.preludeFor(*task.phase, task.optimizer->name, task.seed))
-                       .dump())
-              .put(fingerprint(spec.source))
-              .put(programFingerprint());
+                       .dump());
+          putJobIdentity(answer, fingerprint(spec.source));
           ++handed_out;
           ++running[asker];
         } else if (stop->load()) {
@@ -235,12 +235,7 @@ void takeRuns(const study::StudySpec& spec, const CompareRequest& request,
         const auto i = in.get<std::uint64_t>();
         GF_CHECK(i < tasks.size(), "rank 0 handed out run " << i << " of only " << tasks.size());
         auto prelude = preludeFromJson(nlohmann::json::parse(in.getString()));
-        GF_CHECK(in.getString() == fingerprint(spec.source),
-                 "this rank's study file differs from rank 0's (same path, other text): every "
-                 "rank must read the same study");
-        GF_CHECK(in.getString() == programFingerprint(),
-                 "this rank runs another build of gaitforge than rank 0: every rank must run "
-                 "the same one");
+        checkJobIdentity(in, spec);
         local.push_back(startRun(spec, request, tasks, i, std::move(prelude), stop, progress));
         continue;  // another free slot asks at once
       }

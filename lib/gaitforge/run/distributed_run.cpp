@@ -180,18 +180,27 @@ std::uint64_t g_next_id = 1;
 
 }  // namespace
 
+void putJobIdentity(distributed::WireWriter& out, const std::string& study_fingerprint) {
+  out.put(study_fingerprint).put(programFingerprint());
+}
+
+void checkJobIdentity(distributed::WireReader& in, const study::StudySpec& spec) {
+  GF_CHECK(in.getString() == fingerprint(spec.source),
+           "this rank's study file differs from rank 0's (same path, other text): every rank "
+           "must read the same study");
+  GF_CHECK(in.getString() == programFingerprint(),
+           "this rank runs another build of gaitforge than rank 0: every rank must run the "
+           "same one");
+}
+
 PhaseInstance spreadOverRanks(PhaseInstance local, const study::PhaseSpec& phase,
                               const std::vector<HandoverStep>& prelude) {
   if (mpi::size() == 1) return local;
   const std::uint64_t id = g_next_id++;
-  std::string message = mpi::WireWriter()
-                            .put<std::uint8_t>(kSetUp)
-                            .put(id)
-                            .put(phase.name)
-                            .put(preludeJson(prelude).dump())
-                            .put(g_study_fingerprint)
-                            .put(programFingerprint())
-                            .bytes();
+  mpi::WireWriter out;
+  out.put<std::uint8_t>(kSetUp).put(id).put(phase.name).put(preludeJson(prelude).dump());
+  putJobIdentity(out, g_study_fingerprint);
+  std::string message = out.bytes();
   mpi::broadcast(message);
   PhaseInstance spread;
   spread.simulated = local.simulated;  // still inside local.problem, now owned by the wrapper
@@ -220,12 +229,7 @@ void serveEvaluations(const study::StudySpec& spec, int threads, const std::atom
         GF_CHECK(phase != nullptr, "rank 0 set up phase '" << name
                                                            << "', which this study file lacks");
         const auto prelude = preludeFromJson(nlohmann::json::parse(in.getString()));
-        GF_CHECK(in.getString() == fingerprint(spec.source),
-                 "this rank's study file differs from rank 0's (same path, other text): every "
-                 "rank must read the same study");
-        GF_CHECK(in.getString() == programFingerprint(),
-                 "this rank runs another build of gaitforge than rank 0: every rank must run "
-                 "the same one");
+        checkJobIdentity(in, spec);
         PhaseInstance instance = makePhaseInstance(*phase, threads, prelude);
         if (instance.simulated) instance.simulated->setStop(stop);
         phases[id] = std::move(instance);

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gaitforge/distributed/wire.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/study/study.h"
 
@@ -45,5 +46,12 @@ class EvaluationService {
   EvaluationService(const EvaluationService&) = delete;
   EvaluationService& operator=(const EvaluationService&) = delete;
 };
+
+// What every message that sets work up on another rank carries (here and in
+// run/distributed_compare.cpp): the fingerprints of rank 0's study text and of its build, so that
+// a rank that reads another study or runs another build ends the job instead of giving other
+// numbers. checkJobIdentity throws Error naming what differs.
+void putJobIdentity(distributed::WireWriter& out, const std::string& study_fingerprint);
+void checkJobIdentity(distributed::WireReader& in, const study::StudySpec& spec);
 
 }  // namespace gaitforge
