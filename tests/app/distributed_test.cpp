@@ -3,6 +3,8 @@
 // aside); a rank killed mid-comparison ends the job naming it, and a resumed comparison redoes
 // only the runs that had not finished. Skipped, saying why, where gaitforge was built without
 // MPI or mpirun is missing.
+#include <functional>
+
 #include "cli_harness.h"
 
 namespace {
@@ -11,6 +13,30 @@ using std::chrono::seconds;
 
 const fs::path kForelimbStudy = kSource / "studies" / "thesis" / "ch3_single_forelimb.toml";
 const fs::path kCompareStudy = kSource / "studies" / "compare" / "two_link.toml";
+
+// The pid of the process of rank `rank` that mpirun (`launcher`) started, or -1.
+pid_t rankPid(pid_t launcher, int rank) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::istringstream stat(readFile(entry.path() / "stat"));
+    std::string pid, comm, state;
+    long parent = 0;
+    stat >> pid >> comm >> state >> parent;
+    if (parent != launcher) continue;
+    const std::string environ = readFile(entry.path() / "environ");
+    if (environ.find("OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + '\0') != std::string::npos)
+      return static_cast<pid_t>(std::stol(name));
+  }
+  return -1;
+}
+
+// The two-link study at 300 evaluations in generations of 30.
+std::string smallTwoLink() {
+  std::string text = readFile(kStudy);
+  text = replaceOnce(text, "quick = 1000", "quick = 300");
+  return replaceOnce(text, "population = 100", "population = 30");
+}
 
 class DistributedTest : public CliTest {
  protected:
@@ -61,17 +87,38 @@ class DistributedTest : public CliTest {
       EXPECT_EQ(withoutWallTimes(out / run_folder), reference) << ranks << " ranks";
     }
   }
+
+  // A two-link run over 2 ranks, interrupted by `interrupt` (given mpirun's pid) after 2
+  // generations: the stopped run keeps its checkpoint, and a resume ends with the files of an
+  // uninterrupted one-process run.
+  void expectStoppedRunResumes(const std::function<void(pid_t)>& interrupt) {
+    const fs::path study = writeStudy(smallTwoLink());
+    std::vector<std::string> args = {"run", study.string(), "--seed", "1", "--budget", "quick",
+                                     "--threads", "1", "--out"};
+    std::vector<std::string> alone_args = args;
+    alone_args.push_back((dir_ / "alone").string());
+    const Output alone = run(alone_args);
+    ASSERT_EQ(alone.status, 0) << alone.err;
+    args.push_back(out().string());
+    startCommand(mpirun(2, args));
+    ASSERT_TRUE(waitForStderr("gen   2", seconds(60))) << readFile(errPath());
+    interrupt(child_);
+    ASSERT_TRUE(waitForExit(seconds(30)).has_value()) << "the job did not end after Ctrl-C";
+    const fs::path folder = out() / "spring" / "ga" / "seed-1";
+    ASSERT_TRUE(fs::exists(folder / "checkpoint.journal")) << readFile(errPath());
+    EXPECT_EQ(json::parse(readFile(folder / "best.json"))["stopped_early"], true);
+
+    args.push_back("--resume");
+    const Output resumed = runCommand(mpirun(2, args));
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    EXPECT_NE(resumed.err.find("resuming"), std::string::npos) << resumed.err;
+    EXPECT_EQ(withoutWallTimes(folder),
+              withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
+  }
 };
 
 TEST_F(DistributedTest, VersionSaysMpiIsIn) {
   EXPECT_NE(run({"--version"}).out.find("with MPI"), std::string::npos);
-}
-
-// The two-link study at 300 evaluations in generations of 30.
-std::string smallTwoLink() {
-  std::string text = readFile(kStudy);
-  text = replaceOnce(text, "quick = 1000", "quick = 300");
-  return replaceOnce(text, "population = 100", "population = 30");
 }
 
 TEST_F(DistributedTest, TwoLinkRunIsTheSameOnOneTwoAndThreeRanks) {
@@ -79,31 +126,7 @@ TEST_F(DistributedTest, TwoLinkRunIsTheSameOnOneTwoAndThreeRanks) {
 }
 
 TEST_F(DistributedTest, CtrlCOnMpirunKeepsTheStoppedRunWhichResumesToTheSameFiles) {
-  const fs::path study = writeStudy(smallTwoLink());
-  std::vector<std::string> args = {"run", study.string(), "--seed", "1", "--budget", "quick",
-                                   "--threads", "1", "--out"};
-  const Output alone = run([&] {
-    auto a = args;
-    a.push_back((dir_ / "alone").string());
-    return a;
-  }());
-  ASSERT_EQ(alone.status, 0) << alone.err;
-  args.push_back(out().string());
-  startCommand(mpirun(2, args));
-  ASSERT_TRUE(waitForStderr("gen   2", seconds(60))) << readFile(errPath());
-  ::kill(child_, SIGINT);
-  const std::optional<int> status = waitForExit(seconds(20));
-  ASSERT_TRUE(status.has_value()) << "mpirun did not end within 20 s of Ctrl-C";
-  const fs::path folder = out() / "spring" / "ga" / "seed-1";
-  ASSERT_TRUE(fs::exists(folder / "checkpoint.journal")) << readFile(errPath());
-  EXPECT_EQ(json::parse(readFile(folder / "best.json"))["stopped_early"], true);
-
-  args.push_back("--resume");
-  const Output resumed = runCommand(mpirun(2, args));
-  ASSERT_EQ(resumed.status, 0) << resumed.err;
-  EXPECT_NE(resumed.err.find("resuming"), std::string::npos) << resumed.err;
-  EXPECT_EQ(withoutWallTimes(folder),
-            withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
+  expectStoppedRunResumes([](pid_t launcher) { ::kill(launcher, SIGINT); });
 }
 
 TEST_F(DistributedTest, SingleForelimbRunIsTheSameOnOneTwoAndThreeRanks) {
@@ -125,23 +148,6 @@ TEST_F(DistributedTest, ComparisonOverThreeRanksGivesTheOneProcessTables) {
   EXPECT_EQ(readFile(dir_ / "np3" / "convergence.csv"),
             readFile(dir_ / "alone" / "convergence.csv"));
   EXPECT_EQ(readCsv(dir_ / "np3" / "comparison.csv").rows.size(), 14u);
-}
-
-// The pid of the process of rank `rank` that mpirun (`launcher`) started, or -1.
-pid_t rankPid(pid_t launcher, int rank) {
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::istringstream stat(readFile(entry.path() / "stat"));
-    std::string pid, comm, state;
-    long parent = 0;
-    stat >> pid >> comm >> state >> parent;
-    if (parent != launcher) continue;
-    const std::string environ = readFile(entry.path() / "environ");
-    if (environ.find("OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + '\0') != std::string::npos)
-      return static_cast<pid_t>(std::stol(name));
-  }
-  return -1;
 }
 
 TEST_F(DistributedTest, AKilledRankEndsTheJobAndAResumeRedoesOnlyTheUnfinishedRuns) {
@@ -190,31 +196,13 @@ TEST_F(DistributedTest, AKilledRankEndsTheJobAndAResumeRedoesOnlyTheUnfinishedRu
 }
 
 TEST_F(DistributedTest, CtrlCOnAnotherRankAloneStopsTheRunAsRankZerosWould) {
-  const fs::path study = writeStudy(smallTwoLink());
-  std::vector<std::string> args = {"run", study.string(), "--seed", "1", "--budget", "quick",
-                                   "--threads", "1", "--out"};
-  const Output alone = run([&] {
-    auto a = args;
-    a.push_back((dir_ / "alone").string());
-    return a;
-  }());
-  ASSERT_EQ(alone.status, 0) << alone.err;
-  args.push_back(out().string());
-  startCommand(mpirun(2, args));
-  ASSERT_TRUE(waitForStderr("gen   2", seconds(60))) << readFile(errPath());
-  const pid_t other = rankPid(child_, 1);
-  ASSERT_GT(other, 0) << "rank 1's process not found";
-  ::kill(other, SIGINT);  // rank 0 never sees a signal
-  ASSERT_TRUE(waitForExit(seconds(30)).has_value()) << "the job did not end after rank 1's Ctrl-C";
-  const fs::path folder = out() / "spring" / "ga" / "seed-1";
-  // Its cut evaluations were not journaled as outcomes: the run is stopped and resumes whole.
-  ASSERT_TRUE(fs::exists(folder / "checkpoint.journal")) << readFile(errPath());
-  EXPECT_EQ(json::parse(readFile(folder / "best.json"))["stopped_early"], true);
-  args.push_back("--resume");
-  const Output resumed = runCommand(mpirun(2, args));
-  ASSERT_EQ(resumed.status, 0) << resumed.err;
-  EXPECT_EQ(withoutWallTimes(folder),
-            withoutWallTimes(dir_ / "alone" / "spring" / "ga" / "seed-1"));
+  // Rank 0 never sees a signal: the cut evaluations of rank 1 must not be journaled as
+  // outcomes, so the run is stopped and resumes whole.
+  expectStoppedRunResumes([](pid_t launcher) {
+    const pid_t other = rankPid(launcher, 1);
+    ASSERT_GT(other, 0) << "rank 1's process not found";
+    ::kill(other, SIGINT);
+  });
 }
 
 TEST_F(DistributedTest, OtherCommandsAreRefusedOnceUnderMpirun) {
