@@ -86,7 +86,7 @@ int main(int argc, char** argv) try {
   QuadrupedPhaseSettings base;
   base.task = QuadrupedTask::Trot;
   base.duration = duration;
-  base.mid_range_start = true;
+  base.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
   base.pattern_weight = 1.0;
   base.max_tilt_deg = 20.0;
   base.validation_duration = 0.1;  // the replays are not what is measured

@@ -243,7 +243,7 @@ TEST_F(CliTest, CatalogListsTheRealModelsOptionsAndOptimizerSettings) {
   for (const char* line :
        {"### `quadruped`", "| `trot` | `front_scapula_amplitude`,",
         "| `max_tilt_deg` | number | `0` | between 0 and 90 | degrees |",
-        "| `joint_start` | choice | `rest` | `rest`, `mid_range` |",
+        "| `joint_start` | choice | `rest` | `rest`, `mid_range`, `centred` |",
         "| `integrator` | choice | `RungeKuttaMerson` |",
         "| `population` | integer | `100` | between 2 and 100000 |",
         "`nlopt:LN_SBPLX`"})

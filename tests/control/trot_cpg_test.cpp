@@ -27,7 +27,7 @@ QuadrupedPhaseSettings trotSettings(QuadrupedTask task) {
   s.task = task;
   s.duration = 1.5;
   s.max_tilt_deg = 20.0;
-  s.mid_range_start = true;
+  s.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
   s.model.limb_clocks = task == QuadrupedTask::TrotClosedLoop;
   return s;
 }

@@ -102,7 +102,7 @@ QuadrupedPhaseSettings lastingTrotSettings(double duration) {
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;
   settings.duration = duration;
-  settings.mid_range_start = true;
+  settings.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
   settings.max_tilt_deg = 20.0;
   settings.cot_reference = 50.0;
   return settings;
@@ -300,7 +300,7 @@ TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;
   settings.duration = 0.01;
-  settings.mid_range_start = true;
+  settings.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
   QuadrupedPhase centred(settings,
                          quadrupedGeneNames(QuadrupedTask::Trot), {});
   QuadrupedPhaseSettings led = settings;
@@ -338,13 +338,51 @@ TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
   }
 }
 
+// centred start: from the second cycle on every angle oscillates about the standing posture,
+// the second pair's skewed elbows and led elbows too, with the timing mid_range gives them.
+TEST(QuadrupedTrotPhase, CentredStartPutsEveryAngleOnThePosture) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 0.01;
+  settings.elbow_phase_deg = -90.0;
+  settings.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
+  QuadrupedPhase mid(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  settings.joint_start = QuadrupedPhaseSettings::JointStart::Centred;
+  QuadrupedPhase centred(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  mid.run(kTrotGenes, nullptr);
+  centred.run(kTrotGenes, nullptr);
+  const double period = 1.0 / settings.frequency_hz;
+  const int pitch = 2;
+  int moved = 0;
+  for (const char* limb : {"front_left", "front_right", "hind_left", "hind_right"})
+    for (const auto& [joint, mobility] :
+         std::vector<std::pair<std::string, int>>{{"_scapula", pitch}, {"_shoulder", 0},
+                                                  {"_elbow", 0}}) {
+      const JointFunction& u = functionOf(centred, limb + joint, mobility);
+      const JointFunction& before = functionOf(mid, limb + joint, mobility);
+      double lowest = 1e9, highest = -1e9, off_lowest = 1e9, off_highest = -1e9;
+      for (int i = 0; i <= 4000; ++i) {
+        const double t = period * (1 + i / 4000.0);
+        lowest = std::min(lowest, u.integral(t));
+        highest = std::max(highest, u.integral(t));
+        off_lowest = std::min(off_lowest, before.integral(t));
+        off_highest = std::max(off_highest, before.integral(t));
+        EXPECT_EQ(u.value(t), before.value(t)) << limb << joint;  // the same timing
+      }
+      EXPECT_NEAR(highest, -lowest, 1e-5) << limb << joint;
+      if (std::abs(off_highest + off_lowest) > 1e-3) ++moved;
+    }
+  // With the lead every elbow starts off its mid-swing under mid_range: all four are moved.
+  EXPECT_EQ(moved, 4);
+}
+
 // The optional terms: a weighted mean of height, speed, the contact pattern over the last
 // whole period and a backward replay's speed (time-reversed or mirrored).
 TEST(QuadrupedTrotPhase, PatternAndBackwardTermsJoinTheMean) {
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;
   settings.duration = 1.4;  // one whole 1.25 s period
-  settings.mid_range_start = true;
+  settings.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
   const std::vector<double> gentle = {0.2, 0.2, 0.3, 0.05, 0.05, 0.2, 0.2, 0.3, 0.05, 0.05};
   QuadrupedPhase plain(settings, quadrupedGeneNames(QuadrupedTask::Trot),
                        {});

@@ -17,7 +17,7 @@ QuadrupedPhase trotPhase() {
   s.task = QuadrupedTask::Trot;
   s.duration = 2.0;
   s.max_tilt_deg = 20.0;
-  s.mid_range_start = true;
+  s.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
   return QuadrupedPhase(s, quadrupedGeneNames(QuadrupedTask::Trot), {});
 }
 
@@ -66,7 +66,7 @@ TEST(QuadrupedTrials, APhasesTrialsEnterItsFitnessAsTheMeanOrTheWorst) {
   s.task = QuadrupedTask::Trot;
   s.duration = 2.0;
   s.max_tilt_deg = 20.0;
-  s.mid_range_start = true;
+  s.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
   const auto genes = quadrupedGeneNames(QuadrupedTask::Trot);
   const double plain = QuadrupedPhase(s, genes, {}).run(kTrotGenes, nullptr).evaluation.fitness;
   ASSERT_GT(plain, 0.3);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/functions/centred_start.h"
 #include "gaitforge/functions/fast_return.h"
 #include "gaitforge/functions/sine_speed.h"
 #include "gaitforge/phase/quadruped/watchers.h"
@@ -109,9 +110,17 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
   const double elbow_lead = settings.elbow_phase_deg / kDegreesPerRadian;
   // The phase at which an angle is in the middle of its swing: a sine's pi / 2, the
   // fast-return's warped phase at pi / 2.
-  const double sine_start = settings.mid_range_start ? SimTK::Pi / 2 : 0.0;
-  const double elbow_start =
-      settings.mid_range_start ? FastReturn::phaseWhere(SimTK::Pi / 2, kElbowSkew) : 0.0;
+  using JointStart = QuadrupedPhaseSettings::JointStart;
+  const bool mid_range = settings.joint_start != JointStart::Rest;
+  const double sine_start = mid_range ? SimTK::Pi / 2 : 0.0;
+  const double elbow_start = mid_range ? FastReturn::phaseWhere(SimTK::Pi / 2, kElbowSkew) : 0.0;
+  // Centred: any angle still off the posture (a skewed elbow off its own mid-swing) moved
+  // onto it over the first cycle.
+  const double period = 1.0 / settings.frequency_hz;
+  auto started = [&](std::unique_ptr<JointFunction> speed) {
+    return settings.joint_start == JointStart::Centred ? centredOnStart(std::move(speed), period)
+                                                       : std::move(speed);
+  };
   for (const Forelimb* limb : model_.limbs()) {
     const bool front = limb == &model_.front_left || limb == &model_.front_right;
     const TrotLimbGenes& a = front ? trot.front : trot.hind;
@@ -121,16 +130,16 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
     const double phase = first_pair ? 0.0 : SimTK::Pi;
     const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward
     auto sine = [&](double amplitude) {
-      return std::make_unique<SineSpeed>(direction * amplitude, omega,
-                                         time_sign * (phase + sine_start));
+      return started(std::make_unique<SineSpeed>(direction * amplitude, omega,
+                                                 time_sign * (phase + sine_start)));
     };
     PrescribedSpeed* scapula = m.joints[limb->scapula_joint].motion;
     scapula->setFunction(kPitch, sine(-mirror * a.scapula));
     m.joints[limb->shoulder_joint].motion->setFunction(0, sine(mirror * a.shoulder));
     m.joints[limb->elbow_joint].motion->setFunction(
-        0, std::make_unique<FastReturn>(mirror * direction * elbow_sign * a.elbow, omega,
-                                        time_sign * (phase + elbow_start + elbow_lead),
-                                        time_sign * kElbowSkew));
+        0, started(std::make_unique<FastReturn>(mirror * direction * elbow_sign * a.elbow, omega,
+                                                time_sign * (phase + elbow_start + elbow_lead),
+                                                time_sign * kElbowSkew)));
     scapula->setFunction(kRoll, sine(a.roll));           // + : the foot swings inward
     scapula->setFunction(kYaw, sine(-mirror * a.yaw));   // - : yaw back
   }

@@ -12,7 +12,7 @@
 //   first): scapula pitch back, elbow pitch back in front and forward behind (the fast-return
 //   function), roll with the foot inward, yaw back. Only the shoulder's direction is "not
 //   determined": its gene is signed. Left and right share the amplitudes, mirrored by the
-//   joint frames. Settings beyond the thesis: mid_range_start, elbow_phase_deg, and the
+//   joint frames. Settings beyond the thesis: joint_start, elbow_phase_deg, and the
 //   backward readings of `motion` (settings.h).
 //
 // - TrotClosedLoop: the trot's functions, each run on its limb's clock instead of time, and

@@ -33,10 +33,15 @@ struct QuadrupedPhaseSettings {
   // The elbow's speed function runs this far ahead of its limb's other joints (0 = the
   // thesis's 0 / 180 degree sequences; doc/models.md explains why a trot needs about 90).
   double elbow_phase_deg = 0.0;
-  // false (the thesis): each speed starts its cycle at phase 0, so every angle swings to one
-  // side of the standing posture and back; true: each starts a quarter cycle later, in the
-  // middle of its swing, so the angles oscillate about the standing posture.
-  bool mid_range_start = false;
+  // Where each trot angle starts in its swing (doc/models.md "Where each angle starts"):
+  // Rest (the thesis): each speed starts its cycle at phase 0, so every angle swings to one
+  // side of the standing posture and back; MidRange: each starts a quarter cycle later, in
+  // the middle of its swing, so the angles oscillate about the standing posture, except a
+  // skewed elbow that does not start at its own mid-swing (the second pair's, a led one);
+  // Centred: MidRange, and each such elbow moved onto the posture by a pulse over its first
+  // cycle (functions/centred_start.h).
+  enum class JointStart { Rest, MidRange, Centred };
+  JointStart joint_start = JointStart::Rest;
   // Weight of the trot's contact-pattern term (report/gait_metrics.h trotPatternScore, over
   // the run's last whole period) beside height and speed, each of weight 1; 0 = the thesis's
   // two terms only.
@@ -154,10 +159,14 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "the backward replay the backward term scores: every joint's motion reversed "
                 "in time, or each joint moving as its front-back mirror image (pitch and yaw "
                 "reversed)")
-        .choice("joint_start", &S::mid_range_start, {{"rest", false}, {"mid_range", true}},
+        .choice("joint_start", &S::joint_start,
+                {{"rest", S::JointStart::Rest},
+                 {"mid_range", S::JointStart::MidRange},
+                 {"centred", S::JointStart::Centred}},
                 "each trot speed starts at phase 0 (rest, the thesis: angles swing to one side "
-                "of the standing posture) or a quarter cycle on (mid_range: angles oscillate "
-                "about it)")
+                "of the standing posture), a quarter cycle on (mid_range: angles oscillate "
+                "about it, a skewed elbow off its own mid-swing aside), or so and every angle "
+                "moved onto the posture in the first cycle (centred)")
         .number("foot_mass", [](S& s) -> double& { return s.model.limb.foot_mass; },
                 Range::closed(0.001, 1), "kg",
                 "each sphere foot's mass (the thesis gives none; doc/models.md)");
