@@ -295,7 +295,8 @@ TEST(QuadrupedTrotPhase, DiagonalPairsTogetherAndTable61Signs) {
 
 // mid_range start: each angle starts in the middle of its swing, so over a period it reaches
 // as far on either side of the standing posture. The elbow's lead shifts its function earlier
-// in time by lead / omega against the same function without it.
+// in time by lead / omega against the same function without it; the hind shift moves the hind
+// elbows' alone.
 TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
   QuadrupedPhaseSettings settings;
   settings.task = QuadrupedTask::Trot;
@@ -306,8 +307,11 @@ TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
   QuadrupedPhaseSettings led = settings;
   led.elbow_phase_deg = 90.0;
   QuadrupedPhase leading(led, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  led.hind_elbow_phase_shift_deg = 90.0;
+  QuadrupedPhase hind_shifted(led, quadrupedGeneNames(QuadrupedTask::Trot), {});
   centred.run(kTrotGenes, nullptr);
   leading.run(kTrotGenes, nullptr);
+  hind_shifted.run(kTrotGenes, nullptr);
   const double period = 1.0 / settings.frequency_hz;
   const int pitch = 2;
   for (const char* limb : {"front_left", "front_right", "hind_left", "hind_right"}) {
@@ -332,6 +336,11 @@ TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
     const JointFunction& early = functionOf(leading, std::string(limb) + "_elbow", 0);
     for (double t = 0.0; t < 1.5; t += 0.1)
       EXPECT_NEAR(early.value(t), elbow.value(t + period / 4), 1e-12) << limb;
+    // Shifted for the hind limbs only: a hind elbow a further quarter period ahead.
+    const bool hind = std::string(limb).rfind("hind", 0) == 0;
+    const JointFunction& shifted = functionOf(hind_shifted, std::string(limb) + "_elbow", 0);
+    for (double t = 0.0; t < 1.5; t += 0.1)
+      EXPECT_NEAR(shifted.value(t), early.value(t + (hind ? period / 4 : 0.0)), 1e-12) << limb;
     // The other joints do not move with it.
     EXPECT_EQ(functionOf(leading, std::string(limb) + "_shoulder", 0).value(0.3),
               functionOf(centred, std::string(limb) + "_shoulder", 0).value(0.3));

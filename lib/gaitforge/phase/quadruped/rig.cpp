@@ -107,7 +107,6 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
   const double time_sign = settings.motion == Motion::TimeReversed ? -1.0 : 1.0;
   // The front-back mirror reverses the pitch joints and yaw, not roll.
   const double mirror = settings.motion == Motion::Mirrored ? -1.0 : 1.0;
-  const double elbow_lead = settings.elbow_phase_deg / kDegreesPerRadian;
   // The phase at which an angle is in the middle of its swing: a sine's pi / 2, the
   // fast-return's warped phase at pi / 2.
   using JointStart = QuadrupedPhaseSettings::JointStart;
@@ -129,6 +128,9 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
     const bool first_pair = limb == &model_.front_right || limb == &model_.hind_left;
     const double phase = first_pair ? 0.0 : SimTK::Pi;
     const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward
+    const double elbow_lead =
+        (settings.elbow_phase_deg + (front ? 0.0 : settings.hind_elbow_phase_shift_deg)) /
+        kDegreesPerRadian;
     auto sine = [&](double amplitude) {
       return started(std::make_unique<SineSpeed>(direction * amplitude, omega,
                                                  time_sign * (phase + sine_start)));

@@ -33,6 +33,9 @@ struct QuadrupedPhaseSettings {
   // The elbow's speed function runs this far ahead of its limb's other joints (0 = the
   // thesis's 0 / 180 degree sequences; doc/models.md explains why a trot needs about 90).
   double elbow_phase_deg = 0.0;
+  // Added to elbow_phase_deg for the hind elbows only: the hind limb stands crouched with its
+  // elbow bending the other way (doc/models.md), so its foot's loop may want the other lead.
+  double hind_elbow_phase_shift_deg = 0.0;
   // Where each trot angle starts in its swing (doc/models.md "Where each angle starts"):
   // Rest (the thesis): each speed starts its cycle at phase 0, so every angle swings to one
   // side of the standing posture and back; MidRange: each starts a quarter cycle later, in
@@ -120,6 +123,9 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .number("elbow_phase_deg", &S::elbow_phase_deg, Range::closed(-180, 180), "degrees",
                 "how far the elbows' speeds lead the other joints; 0 = Table 6.1's 0/180 "
                 "sequences")
+        .number("hind_elbow_phase_shift_deg", &S::hind_elbow_phase_shift_deg,
+                Range::closed(-180, 180), "degrees",
+                "added to elbow_phase_deg for the hind elbows; 0 = the same lead front and hind")
         .number("pattern_weight", &S::pattern_weight, Range::closed(0, 10), "",
                 "weight of the trot contact-pattern term beside height and speed (1 each); "
                 "0 = the thesis's cost")
