@@ -143,6 +143,14 @@ TEST(TouchdownGait, SlipIsTheFootsTravelDuringAStance) {
   for (const FootGait& foot : g.feet) {
     EXPECT_NEAR(foot.slip_mean_m, 0.01, 2e-4);  // up to the stance's last sample
     EXPECT_NEAR(foot.slip_max_m, 0.01, 2e-4);
+    EXPECT_NEAR(foot.slip_forward_mean_m, 0.01, 2e-4);  // forward: dragged
+  }
+  // Sliding back: the same distance, the other sign.
+  slipping.slip = -0.01;
+  const GaitReport back = analyseGait(slipping.make(), kPeriod, 0.0, 0.12);
+  for (const FootGait& foot : back.feet) {
+    EXPECT_NEAR(foot.slip_mean_m, 0.01, 2e-4);
+    EXPECT_NEAR(foot.slip_forward_mean_m, -0.01, 2e-4);
   }
 }
 

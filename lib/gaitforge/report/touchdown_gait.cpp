@@ -151,7 +151,7 @@ GaitReport analyseGait(const GaitRecording& r, double period, double start_s,
     FootGait& g = out.feet[f];
     g.duty = dutyFactor(r.time, foot.contact, period, start_s);
     int count = 0;
-    std::vector<double> slips;
+    std::vector<double> slips, forward_slips;
     const auto& td = events[f].touchdowns;
     for (std::size_t k = 0; k < td.size(); ++k) {
       if (!inside(td[k], w)) continue;
@@ -167,13 +167,16 @@ GaitReport analyseGait(const GaitRecording& r, double period, double start_s,
       const auto j = static_cast<std::size_t>(
           std::lower_bound(r.time.begin(), r.time.end(), *off) - r.time.begin()) - 1;
       slips.push_back(std::hypot(foot.x[j] - foot.x[i], foot.z[j] - foot.z[i]));
+      forward_slips.push_back(foot.x[j] - foot.x[i]);
     }
     g.touchdowns_per_cycle = static_cast<double>(count) / w.cycles;
     g.slip_mean_m = slips.empty() ? kNaN : 0.0;
     g.slip_max_m = slips.empty() ? kNaN : 0.0;
-    for (double s : slips) {
-      g.slip_mean_m += s / static_cast<double>(slips.size());
-      g.slip_max_m = std::max(g.slip_max_m, s);
+    g.slip_forward_mean_m = slips.empty() ? kNaN : 0.0;
+    for (std::size_t k = 0; k < slips.size(); ++k) {
+      g.slip_mean_m += slips[k] / static_cast<double>(slips.size());
+      g.slip_max_m = std::max(g.slip_max_m, slips[k]);
+      g.slip_forward_mean_m += forward_slips[k] / static_cast<double>(slips.size());
     }
   }
   const auto& fl = events[0].touchdowns;

@@ -48,6 +48,10 @@ struct FootGait {
   // the quadruped's 15 mm foot): slip beyond that is sliding.
   double slip_mean_m = 0.0;
   double slip_max_m = 0.0;
+  // The same travel along X (forward), signed, mean over the stances, m: a foot that slides
+  // forward while down is dragged (its friction brakes the body), one that slides back pushes
+  // harder than its friction holds. The unsigned slip cannot tell the two apart.
+  double slip_forward_mean_m = 0.0;
 };
 
 // Foot b's touchdowns against foot a's, as fractions of T: for every touchdown of a in the

@@ -45,7 +45,8 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
     outcome.metrics.insert(outcome.metrics.end(),
                            {{"td_touchdowns_per_cycle_" + foot, g.feet[f].touchdowns_per_cycle},
                             {"td_slip_mean_m_" + foot, g.feet[f].slip_mean_m},
-                            {"td_slip_max_m_" + foot, g.feet[f].slip_max_m}});
+                            {"td_slip_max_m_" + foot, g.feet[f].slip_max_m},
+                            {"td_slip_forward_mean_m_" + foot, g.feet[f].slip_forward_mean_m}});
   }
   outcome.metrics.insert(
       outcome.metrics.end(),
