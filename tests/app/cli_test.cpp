@@ -140,6 +140,49 @@ TEST_F(CliTest, EvaluateSimulatesGivenGenesOnceAndWritesTheFolderOnRequest) {
   EXPECT_FALSE(fs::exists(dir_ / "other"));
 }
 
+// The slip term (slip_weight): each foot's slip per stance against the stride, the feet's mean,
+// joins the fitness with its weight. The closed-loop trot scored over 20 s (doc/results.md, its
+// feet slide several cm per stance), run for 8 s with an 8 s validation, so the validation's
+// slip figures (sampled at the output rate, not every step) come from the same run.
+TEST_F(CliTest, TheSlipTermScoresEachFootsSlipAgainstTheStride) {
+  std::string text =
+      readFile(kSource / "studies" / "thesis" / "ch6_quadruped_trot_closed_loop.toml");
+  text = replaceOnce(text, "validation_duration = 20.0", "validation_duration = 8.0");
+  text = replaceOnce(text, "joint_start = \"mid_range\"",
+                     "joint_start = \"centred\"\nelbow_phase_deg = -90.0\nslip_weight = 1.0");
+  text = replaceOnce(
+      text, "\"handover/ch6_standing.json\"",
+      "\"" + (kSource / "studies/thesis/handover/ch6_standing.json").string() + "\"");
+  const fs::path study = dir_ / "slip.toml";
+  writeFile(study, text);
+  const std::string genes =
+      "0.72,-0.17481055371340815,2.129293666674724,0.51,0.592760640698949,0.15000000000000002,"
+      "-1.2226150685492165,0.31499999999999995,0.911512985495058,0.5843509860173783,"
+      "0.20000000000000018,0.1884954000000003,6.82506038943079,1.5999999999999996,"
+      "5.477346032110173";
+  const Output done = run({"evaluate", study.string(), "--phase", "trot", "--genes", genes});
+  ASSERT_EQ(done.status, 0) << done.err;
+  const json m = json::parse(done.out)["metrics"];
+  ASSERT_EQ(m["touched_ground"], 0.0);
+  const double stride = m["forward_speed_m_s"].get<double>() / 0.8;  // m/s over 0.8 Hz
+  ASSERT_GT(stride, 0.1);
+  double expected = 0.0;
+  for (const char* foot : {"front_left", "front_right", "hind_left", "hind_right"})
+    expected +=
+        std::max(0.0, 1.0 - m[std::string("td_slip_mean_m_") + foot].get<double>() / stride) / 4;
+  const double term = m["slip_term"].get<double>();
+  EXPECT_GT(term, 0.2);
+  EXPECT_LT(term, 0.8);  // its feet slide 7-10 cm per stance of a 17 cm stride
+  EXPECT_NEAR(term, expected, 0.02);
+  // The five terms of the study (weights 1, gated by the speed term) and the slip term.
+  const double gate = m["speed_term"].get<double>();
+  const double mean = (m["height_term"].get<double>() + gate +
+                       gate * (m["pattern_term"].get<double>() +
+                               m["touchdown_term"].get<double>() +
+                               m["heading_term"].get<double>() + term)) / 6;
+  EXPECT_NEAR(json::parse(done.out)["fitness"].get<double>(), mean, 1e-12);
+}
+
 // --- evaluate --trials: a gait under pushes, slopes, bumps, friction -------------------------
 
 TEST_F(CliTest, EvaluateTrialsReportsEachTrialAndRefusesABadFileBeforeRunning) {

@@ -3,6 +3,7 @@
 #include "gaitforge/report/touchdown_gait.h"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -152,6 +153,32 @@ TEST(TouchdownGait, SlipIsTheFootsTravelDuringAStance) {
     EXPECT_NEAR(foot.slip_mean_m, 0.01, 2e-4);
     EXPECT_NEAR(foot.slip_forward_mean_m, -0.01, 2e-4);
   }
+}
+
+// The slip term: 1 - slip per stance / stride, the feet's mean; a foot without a whole stance
+// scores 0, and so does every foot when the body goes nowhere.
+TEST(TouchdownGait, StanceSlipScoreIsTheSlipAgainstTheStride) {
+  Synthetic slipping;
+  slipping.slip = 0.01;
+  GaitReport g = analyseGait(slipping.make(), kPeriod, 0.0, 0.12);
+  // Each foot's slip is 0.01 up to its stance's last sample; the term is their mean.
+  auto expected = [&g](double stride, int feet) {
+    double sum = 0.0;
+    for (int f = 0; f < feet; ++f) sum += 1.0 - g.feet[f].slip_mean_m / stride;
+    return sum / 4;
+  };
+  EXPECT_NEAR(stanceSlipScore(g, 0.1), expected(0.1, 4), 1e-12);
+  EXPECT_NEAR(stanceSlipScore(g, 0.1), 0.9, 2e-3);
+  EXPECT_NEAR(stanceSlipScore(g, 0.04), expected(0.04, 4), 1e-12);
+  EXPECT_EQ(stanceSlipScore(g, 0.005), 0.0);  // sliding beyond a stride: 0, not negative
+  EXPECT_EQ(stanceSlipScore(g, 0.0), 0.0);
+  EXPECT_EQ(stanceSlipScore(g, -0.1), 0.0);
+  // Feet that stay where they land: 1.
+  EXPECT_NEAR(stanceSlipScore(analyseGait(Synthetic().make(), kPeriod, 0.0, 0.12), 0.1), 1.0,
+              1e-12);
+  // One foot without a stance to measure scores 0: a quarter off.
+  g.feet[3].slip_mean_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NEAR(stanceSlipScore(g, 0.1), expected(0.1, 3), 1e-12);
 }
 
 TEST(TouchdownGait, YawIsUnwrappedAcrossPlusMinusPi) {

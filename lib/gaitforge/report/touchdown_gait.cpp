@@ -264,4 +264,13 @@ double touchdownTrotScore(const GaitReport& g) {
   return (partners + pairs + touchdowns + duty) / 4;
 }
 
+double stanceSlipScore(const GaitReport& report, double stride_length_m) {
+  if (!(stride_length_m > 0.0)) return 0.0;
+  double sum = 0.0;
+  for (const FootGait& foot : report.feet)
+    if (std::isfinite(foot.slip_mean_m))
+      sum += std::max(0.0, 1.0 - foot.slip_mean_m / stride_length_m);
+  return sum / static_cast<double>(report.feet.size());
+}
+
 }  // namespace gaitforge

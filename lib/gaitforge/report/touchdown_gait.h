@@ -101,5 +101,10 @@ std::string touchdownTrotProblems(const GaitReport& report);
 // pairs' lag (likewise), the touchdowns per cycle (to 0 at one touchdown off, per foot), the
 // duty spread (to 0 at 0.4). A lag that was not measured scores 0.
 double touchdownTrotScore(const GaitReport& report);
+// How firmly the feet stand, in [0, 1]: the mean over the four feet of 1 - slip_mean_m /
+// stride_length_m (0 at or beyond a stride's length, and for a foot without a whole stance).
+// A foot that stays where it lands scores 1; one that slides as far as the body travels in a
+// cycle scores 0. Dimensionless, so the same at any speed; 0 for a stride of zero or less.
+double stanceSlipScore(const GaitReport& report, double stride_length_m);
 
 }  // namespace gaitforge

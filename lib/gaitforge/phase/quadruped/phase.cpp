@@ -141,7 +141,8 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     if (meters_work) observers.push_back(&work);
     const bool trot = isTrot(settings_.task);
     const bool watches_feet =
-        trot && (settings_.pattern_weight > 0 || settings_.touchdown_weight > 0);
+        trot && (settings_.pattern_weight > 0 || settings_.touchdown_weight > 0 ||
+                 settings_.slip_weight > 0);
     const bool watches_attitude = recorder || (trot && settings_.heading_weight > 0);
     if (watches_feet) observers.push_back(&feet);
     if (watches_attitude) observers.push_back(&attitude);

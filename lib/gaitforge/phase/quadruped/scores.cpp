@@ -51,15 +51,15 @@ TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
 
 namespace {
 
-// The run's gait by touchdowns from its foot contacts alone (the slip, heading and torso
-// figures, which need positions, are not read), over whole cycles after the first.
+// The run's gait by touchdowns from its foot contacts and positions (the heading and torso
+// figures, which need the attitude, are not read), over whole cycles after the first.
 GaitReport touchdownGaitOf(const FootContactTrace& feet, double period) {
   GaitRecording r;
   r.time = feet.times;
   const std::vector<double> zeros(feet.times.size(), 0.0);
   const std::vector<double>* contacts[] = {&feet.contacts.front_left, &feet.contacts.front_right,
                                            &feet.contacts.hind_left, &feet.contacts.hind_right};
-  for (std::size_t f = 0; f < 4; ++f) r.feet[f] = {*contacts[f], zeros, zeros};
+  for (std::size_t f = 0; f < 4; ++f) r.feet[f] = {*contacts[f], feet.x[f], feet.z[f]};
   r.yaw = r.pitch = r.roll = r.com_x = r.com_z = zeros;
   return analyseGait(r, period, period, 1.0);
 }
@@ -97,7 +97,8 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
   // cycles after the first (the start's transient); a run without two scores 0.
   const bool whole_cycles = feet != nullptr && scored.getTime() >= 3 * period - 1e-9;
   std::optional<GaitReport> by_touchdowns;
-  if (whole_cycles && (settings.touchdown_weight > 0 || settings.energy_objectives))
+  if (whole_cycles &&
+      (settings.touchdown_weight > 0 || settings.slip_weight > 0 || settings.energy_objectives))
     by_touchdowns = touchdownGaitOf(*feet, period);
   if (feet != nullptr && settings.energy_objectives)  // a run too short to tell is no trot
     score.trot_by_touchdowns =
@@ -107,6 +108,12 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     score.terms.push_back({"touchdown_term", touchdown});
     sum += settings.touchdown_weight * gate * touchdown;
     weights += settings.touchdown_weight;
+  }
+  if (settings.slip_weight > 0) {
+    const double slip = whole_cycles ? stanceSlipScore(*by_touchdowns, speed * period) : 0.0;
+    score.terms.push_back({"slip_term", slip});
+    sum += settings.slip_weight * gate * slip;
+    weights += settings.slip_weight;
   }
   if (settings.heading_weight > 0) {
     const double yaw = watch.attitude->yawAbsMaxUpTo(scored.getTime());

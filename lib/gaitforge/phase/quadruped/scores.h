@@ -10,7 +10,8 @@
 //   forward speed against reference_speed; beside them, each with its weight, the diagonal
 //   pairs' contact pattern over the last whole period (pattern_weight), the trot rule on
 //   touchdowns graded over the whole cycles after the first (touchdown_weight), the largest
-//   torso yaw (heading_weight), these three optionally gated by the speed term (gait_terms),
+//   torso yaw (heading_weight), the feet's slip per stance against the stride
+//   (slip_weight), these four optionally gated by the speed term (gait_terms),
 //   the cost of transport (cot_weight), and the speed of the backward replay
 //   (backward_weight).
 // A fall is scaled by the caller (phase.h).
@@ -43,9 +44,9 @@ struct TermScore {
 TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
                         const SimTK::State& scored);
 
-// What a trot's run watched for its optional terms: the foot contacts when pattern_weight or
-// touchdown_weight > 0, the attitude when heading_weight > 0, the motors' work when
-// cot_weight > 0 or energy_objectives (else null).
+// What a trot's run watched for its optional terms: the foot contacts and positions when
+// pattern_weight, touchdown_weight or slip_weight > 0, the attitude when heading_weight > 0,
+// the motors' work when cot_weight > 0 or energy_objectives (else null).
 struct TrotWatch {
   FootContactTrace* feet = nullptr;
   const AttitudeRange* attitude = nullptr;

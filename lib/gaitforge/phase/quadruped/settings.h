@@ -56,9 +56,14 @@ struct QuadrupedPhaseSettings {
   // beyond it), which holds both the heading and the yaw oscillation; 0 = not scored.
   double heading_weight = 0.0;
   double heading_scale_deg = 20.0;
-  // false: the pattern, touchdown and heading terms add to the mean as they are; true: each is
-  // first multiplied by the speed term, so a gait earns them only as far as it goes forward
-  // (else standing still in a neat pattern can outscore walking, measured: doc/models.md).
+  // Weight of the stance-slip term (report/touchdown_gait.h stanceSlipScore over the run's whole
+  // cycles after the first, the stride the torso's mean speed times the period): feet that
+  // stay where they land rather than skate; 0 = not scored.
+  double slip_weight = 0.0;
+  // false: the pattern, touchdown, heading and slip terms add to the mean as they are; true:
+  // each is first multiplied by the speed term, so a gait earns them only as far as it goes
+  // forward (else standing still in a neat pattern can outscore walking, measured:
+  // doc/models.md).
   bool gait_terms_gated = false;
   // Weight of the energy term: 1 - CoT / cot_reference (0 at or beyond it, and for a run that
   // goes less than kLeastTransportDistance forward), CoT the motors' positive work over weight
@@ -137,8 +142,11 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "scored")
         .number("heading_scale_deg", &S::heading_scale_deg, Range::aboveUpTo(0, 180),
                 "degrees", "the torso yaw at which the heading term reaches 0")
+        .number("slip_weight", &S::slip_weight, Range::closed(0, 10), "",
+                "weight of the stance-slip term, 1 - each foot's slip per stance / the stride "
+                "length, averaged over the feet; 0 = not scored")
         .choice("gait_terms", &S::gait_terms_gated, {{"added", false}, {"gated_by_speed", true}},
-                "the pattern, touchdown and heading terms as they are, or each multiplied by "
+                "the pattern, touchdown, heading and slip terms as they are, or each multiplied by "
                 "the speed term (earned only by going forward)")
         .number("cot_weight", &S::cot_weight, Range::closed(0, 10), "",
                 "weight of the energy term, 1 - cost of transport / cot_reference (positive "

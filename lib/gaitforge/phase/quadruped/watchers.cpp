@@ -97,8 +97,12 @@ void FootContactTrace::onStep(const SimTK::State& s) {
   if (!times.empty() && s.getTime() <= times.back()) return;  // t = 0 comes twice
   times.push_back(s.getTime());
   const auto series = seriesOf(contacts);
-  for (std::size_t k = 0; k < feet_.size(); ++k)
+  for (std::size_t k = 0; k < feet_.size(); ++k) {
     series[k]->push_back(feet_[k]->touchesGround(s) ? 1.0 : 0.0);
+    const SimTK::Vec3 centre = feet_[k]->body.findStationLocationInGround(s, feet_[k]->p_BC);
+    x[k].push_back(centre[0]);
+    z[k].push_back(centre[2]);
+  }
 }
 
 void FootContactTrace::truncateAfter(double t) {
@@ -106,6 +110,10 @@ void FootContactTrace::truncateAfter(double t) {
                                           times.begin());
   times.resize(n);
   for (std::vector<double>* v : seriesOf(contacts)) v->resize(n);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    x[k].resize(n);
+    z[k].resize(n);
+  }
 }
 
 }  // namespace gaitforge

@@ -91,7 +91,8 @@ ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
 std::string fallNote(const ScoredAt& at, const GroundTouchMonitor& touch, const TiltMonitor& tilt,
                      double max_tilt_deg, const TorqueLimitMonitor* torque = nullptr);
 
-// Each foot's contact after every step (Foot::touchesGround, as the Recorder's <foot>_contact).
+// Each foot's contact after every step (Foot::touchesGround, as the Recorder's <foot>_contact),
+// and its sphere centre's horizontal position (for the slip per stance).
 class FootContactTrace : public SimulationObserver {
  public:
   explicit FootContactTrace(const Quadruped& model);
@@ -100,6 +101,7 @@ class FootContactTrace : public SimulationObserver {
   void truncateAfter(double t);
   std::vector<double> times;
   QuadrupedContacts contacts;
+  std::array<std::vector<double>, 4> x, z;  // forward, lateral; feet in contacts' order
 
  private:
   std::array<const Foot*, 4> feet_{};  // front left, front right, hind left, hind right
