@@ -49,6 +49,19 @@ TEST(QuadrupedPhaseSettings, FootMassOptionWeighsEveryFoot) {
   EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
 }
 
+// The feet's pad dissipation reaches the built model's contact; its default is the model's.
+TEST(QuadrupedPhaseSettings, FootDissipationOptionSetsThePads) {
+  const SettingsSchema schema = quadrupedSettingsTable().schema();
+  ASSERT_NE(schema.find("foot_dissipation"), nullptr);
+  EXPECT_EQ(schema.find("foot_dissipation")->default_number,
+            defaultFootContact().material.dissipation);
+  SettingValues values = schema.defaults();
+  values.numbers["foot_dissipation"] = 6.0;
+  EXPECT_EQ(quadrupedSettingsTable().read(values).model.limb.contact.material.dissipation, 6.0);
+  values.numbers["foot_dissipation"] = -1.0;
+  EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
+}
+
 // The forelimbs lift the front by a pulse on the elbow (1.2 rad over about 1 s) while the
 // hind limbs hold still: the front rises, the hind stays at its rest height, and the torso
 // pitches by the angle the two heights make over its length.

@@ -183,7 +183,12 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "moved onto the posture in the first cycle (centred)")
         .number("foot_mass", [](S& s) -> double& { return s.model.limb.foot_mass; },
                 Range::closed(0.001, 1), "kg",
-                "each sphere foot's mass (the thesis gives none; doc/models.md)");
+                "each sphere foot's mass (the thesis gives none; doc/models.md)")
+        .number("foot_dissipation",
+                [](S& s) -> double& { return s.model.limb.contact.material.dissipation; },
+                Range::closed(0, 50), "s/m",
+                "the foot pads' Hunt-Crossley dissipation: restitution about 1 - 2/3 c v at "
+                "impact speed v (doc/models.md)");
     return t;
   }();
   return table;
