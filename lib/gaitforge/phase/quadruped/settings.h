@@ -56,9 +56,9 @@ struct QuadrupedPhaseSettings {
   // beyond it), which holds both the heading and the yaw oscillation; 0 = not scored.
   double heading_weight = 0.0;
   double heading_scale_deg = 20.0;
-  // Weight of the stance-slip term (report/touchdown_gait.h stanceSlipScore over the run's whole
-  // cycles after the first, the stride the torso's mean speed times the period): feet that
-  // stay where they land rather than skate; 0 = not scored.
+  // Weight of the stance-slip term (report/touchdown_gait.h stanceSlipScore over the run's
+  // whole cycles after the first, the stride the torso's mean speed times the period): feet
+  // that stay where they land rather than skate; 0 = not scored.
   double slip_weight = 0.0;
   // false: the pattern, touchdown, heading and slip terms add to the mean as they are; true:
   // each is first multiplied by the speed term, so a gait earns them only as far as it goes
@@ -146,8 +146,8 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "weight of the stance-slip term, 1 - each foot's slip per stance / the stride "
                 "length, averaged over the feet; 0 = not scored")
         .choice("gait_terms", &S::gait_terms_gated, {{"added", false}, {"gated_by_speed", true}},
-                "the pattern, touchdown, heading and slip terms as they are, or each multiplied by "
-                "the speed term (earned only by going forward)")
+                "the pattern, touchdown, heading and slip terms as they are, or each multiplied "
+                "by the speed term (earned only by going forward)")
         .number("cot_weight", &S::cot_weight, Range::closed(0, 10), "",
                 "weight of the energy term, 1 - cost of transport / cot_reference (positive "
                 "work over weight times forward distance); 0 = not scored")
@@ -187,8 +187,8 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .number("foot_dissipation",
                 [](S& s) -> double& { return s.model.limb.contact.material.dissipation; },
                 Range::closed(0, 50), "s/m",
-                "the foot pads' Hunt-Crossley dissipation: restitution about 1 - 2/3 c v at "
-                "impact speed v (doc/models.md)");
+                "the foot pads' Hunt-Crossley dissipation (the model's 2 s/m: restitution "
+                "about 0.4 at 0.5 m/s; doc/models.md)");
     return t;
   }();
   return table;
