@@ -49,7 +49,8 @@ TEST(QuadrupedPhaseSettings, FootMassOptionWeighsEveryFoot) {
   EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
 }
 
-// The feet's pad dissipation reaches the built model's contact; its default is the model's.
+// The feet's pad dissipation option sets the model spec's foot contact (which the mechanism is
+// built from, model/quadruped.cpp); its default is the model's.
 TEST(QuadrupedPhaseSettings, FootDissipationOptionSetsThePads) {
   const SettingsSchema schema = quadrupedSettingsTable().schema();
   ASSERT_NE(schema.find("foot_dissipation"), nullptr);
