@@ -63,6 +63,18 @@ TEST(QuadrupedPhaseSettings, FootDissipationOptionSetsThePads) {
   EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
 }
 
+// The touchdown term's grading: the mean of the rule's parts unless a study asks for the worst
+// part; any other name is refused.
+TEST(QuadrupedPhaseSettings, TouchdownGradingOptionChoosesMeanOrWorst) {
+  const SettingsSchema schema = quadrupedSettingsTable().schema();
+  SettingValues values = schema.defaults();
+  EXPECT_EQ(quadrupedSettingsTable().read(values).touchdown_grading, TouchdownGrading::Mean);
+  values.choices["touchdown_grading"] = "worst";
+  EXPECT_EQ(quadrupedSettingsTable().read(values).touchdown_grading, TouchdownGrading::Worst);
+  values.choices["touchdown_grading"] = "median";
+  EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
+}
+
 // The forelimbs lift the front by a pulse on the elbow (1.2 rad over about 1 s) while the
 // hind limbs hold still: the front rises, the hind stays at its rest height, and the torso
 // pitches by the angle the two heights make over its length.

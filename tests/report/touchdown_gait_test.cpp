@@ -2,6 +2,7 @@
 // footfalls whose answers are known in closed form.
 #include "gaitforge/report/touchdown_gait.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -107,6 +108,35 @@ TEST(TouchdownGait, APaceAndAFootThatStepsTwiceAreNotTrots) {
   EXPECT_DOUBLE_EQ(g.feet[0].touchdowns_per_cycle, 2.0);
   EXPECT_NE(touchdownTrotProblems(g).find("front left touches down 2.00 times per cycle"),
             std::string::npos);
+}
+
+// The graded rule: an ideal trot scores 1 either way. A front left that lands twice a cycle
+// (one touchdown off, 0.9 beyond the 0.1 allowed) keeps 0.1 of its own part; the mean grading
+// averages it with the other three feet and the other parts, the worst grading is that part
+// alone.
+TEST(TouchdownGait, TouchdownTrotScoreIsTheMeanOfTheRulesPartsOrTheWorstOne) {
+  Synthetic trot;
+  const GaitReport ideal = analyseGait(trot.make(), kPeriod, 0.0, 0.12);
+  EXPECT_DOUBLE_EQ(touchdownTrotScore(ideal, TouchdownGrading::Mean), 1.0);
+  EXPECT_DOUBLE_EQ(touchdownTrotScore(ideal, TouchdownGrading::Worst), 1.0);
+
+  Synthetic twice;
+  twice.extra_touchdown_foot = 0;
+  const GaitReport g = analyseGait(twice.make(), kPeriod, 0.0, 0.12);
+  ASSERT_DOUBLE_EQ(g.feet[0].touchdowns_per_cycle, 2.0);
+  // The second touchdown also moves front left's lag to its partner a little past 1/8; each
+  // lag's part falls to 0 at 3/8 (the header's formula). The duty factors stay within 0.1.
+  auto lag_part = [](double distance) {
+    return std::clamp(1.0 - (distance - 0.125) / 0.25, 0.0, 1.0);
+  };
+  const double fl_hr = lag_part(circularDistance(g.fl_hr.mean, 0.0));
+  const double fr_hl = lag_part(circularDistance(g.fr_hl.mean, 0.0));
+  const double pairs = lag_part(circularDistance(g.front.mean, 0.5));
+  EXPECT_GT(fl_hr, 0.9);
+  const double count_part = 1.0 - (1.0 - 0.1) / 1.0;
+  EXPECT_NEAR(touchdownTrotScore(g, TouchdownGrading::Mean),
+              ((fl_hr + fr_hl) / 2 + pairs + (3.0 + count_part) / 4 + 1.0) / 4, 1e-12);
+  EXPECT_NEAR(touchdownTrotScore(g, TouchdownGrading::Worst), count_part, 1e-12);
 }
 
 TEST(TouchdownGait, DutyFactorsApartAreNotATrot) {

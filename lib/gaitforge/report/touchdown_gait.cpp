@@ -244,7 +244,7 @@ std::string touchdownTrotProblems(const GaitReport& g) {
   return out;
 }
 
-double touchdownTrotScore(const GaitReport& g) {
+double touchdownTrotScore(const GaitReport& g, TouchdownGrading grading) {
   // 1 within `tolerance`, then down to 0 at `tolerance + fall`.
   auto graded = [](double error, double tolerance, double fall) {
     return std::isnan(error) ? 0.0 : std::clamp(1.0 - (error - tolerance) / fall, 0.0, 1.0);
@@ -252,16 +252,20 @@ double touchdownTrotScore(const GaitReport& g) {
   auto lag = [&](double lag, double target) {
     return std::isnan(lag) ? 0.0 : graded(circularDistance(lag, target), kLagTolerance, 0.25);
   };
-  const double partners = (lag(g.fl_hr.mean, 0.0) + lag(g.fr_hl.mean, 0.0)) / 2;
+  const double fl_hr = lag(g.fl_hr.mean, 0.0), fr_hl = lag(g.fr_hl.mean, 0.0);
   const double pairs = lag(g.front.mean, 0.5);
-  double touchdowns = 0.0, duty_min = 1.0, duty_max = 0.0;
+  double touchdowns = 0.0, worst_foot = 1.0, duty_min = 1.0, duty_max = 0.0;
   for (const FootGait& foot : g.feet) {
-    touchdowns += graded(std::abs(foot.touchdowns_per_cycle - 1.0), kCountTolerance, 1.0) / 4;
+    const double count = graded(std::abs(foot.touchdowns_per_cycle - 1.0), kCountTolerance, 1.0);
+    touchdowns += count / 4;
+    worst_foot = std::min(worst_foot, count);
     duty_min = std::min(duty_min, foot.duty);
     duty_max = std::max(duty_max, foot.duty);
   }
   const double duty = graded(duty_max - duty_min, kDutySpread, 0.3);
-  return (partners + pairs + touchdowns + duty) / 4;
+  if (grading == TouchdownGrading::Worst)
+    return std::min({fl_hr, fr_hl, pairs, worst_foot, duty});
+  return ((fl_hr + fr_hl) / 2 + pairs + touchdowns + duty) / 4;
 }
 
 double stanceSlipScore(const GaitReport& report, double stride_length_m) {

@@ -96,11 +96,16 @@ GaitReport analyseGait(const GaitRecording& recording, double period_s, double s
 // cycle, within 0.1), and the four duty factors within 0.1 of each other. "" when the gait
 // passes, else every rule it breaks, with the figure.
 std::string touchdownTrotProblems(const GaitReport& report);
-// The same rule graded for a search, in [0, 1]: the mean of four parts, each 1 where its rule
-// holds and falling linearly beyond it: the partners' lags (to 0 at 3/8 of a cycle off), the
-// pairs' lag (likewise), the touchdowns per cycle (to 0 at one touchdown off, per foot), the
+// The same rule graded for a search, in [0, 1], from parts each 1 where its rule holds and
+// falling linearly beyond it: each diagonal pair's partners' lag (to 0 at 3/8 of a cycle off),
+// the pairs' lag (likewise), each foot's touchdowns per cycle (to 0 at one touchdown off), the
 // duty spread (to 0 at 0.4). A lag that was not measured scores 0.
-double touchdownTrotScore(const GaitReport& report);
+// Mean: the mean of four parts (the two partner lags averaged, the four feet averaged), so a
+// foot that lands twice a cycle costs a sixteenth of the term. Worst: the lowest of the eight
+// parts, as the rule itself is: every part must hold, and only the worst-kept one counts.
+enum class TouchdownGrading { Mean, Worst };
+double touchdownTrotScore(const GaitReport& report,
+                          TouchdownGrading grading = TouchdownGrading::Mean);
 // How firmly the feet stand, in [0, 1]: the mean over the four feet of 1 - slip_mean_m /
 // stride_length_m (0 at or beyond a stride's length, and for a foot without a whole stance).
 // A foot that stays where it lands scores 1; one that slides as far as the body travels in a

@@ -8,6 +8,7 @@
 #include "gaitforge/model/quadruped.h"
 #include "gaitforge/phase/gait_targets.h"
 #include "gaitforge/phase/quadruped/genes.h"
+#include "gaitforge/report/touchdown_gait.h"
 #include "gaitforge/settings/settings_table.h"
 #include "gaitforge/sim/integrator_settings.h"
 #include "gaitforge/study/trial_spec.h"
@@ -52,6 +53,9 @@ struct QuadrupedPhaseSettings {
   // Weight of the touchdown trot term (report/touchdown_gait.h touchdownTrotScore, over the
   // run's whole cycles after the first); 0 = not scored.
   double touchdown_weight = 0.0;
+  // How the touchdown term grades the rule's parts: their mean, or the worst-kept one
+  // (report/touchdown_gait.h; doc/models.md "The rule's worst part").
+  TouchdownGrading touchdown_grading = TouchdownGrading::Mean;
   // Weight of the heading term: 1 - max |torso yaw| / heading_scale_deg over the run (0 at or
   // beyond it), which holds both the heading and the yaw oscillation; 0 = not scored.
   double heading_weight = 0.0;
@@ -137,6 +141,10 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .number("touchdown_weight", &S::touchdown_weight, Range::closed(0, 10), "",
                 "weight of the trot rule on touchdowns, graded (report/touchdown_gait.h), "
                 "beside height and speed (1 each); 0 = not scored")
+        .choice("touchdown_grading", &S::touchdown_grading,
+                {{"mean", TouchdownGrading::Mean}, {"worst", TouchdownGrading::Worst}},
+                "the touchdown term as the mean of the trot rule's parts, or as its worst-kept "
+                "part (every foot, lag and the duty spread must hold)")
         .number("heading_weight", &S::heading_weight, Range::closed(0, 10), "",
                 "weight of the heading term, 1 - max |torso yaw| / heading_scale_deg; 0 = not "
                 "scored")
