@@ -373,6 +373,34 @@ TEST(QuadrupedTrotPhase, MidRangeStartAndElbowLead) {
   }
 }
 
+// The hind lead (mid_range start): every hind joint's speed runs a quarter period ahead of the
+// same study without it, every front joint's unchanged.
+TEST(QuadrupedTrotPhase, HindLeadMovesEveryHindJointAndNoFrontOne) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 0.01;
+  settings.joint_start = QuadrupedPhaseSettings::JointStart::MidRange;
+  settings.elbow_phase_deg = -90.0;
+  QuadrupedPhase in_step(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhaseSettings led = settings;
+  led.hind_phase_deg = 90.0;
+  QuadrupedPhase hind_led(led, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  in_step.run(kTrotGenes, nullptr);
+  hind_led.run(kTrotGenes, nullptr);
+  const double period = 1.0 / settings.frequency_hz;
+  for (const char* limb : {"front_left", "front_right", "hind_left", "hind_right"}) {
+    const bool hind = std::string(limb).rfind("hind", 0) == 0;
+    for (const auto& [joint, mobility] : std::vector<std::pair<std::string, int>>{
+             {"_scapula", 0}, {"_scapula", 1}, {"_scapula", 2}, {"_shoulder", 0}, {"_elbow", 0}}) {
+      const JointFunction& base = functionOf(in_step, limb + joint, mobility);
+      const JointFunction& moved = functionOf(hind_led, limb + joint, mobility);
+      for (double t = 0.0; t < 1.5; t += 0.1)
+        EXPECT_NEAR(moved.value(t), base.value(t + (hind ? period / 4 : 0.0)), 1e-12)
+            << limb << joint << mobility;
+    }
+  }
+}
+
 // centred start: from the second cycle on every angle oscillates about the standing posture,
 // the second pair's skewed elbows and led elbows too, with the timing mid_range gives them.
 TEST(QuadrupedTrotPhase, CentredStartPutsEveryAngleOnThePosture) {

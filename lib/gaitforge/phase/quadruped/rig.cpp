@@ -126,7 +126,8 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
     // Table 6.1's support half first for front right and hind left; front left and hind
     // right half a period later.
     const bool first_pair = limb == &model_.front_right || limb == &model_.hind_left;
-    const double phase = first_pair ? 0.0 : SimTK::Pi;
+    const double phase = (first_pair ? 0.0 : SimTK::Pi) +
+                         (front ? 0.0 : settings.hind_phase_deg / kDegreesPerRadian);
     const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward
     const double elbow_lead =
         (settings.elbow_phase_deg + (front ? 0.0 : settings.hind_elbow_phase_shift_deg)) /

@@ -37,6 +37,10 @@ struct QuadrupedPhaseSettings {
   // Added to elbow_phase_deg for the hind elbows only: the hind limb stands crouched with its
   // elbow bending the other way (doc/models.md), so its foot's loop may want the other lead.
   double hind_elbow_phase_shift_deg = 0.0;
+  // Every hind joint's function runs this far ahead of its diagonal front partner's (0 = the
+  // thesis's diagonal pairs in step): the dragged hind feet lift off and land about 0.14 of a
+  // cycle after their partners (doc/results.md "The rule's worst part").
+  double hind_phase_deg = 0.0;
   // Where each trot angle starts in its swing (doc/models.md "Where each angle starts"):
   // Rest (the thesis): each speed starts its cycle at phase 0, so every angle swings to one
   // side of the standing posture and back; MidRange: each starts a quarter cycle later, in
@@ -135,6 +139,9 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .number("hind_elbow_phase_shift_deg", &S::hind_elbow_phase_shift_deg,
                 Range::closed(-180, 180), "degrees",
                 "added to elbow_phase_deg for the hind elbows; 0 = the same lead front and hind")
+        .number("hind_phase_deg", &S::hind_phase_deg, Range::closed(-180, 180), "degrees",
+                "how far every hind joint's speed leads its diagonal front partner's; 0 = the "
+                "pairs in step")
         .number("pattern_weight", &S::pattern_weight, Range::closed(0, 10), "",
                 "weight of the trot contact-pattern term beside height and speed (1 each); "
                 "0 = the thesis's cost")
