@@ -38,8 +38,8 @@ struct QuadrupedPhaseSettings {
   // elbow bending the other way (doc/models.md), so its foot's loop may want the other lead.
   double hind_elbow_phase_shift_deg = 0.0;
   // Every hind joint's function runs this far ahead of its diagonal front partner's (0 = the
-  // thesis's diagonal pairs in step): the dragged hind feet lift off and land about 0.14 of a
-  // cycle after their partners (doc/results.md "The rule's worst part").
+  // thesis's diagonal pairs in step): the dragged hind feet lift off about a quarter and land
+  // about 0.14 of a cycle after their partners (doc/results.md "The rule's worst part").
   double hind_phase_deg = 0.0;
   // Where each trot angle starts in its swing (doc/models.md "Where each angle starts"):
   // Rest (the thesis): each speed starts its cycle at phase 0, so every angle swings to one
