@@ -101,7 +101,7 @@ std::string touchdownTrotProblems(const GaitReport& report);
 // the pairs' lag (likewise), each foot's touchdowns per cycle (to 0 at one touchdown off), the
 // duty spread (to 0 at 0.4). A lag that was not measured scores 0.
 // Mean: the mean of four parts (the two partner lags averaged, the four feet averaged), so a
-// foot that lands twice a cycle costs a sixteenth of the term. Worst: the lowest of the eight
+// foot that lands twice a cycle costs 0.9 / 16 of the term. Worst: the lowest of the eight
 // parts, as the rule itself is: every part must hold, and only the worst-kept one counts.
 enum class TouchdownGrading { Mean, Worst };
 double touchdownTrotScore(const GaitReport& report,

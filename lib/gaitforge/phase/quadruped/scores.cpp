@@ -104,8 +104,8 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     score.trot_by_touchdowns =
         by_touchdowns && touchdownTrotProblems(*by_touchdowns).empty() ? 1.0 : 0.0;
   if (settings.touchdown_weight > 0) {
-    const double touchdown = whole_cycles ? touchdownTrotScore(*by_touchdowns, settings.touchdown_grading)
-                                           : 0.0;
+    const double touchdown =
+        whole_cycles ? touchdownTrotScore(*by_touchdowns, settings.touchdown_grading) : 0.0;
     score.terms.push_back({"touchdown_term", touchdown});
     sum += settings.touchdown_weight * gate * touchdown;
     weights += settings.touchdown_weight;
