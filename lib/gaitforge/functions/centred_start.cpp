@@ -6,6 +6,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/functions/smooth_pulse.h"
+#include "gaitforge/functions/speed_sum.h"
 
 namespace gaitforge {
 
@@ -16,26 +17,6 @@ constexpr int kSamples = 2000;
 // swing): the refined extremes are accurate to about 1e-9 of it (a skewed peak is not a
 // parabola), so a speed that starts mid-swing gets no pulse.
 constexpr double kNegligible = 1e-6;
-
-// A speed plus the pulse that centres it.
-class CentredSpeed : public JointFunction {
- public:
-  CentredSpeed(std::unique_ptr<JointFunction> speed, SmoothPulse pulse)
-      : speed_(std::move(speed)), pulse_(pulse) {}
-
-  double value(double t) const override { return speed_->value(t) + pulse_.value(t); }
-  double derivative(double t) const override {
-    return speed_->derivative(t) + pulse_.derivative(t);
-  }
-  double integral(double t) const override { return speed_->integral(t) + pulse_.integral(t); }
-  std::unique_ptr<JointFunction> clone() const override {
-    return std::make_unique<CentredSpeed>(speed_->clone(), pulse_);
-  }
-
- private:
-  std::unique_ptr<JointFunction> speed_;
-  SmoothPulse pulse_;
-};
 
 // The extreme of three equally spaced samples' parabola (the middle one the sampled extreme):
 // it puts a smooth angle's peak far closer to the true one than the sample is.
@@ -72,8 +53,8 @@ std::unique_ptr<JointFunction> centredOnStart(std::unique_ptr<JointFunction> spe
   if (std::abs(centre) <= kNegligible * (range.highest - range.lowest)) return speed;
   // Ramps of half a period each and no plateau: the joint turns by amplitude * period / 2.
   const double half = period / 2;
-  return std::make_unique<CentredSpeed>(std::move(speed),
-                                        SmoothPulse(-centre / half, half, half));
+  return std::make_unique<SpeedSum>(std::move(speed),
+                                    std::make_unique<SmoothPulse>(-centre / half, half, half));
 }
 
 }  // namespace gaitforge
