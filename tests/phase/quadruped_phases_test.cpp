@@ -401,6 +401,66 @@ TEST(QuadrupedTrotPhase, HindLeadMovesEveryHindJointAndNoFrontOne) {
   }
 }
 
+// The hind elbows' swing lift: each hind elbow's angle is its unlifted one plus the lift held
+// through the middle of a window that opens hind_elbow_lift_phase_deg into its limb's cycle
+// (hind left's at 72 degrees, 0.25 s; hind right's half a period from it, 0.875 s) and is the
+// unlifted one outside it; no other joint changes. In reversed time each window runs the
+// other way, -u(-t).
+TEST(QuadrupedTrotPhase, HindElbowLiftTurnsOnlyTheHindElbowsWithinTheirWindow) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 0.01;
+  settings.joint_start = QuadrupedPhaseSettings::JointStart::Centred;
+  settings.elbow_phase_deg = -90.0;
+  QuadrupedPhaseSettings lifted_settings = settings;
+  lifted_settings.hind_elbow_lift = 0.3;
+  lifted_settings.hind_elbow_lift_phase_deg = 72.0;
+  lifted_settings.hind_elbow_lift_width_deg = 126.0;
+  QuadrupedPhase plain(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase lifted(lifted_settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  plain.run(kTrotGenes, nullptr);
+  lifted.run(kTrotGenes, nullptr);
+  const double period = 1.0 / settings.frequency_hz, width = 126.0 / 360.0 * period;
+  for (const auto& [limb, open] :
+       std::vector<std::pair<std::string, double>>{{"hind_left", 0.25}, {"hind_right", 0.875}}) {
+    const JointFunction& base = functionOf(plain, limb + "_elbow", 0);
+    const JointFunction& up = functionOf(lifted, limb + "_elbow", 0);
+    for (int cycle = 1; cycle < 3; ++cycle) {
+      const double t = open + cycle * period;
+      EXPECT_NEAR(up.integral(t + width / 2) - base.integral(t + width / 2), 0.3, 1e-9) << limb;
+      EXPECT_NEAR(up.integral(t) - base.integral(t), 0.0, 1e-9) << limb;
+      EXPECT_NEAR(up.integral(t + width) - base.integral(t + width), 0.0, 1e-9) << limb;
+      EXPECT_NEAR(up.integral(t - 0.1) - base.integral(t - 0.1), 0.0, 1e-9) << limb;
+    }
+  }
+  for (const char* limb : {"front_left", "front_right", "hind_left", "hind_right"})
+    for (const auto& [joint, mobility] : std::vector<std::pair<std::string, int>>{
+             {"_scapula", 0}, {"_scapula", 1}, {"_scapula", 2}, {"_shoulder", 0}, {"_elbow", 0}}) {
+      if (std::string(limb).rfind("hind", 0) == 0 && joint == "_elbow") continue;
+      for (double t = 0.0; t < 2.5; t += 0.1)
+        EXPECT_EQ(functionOf(lifted, limb + joint, mobility).value(t),
+                  functionOf(plain, limb + joint, mobility).value(t))
+            << limb << joint << mobility;
+    }
+  // Reversed in time: the lift's speed at t is minus the forward lift's at -t (a period on).
+  settings.motion = lifted_settings.motion = QuadrupedPhaseSettings::Motion::TimeReversed;
+  QuadrupedPhase plain_back(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  QuadrupedPhase lifted_back(lifted_settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  plain_back.run(kTrotGenes, nullptr);
+  lifted_back.run(kTrotGenes, nullptr);
+  const JointFunction& base = functionOf(plain, "hind_left_elbow", 0);
+  const JointFunction& up = functionOf(lifted, "hind_left_elbow", 0);
+  const JointFunction& base_back = functionOf(plain_back, "hind_left_elbow", 0);
+  const JointFunction& up_back = functionOf(lifted_back, "hind_left_elbow", 0);
+  int inside = 0;
+  for (double t = 2 * period; t < 3 * period; t += 0.01) {
+    const double lift_back = up_back.value(t) - base_back.value(t);
+    EXPECT_NEAR(lift_back, -(up.value(4 * period - t) - base.value(4 * period - t)), 1e-9) << t;
+    if (std::abs(lift_back) > 0.1) ++inside;
+  }
+  EXPECT_GT(inside, 10);
+}
+
 // centred start: from the second cycle on every angle oscillates about the standing posture,
 // the second pair's skewed elbows and led elbows too, with the timing mid_range gives them.
 TEST(QuadrupedTrotPhase, CentredStartPutsEveryAngleOnThePosture) {

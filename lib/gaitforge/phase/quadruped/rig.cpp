@@ -1,11 +1,14 @@
 #include "gaitforge/phase/quadruped/rig.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/functions/centred_start.h"
 #include "gaitforge/functions/fast_return.h"
+#include "gaitforge/functions/periodic_bump.h"
 #include "gaitforge/functions/sine_speed.h"
+#include "gaitforge/functions/speed_sum.h"
 #include "gaitforge/phase/quadruped/watchers.h"
 
 namespace gaitforge {
@@ -15,6 +18,24 @@ constexpr double kTwoPi = 6.283185307179586;
 // Gimbal mobilities of the scapula-body joint (model/forelimb.h): roll, yaw, pitch.
 constexpr int kRoll = 0, kYaw = 1, kPitch = 2;
 constexpr double kElbowSkew = 0.5;  // FastReturn's default skew (functions/fast_return.h)
+
+// The hind elbow's swing lift (settings.h hind_elbow_lift) for a limb at `phase` (rad), its
+// turn signed by `sign`; in reversed time (time_sign -1) each window [s, s + w] of the
+// forward lift becomes [-s - w, -s], the bump being symmetric in time.
+std::unique_ptr<JointFunction> hindElbowLift(const QuadrupedPhaseSettings& settings,
+                                             double phase, double sign, double time_sign) {
+  const double period = 1.0 / settings.frequency_hz;
+  auto within = [period](double t) {
+    const double wrapped = std::fmod(t, period);
+    const double up = wrapped < 0 ? wrapped + period : wrapped;
+    return up < period ? up : 0.0;  // -1e-17 + period rounds to period
+  };
+  const double width = settings.hind_elbow_lift_width_deg / 360.0 * period;
+  const double start =
+      within((settings.hind_elbow_lift_phase_deg / kDegreesPerRadian - phase) / kTwoPi * period);
+  return std::make_unique<PeriodicBump>(sign * settings.hind_elbow_lift, period,
+                                        time_sign > 0 ? start : within(-start - width), width);
+}
 }  // namespace
 
 QuadrupedRig::QuadrupedRig(const QuadrupedSpec& spec, const std::vector<QuadrupedPrelude>& prelude)
@@ -139,10 +160,16 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
     PrescribedSpeed* scapula = m.joints[limb->scapula_joint].motion;
     scapula->setFunction(kPitch, sine(-mirror * a.scapula));
     m.joints[limb->shoulder_joint].motion->setFunction(0, sine(mirror * a.shoulder));
-    m.joints[limb->elbow_joint].motion->setFunction(
-        0, started(std::make_unique<FastReturn>(mirror * direction * elbow_sign * a.elbow, omega,
-                                                time_sign * (phase + elbow_start + elbow_lead),
-                                                time_sign * kElbowSkew)));
+    std::unique_ptr<JointFunction> elbow =
+        started(std::make_unique<FastReturn>(mirror * direction * elbow_sign * a.elbow, omega,
+                                             time_sign * (phase + elbow_start + elbow_lead),
+                                             time_sign * kElbowSkew));
+    // Added after the centring, so the lift leaves the posture the angles oscillate about.
+    if (!front && settings.hind_elbow_lift != 0.0)
+      elbow = std::make_unique<SpeedSum>(
+          std::move(elbow), hindElbowLift(settings, phase, mirror * direction * elbow_sign,
+                                          time_sign));
+    m.joints[limb->elbow_joint].motion->setFunction(0, std::move(elbow));
     scapula->setFunction(kRoll, sine(a.roll));           // + : the foot swings inward
     scapula->setFunction(kYaw, sine(-mirror * a.yaw));   // - : yaw back
   }

@@ -41,6 +41,16 @@ struct QuadrupedPhaseSettings {
   // thesis's diagonal pairs in step): the dragged hind feet lift off about a quarter and land
   // about 0.14 of a cycle after their partners (doc/results.md "The rule's worst part").
   double hind_phase_deg = 0.0;
+  // The hind elbows' swing lift: each hind elbow turned out by this much (rad, positive the
+  // way its support half turns it, Table 6.1's forward) and back once a cycle, within a window
+  // of its limb's cycle that opens at hind_elbow_lift_phase_deg (from the limb's phase 0, the
+  // start of its support half) and lasts hind_elbow_lift_width_deg; the rest of the cycle
+  // untouched (functions/periodic_bump.h). 0 = none. The defaults are the front feet's swing
+  // in the worst-graded 20 s trot, lift-off at 0.2 of the cycle, touchdown at 0.55, where the
+  // hind feet were dragged instead of lifted (doc/results.md "The rule's worst part").
+  double hind_elbow_lift = 0.0;
+  double hind_elbow_lift_phase_deg = 72.0;
+  double hind_elbow_lift_width_deg = 126.0;
   // Where each trot angle starts in its swing (doc/models.md "Where each angle starts"):
   // Rest (the thesis): each speed starts its cycle at phase 0, so every angle swings to one
   // side of the standing posture and back; MidRange: each starts a quarter cycle later, in
@@ -142,6 +152,15 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .number("hind_phase_deg", &S::hind_phase_deg, Range::closed(-180, 180), "degrees",
                 "how far every hind joint's speed leads its diagonal front partner's; 0 = the "
                 "pairs in step")
+        .number("hind_elbow_lift", &S::hind_elbow_lift, Range::closed(-1.5, 1.5), "rad",
+                "how far each hind elbow is turned out and back once a cycle, within the window "
+                "below, on top of its trot speed; 0 = none")
+        .number("hind_elbow_lift_phase_deg", &S::hind_elbow_lift_phase_deg,
+                Range::closed(0, 360), "degrees",
+                "where in the hind limb's cycle the lift's window opens (0 = the start of its "
+                "support half)")
+        .number("hind_elbow_lift_width_deg", &S::hind_elbow_lift_width_deg,
+                Range::aboveUpTo(0, 360), "degrees", "how long the lift's window lasts")
         .number("pattern_weight", &S::pattern_weight, Range::closed(0, 10), "",
                 "weight of the trot contact-pattern term beside height and speed (1 each); "
                 "0 = the thesis's cost")
