@@ -63,6 +63,23 @@ TEST(Nsga2, DominanceAndFrontsOnAHandMadeSet) {
   EXPECT_DOUBLE_EQ(d[2], 2.0);
 }
 
+TEST(Nsga2, ConstrainedDominationPutsFeasiblePointsFirst) {
+  using nsga2::constrainedDominates;
+  EXPECT_TRUE(constrainedDominates({0, 0}, 0.0, {5, 5}, 0.1));   // feasible over infeasible
+  EXPECT_FALSE(constrainedDominates({5, 5}, 0.1, {0, 0}, 0.0));
+  EXPECT_TRUE(constrainedDominates({0, 0}, 0.1, {5, 5}, 0.2));   // the smaller violation
+  EXPECT_FALSE(constrainedDominates({5, 5}, 0.2, {5, 5}, 0.2));  // equal violations: neither
+  EXPECT_TRUE(constrainedDominates({2, 2}, 0.0, {1, 2}, 0.0));   // feasible: by objectives
+  EXPECT_FALSE(constrainedDominates({3, 0}, 0.0, {0, 3}, 0.0));
+  // 0 and 1 feasible trade-offs; 2 dominates all in objectives but violates by 0.5; 3 by 0.1.
+  const auto fronts =
+      nsga2::nondominatedFronts({{3, 1}, {1, 3}, {9, 9}, {0, 0}}, {0.0, 0.0, 0.5, 0.1});
+  ASSERT_EQ(fronts.size(), 3u);
+  EXPECT_EQ(fronts[0], (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(fronts[1], (std::vector<std::size_t>{3}));
+  EXPECT_EQ(fronts[2], (std::vector<std::size_t>{2}));
+}
+
 TEST(Nsga2, OperatorsKeepChildrenInTheEncodingAndNearTheirParents) {
   Rng rng(7);
   double mean_gap = 0.0;
@@ -107,6 +124,39 @@ TEST(Nsga2, ApproachesTheZdt1FrontAndRepeats) {
   ASSERT_EQ(again.front.size(), r.front.size());
   for (std::size_t i = 0; i < r.front.size(); ++i)
     EXPECT_EQ(again.front[i].objectives, r.front[i].objectives);
+}
+
+// ZDT1 under the constraint x0 >= 0.5 (violation 0.5 - x0): the feasible front is the true
+// front's part f1 in [0.5, 1], hypervolume (2/3)(1 - 0.5^1.5) = 0.4310 against (1, 1) in the
+// minimized objectives.
+class ConstrainedZdt1 : public Zdt1 {
+ public:
+  ConstrainedZdt1() : Zdt1(10) {}
+  std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& batch) override {
+    std::vector<Evaluation> out = Zdt1::evaluate(batch);
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      out[i].constraint_violation = std::max(0.0, 0.5 - batch[i][0]);
+    return out;
+  }
+};
+
+TEST(Nsga2, UnderAConstraintTheFrontIsTheFeasiblePartOfTheTrueOne) {
+  ConstrainedZdt1 problem;
+  RunOptions options;
+  options.budget = 10000;
+  options.seed = 5;
+  const OptimizationResult r = Nsga2().run(problem, options);
+  ASSERT_GE(r.front.size(), 20u);
+  double f1_min = 1;
+  for (const FrontPoint& p : r.front) {
+    EXPECT_GE(-p.objectives[0], 0.5);  // none infeasible
+    f1_min = std::min(f1_min, -p.objectives[0]);
+  }
+  EXPECT_LT(f1_min, 0.52);  // it reaches the constraint's edge
+  const double exact = 2.0 / 3.0 * (1.0 - std::pow(0.5, 1.5));
+  const double hv = frontHypervolume(r);
+  EXPECT_GT(hv, exact - 0.02) << hv;
+  EXPECT_LT(hv, exact + 1e-9) << hv;
 }
 
 // ZDT1 whose evaluations fail (no objectives, as a simulation that blew up reports) wherever

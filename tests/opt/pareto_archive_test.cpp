@@ -66,6 +66,20 @@ TEST(ParetoArchive, FailedAndSingleObjectiveEvaluationsNeverEnter) {
   EXPECT_EQ(archive.points()[0].evaluation, 5);
 }
 
+TEST(ParetoArchive, InfeasibleEvaluationsNeverEnterNorPushOthersOut) {
+  ParetoArchive archive;
+  archive.add({0}, withObjectives(1, 1), 1);
+  Evaluation better = withObjectives(3, 3);
+  better.constraint_violation = 1e-9;  // however little
+  archive.add({0}, better, 2);
+  ASSERT_EQ(archive.size(), 1u);
+  EXPECT_EQ(archive.points()[0].evaluation, 1);
+  better.constraint_violation = 0.0;
+  archive.add({0}, better, 3);
+  ASSERT_EQ(archive.size(), 1u);
+  EXPECT_EQ(archive.points()[0].evaluation, 3);
+}
+
 // Evaluations numbered across batches, as the improvements are.
 class TwoObjectives : public Problem {
  public:

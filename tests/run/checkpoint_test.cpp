@@ -166,7 +166,7 @@ TEST_F(CheckpointTest, AnOptimizerThatAsksOtherPointsThanTheJournalEndsTheRun) {
 }
 
 // Two objectives of four genes (a ZDT1-like trade-off, both maximized), for the journal's
-// objectives.
+// objectives; points with a < 0.2 violate a constraint by 0.2 - a.
 class TradeOff : public Problem {
  public:
   const std::vector<Gene>& genes() const override { return genes_; }
@@ -177,6 +177,7 @@ class TradeOff : public Problem {
       Evaluation e(-g, false);
       e.objectives = {x[0], g * (1 - std::sqrt(std::abs(x[0]) / g))};
       e.objectives[1] = -e.objectives[1];
+      e.constraint_violation = std::max(0.0, 0.2 - x[0]);
       out.push_back(e);
     }
     return out;
@@ -187,8 +188,9 @@ class TradeOff : public Problem {
   std::vector<Gene> genes_ = {{"a", 0, 1}, {"b", -1, 1}, {"c", -1, 1}, {"d", -1, 1}};
 };
 
-// NSGA-II stopped and resumed on a problem with objectives: the journal gives them back bit
-// for bit, so the resumed run ends on the same population front and the same archive.
+// NSGA-II stopped and resumed on a problem with objectives and a constraint: the journal gives
+// both back bit for bit, so the resumed run ends on the same population front and the same
+// archive.
 TEST_F(CheckpointTest, ObjectivesComeBackFromTheJournal) {
   study::OptimizerSpec spec;
   spec.name = spec.algorithm = "nsga2";
@@ -214,6 +216,11 @@ TEST_F(CheckpointTest, ObjectivesComeBackFromTheJournal) {
   const JournalContents journal = readJournal((dir_ / "ref").string());
   EXPECT_EQ(journal.evaluations(), 200);
   EXPECT_EQ(journal.outcomes[0][0].objectives.size(), 2u);
+  std::size_t infeasible = 0;
+  for (const auto& batch : journal.outcomes)
+    for (const Evaluation& e : batch) infeasible += e.feasible() ? 0 : 1;
+  EXPECT_GT(infeasible, 0u);  // the violations were journaled, not read back as 0
+  for (const FrontPoint& p : reference.front) EXPECT_GE(p.objectives[0], 0.2);
 }
 
 TEST_F(CheckpointTest, WithoutResumeAJournalIsReplaced) {

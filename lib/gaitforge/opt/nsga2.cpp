@@ -48,17 +48,29 @@ bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
   return better;
 }
 
+bool constrainedDominates(const std::vector<double>& a, double a_violation,
+                          const std::vector<double>& b, double b_violation) {
+  if (a_violation > 0 || b_violation > 0) return a_violation < b_violation;
+  return dominates(a, b);
+}
+
 std::vector<std::vector<std::size_t>> nondominatedFronts(
-    const std::vector<std::vector<double>>& objectives) {
+    const std::vector<std::vector<double>>& objectives, const std::vector<double>& violations) {
   const std::size_t n = objectives.size();
+  GF_CHECK(violations.empty() || violations.size() == n,
+           "nsga2: " << violations.size() << " violations for " << n << " points");
+  auto violation = [&](std::size_t i) { return violations.empty() ? 0.0 : violations[i]; };
+  auto dominates = [&](std::size_t i, std::size_t j) {
+    return constrainedDominates(objectives[i], violation(i), objectives[j], violation(j));
+  };
   std::vector<std::vector<std::size_t>> dominated(n);  // whom each dominates
   std::vector<int> dominators(n, 0);                   // how many dominate each
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
-      if (dominates(objectives[i], objectives[j])) {
+      if (dominates(i, j)) {
         dominated[i].push_back(j);
         ++dominators[j];
-      } else if (dominates(objectives[j], objectives[i])) {
+      } else if (dominates(j, i)) {
         dominated[j].push_back(i);
         ++dominators[i];
       }
@@ -168,6 +180,7 @@ OptimizationResult Nsga2::run(Problem& problem, const RunOptions& options) {
   for (Point& p : points)
     for (double& e : p) e = rng.uniform(-1.0, 1.0);
   std::vector<std::vector<double>> objectives;
+  std::vector<double> violations;  // constrained domination (nsga2.h); failed: infinite
   std::vector<double> fitness;
   std::size_t objective_count = 0;
 
@@ -196,6 +209,10 @@ OptimizationResult Nsga2::run(Problem& problem, const RunOptions& options) {
           if (v != v) v = problem.failureFitness();
       }
       objectives.push_back(std::move(o));
+      // A NaN violation would order nothing: it counts as a failure's.
+      const double v = e.constraint_violation;
+      violations.push_back(e.countsAsFailed() || v != v ? std::numeric_limits<double>::infinity()
+                                                        : std::max(0.0, v));
       fitness.push_back(f);
       generation_fitness.push_back(f);
     }
@@ -213,7 +230,7 @@ OptimizationResult Nsga2::run(Problem& problem, const RunOptions& options) {
   auto rankAll = [&]() {
     rank.assign(points.size(), 0);
     crowding.assign(points.size(), 0.0);
-    const auto fronts = nsga2::nondominatedFronts(objectives);
+    const auto fronts = nsga2::nondominatedFronts(objectives, violations);
     for (std::size_t f = 0; f < fronts.size(); ++f) {
       const std::vector<double> d = nsga2::crowdingDistances(objectives, fronts[f]);
       for (std::size_t k = 0; k < fronts[f].size(); ++k) {
@@ -253,7 +270,7 @@ OptimizationResult Nsga2::run(Problem& problem, const RunOptions& options) {
     first = evaluateFrom(parents);
 
     // The next population: whole fronts while they fit, then the most crowded-apart.
-    const auto fronts = nsga2::nondominatedFronts(objectives);
+    const auto fronts = nsga2::nondominatedFronts(objectives, violations);
     std::vector<std::size_t> keep;
     for (const auto& front : fronts) {
       if (keep.size() + front.size() <= size) {
@@ -270,20 +287,22 @@ OptimizationResult Nsga2::run(Problem& problem, const RunOptions& options) {
     }
     std::vector<Point> kept_points;
     std::vector<std::vector<double>> kept_objectives;
-    std::vector<double> kept_fitness;
+    std::vector<double> kept_violations, kept_fitness;
     for (std::size_t i : keep) {
       kept_points.push_back(std::move(points[i]));
       kept_objectives.push_back(std::move(objectives[i]));
+      kept_violations.push_back(violations[i]);
       kept_fitness.push_back(fitness[i]);
     }
     points = std::move(kept_points);
     objectives = std::move(kept_objectives);
+    violations = std::move(kept_violations);
     fitness = std::move(kept_fitness);
     rankAll();
   }
 
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (rank[i] == 0)
+    if (rank[i] == 0 && violations[i] <= 0)
       result.front.push_back({decodeGenes(genes, points[i]), objectives[i], fitness[i], 0});
   result.best_genes = decodeGenes(genes, result.best_encoded);
   return result;

@@ -14,9 +14,13 @@
 //   - parents and children together are sorted into non-dominated fronts and the next
 //     population filled front by front, the last front that does not fit by crowding
 //     distance (largest first; ties by index).
-// A failed evaluation has every objective at the problem's failure fitness. The run's best
+// With constraints (an Evaluation's constraint_violation), domination is Deb's constrained
+// domination: a feasible point dominates every infeasible one, the smaller violation of two
+// infeasible ones dominates, and objectives decide between feasible ones.
+// A failed evaluation has every objective at the problem's failure fitness and an infinite
+// violation: every evaluation that ran dominates it. The run's best
 // (best.json) is the best scalar fitness met, as for every optimizer; the result's `front` is
-// the final population's first front.
+// the final population's first front, its feasible points only.
 //
 // All randomness from one Rng seeded with RunOptions::seed, drawn in the calling thread: a
 // seed gives the same run for any thread count.
@@ -58,10 +62,17 @@ namespace nsga2 {
 // a dominates b: no worse in every objective and better in one.
 bool dominates(const std::vector<double>& a, const std::vector<double>& b);
 
+// a dominates b under constraints: a feasible (violation 0) and b not; both infeasible and a's
+// violation smaller; or both feasible and dominates(a, b).
+bool constrainedDominates(const std::vector<double>& a, double a_violation,
+                          const std::vector<double>& b, double b_violation);
+
 // The fast non-dominated sort: fronts of indices into `objectives`, the first non-dominated,
-// each in index order.
+// each in index order. With `violations` (one per point, >= 0), by constrainedDominates; empty
+// = every point feasible.
 std::vector<std::vector<std::size_t>> nondominatedFronts(
-    const std::vector<std::vector<double>>& objectives);
+    const std::vector<std::vector<double>>& objectives,
+    const std::vector<double>& violations = {});
 
 // Crowding distance of each member of one front (indices into `objectives`), in the front's
 // order: the sum over objectives of the normalized gap between its neighbours; the extremes of

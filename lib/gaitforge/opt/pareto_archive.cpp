@@ -7,7 +7,7 @@
 namespace gaitforge {
 
 void ParetoArchive::add(const std::vector<double>& genes, const Evaluation& e, long evaluation) {
-  if (e.objectives.empty() || e.countsAsFailed()) return;
+  if (e.objectives.empty() || e.countsAsFailed() || !e.feasible()) return;
   // A NaN objective is never dominated nor equal: it would pile up.
   for (double o : e.objectives)
     if (o != o) return;

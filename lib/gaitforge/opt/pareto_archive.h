@@ -2,7 +2,8 @@
 // The non-dominated set of every evaluation a run made, for problems whose evaluations carry
 // objectives (problem.h). Kept beside the optimizer, not inside it, so that any optimizer's
 // run has a front to compare: NSGA-II's, and the weighted-sum GA's on the same objectives.
-// Objectives are maximized; a failed evaluation, or one with a NaN objective, never enters; a
+// Objectives are maximized; a failed or infeasible evaluation (constraint_violation > 0), or
+// one with a NaN objective, never enters; a
 // point equal in every objective to one kept is not added (the first that reached it stays).
 #include <cstddef>
 #include <vector>

@@ -42,7 +42,13 @@ struct Evaluation {
   // For multi-objective optimizers (opt/nsga2.h): the objectives, each maximized; empty = the
   // fitness is the one objective. Single-objective optimizers read the fitness only.
   std::vector<double> objectives;
+  // For multi-objective optimizers too: how far the evaluation is from meeting the problem's
+  // constraints, >= 0, 0 = feasible. A feasible evaluation dominates every infeasible one, and
+  // of two infeasible ones the smaller violation dominates (Deb et al. 2002, constrained
+  // domination); a front keeps feasible evaluations only (opt/pareto_archive.h).
+  double constraint_violation = 0.0;
 
+  bool feasible() const { return constraint_violation <= 0.0; }
   // Failed, or a NaN fitness that slipped through (it would break every ranking).
   bool countsAsFailed() const { return failed || fitness != fitness; }
 };

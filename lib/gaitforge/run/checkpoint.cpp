@@ -63,14 +63,22 @@ std::string batchText(const std::vector<std::vector<double>>& batch,
                       const std::vector<Evaluation>& outcomes) {
   std::string text = fmt::format("batch {}\n", batch.size());
   for (std::size_t i = 0; i < batch.size(); ++i) {
-    // "0" or "1" (failed); with objectives "0:K", the K objectives after the fitness.
-    text += outcomes[i].failed ? '1' : '0';
-    if (!outcomes[i].objectives.empty()) text += fmt::format(":{}", outcomes[i].objectives.size());
+    // "0" or "1" (failed); with objectives "0:K", the K objectives after the fitness; with a
+    // constraint violation "0:K:c", the violation after them (journals without one still read).
+    const Evaluation& e = outcomes[i];
+    const bool violation = e.constraint_violation != 0.0;
+    text += e.failed ? '1' : '0';
+    if (!e.objectives.empty() || violation) text += fmt::format(":{}", e.objectives.size());
+    if (violation) text += ":c";
     text += ' ';
-    appendHex(text, outcomes[i].fitness);
-    for (double o : outcomes[i].objectives) {
+    appendHex(text, e.fitness);
+    for (double o : e.objectives) {
       text += ' ';
       appendHex(text, o);
+    }
+    if (violation) {
+      text += ' ';
+      appendHex(text, e.constraint_violation);
     }
     for (double g : batch[i]) {
       text += ' ';
@@ -168,18 +176,25 @@ JournalContents readJournal(const std::string& path, bool header_only) {
       Evaluation e;
       e.failed = cells[0][0] == '1';
       std::size_t objective_count = 0;
+      bool violation = false;
       if (cells[0].size() > 1) {
-        const std::string_view k = cells[0].substr(2);
+        std::string_view k = cells[0].substr(2);
+        if (k.size() >= 2 && k.substr(k.size() - 2) == ":c") {
+          violation = true;
+          k.remove_suffix(2);
+        }
         const auto read = std::from_chars(k.data(), k.data() + k.size(), objective_count);
         if (cells[0][1] != ':' || read.ec != std::errc() || read.ptr != k.data() + k.size() ||
-            objective_count == 0 || objective_count > cells.size() - 2)
+            (objective_count == 0 && !violation) ||
+            objective_count + (violation ? 1 : 0) > cells.size() - 2)
           return out;
       }
       if (!parseHex(cells[1], e.fitness)) return out;
       e.objectives.resize(objective_count);
       for (std::size_t o = 0; o < objective_count; ++o)
         if (!parseHex(cells[2 + o], e.objectives[o])) return out;
-      const std::size_t first_gene = 2 + objective_count;
+      if (violation && !parseHex(cells[2 + objective_count], e.constraint_violation)) return out;
+      const std::size_t first_gene = 2 + objective_count + (violation ? 1 : 0);
       std::vector<double> genes(cells.size() - first_gene);
       for (std::size_t g = 0; g < genes.size(); ++g)
         if (!parseHex(cells[g + first_gene], genes[g])) return out;
