@@ -168,7 +168,7 @@ TEST(QuadrupedTrotPhase, EnergyObjectivesSplitTheFitnessIntoGaitAndEnergy) {
   QuadrupedPhaseSettings settings = lastingTrotSettings(4.0);
   settings.touchdown_weight = 1.0;
   settings.cot_weight = 0.5;
-  settings.energy_objectives = true;
+  settings.objectives = QuadrupedPhaseSettings::Objectives::GaitAndEnergy;
   const std::vector<double>& genes = kLastingTrotGenes;
   QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
   const PhaseOutcome run = phase.run(genes, nullptr);
@@ -210,6 +210,46 @@ TEST(QuadrupedTrotPhase, EnergyObjectivesSplitTheFitnessIntoGaitAndEnergy) {
   ASSERT_EQ(fell.evaluation.objectives.size(), 2u);
   EXPECT_LE(fell.evaluation.objectives[0], factor + 1e-12);
   EXPECT_LE(fell.evaluation.objectives[1], factor + 1e-12);
+}
+
+// Speed against power under the trot rule: the forward speed, 1 - the mean positive motor
+// power (the recorded run's work over the run's time) / power_reference, and the rule's
+// violation, 1 - its worst-graded part (the touchdown term graded so), 0 exactly for a trot by
+// the rule; a fall adds 1 and the share of the run it cut off.
+TEST(QuadrupedTrotPhase, SpeedAndPowerObjectivesCarryTheTrotRuleAsAConstraint) {
+  QuadrupedPhaseSettings settings = lastingTrotSettings(4.0);
+  settings.validation_duration = 0.5;
+  settings.touchdown_weight = 1.0;
+  settings.touchdown_grading = TouchdownGrading::Worst;
+  settings.objectives = QuadrupedPhaseSettings::Objectives::SpeedAndPower;
+  settings.power_reference = 20.0;
+  const std::vector<double>& genes = kLastingTrotGenes;
+  QuadrupedPhase phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome run = phase.run(genes, nullptr);
+  ASSERT_FALSE(run.evaluation.failed) << run.status.failure;
+  ASSERT_EQ(metric(run, "touched_ground"), 0.0) << run.note;
+  const std::vector<double>& objectives = run.evaluation.objectives;
+  ASSERT_EQ(objectives.size(), 2u);
+  EXPECT_NEAR(objectives[0], metric(run, "forward_speed_m_s"), 1e-12);
+  EXPECT_GT(objectives[0], 0.0);
+  Recorder recorder(phase.mechanism());
+  const PhaseOutcome recorded = phase.run(genes, &recorder);
+  const double power = metric(recorded, "positive_work_J") / settings.duration;
+  ASSERT_GT(power, 1.0);
+  EXPECT_NEAR(objectives[1], 1.0 - power / 20.0, 0.01 * power / 20.0);
+  EXPECT_NEAR(objectives[1], 1.0 - metric(run, "scored_positive_power_W") / 20.0, 1e-12);
+  const double violation = run.evaluation.constraint_violation;
+  EXPECT_NEAR(violation, 1.0 - metric(run, "touchdown_term"), 1e-12);
+  EXPECT_EQ(violation > 0, metric(run, "scored_td_trot") == 0.0);
+  EXPECT_EQ(metric(run, "constraint_violation"), violation);
+
+  settings.torque_limit = 0.1;
+  QuadrupedPhase stalled(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome fell = stalled.run(genes, nullptr);
+  ASSERT_EQ(metric(fell, "over_torque_limit"), 1.0);
+  // Stopped within the first cycle: no whole cycle to grade, the rule's part is 1.
+  EXPECT_NEAR(fell.evaluation.constraint_violation,
+              1.0 + 1.0 + (1.0 - metric(fell, "torque_limit_time_s") / settings.duration), 1e-12);
 }
 
 // An actuator limit on the speed-controlled joints (the monitor's timing against a closed

@@ -79,6 +79,9 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
   // The objectives combine as the fitness does, each on its own.
   std::vector<double> objective_sum = outcome.evaluation.objectives,
                       objective_worst = outcome.evaluation.objectives;
+  // And the constraint's violation, its mean or its largest (a failed trial: 2, a fall at 0 s).
+  double violation_sum = outcome.evaluation.constraint_violation,
+         violation_worst = outcome.evaluation.constraint_violation;
   int survived = 0;
   for (const TrialSpec& trial : settings_.trials) {
     const PhaseOutcome t = runScored(p, nullptr, &trial);
@@ -91,6 +94,9 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
       objective_sum[k] += o;
       objective_worst[k] = std::min(objective_worst[k], o);
     }
+    const double v = failed ? 2.0 : t.evaluation.constraint_violation;
+    violation_sum += v;
+    violation_worst = std::max(violation_worst, v);
     const bool fell = failed || metricOr(t, "touched_ground", 1) > 0 ||
                       metricOr(t, "tilted", 1) > 0;
     survived += fell ? 0 : 1;
@@ -102,6 +108,11 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
         settings_.trials_worst
             ? objective_worst[k]
             : objective_sum[k] / static_cast<double>(settings_.trials.size() + 1);
+  if (settings_.objectives == QuadrupedPhaseSettings::Objectives::SpeedAndPower)
+    outcome.evaluation.constraint_violation =
+        settings_.trials_worst
+            ? violation_worst
+            : violation_sum / static_cast<double>(settings_.trials.size() + 1);
   outcome.metrics.insert(outcome.metrics.end(),
                          {{"unperturbed_fitness", nominal},
                           {"trials_mean_fitness", mean},
@@ -137,12 +148,13 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     if (settings_.torque_limit > 0) observers.push_back(&torque);
     WorkMeter work(m);
     const bool meters_work =
-        isTrot(settings_.task) && (settings_.cot_weight > 0 || settings_.energy_objectives);
+        isTrot(settings_.task) && (settings_.cot_weight > 0 || settings_.energyObjectives());
     if (meters_work) observers.push_back(&work);
     const bool trot = isTrot(settings_.task);
     const bool watches_feet =
         trot && (settings_.pattern_weight > 0 || settings_.touchdown_weight > 0 ||
-                 settings_.slip_weight > 0);
+                 settings_.slip_weight > 0 ||
+                 settings_.objectives == QuadrupedPhaseSettings::Objectives::SpeedAndPower);
     const bool watches_attitude = recorder || (trot && settings_.heading_weight > 0);
     if (watches_feet) observers.push_back(&feet);
     if (watches_attitude) observers.push_back(&attitude);
@@ -173,9 +185,13 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     // The figures a front's points are read by (run/front.h), from the run as scored. The
     // cost of transport is infinite for a run that went nowhere forward: JSON has no infinity,
     // so 0 stands for "not defined" there (the energy term is 0 too).
-    if (meters_work)
+    if (meters_work) {
       outcome.metrics.push_back(
           {"scored_cot_positive", std::isfinite(score.cot) ? score.cot : 0.0});
+      const double t = scored.getTime();
+      outcome.metrics.push_back(
+          {"scored_positive_power_W", t > 0 ? work.positiveWorkUpTo(t) / t : 0.0});
+    }
     if (score.trot_by_touchdowns >= 0)
       outcome.metrics.push_back({"scored_td_trot", score.trot_by_touchdowns});
     const double fall_factor = at.fell ? 0.5 * scored.getTime() / settings_.duration : 1.0;
@@ -183,6 +199,16 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     outcome.evaluation = {score.fitness * fall_factor, false};
     for (double objective : score.objectives)
       outcome.evaluation.objectives.push_back(objective * fall_factor);
+    // Under the trot rule's constraint a fall is a violation of its own: 1, and the share of
+    // the run it cut off (settings.h Objectives::SpeedAndPower).
+    if (settings_.objectives == QuadrupedPhaseSettings::Objectives::SpeedAndPower) {
+      outcome.evaluation.constraint_violation = score.constraint_violation;
+      if (at.fell)
+        outcome.evaluation.constraint_violation +=
+            1.0 + (1.0 - scored.getTime() / settings_.duration);
+      outcome.metrics.push_back(
+          {"constraint_violation", outcome.evaluation.constraint_violation});
+    }
 
     const auto physical = endMetrics(model, torso0, final_state, touch, tilt, outcome.status);
     outcome.metrics.insert(outcome.metrics.end(), physical.begin(), physical.end());

@@ -98,9 +98,9 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
   const bool whole_cycles = feet != nullptr && scored.getTime() >= 3 * period - 1e-9;
   std::optional<GaitReport> by_touchdowns;
   if (whole_cycles &&
-      (settings.touchdown_weight > 0 || settings.slip_weight > 0 || settings.energy_objectives))
+      (settings.touchdown_weight > 0 || settings.slip_weight > 0 || settings.energyObjectives()))
     by_touchdowns = touchdownGaitOf(*feet, period);
-  if (feet != nullptr && settings.energy_objectives)  // a run too short to tell is no trot
+  if (feet != nullptr && settings.energyObjectives())  // a run too short to tell is no trot
     score.trot_by_touchdowns =
         by_touchdowns && touchdownTrotProblems(*by_touchdowns).empty() ? 1.0 : 0.0;
   if (settings.touchdown_weight > 0) {
@@ -133,7 +133,7 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
   }
   // The energy term last: the gait objective is the mean of every term before it.
   const double gait = sum / weights;
-  if (settings.cot_weight > 0 || settings.energy_objectives) {
+  if (settings.cot_weight > 0 || settings.energyObjectives()) {
     const double distance = speed * scored.getTime();
     score.cot = costOfTransport(watch.work->positiveWorkUpTo(scored.getTime()),
                                 watch.work->mass(), watch.work->gravity(), distance);
@@ -142,7 +142,21 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     score.terms.push_back({"cot_term", cot_term});
     sum += settings.cot_weight * cot_term;
     weights += settings.cot_weight;
-    if (settings.energy_objectives) score.objectives = {gait, cot_term};
+    using Objectives = QuadrupedPhaseSettings::Objectives;
+    if (settings.objectives == Objectives::GaitAndEnergy) score.objectives = {gait, cot_term};
+    if (settings.objectives == Objectives::SpeedAndPower) {
+      const double time = scored.getTime();
+      const double power = time > 0 ? watch.work->positiveWorkUpTo(time) / time : 0.0;
+      score.objectives = {std::max(0.0, speed),
+                          std::max(0.0, 1.0 - power / settings.power_reference)};
+      // The rule by its worst part: 1 exactly when every part holds. A run with parts at the
+      // rule's edge that the exact rule still refuses keeps a violation, however small.
+      const double graded =
+          by_touchdowns ? touchdownTrotScore(*by_touchdowns, TouchdownGrading::Worst) : 0.0;
+      score.constraint_violation = 1.0 - graded;
+      if (score.trot_by_touchdowns < 1.0 && score.constraint_violation <= 0.0)
+        score.constraint_violation = 1e-9;
+    }
   }
   score.fitness = sum / weights;
   return score;

@@ -30,12 +30,15 @@ constexpr double kLevelHeightScale = 0.05;  // m, front minus hind height scorin
 struct TermScore {
   double fitness = 0.0;
   std::vector<std::pair<std::string, double>> terms;  // <name>_term -> value
-  // With settings.energy_objectives: the gait (the weighted mean of every term but the
-  // energy one) and the energy term; else empty.
+  // With settings.objectives (settings.h): gait_and_energy, the gait (the weighted mean of
+  // every term but the energy one) and the energy term; speed_and_power, the forward speed and
+  // the power term, and the trot rule's violation (a fall's share is added by the phase);
+  // else empty and 0.
   std::vector<double> objectives;
+  double constraint_violation = 0.0;
   double cot = 0.0;  // the positive-work cost of transport to the scored instant, when metered
   // The trot rule on touchdowns over the whole cycles after the first, with
-  // energy_objectives and the feet watched (else -1): 1 a trot, 0 not, or a run shorter than
+  // energy objectives and the feet watched (else -1): 1 a trot, 0 not, or a run shorter than
   // three cycles (a fall).
   double trot_by_touchdowns = -1.0;
 };
@@ -46,11 +49,11 @@ TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
 
 // What a trot's run watched for its optional terms: the foot contacts and positions when
 // pattern_weight, touchdown_weight or slip_weight > 0, the attitude when heading_weight > 0,
-// the motors' work when cot_weight > 0 or energy_objectives (else null).
+// the motors' work when cot_weight > 0 or with energy objectives (else null).
 struct TrotWatch {
   FootContactTrace* feet = nullptr;
   const AttitudeRange* attitude = nullptr;
-  const WorkMeter* work = nullptr;  // when cot_weight > 0 or energy_objectives
+  const WorkMeter* work = nullptr;  // when cot_weight > 0 or with energy objectives
 };
 // `speed`: the torso's mean forward speed to `scored`; `fell`: a fallen run skips the backward
 // replay (0). Simulates the backward replay on `rig` when backward_weight > 0.

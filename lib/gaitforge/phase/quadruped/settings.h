@@ -89,11 +89,21 @@ struct QuadrupedPhaseSettings {
   // scored.
   double cot_weight = 0.0;
   double cot_reference = 5.0;
-  // true: each evaluation also gives two objectives for multi-objective optimizers
-  // (opt/nsga2.h) and every run's front (opt/pareto_archive.h): the gait (the fitness of every
-  // term but the energy one) and the energy term; a fall scales both as it scales the fitness.
-  // The scalar fitness stays the weighted mean (with the energy term only when cot_weight > 0).
-  bool energy_objectives = false;
+  // What each evaluation also gives multi-objective optimizers (opt/nsga2.h) and every run's
+  // front (opt/pareto_archive.h), beside the scalar fitness, which stays the weighted mean
+  // (with the energy term only when cot_weight > 0):
+  //   Fitness: nothing more;
+  //   GaitAndEnergy: the gait (the fitness of every term but the energy one) and the energy
+  //     term; a fall scales both as it scales the fitness;
+  //   SpeedAndPower: the forward speed (m/s, 0 when not forward) and the power term,
+  //     1 - mean positive motor power / power_reference (0 at or beyond it), under one
+  //     constraint, the trot rule on touchdowns: its violation is 1 - the rule graded by its
+  //     worst part (report/touchdown_gait.h), plus 1 and the share of the run lost for a fall,
+  //     so every upright trot by the rule dominates every other run (doc/models.md "Energy").
+  enum class Objectives { Fitness, GaitAndEnergy, SpeedAndPower };
+  Objectives objectives = Objectives::Fitness;
+  double power_reference = 20.0;  // W
+  bool energyObjectives() const { return objectives != Objectives::Fitness; }
   // The phase's robustness trials (its [[phase.trial]] tables; not an option) and how their
   // fitnesses combine with the unperturbed run's: the mean (false) or the worst (true).
   std::vector<TrialSpec> trials;
@@ -187,11 +197,17 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "work over weight times forward distance); 0 = not scored")
         .number("cot_reference", &S::cot_reference, Range::aboveUpTo(0, 1000), "",
                 "the cost of transport at which the energy term reaches 0")
-        .choice("objectives", &S::energy_objectives,
-                {{"fitness", false}, {"gait_and_energy", true}},
-                "what a multi-objective optimizer maximizes: the fitness alone, or the gait "
+        .choice("objectives", &S::objectives,
+                {{"fitness", S::Objectives::Fitness},
+                 {"gait_and_energy", S::Objectives::GaitAndEnergy},
+                 {"speed_and_power", S::Objectives::SpeedAndPower}},
+                "what a multi-objective optimizer maximizes: the fitness alone; the gait "
                 "(every term but the energy one) and the energy term (1 - cost of transport / "
-                "cot_reference) as two objectives")
+                "cot_reference); or the forward speed and the power term (1 - mean positive "
+                "power / power_reference) of trots by the touchdown rule (a constraint)")
+        .number("power_reference", &S::power_reference, Range::aboveUpTo(0, 10000), "W",
+                "with objectives = speed_and_power: the mean positive motor power at which the "
+                "power term reaches 0")
         .choice("trials_fitness", &S::trials_worst, {{"mean", false}, {"worst", true}},
                 "with [[phase.trial]] tables: the fitness is the mean of the unperturbed run's "
                 "and the trials', or the worst of them")
