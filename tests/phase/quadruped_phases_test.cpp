@@ -288,6 +288,50 @@ TEST(QuadrupedTrotPhase, ATorqueLimitEndsTheRunAsAFall) {
       << stalled.note;
 }
 
+// The penalty mode: the run goes on past the limit, and the fitness is scaled by
+// 1 - 2 (peak / limit - 1), the peak over the scored run's steps; under speed_and_power the
+// excess joins the constraint's violation instead of scaling the objectives.
+TEST(QuadrupedTrotPhase, APenaltyTorqueLimitScalesTheScoreByTheExcess) {
+  QuadrupedPhaseSettings settings;
+  settings.task = QuadrupedTask::Trot;
+  settings.duration = 1.4;
+  settings.validation_duration = 0.5;
+  const std::vector<double> genes = {0.2, 0.2, 0.3, 0.05, 0.05, 0.2, 0.2, 0.3, 0.05, 0.05};
+  QuadrupedPhase free_phase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {});
+  const PhaseOutcome unlimited = free_phase.run(genes, nullptr);
+  ASSERT_FALSE(unlimited.evaluation.failed) << unlimited.status.failure;
+  Recorder recorder(free_phase.mechanism());
+  const double recorded_peak = metric(free_phase.run(genes, &recorder), "peak_torque_Nm");
+
+  settings.torque_limit_penalty = true;
+  settings.torque_limit = 1000.0;
+  const PhaseOutcome loose = QuadrupedPhase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {})
+                                 .run(genes, nullptr);
+  EXPECT_EQ(loose.evaluation.fitness, unlimited.evaluation.fitness);
+  EXPECT_EQ(metric(loose, "torque_limit_excess"), 0.0);
+  const double peak = metric(loose, "scored_peak_torque_Nm");
+  EXPECT_LE(peak, recorded_peak + 1e-9);  // steps only; the recorder also takes the samples
+  EXPECT_GT(peak, 0.9 * recorded_peak);
+
+  settings.torque_limit = peak / 1.2;
+  const PhaseOutcome over = QuadrupedPhase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {})
+                                .run(genes, nullptr);
+  EXPECT_NEAR(metric(over, "simulated_s"), settings.duration, 1e-9);  // not stopped
+  EXPECT_THROW(metric(over, "over_torque_limit"), std::runtime_error);  // nothing stalled
+  EXPECT_NEAR(metric(over, "torque_limit_excess"), 0.2, 1e-12);
+  EXPECT_NEAR(over.evaluation.fitness, 0.6 * unlimited.evaluation.fitness, 1e-12);
+
+  settings.objectives = QuadrupedPhaseSettings::Objectives::SpeedAndPower;
+  const PhaseOutcome constrained =
+      QuadrupedPhase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {}).run(genes, nullptr);
+  settings.torque_limit = 1000.0;
+  const PhaseOutcome free_constrained =
+      QuadrupedPhase(settings, quadrupedGeneNames(QuadrupedTask::Trot), {}).run(genes, nullptr);
+  EXPECT_NEAR(constrained.evaluation.constraint_violation,
+              free_constrained.evaluation.constraint_violation + 0.2, 1e-12);
+  EXPECT_EQ(constrained.evaluation.objectives, free_constrained.evaluation.objectives);
+}
+
 
 
 

@@ -141,7 +141,8 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
 
     GroundTouchMonitor touch(m, recorder == nullptr);
     TiltMonitor tilt(model.torso, settings_.max_tilt_deg, recorder == nullptr);
-    TorqueLimitMonitor torque(m, settings_.torque_limit, recorder == nullptr);
+    const bool penalty = settings_.torque_limit_penalty;
+    TorqueLimitMonitor torque(m, settings_.torque_limit, recorder == nullptr && !penalty);
     AttitudeRange attitude(model.torso);
     FootContactTrace feet(model);
     std::vector<SimulationObserver*> observers = {&touch, &tilt};
@@ -167,7 +168,7 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
       return outcome;
     }
 
-    const ScoredAt at = scoredAt(touch, tilt, final_state, &torque);
+    const ScoredAt at = scoredAt(touch, tilt, final_state, penalty ? nullptr : &torque);
     const SimTK::State& scored = *at.state;
     m.system.realize(scored, SimTK::Stage::Velocity);
     m.system.realize(final_state, SimTK::Stage::Velocity);
@@ -177,10 +178,19 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
                           meters_work ? &work : nullptr})
              : standingScore(model, settings_.model.limb, scored);
     outcome.metrics = score.terms;
-    if (settings_.torque_limit > 0) {
+    if (settings_.torque_limit > 0 && !penalty) {
       outcome.metrics.push_back({"over_torque_limit", torque.exceeded() ? 1.0 : 0.0});
       if (torque.exceeded())
         outcome.metrics.push_back({"torque_limit_time_s", torque.exceededTime()});
+    }
+    // The penalty mode's excess over the limit, to the scored instant (settings.h).
+    double torque_factor = 1.0, torque_excess = 0.0;
+    if (settings_.torque_limit > 0 && penalty) {
+      const double peak = torque.peakUpTo(scored.getTime());
+      torque_excess = std::max(0.0, peak / settings_.torque_limit - 1.0);
+      torque_factor = std::max(0.0, 1.0 - 2.0 * torque_excess);
+      outcome.metrics.push_back({"scored_peak_torque_Nm", peak});
+      outcome.metrics.push_back({"torque_limit_excess", torque_excess});
     }
     // The figures a front's points are read by (run/front.h), from the run as scored. The
     // cost of transport is infinite for a run that went nowhere forward: JSON has no infinity,
@@ -196,13 +206,16 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
       outcome.metrics.push_back({"scored_td_trot", score.trot_by_touchdowns});
     const double fall_factor = at.fell ? 0.5 * scored.getTime() / settings_.duration : 1.0;
     if (at.fell) outcome.note = fallNote(at, touch, tilt, settings_.max_tilt_deg, &torque);
-    outcome.evaluation = {score.fitness * fall_factor, false};
+    outcome.evaluation = {score.fitness * fall_factor * torque_factor, false};
+    const bool constrained =
+        settings_.objectives == QuadrupedPhaseSettings::Objectives::SpeedAndPower;
     for (double objective : score.objectives)
-      outcome.evaluation.objectives.push_back(objective * fall_factor);
+      outcome.evaluation.objectives.push_back(objective * fall_factor *
+                                              (constrained ? 1.0 : torque_factor));
     // Under the trot rule's constraint a fall is a violation of its own: 1, and the share of
     // the run it cut off (settings.h Objectives::SpeedAndPower).
-    if (settings_.objectives == QuadrupedPhaseSettings::Objectives::SpeedAndPower) {
-      outcome.evaluation.constraint_violation = score.constraint_violation;
+    if (constrained) {
+      outcome.evaluation.constraint_violation = score.constraint_violation + torque_excess;
       if (at.fell)
         outcome.evaluation.constraint_violation +=
             1.0 + (1.0 - scored.getTime() / settings_.duration);

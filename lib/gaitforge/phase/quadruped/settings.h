@@ -31,6 +31,13 @@ struct QuadrupedPhaseSettings {
   double max_tilt_deg = 0.0;
   // N·m: a joint motor that needs more stalls, a fall (watchers.h TorqueLimitMonitor; 0 = none).
   double torque_limit = 0.0;
+  // How the limit is enforced: false, the run stops where a motor first needs more (a fall);
+  // true, a penalty: the run goes on, and with e = (the largest |torque| to the scored instant
+  // / the limit - 1) where above 0, the fitness (and the gait-and-energy objectives) are
+  // scaled by max(0, 1 - 2 e), 0 at 1.5 times the limit, and e is added to a speed-and-power
+  // run's constraint violation. A search can then climb towards the limit; a gait respects it
+  // when e = 0 (metric torque_limit_excess). doc/models.md "Actuator limits".
+  bool torque_limit_penalty = false;
   // The elbow's speed function runs this far ahead of its limb's other joints (0 = the
   // thesis's 0 / 180 degree sequences; doc/models.md explains why a trot needs about 90).
   double elbow_phase_deg = 0.0;
@@ -153,6 +160,10 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .number("torque_limit", &S::torque_limit, Range::closed(0, 1000), "N·m",
                 "largest |torque| of every joint motor: a run that needs more ends there as a "
                 "fall; 0 = none")
+        .choice("torque_limit_mode", &S::torque_limit_penalty,
+                {{"stop", false}, {"penalty", true}},
+                "a run over the torque limit stops there as a fall, or goes on with its score "
+                "scaled down by how far its largest torque went over (0 at 1.5 times the limit)")
         .number("elbow_phase_deg", &S::elbow_phase_deg, Range::closed(-180, 180), "degrees",
                 "how far the elbows' speeds lead the other joints; 0 = Table 6.1's 0/180 "
                 "sequences")

@@ -47,15 +47,29 @@ void TiltMonitor::onStep(const SimTK::State& s) {
 }
 
 void TorqueLimitMonitor::onStep(const SimTK::State& s) {
-  if (exceeded() || limit_ <= 0) return;
+  if (limit_ <= 0 || (stop_ && exceeded())) return;
   mechanism_.system.realize(s, SimTK::Stage::Acceleration);
+  double peak = peak_records_.empty() ? 0.0 : peak_records_.back().second;
+  const double before = peak;
   for (const DrivenJoint& joint : mechanism_.joints)
-    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i)
-      if (std::abs(appliedJointTorque(s, joint.mobod, i)) > limit_) {
+    for (int i = 0; i < static_cast<int>(joint.axes.size()); ++i) {
+      const double torque = std::abs(appliedJointTorque(s, joint.mobod, i));
+      peak = std::max(peak, torque);
+      if (torque > limit_ && !exceeded()) {
         state_ = s;
         joint_ = joint.name + "_" + joint.axes[static_cast<std::size_t>(i)];
-        return;
       }
+    }
+  if (peak > before) peak_records_.push_back({s.getTime(), peak});
+}
+
+double TorqueLimitMonitor::peakUpTo(double t) const {
+  double largest = 0.0;
+  for (const auto& [time, peak] : peak_records_) {
+    if (time > t) break;
+    largest = peak;
+  }
+  return largest;
 }
 
 ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,

@@ -68,6 +68,9 @@ class TorqueLimitMonitor : public SimulationObserver {
   const SimTK::State& exceededState() const { return *state_; }
   double exceededTime() const { return exceeded() ? state_->getTime() : 0.0; }
   const std::string& joint() const { return joint_; }  // "<joint>_<axis>" that exceeded it
+  // The largest |torque| of any motor over the steps up to time t (for the penalty mode,
+  // settings.h torque_limit_penalty); 0 before the first step.
+  double peakUpTo(double t) const;
 
  private:
   const Mechanism& mechanism_;
@@ -75,6 +78,7 @@ class TorqueLimitMonitor : public SimulationObserver {
   bool stop_;
   std::optional<SimTK::State> state_;
   std::string joint_;
+  std::vector<std::pair<double, double>> peak_records_;  // (time, new running peak)
 };
 
 // A fall is the earliest of a touch, a tilt and a motor over its torque limit; a run is
