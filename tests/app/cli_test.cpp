@@ -553,9 +553,25 @@ TEST_F(CliTest, EnergyStudyComparesFrontsByHypervolume) {
   EXPECT_NE(summary.find("front hypervolume (median, IQR) | hypervolume p vs ga"),
             std::string::npos)
       << summary;
+  // The phase's front over all four runs: its rows come from theirs, each naming its run.
+  std::istringstream study_front(readFile(out() / "trot" / "front.csv"));
+  std::string header, line;
+  std::getline(study_front, header);
+  EXPECT_EQ(header.rfind("run,evaluation,fitness,objective_1,objective_2,", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(study_front, line)) {
+    const std::string run_name = line.substr(0, line.find(','));
+    EXPECT_TRUE(fs::exists(out() / "trot" / run_name / "front.csv")) << run_name;
+    EXPECT_NE(readFile(out() / "trot" / run_name / "front.csv").find(line.substr(run_name.size() + 1)),
+              std::string::npos)
+        << line;
+    ++rows;
+  }
+  EXPECT_GE(rows, 1);
   const Output plotted = run({"plot", out().string()});
   ASSERT_EQ(plotted.status, 0) << plotted.err;
   EXPECT_TRUE(fs::exists(out() / "trot" / "nsga2" / "seed-1" / "front.png"));
+  EXPECT_TRUE(fs::exists(out() / "trot" / "front.png"));
 }
 
 // --- replay: Simbody's visualizer ------------------------------------------------------------

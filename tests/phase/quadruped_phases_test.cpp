@@ -289,7 +289,7 @@ TEST(QuadrupedTrotPhase, ATorqueLimitEndsTheRunAsAFall) {
 }
 
 // The penalty mode: the run goes on past the limit, and the fitness is scaled by
-// 1 - 2 (peak / limit - 1), the peak over the scored run's steps; under speed_and_power the
+// 1 / (1 + 4 (peak / limit - 1)), the peak over the scored run's steps; under speed_and_power the
 // excess joins the constraint's violation instead of scaling the objectives.
 TEST(QuadrupedTrotPhase, APenaltyTorqueLimitScalesTheScoreByTheExcess) {
   QuadrupedPhaseSettings settings;
@@ -319,7 +319,7 @@ TEST(QuadrupedTrotPhase, APenaltyTorqueLimitScalesTheScoreByTheExcess) {
   EXPECT_NEAR(metric(over, "simulated_s"), settings.duration, 1e-9);  // not stopped
   EXPECT_THROW(metric(over, "over_torque_limit"), std::runtime_error);  // nothing stalled
   EXPECT_NEAR(metric(over, "torque_limit_excess"), 0.2, 1e-12);
-  EXPECT_NEAR(over.evaluation.fitness, 0.6 * unlimited.evaluation.fitness, 1e-12);
+  EXPECT_NEAR(over.evaluation.fitness, unlimited.evaluation.fitness / 1.8, 1e-12);
 
   settings.objectives = QuadrupedPhaseSettings::Objectives::SpeedAndPower;
   const PhaseOutcome constrained =

@@ -28,7 +28,9 @@ namespace {
 struct RunLabel {
   std::string study, phase, optimizer;
   long seed = 0;
+  bool every_run = false;  // a comparison's phase front, over all its runs
   std::string text() const {
+    if (every_run) return fmt::format("{}, phase {}, every run", study, phase);
     return fmt::format("{}, phase {}, {}, seed {}", study, phase, optimizer, seed);
   }
 };
@@ -69,7 +71,9 @@ void plotFitness(const fs::path& run, const RunLabel& label, std::vector<std::st
 }
 
 // A run's front (front.csv, run/front.h): for a trot's, cost of transport against forward
-// speed, trots by the touchdown rule filled and the rest open; else objective 2 against 1.
+// speed, trots by the touchdown rule filled and the rest open, and beside it the mean
+// positive power against speed where the front has it (speed_and_power's objectives); else
+// objective 2 against 1.
 void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
   const CsvTable front = readCsvFile((run / "front.csv").string());
   if (front.rows.empty()) return;
@@ -79,10 +83,7 @@ void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::stri
     // A CoT of 0 marks a run that went nowhere forward (undefined): not drawn.
     const std::string cot =
         "(column(\"scored_cot_positive\") > 0 ? column(\"scored_cot_positive\") : 1/0)";
-    body = fmt::format(
-        "set title {}\nset xlabel \"forward speed (m/s)\"\nset ylabel \"cost of transport "
-        "(positive work / m g d)\"\nset key top left\n",
-        gnuplotQuoted("Front, speed against cost of transport: " + label.text()));
+    const bool power = front.has("scored_positive_power_W");
     // Three kinds of point: a trot by the touchdown rule, a gait that is none, and a run that
     // fell (touched the ground with another body, tilted, or needed more than a torque
     // limit), whose speed is up to the fall.
@@ -92,14 +93,30 @@ void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::stri
     fell = "(" + fell + " > 0)";
     const std::string trot =
         front.has("scored_td_trot") ? "(column(\"scored_td_trot\") == 1)" : "0";
-    auto series = [&](const std::string& when, const char* style, const char* title) {
+    auto series = [&](const std::string& y, const std::string& when, const char* style,
+                      const char* title) {
       return fmt::format("\"front.csv\" using ({} ? column(\"forward_speed_m_s\") : 1/0):{} "
                          "with points {} ps 1.5 title \"{}\"",
-                         when, cot, style, title);
+                         when, y, style, title);
     };
-    body += "plot " + series("!" + fell + " && " + trot, "pt 7", "trot by touchdowns") +
-            ", \\\n     " + series("!" + fell + " && !" + trot, "pt 6", "not a trot") +
-            ", \\\n     " + series(fell, "pt 2", "fell") + "\n";
+    auto plot = [&](const std::string& y) {
+      return "plot " + series(y, "!" + fell + " && " + trot, "pt 7", "trot by touchdowns") +
+             ", \\\n     " + series(y, "!" + fell + " && !" + trot, "pt 6", "not a trot") +
+             ", \\\n     " + series(y, fell, "pt 2", "fell") + "\n";
+    };
+    const std::string axes = "set xlabel \"forward speed (m/s)\"\nset key inside top left\n";
+    if (power)
+      body = fmt::format(
+          "set multiplot layout 1,2 title {}\n{}set title \"mean positive power\"\nset ylabel "
+          "\"positive work / time (W)\"\n{}set title \"cost of transport\"\nset ylabel "
+          "\"positive work / m g d\"\n{}unset multiplot\n",
+          gnuplotQuoted("Front, speed against power: " + label.text()), axes,
+          plot("(column(\"scored_positive_power_W\"))"), plot(cot));
+    else
+      body = fmt::format(
+          "set title {}\n{}set ylabel \"cost of transport (positive work / m g d)\"\n{}",
+          gnuplotQuoted("Front, speed against cost of transport: " + label.text()), axes,
+          plot(cot));
   } else if (front.has("objective_1") && front.has("objective_2")) {
     body = fmt::format(
         "set title {}\nset xlabel \"objective 1 (maximized)\"\nset ylabel \"objective 2 "
@@ -109,7 +126,7 @@ void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::stri
   } else {
     return;
   }
-  runGnuplot(png, body, 900, 550);
+  runGnuplot(png, body, front.has("scored_positive_power_W") ? 1400 : 900, 550);
   out.push_back(png.string());
 }
 
@@ -421,6 +438,18 @@ std::vector<std::string> plotResults(const std::string& results_dir) {
     plotFitness(run, label, written);
     if (fs::exists(run / "timeseries.csv")) plotTimeSeries(run, label, written);
     if (fs::exists(run / "front.csv")) plotFront(run, label, written);
+  }
+  // A comparison's phase fronts over every run (run/front.h studyFrontCsv), labelled from one
+  // of the phase's runs.
+  for (const fs::path& run : run_folders) {
+    const fs::path phase = run.parent_path().parent_path();
+    if (phase.parent_path() != root || !fs::exists(phase / "front.csv")) continue;
+    if (std::find(written.begin(), written.end(), (phase / "front.png").string()) !=
+        written.end())
+      continue;
+    RunLabel label = runLabel(run);
+    label.every_run = true;
+    plotFront(phase, label, written);
   }
   if (written.empty())
     throw InputError(results_dir + ": nothing to plot (no run folder with history.csv, no "

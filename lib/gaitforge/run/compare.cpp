@@ -141,6 +141,22 @@ void writeComparisonTables(const study::StudySpec& spec, const CompareRequest& r
   writeFileAtomically((dir / "convergence.csv").string(), convergenceCsv(runs));
   writeFileAtomically((dir / "summary.md").string(),
                       summaryMarkdown(spec, request.budget, runs));
+  // Each phase's front over every run (run/front.h), where its runs have fronts.
+  for (const auto& phase : spec.phases) {
+    const std::filesystem::path phase_dir = dir / phase.name;
+    std::vector<std::pair<std::string, std::string>> fronts;
+    for (const auto& optimizer : spec.optimizers)
+      if (study::runsPhase(phase, optimizer.name))
+        for (const std::uint64_t seed : spec.seeds) {
+          const std::filesystem::path folder(
+              runFolder(request.out_dir, phase.name, optimizer.name, seed));
+          if (std::filesystem::exists(folder / "front.csv"))
+            fronts.push_back({std::filesystem::relative(folder, phase_dir).generic_string(),
+                              (folder / "front.csv").string()});
+        }
+    const std::string csv = fronts.empty() ? "" : studyFrontCsv(fronts);
+    if (!csv.empty()) writeFileAtomically((phase_dir / "front.csv").string(), csv);
+  }
 }
 
 std::vector<FinishedRun> runComparison(const study::StudySpec& spec,

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
+#include "gaitforge/core/error.h"
 #include "gaitforge/core/text_format.h"
+#include "gaitforge/opt/nsga2.h"
+#include "gaitforge/report/csv_table.h"
 #include "gaitforge/report/hypervolume.h"
 
 namespace gaitforge {
@@ -53,6 +57,55 @@ std::string frontCsv(const std::vector<Gene>& genes, const std::vector<FrontRow>
     out += "\n";
   }
   return out;
+}
+
+std::string studyFrontCsv(const std::vector<std::pair<std::string, std::string>>& files) {
+  struct Row {
+    std::string run;
+    std::vector<double> objectives;
+    const std::vector<std::string>* cells;
+  };
+  // An empty file is a run without a front (frontCsv's ""), not a damaged one.
+  std::vector<CsvTable> tables;
+  std::vector<std::string> runs;
+  tables.reserve(files.size());
+  for (const auto& [run, path] : files) {
+    if (std::filesystem::file_size(path) == 0) continue;
+    tables.push_back(readCsvFile(path));
+    runs.push_back(run);
+    if (tables.back().header != tables.front().header)
+      throw InputError(path + ": its columns differ from " + tables.front().where +
+                       "'s: the runs are not of one phase");
+  }
+  std::vector<Row> rows;
+  for (std::size_t t = 0; t < tables.size(); ++t) {
+    if (tables[t].rows.empty()) continue;
+    const std::vector<double> first = tables[t].numbers("objective_1");
+    const std::vector<double> second = tables[t].numbers("objective_2");
+    for (std::size_t r = 0; r < first.size(); ++r)
+      rows.push_back({runs[t], {first[r], second[r]}, &tables[t].rows[r]});
+  }
+  std::vector<const Row*> kept;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    bool out = false;
+    for (std::size_t j = 0; j < rows.size() && !out; ++j)
+      out = nsga2::dominates(rows[j].objectives, rows[i].objectives) ||
+            (j < i && rows[j].objectives == rows[i].objectives);
+    if (!out) kept.push_back(&rows[i]);
+  }
+  if (kept.empty()) return "";
+  std::stable_sort(kept.begin(), kept.end(), [](const Row* a, const Row* b) {
+    return a->objectives[0] > b->objectives[0];
+  });
+  std::string csv = "run";
+  for (const std::string& name : tables.front().header) csv += "," + name;
+  csv += "\n";
+  for (const Row* row : kept) {
+    csv += row->run;
+    for (const std::string& cell : *row->cells) csv += "," + cell;
+    csv += "\n";
+  }
+  return csv;
 }
 
 std::optional<double> frontHypervolume(const std::vector<FrontPoint>& front,

@@ -27,6 +27,13 @@ std::vector<FrontRow> frontRows(PhaseProblem* problem, const std::vector<FrontPo
 // then the genes by name; "" for an empty front.
 std::string frontCsv(const std::vector<Gene>& genes, const std::vector<FrontRow>& rows);
 
+// A study's front of one phase: the rows of every run's front.csv that no row of any run
+// dominates in objective_1 and objective_2 (of equal rows the first stays), with a first
+// column `run` naming the run ("nsga2/seed-1"), ordered by objective_1, descending. `files`:
+// (run name, front.csv path), in the order a tie should keep. "" when no file has a row.
+// Throws InputError naming a file whose header differs from the first's.
+std::string studyFrontCsv(const std::vector<std::pair<std::string, std::string>>& files);
+
 // The hypervolume of a two-objective front above the reference point (failure_fitness,
 // failure_fitness): what a failed evaluation scores in each objective, so that only a point
 // better than failing adds. Empty for other objective counts or a non-finite reference.

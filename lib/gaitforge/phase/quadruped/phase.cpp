@@ -188,7 +188,7 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     if (settings_.torque_limit > 0 && penalty) {
       const double peak = torque.peakUpTo(scored.getTime());
       torque_excess = std::max(0.0, peak / settings_.torque_limit - 1.0);
-      torque_factor = std::max(0.0, 1.0 - 2.0 * torque_excess);
+      torque_factor = 1.0 / (1.0 + 4.0 * torque_excess);
       outcome.metrics.push_back({"scored_peak_torque_Nm", peak});
       outcome.metrics.push_back({"torque_limit_excess", torque_excess});
     }

@@ -34,7 +34,8 @@ struct QuadrupedPhaseSettings {
   // How the limit is enforced: false, the run stops where a motor first needs more (a fall);
   // true, a penalty: the run goes on, and with e = (the largest |torque| to the scored instant
   // / the limit - 1) where above 0, the fitness (and the gait-and-energy objectives) are
-  // scaled by max(0, 1 - 2 e), 0 at 1.5 times the limit, and e is added to a speed-and-power
+  // scaled by 1 / (1 + 4 e), never 0 so that a search can climb from far over the limit, and
+  // e is added to a speed-and-power
   // run's constraint violation. A search can then climb towards the limit; a gait respects it
   // when e = 0 (metric torque_limit_excess). doc/models.md "Actuator limits".
   bool torque_limit_penalty = false;
@@ -163,7 +164,7 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
         .choice("torque_limit_mode", &S::torque_limit_penalty,
                 {{"stop", false}, {"penalty", true}},
                 "a run over the torque limit stops there as a fall, or goes on with its score "
-                "scaled down by how far its largest torque went over (0 at 1.5 times the limit)")
+                "scaled by 1 / (1 + 4 e), e how far its largest torque went over (in limits)")
         .number("elbow_phase_deg", &S::elbow_phase_deg, Range::closed(-180, 180), "degrees",
                 "how far the elbows' speeds lead the other joints; 0 = Table 6.1's 0/180 "
                 "sequences")
