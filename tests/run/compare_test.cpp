@@ -195,6 +195,19 @@ TEST(Compare, SummaryStatisticsFromKnownRuns) {
   EXPECT_NE(costed.find("| trots by touchdowns | median CoT |"), std::string::npos) << costed;
   EXPECT_NE(costed.find("| 1 of 3 | 0.5 |"), std::string::npos) << costed;  // ga: 0.3, 0.5, 0.9
   EXPECT_NE(costed.find("| 2 of 3 | 2 |"), std::string::npos) << costed;    // cmaes: one run
+
+  // Fronts: a run without one counts hypervolume 0 (no feasible point), not left out. GA
+  // {0.1, 0, 0.3}: median 0.1; CMA-ES {0.2, 0.4, 0.5}, whose rank-sum p against the GA's is
+  // that of ranks {3, 5, 6} against {1, 2, 4}: 4 of the C(6, 3) = 20 splits are as extreme
+  // on either side, p = 0.2 (left out, the GA's {0.1, 0.3} would give 0.4).
+  runs[0].best.metrics.push_back({"front_hypervolume", 0.1});
+  runs[2].best.metrics.push_back({"front_hypervolume", 0.3});
+  runs[3].best.metrics.push_back({"front_hypervolume", 0.2});
+  runs[4].best.metrics.push_back({"front_hypervolume", 0.4});
+  runs[5].best.metrics.push_back({"front_hypervolume", 0.5});
+  const std::string fronted = summaryMarkdown(spec, "quick", runs);
+  EXPECT_NE(fronted.find("| 0.5 | 0.1 (0.05 – 0.2) | - |"), std::string::npos) << fronted;
+  EXPECT_NE(fronted.find("| 2 | 0.4 (0.3 – 0.45) | 0.2 |"), std::string::npos) << fronted;
 }
 
 }  // namespace

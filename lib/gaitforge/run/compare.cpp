@@ -266,7 +266,8 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
          "(cot_positive, over the whole run; a front's scored_cot_positive stops at a fall). "
          "Front hypervolume (runs whose evaluations have objectives, run/front.h): "
          "the area the run's non-dominated evaluations dominate above the reference point "
-         "where every objective scores as a failed evaluation.\n";
+         "where every objective scores as a failed evaluation; a run without a front (no "
+         "feasible evaluation) counts 0.\n";
   for (const auto& phase : spec.phases) {
     // The study's reference, or the first optimizer of a phase the reference does not run.
     std::string reference = spec.reference;
@@ -309,8 +310,12 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       if (metric(run.best, "cot_positive")) travels = true;
       if (metric(run.best, "front_hypervolume")) fronts = true;
     }
+    // In a phase whose runs have fronts, a run without one (no feasible evaluation, under a
+    // constraint) dominates nothing: 0, not left out, which would flatter its optimizer.
     auto hypervolumes = [&](const std::string& optimizer) {
-      return perRun(optimizer, [&](const BestRun& r) { return metric(r, "front_hypervolume"); });
+      return perRun(optimizer, [&](const BestRun& r) {
+        return std::optional<double>(metric(r, "front_hypervolume").value_or(0.0));
+      });
     };
     const std::vector<double> reference_hypervolumes = hypervolumes(reference);
     out << "\n## Phase `" << phase.name << "` (" << phase.model << ", " << phase.cost
