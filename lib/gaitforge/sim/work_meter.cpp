@@ -27,14 +27,7 @@ void WorkMeter::accumulate(const SimTK::State& s) {
   last_power_ = power;
 }
 
-double WorkMeter::positiveWorkUpTo(double t) const {
-  double work = 0.0;
-  for (const auto& [time, w] : records_) {
-    if (time > t) break;
-    work = w;
-  }
-  return work;
-}
+double WorkMeter::positiveWorkUpTo(double t) const { return valueUpTo(records_, t); }
 
 double costOfTransport(double work, double mass, double gravity, double distance) {
   if (!(distance >= kLeastTransportDistance) || !(mass * gravity > 0.0))

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "gaitforge/sim/running_record.h"
 #include "gaitforge/sim/simulation.h"
 
 namespace gaitforge {
@@ -28,7 +29,7 @@ class WorkMeter : public SimulationObserver {
   void accumulate(const SimTK::State& s);
 
   const Mechanism& mechanism_;
-  std::vector<std::pair<double, double>> records_;  // (time, positive work so far)
+  RunningRecord records_;  // (time, positive work so far)
   double last_power_ = 0.0;
   double mass_ = 0.0, gravity_ = 0.0;
 };

@@ -31,14 +31,7 @@ void AttitudeRange::onStep(const SimTK::State& s) {
     yaw_records_.push_back({s.getTime(), yaw});
 }
 
-double AttitudeRange::yawAbsMaxUpTo(double t) const {
-  double largest = 0.0;
-  for (const auto& [time, yaw] : yaw_records_) {
-    if (time > t) break;
-    largest = yaw;
-  }
-  return largest;
-}
+double AttitudeRange::yawAbsMaxUpTo(double t) const { return valueUpTo(yaw_records_, t); }
 
 void TiltMonitor::onStep(const SimTK::State& s) {
   if (tilted() || max_tilt_deg_ <= 0) return;
@@ -63,14 +56,7 @@ void TorqueLimitMonitor::onStep(const SimTK::State& s) {
   if (peak > before) peak_records_.push_back({s.getTime(), peak});
 }
 
-double TorqueLimitMonitor::peakUpTo(double t) const {
-  double largest = 0.0;
-  for (const auto& [time, peak] : peak_records_) {
-    if (time > t) break;
-    largest = peak;
-  }
-  return largest;
-}
+double TorqueLimitMonitor::peakUpTo(double t) const { return valueUpTo(peak_records_, t); }
 
 ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
                   const SimTK::State& end, const TorqueLimitMonitor* torque) {

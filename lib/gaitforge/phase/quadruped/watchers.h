@@ -12,6 +12,7 @@
 #include "gaitforge/model/quadruped.h"
 #include "gaitforge/report/gait_metrics.h"
 #include "gaitforge/sim/ground_touch.h"
+#include "gaitforge/sim/running_record.h"
 #include "gaitforge/sim/simulation.h"
 
 namespace gaitforge {
@@ -33,7 +34,7 @@ class AttitudeRange : public SimulationObserver {
 
  private:
   SimTK::MobilizedBody torso_;
-  std::vector<std::pair<double, double>> yaw_records_;  // (time, new largest |yaw|)
+  RunningRecord yaw_records_;  // (time, new largest |yaw|)
 };
 
 // The first instant the torso's pitch or roll exceeds a limit (0 = no limit): a fall for a
@@ -78,7 +79,7 @@ class TorqueLimitMonitor : public SimulationObserver {
   bool stop_;
   std::optional<SimTK::State> state_;
   std::string joint_;
-  std::vector<std::pair<double, double>> peak_records_;  // (time, new running peak)
+  RunningRecord peak_records_;  // (time, new running peak)
 };
 
 // A fall is the earliest of a touch, a tilt and a motor over its torque limit; a run is
