@@ -78,12 +78,12 @@ void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::stri
   const CsvTable front = readCsvFile((run / "front.csv").string());
   if (front.rows.empty()) return;
   const fs::path png = run / "front.png";
+  const bool power = front.has("scored_positive_power_W");
   std::string body;
   if (front.has("forward_speed_m_s") && front.has("scored_cot_positive")) {
     // A CoT of 0 marks a run that went nowhere forward (undefined): not drawn.
     const std::string cot =
         "(column(\"scored_cot_positive\") > 0 ? column(\"scored_cot_positive\") : 1/0)";
-    const bool power = front.has("scored_positive_power_W");
     // Three kinds of point: a trot by the touchdown rule, a gait that is none, and a run that
     // fell (touched the ground with another body, tilted, or needed more than a torque
     // limit), whose speed is up to the fall.
@@ -126,7 +126,7 @@ void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::stri
   } else {
     return;
   }
-  runGnuplot(png, body, front.has("scored_positive_power_W") ? 1400 : 900, 550);
+  runGnuplot(png, body, power ? 1400 : 900, 550);
   out.push_back(png.string());
 }
 

@@ -154,7 +154,7 @@ void writeComparisonTables(const study::StudySpec& spec, const CompareRequest& r
             fronts.push_back({std::filesystem::relative(folder, phase_dir).generic_string(),
                               (folder / "front.csv").string()});
         }
-    const std::string csv = fronts.empty() ? "" : studyFrontCsv(fronts);
+    const std::string csv = studyFrontCsv(fronts);
     if (!csv.empty()) writeFileAtomically((phase_dir / "front.csv").string(), csv);
   }
 }

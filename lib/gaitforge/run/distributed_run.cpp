@@ -29,7 +29,10 @@ enum Command : std::uint8_t { kSetUp = 1, kEvaluate = 2, kRelease = 3, kQuit = 4
 enum Tag : int { kClaim = 21, kPart = 22, kEvaluations = 23 };
 
 void putEvaluation(mpi::WireWriter& out, const Evaluation& e) {
-  out.put(e.fitness).put<std::uint8_t>(e.failed ? 1 : 0).put(e.objectives).put(e.constraint_violation);
+  out.put(e.fitness)
+      .put<std::uint8_t>(e.failed ? 1 : 0)
+      .put(e.objectives)
+      .put(e.constraint_violation);
 }
 
 Evaluation getEvaluation(mpi::WireReader& in) {

@@ -6,7 +6,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_format.h"
-#include "gaitforge/opt/nsga2.h"
+#include "gaitforge/opt/pareto_archive.h"
 #include "gaitforge/report/csv_table.h"
 #include "gaitforge/report/hypervolume.h"
 
@@ -60,11 +60,6 @@ std::string frontCsv(const std::vector<Gene>& genes, const std::vector<FrontRow>
 }
 
 std::string studyFrontCsv(const std::vector<std::pair<std::string, std::string>>& files) {
-  struct Row {
-    std::string run;
-    std::vector<double> objectives;
-    const std::vector<std::string>* cells;
-  };
   // An empty file is a run without a front (frontCsv's ""), not a damaged one.
   std::vector<CsvTable> tables;
   std::vector<std::string> runs;
@@ -77,32 +72,29 @@ std::string studyFrontCsv(const std::vector<std::pair<std::string, std::string>>
       throw InputError(path + ": its columns differ from " + tables.front().where +
                        "'s: the runs are not of one phase");
   }
-  std::vector<Row> rows;
+  // Every row into one archive (opt/pareto_archive.h: of equal rows the first stays), each
+  // numbered by its place in `rows`.
+  std::vector<std::pair<std::size_t, const std::vector<std::string>*>> rows;  // (table, cells)
+  ParetoArchive archive;
   for (std::size_t t = 0; t < tables.size(); ++t) {
     if (tables[t].rows.empty()) continue;
     const std::vector<double> first = tables[t].numbers("objective_1");
     const std::vector<double> second = tables[t].numbers("objective_2");
-    for (std::size_t r = 0; r < first.size(); ++r)
-      rows.push_back({runs[t], {first[r], second[r]}, &tables[t].rows[r]});
+    for (std::size_t r = 0; r < first.size(); ++r) {
+      Evaluation e;
+      e.objectives = {first[r], second[r]};
+      rows.push_back({t, &tables[t].rows[r]});
+      archive.add({}, e, static_cast<long>(rows.size() - 1));
+    }
   }
-  std::vector<const Row*> kept;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    bool out = false;
-    for (std::size_t j = 0; j < rows.size() && !out; ++j)
-      out = nsga2::dominates(rows[j].objectives, rows[i].objectives) ||
-            (j < i && rows[j].objectives == rows[i].objectives);
-    if (!out) kept.push_back(&rows[i]);
-  }
-  if (kept.empty()) return "";
-  std::stable_sort(kept.begin(), kept.end(), [](const Row* a, const Row* b) {
-    return a->objectives[0] > b->objectives[0];
-  });
+  if (archive.size() == 0) return "";
   std::string csv = "run";
   for (const std::string& name : tables.front().header) csv += "," + name;
   csv += "\n";
-  for (const Row* row : kept) {
-    csv += row->run;
-    for (const std::string& cell : *row->cells) csv += "," + cell;
+  for (const FrontPoint& point : archive.points()) {
+    const auto& [table, cells] = rows[static_cast<std::size_t>(point.evaluation)];
+    csv += runs[table];
+    for (const std::string& cell : *cells) csv += "," + cell;
     csv += "\n";
   }
   return csv;

@@ -142,7 +142,7 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     GroundTouchMonitor touch(m, recorder == nullptr);
     TiltMonitor tilt(model.torso, settings_.max_tilt_deg, recorder == nullptr);
     const bool penalty = settings_.torque_limit_penalty;
-    TorqueLimitMonitor torque(m, settings_.torque_limit, recorder == nullptr && !penalty);
+    TorqueLimitMonitor torque(m, settings_.torque_limit, recorder == nullptr, !penalty);
     AttitudeRange attitude(model.torso);
     FootContactTrace feet(model);
     std::vector<SimulationObserver*> observers = {&touch, &tilt};
@@ -168,7 +168,7 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
       return outcome;
     }
 
-    const ScoredAt at = scoredAt(touch, tilt, final_state, penalty ? nullptr : &torque);
+    const ScoredAt at = scoredAt(touch, tilt, final_state, &torque);
     const SimTK::State& scored = *at.state;
     m.system.realize(scored, SimTK::Stage::Velocity);
     m.system.realize(final_state, SimTK::Stage::Velocity);
@@ -198,9 +198,7 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     if (meters_work) {
       outcome.metrics.push_back(
           {"scored_cot_positive", std::isfinite(score.cot) ? score.cot : 0.0});
-      const double t = scored.getTime();
-      outcome.metrics.push_back(
-          {"scored_positive_power_W", t > 0 ? work.positiveWorkUpTo(t) / t : 0.0});
+      outcome.metrics.push_back({"scored_positive_power_W", score.power});
     }
     if (score.trot_by_touchdowns >= 0)
       outcome.metrics.push_back({"scored_td_trot", score.trot_by_touchdowns});

@@ -134,9 +134,10 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
   // The energy term last: the gait objective is the mean of every term before it.
   const double gait = sum / weights;
   if (settings.cot_weight > 0 || settings.energyObjectives()) {
-    const double distance = speed * scored.getTime();
-    score.cot = costOfTransport(watch.work->positiveWorkUpTo(scored.getTime()),
-                                watch.work->mass(), watch.work->gravity(), distance);
+    const double time = scored.getTime();
+    const double work = watch.work->positiveWorkUpTo(time);
+    score.cot = costOfTransport(work, watch.work->mass(), watch.work->gravity(), speed * time);
+    score.power = time > 0 ? work / time : 0.0;
     const double cot_term =
         std::isfinite(score.cot) ? std::max(0.0, 1.0 - score.cot / settings.cot_reference) : 0.0;
     score.terms.push_back({"cot_term", cot_term});
@@ -145,10 +146,8 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     using Objectives = QuadrupedPhaseSettings::Objectives;
     if (settings.objectives == Objectives::GaitAndEnergy) score.objectives = {gait, cot_term};
     if (settings.objectives == Objectives::SpeedAndPower) {
-      const double time = scored.getTime();
-      const double power = time > 0 ? watch.work->positiveWorkUpTo(time) / time : 0.0;
       score.objectives = {std::max(0.0, speed),
-                          std::max(0.0, 1.0 - power / settings.power_reference)};
+                          std::max(0.0, 1.0 - score.power / settings.power_reference)};
       // The rule by its worst part: 1 exactly when every part holds. A run with parts at the
       // rule's edge that the exact rule still refuses keeps a violation, however small.
       const double graded =

@@ -37,6 +37,7 @@ struct TermScore {
   std::vector<double> objectives;
   double constraint_violation = 0.0;
   double cot = 0.0;  // the positive-work cost of transport to the scored instant, when metered
+  double power = 0.0;  // W, the motors' mean positive power to the scored instant, when metered
   // The trot rule on touchdowns over the whole cycles after the first, with
   // energy objectives and the feet watched (else -1): 1 a trot, 0 not, or a run shorter than
   // three cycles (a fall).

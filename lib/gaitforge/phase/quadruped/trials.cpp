@@ -71,8 +71,7 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
       GroundTouchMonitor touch(m, true);
       TiltMonitor tilt(model.torso, settings_.max_tilt_deg, true);
       // A penalty-mode limit does not end a trial (settings.h torque_limit_penalty).
-      const bool stops = !settings_.torque_limit_penalty;
-      TorqueLimitMonitor torque(m, settings_.torque_limit, stops);
+      TorqueLimitMonitor torque(m, settings_.torque_limit, true, !settings_.torque_limit_penalty);
       YawTrace yaw(model.torso);
       SimTK::State end;
       const SimulationStatus status =
@@ -82,7 +81,7 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
         out.note = "the simulation failed: " + status.failure;
         out.end_time = status.end_time;
       } else {
-        const ScoredAt at = scoredAt(touch, tilt, end, stops ? &torque : nullptr);
+        const ScoredAt at = scoredAt(touch, tilt, end, &torque);
         const SimTK::State& last = *at.state;
         m.system.realize(last, SimTK::Stage::Position);
         out.end_time = last.getTime();
@@ -94,7 +93,7 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
         out.max_yaw_deg = yaw.largestDeg();
         out.kept_course = out.survived && out.forward_speed > 0 &&
                           std::abs(out.heading_deg) <= kCourseLimitDeg;
-        out.note = fallNote(at, touch, tilt, settings_.max_tilt_deg, stops ? &torque : nullptr);
+        out.note = fallNote(at, touch, tilt, settings_.max_tilt_deg, &torque);
       }
     } catch (const std::exception& e) {
       out.note = std::string("the trial failed: ") + e.what();

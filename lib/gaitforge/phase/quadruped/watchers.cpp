@@ -67,7 +67,7 @@ ScoredAt scoredAt(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
   };
   if (touch.touched()) consider(true, FallCause::Touch, touch.touchState());
   if (tilt.tilted()) consider(true, FallCause::Tilt, tilt.tiltState());
-  if (torque && torque->exceeded())
+  if (torque && torque->stalled())
     consider(true, FallCause::TorqueLimit, torque->exceededState());
   return at;
 }

@@ -59,13 +59,19 @@ class TiltMonitor : public SimulationObserver {
 // The first instant a joint motor needs more torque than its limit (0 = no limit): an
 // actuator limit on a speed-controlled model (doc/models.md "Actuator limits"). A real motor
 // would stall there and the prescribed motion no longer happen, so the run ends as a fall.
+// `stalls` false is the penalty mode (settings.h torque_limit_penalty): going over is no fall
+// and never stops the run; only the peak is read.
 class TorqueLimitMonitor : public SimulationObserver {
  public:
-  TorqueLimitMonitor(const Mechanism& mechanism, double limit_Nm, bool stop_at_limit)
-      : mechanism_(mechanism), limit_(limit_Nm), stop_(stop_at_limit) {}
+  TorqueLimitMonitor(const Mechanism& mechanism, double limit_Nm, bool stop_at_limit,
+                     bool stalls = true)
+      : mechanism_(mechanism), limit_(limit_Nm), stop_(stop_at_limit && stalls),
+        stalls_(stalls) {}
   void onStep(const SimTK::State& s) override;
   bool shouldTerminate(const SimTK::State&) override { return stop_ && exceeded(); }
   bool exceeded() const { return state_.has_value(); }
+  // A motor went over the limit and, in the stop mode, stalled: a fall (scoredAt).
+  bool stalled() const { return stalls_ && exceeded(); }
   const SimTK::State& exceededState() const { return *state_; }
   double exceededTime() const { return exceeded() ? state_->getTime() : 0.0; }
   const std::string& joint() const { return joint_; }  // "<joint>_<axis>" that exceeded it
@@ -77,6 +83,7 @@ class TorqueLimitMonitor : public SimulationObserver {
   const Mechanism& mechanism_;
   double limit_;
   bool stop_;
+  bool stalls_;
   std::optional<SimTK::State> state_;
   std::string joint_;
   RunningRecord peak_records_;  // (time, new running peak)
