@@ -84,7 +84,7 @@ TEST_F(CliTest, QuickBudgetRunOfTheTwoLinkStudy) {
 
   // Every file was written atomically: no temporary file is left.
   for (const auto& entry : fs::recursive_directory_iterator(out()))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
+    EXPECT_EQ(entry.path().filename().string().find(".gaitforge-tmp."), std::string::npos)
         << entry.path();
 
   // The summary table on stdout, the progress lines on stderr.

@@ -177,11 +177,12 @@ TEST_F(HostileInputTest, ASecondRunIntoTheSameFolderIsRefused) {
 TEST_F(HostileInputTest, TemporaryFilesOfAKilledRunAreRemoved) {
   const fs::path folder = out() / "spring" / "ga" / "seed-1";
   fs::create_directories(folder);
-  writeFile(folder / "timeseries.csv.tmp.4242", "half a ta");
+  // Process 999999999 cannot exist (pid_max is at most 2^22): a killed run's leftover.
+  writeFile(folder / ".gaitforge-tmp.999999999.timeseries.csv", "half a ta");
   const Output result = run({"run", kStudy.string(), "--out", out().string(), "--seed", "1",
                              "--budget", "quick", "--threads", "2"});
   EXPECT_EQ(result.status, 0) << result.err;
-  EXPECT_FALSE(fs::exists(folder / "timeseries.csv.tmp.4242"));
+  EXPECT_FALSE(fs::exists(folder / ".gaitforge-tmp.999999999.timeseries.csv"));
   EXPECT_TRUE(fs::exists(folder / "timeseries.csv"));
 }
 
