@@ -14,6 +14,7 @@
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/results_root.h"
 #include "gaitforge/report/plots.h"
 #include "gaitforge/report/time_series_export.h"
 #include "gaitforge/report/animation.h"
@@ -211,6 +212,12 @@ int main(int argc, char** argv) {
       gaitforge::replayBestRun(replay_request, std::cerr);
       return 0;
     }
+    // The folder a command writes into is the root of its writes: no link inside it is
+    // followed (core/results_root.h; run, compare and evaluate claim theirs as ResultsFolder).
+    std::optional<gaitforge::ResultsRoot> root;
+    if (*animate_cmd) root.emplace(animate_dir, /*create=*/false);
+    if (*plot_cmd) root.emplace(plot_dir, /*create=*/false);
+    if (*export_cmd) root.emplace(export_dir, /*create=*/false);
     if (*animate_cmd) {
       for (const auto& path : gaitforge::animateResults(animate_dir, animation))
         std::cout << path << "\n";
@@ -240,6 +247,7 @@ int main(int argc, char** argv) {
     }
     g_ranks_talking = spread;
     if (spread && !mpi::isRoot()) {
+      if (*compare) root.emplace(compare_request.out_dir);  // these ranks write run folders too
       if (*run) gaitforge::serveEvaluations(spec, request.threads, &g_stop);
       else gaitforge::runDistributedComparison(spec, compare_request, &g_stop, std::cerr);
       return g_stop.load() ? kExitInterrupted : 0;

@@ -15,6 +15,7 @@
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/results_root.h"
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/core/thread_pool.h"
 #include "gaitforge/report/best_run.h"
@@ -73,9 +74,10 @@ void moveStaleRuns(const std::string& out_dir, const std::set<std::string>& expe
   }
   for (const fs::path& folder : stale) {
     const fs::path target = root / ".stale" / fs::relative(folder, root);
-    fs::remove_all(target);
-    fs::create_directories(target.parent_path());
-    fs::rename(folder, target);
+    // Inside the results folder only (core/results_root.h): a .stale that is a link out is
+    // refused, not emptied or filled.
+    removeForWriting(target.string());
+    renameForWriting(folder.string(), target.string());
     // The optimizer's and the phase's folders go too once empty.
     for (fs::path parent = folder.parent_path(); parent != root && fs::is_empty(parent);
          parent = parent.parent_path())

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/results_root.h"
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/report/csv_table.h"
 #include "gaitforge/opt/tracked_problem.h"
@@ -120,7 +121,7 @@ RunRecord executeRun(const study::StudySpec& spec, const study::PhaseSpec& phase
   const bool continuing = control.resume && fs::exists(journal_path);
   // A run that starts over first takes away the old run's mark of completion, so that a kill
   // now cannot leave the old best.json beside the new checkpoint.
-  if (!continuing) fs::remove(fs::path(folder) / "best.json");
+  if (!continuing) removeForWriting((fs::path(folder) / "best.json").string());
 
   CheckpointIdentity identity =
       checkpointIdentity(spec, phase.name, optimizer_spec.name, seed, budget_name);
