@@ -1,7 +1,7 @@
 // Writes stay inside the results folder (issue 38): a symbolic link placed at a temporary's
 // name or at a folder below a results root carries no write out of it. Each test failed on the
-// code before (5f9e2a7): the first wrote through the link, the second had no results root and
-// wrote into the folder the link points at.
+// code before (5f9e2a7): the first wrote through the link; the others, with results_root.cpp
+// beside the old atomic_file.cpp, wrote into the folder the link points at.
 #include "gaitforge/core/atomic_file.h"
 
 #include <gtest/gtest.h>
@@ -91,6 +91,22 @@ TEST_F(AtomicFileTest, AFolderLinkedOutBelowAResultsRootIsRefusedByName) {
   writeFileAtomically((results() / "summary.md").string(), "# Comparison\n");
   EXPECT_FALSE(fs::is_symlink(results() / "summary.md"));
   EXPECT_EQ(readAll(precious()), "the user's own file\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(outside()), fs::directory_iterator()), 1);
+}
+
+// The root and the path to write are matched by what they mean, not their exact text: a root
+// named with a trailing "/", and paths through "." and "..", or relative to the working folder,
+// still find each other.
+TEST_F(AtomicFileTest, ARootIsMatchedHoweverItsPathIsSpelt) {
+  fs::create_symlink(outside(), results() / "export");
+  const ResultsRoot root(results().string() + "/");
+  for (const fs::path& target : {results() / "export" / "a.csv",
+                                 dir_ / "." / "results" / "export" / "b.csv",
+                                 results() / "spring" / ".." / "export" / "c.csv",
+                                 results().lexically_relative(fs::current_path()) / "export" /
+                                     "d.csv"}) {
+    EXPECT_THROW(writeFileAtomically(target.string(), "t\n"), Error) << target;
+  }
   EXPECT_EQ(std::distance(fs::directory_iterator(outside()), fs::directory_iterator()), 1);
 }
 

@@ -18,6 +18,16 @@ namespace gaitforge {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// `path` as roots and paths are matched: lexically normal ("out/./a/../b" is "out/b"; the
+// walk then goes to out/b, whatever a link at out/a would have made of "..").
+fs::path matchable(const std::string& path) {
+  return fs::path(path.empty() ? "." : path).lexically_normal();
+}
+
+}  // namespace
+
 // The live roots, matched by every write. A command opens its root before its work starts and
 // closes it after; the lock is for the threads of a comparison writing side by side.
 class RootRegistry {
@@ -44,7 +54,7 @@ class RootRegistry {
 
   // The innermost live root that `path` lies below (or is), and the names below it.
   static std::optional<Match> find(const std::string& path) {
-    const fs::path wanted = fs::path(path.empty() ? "." : path).lexically_normal();
+    const fs::path wanted = matchable(path);
     const std::lock_guard<std::mutex> lock(mutex());
     const ResultsRoot* best = nullptr;
     std::vector<std::string> best_names;
@@ -202,7 +212,7 @@ ResultsRoot::ResultsRoot(const std::string& path, bool create) : path_(path) {
     throw InputError(path + ": cannot open the results folder: " + std::strerror(err));
   }
   fd_ = FileDescriptor(fd);
-  normal_ = fs::path(path).lexically_normal().string();
+  normal_ = matchable(path).string();
   cwd_ = fs::current_path(error).string();
   RootRegistry::add(this);
 }
