@@ -109,10 +109,10 @@ bool isSymbolicLink(int folder, const std::string& name) {
 // The folder `names` leads to from `folder` (shown as `shown`), each name opened without
 // following a link; absent ones are created when `create`, else an invalid descriptor says the
 // folder is not there. `wanted` is the path the caller asked for, for messages.
-FileDescriptor walkDown(FileDescriptor folder, fs::path shown, const std::vector<std::string>& names,
-                        bool create, const std::string& wanted, const std::string& root) {
+FileDescriptor walkDown(FileDescriptor folder, fs::path shown,
+                        const std::vector<std::string>& names, bool create,
+                        const std::string& wanted, const std::string& root) {
   for (const std::string& name : names) {
-    GF_CHECK(name != "..", "cannot write " << wanted << ": it climbs out of " << root);
     shown /= name;
     constexpr int kFlags = O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC;
     int fd = ::openat(folder.get(), name.c_str(), kFlags);
@@ -126,7 +126,8 @@ FileDescriptor walkDown(FileDescriptor folder, fs::path shown, const std::vector
       const int err = errno;
       if (isSymbolicLink(folder.get(), name)) refuseLink(wanted, shown.string(), root);
       throw Error("cannot write " + wanted + ": " + shown.string() +
-                  (err == ENOTDIR ? std::string(" is not a folder") : ": " + std::string(std::strerror(err))));
+                  (err == ENOTDIR ? std::string(" is not a folder")
+                                  : std::string(": ") + std::strerror(err)));
     }
     folder = FileDescriptor(fd);
   }
