@@ -4,6 +4,7 @@
 // study files written and broken from the thesis two-link study. Included by each
 // tests/app/*_test.cpp; the anonymous namespace gives each its own copy.
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -66,12 +67,6 @@ int count(const std::string& text, const std::string& needle) {
   int n = 0;
   for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
   return n;
-}
-
-std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 // True when a "valid ...: a, b, c" list in `message` names `choice`.
@@ -178,14 +173,15 @@ class CliTest : public ::testing::Test {
   }
 
   // Runs the program words[0] (searched on PATH) with the other words as its arguments, output
-  // captured as by run(): for gaitforge under a launcher such as mpirun.
+  // captured as by run(): for gaitforge under a launcher such as mpirun. No shell: the words
+  // reach the program as they are, whatever characters they hold.
   Output runCommand(const std::vector<std::string>& words) {
-    std::string command;
-    for (const auto& word : words) command += (command.empty() ? "" : " ") + shellQuote(word);
-    command += " >" + shellQuote(outPath()) + " 2>" + shellQuote(errPath());
-    const int raw = std::system(command.c_str());
+    const pid_t pid = spawn(words);
+    int raw = 0;
+    while (pid > 0 && ::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
+    }
     Output output;
-    output.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    output.status = pid > 0 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     output.out = readFile(outPath());
     output.err = readFile(errPath());
     return output;
@@ -199,7 +195,14 @@ class CliTest : public ::testing::Test {
   }
 
   // Starts the program words[0] (searched on PATH) in the background, as start() does.
-  void startCommand(std::vector<std::string> words) {
+  void startCommand(const std::vector<std::string>& words) {
+    child_ = spawn(words);
+    ASSERT_GT(child_, 0);
+  }
+
+  // Forks and executes words[0] (searched on PATH) with stdout and stderr to outPath() and
+  // errPath(); the pid, or -1 when fork failed. Exit status 127: it could not be executed.
+  pid_t spawn(std::vector<std::string> words) {
     std::vector<char*> argv;
     for (auto& word : words) argv.push_back(word.data());
     argv.push_back(nullptr);
@@ -208,15 +211,15 @@ class CliTest : public ::testing::Test {
     // an earlier run's output.
     writeFile(out, "");
     writeFile(err, "");
-    child_ = ::fork();
-    ASSERT_GE(child_, 0);
-    if (child_ == 0) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
       const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (out_fd < 0 || err_fd < 0 || ::dup2(out_fd, 1) < 0 || ::dup2(err_fd, 2) < 0) _exit(127);
       ::execvp(argv[0], argv.data());
       _exit(127);
     }
+    return pid;
   }
 
   // The exit status of the background run once it has ended, or nullopt after `timeout`.

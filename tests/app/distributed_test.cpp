@@ -31,6 +31,20 @@ pid_t rankPid(pid_t launcher, int rank) {
   return -1;
 }
 
+// True when an executable `program` is in one of PATH's folders (as execvp would find it),
+// looked for without a shell.
+bool onPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::istringstream folders(path != nullptr ? path : "");
+  for (std::string folder; std::getline(folders, folder, ':');) {
+    const fs::path candidate = fs::path(folder.empty() ? "." : folder) / program;
+    std::error_code ignored;
+    if (fs::is_regular_file(candidate, ignored) && ::access(candidate.c_str(), X_OK) == 0)
+      return true;
+  }
+  return false;
+}
+
 // The two-link study at 300 evaluations in generations of 30.
 std::string smallTwoLink() {
   std::string text = readFile(kStudy);
@@ -45,7 +59,7 @@ class DistributedTest : public CliTest {
     const Output version = run({"--version"});
     if (version.out.find("with MPI") == std::string::npos)
       GTEST_SKIP() << "gaitforge was built without MPI (" << version.out << ")";
-    if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
+    if (!onPath("mpirun"))
       GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
     // Open MPI refuses to start as root without these; CI machines often run as root.
     ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
