@@ -159,7 +159,9 @@ int main(int argc, char** argv) {
   gaitforge::AnimationOptions animation;
   CLI::App* animate_cmd = app.add_subcommand(
       "animate", "draw each run's best individual as an animated GIF at real time (side and top "
-                 "views, feet coloured by contact), RUN/animation.gif");
+                 "views, feet coloured by contact), RUN/animation.gif; at most " +
+                     std::to_string(gaitforge::kMaxAnimationFrames) +
+                     " frames (4 minutes at 25 fps)");
   animate_cmd->add_option("results", animate_dir, "results folder of a run or comparison")
       ->required();
   animate_cmd->add_option("--fps", animation.fps, "frames per second: 10, 20, 25 or 50");
@@ -211,14 +213,18 @@ int main(int argc, char** argv) {
       gaitforge::replayBestRun(replay_request, std::cerr);
       return 0;
     }
+    if (*animate_cmd || *plot_cmd) {
+      std::signal(SIGINT, onInterrupt);
+      std::signal(SIGTERM, onInterrupt);
+    }
     if (*animate_cmd) {
-      for (const auto& path : gaitforge::animateResults(animate_dir, animation))
+      for (const auto& path : gaitforge::animateResults(animate_dir, animation, &g_stop))
         std::cout << path << "\n";
-      return 0;
+      return g_stop.load() ? kExitInterrupted : 0;
     }
     if (*plot_cmd) {
-      for (const auto& path : gaitforge::plotResults(plot_dir)) std::cout << path << "\n";
-      return 0;
+      for (const auto& path : gaitforge::plotResults(plot_dir, &g_stop)) std::cout << path << "\n";
+      return g_stop.load() ? kExitInterrupted : 0;
     }
     if (*export_cmd) {
       for (const auto& path : gaitforge::exportBestTimeSeries(export_dir, export_format))

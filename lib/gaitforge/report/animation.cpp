@@ -56,7 +56,7 @@ std::string animationScript(const AnimationFrames& f, const AnimationOptions& op
                             const std::string& title) {
   std::string body =
       "set datafile separator whitespace\nunset datafile columnheaders\nunset key\n"
-      "set xlabel \"x forward (m)\"\n";
+      "set xlabel 'x forward (m)'\n";
   const double half = options.view_m / 2;
   const double top = std::max(0.1, f.top + 0.03);
   for (std::size_t k = 0; k < f.times.size(); ++k) {
@@ -65,17 +65,17 @@ std::string animationScript(const AnimationFrames& f, const AnimationOptions& op
     const double cx = f.com_x[k], cz = f.com_z[k];
     // Side view: to scale, the ground a grey line.
     body += fmt::format(
-        "set title \"side\"\nset ylabel \"y up (m)\"\nset size ratio -1\n"
+        "set title 'side'\nset ylabel 'y up (m)'\nset size ratio -1\n"
         "set xrange [{}:{}]\nset yrange [-0.02:{}]\n"
-        "plot 0 with lines lc rgb \"#999999\" lw 2, "
-        "\"animation.dat\" index {} using 1:2 with lines lw 3 lc rgb \"#333333\", "
-        "\"animation_feet.dat\" index {} using 1:2:($4 > 0.5 ? 0xd62728 : 0x1f77b4) "
+        "plot 0 with lines lc rgb '#999999' lw 2, "
+        "'animation.dat' index {} using 1:2 with lines lw 3 lc rgb '#333333', "
+        "'animation_feet.dat' index {} using 1:2:($4 > 0.5 ? 0xd62728 : 0x1f77b4) "
         "with points pt 7 ps 1.6 lc rgb variable\n",
         cx - half, cx + half, top, k, k);
     body += fmt::format(
-        "set title \"top\"\nset ylabel \"z lateral (m)\"\nset yrange [{}:{}]\n"
-        "plot \"animation.dat\" index {} using 1:3 with lines lw 3 lc rgb \"#333333\", "
-        "\"animation_feet.dat\" index {} using 1:3:($4 > 0.5 ? 0xd62728 : 0x1f77b4) "
+        "set title 'top'\nset ylabel 'z lateral (m)'\nset yrange [{}:{}]\n"
+        "plot 'animation.dat' index {} using 1:3 with lines lw 3 lc rgb '#333333', "
+        "'animation_feet.dat' index {} using 1:3:($4 > 0.5 ? 0xd62728 : 0x1f77b4) "
         "with points pt 7 ps 1.6 lc rgb variable\nunset multiplot\n",
         cz - half / 2, cz + half / 2, k, k);
   }
@@ -87,6 +87,29 @@ std::string animationScript(const AnimationFrames& f, const AnimationOptions& op
 AnimationFrames animationFrames(const CsvTable& table, int fps) {
   const std::vector<double> time = table.numbers("time_s");
   if (time.size() < 2) throw InputError(table.where + ": fewer than two samples to animate");
+  // The frames are looked up by time: a time that is not a number, or one that goes back,
+  // would make the count meaningless (a nan span allocated until memory ran out).
+  const int time_column = static_cast<int>(table.column("time_s")) + 1;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    const int line = static_cast<int>(i) + 2;
+    if (!std::isfinite(time[i]))
+      throw InputError(table.where, line, time_column,
+                       fmt::format("time_s {} is not a finite number", time[i]));
+    if (i > 0 && !(time[i] > time[i - 1]))
+      throw InputError(table.where, line, time_column,
+                       fmt::format("time_s {} does not come after the previous sample's {}: "
+                                   "times must increase",
+                                   time[i], time[i - 1]));
+  }
+  const double dt = 1.0 / fps;
+  const double span = time.back() - time.front();
+  const double frame_count = std::floor(span / dt + 1e-9) + 1;
+  if (!(frame_count <= static_cast<double>(kMaxAnimationFrames)))
+    throw InputError(fmt::format(
+        "{}: {:g} s ({:g} to {:g} s) at {} frames per second is {:.0f} frames; an animation "
+        "has at most {} ({:g} s at this rate): lower --fps or animate a shorter series",
+        table.where, span, time.front(), time.back(), fps, frame_count, kMaxAnimationFrames,
+        (kMaxAnimationFrames - 1) * dt));
   const std::vector<double> com_x = table.numbers("com_x_m");
   const std::vector<double> com_z = table.numbers("com_z_m");
   const std::vector<std::string> shapes = prefixesOf(table, "_from_x_m");
@@ -96,6 +119,10 @@ AnimationFrames animationFrames(const CsvTable& table, int fps) {
     if (table.has(name + "_x_m")) feet.push_back(name);
   if (shapes.empty() && feet.empty())
     throw InputError(table.where + ": no drawn shapes (<shape>_from_x_m) or feet to animate");
+  checkDrawnCount(shapes.size() + springs.size(), kMaxSegmentsDrawn,
+                  "shapes and suspensions (<shape>_from_x_m, <spring>_top_x_m)", table.where);
+  checkDrawnCount(feet.size(), kMaxFeetDrawn, "feet (<foot>_contact with <foot>_x_m)",
+                  table.where);
 
   std::vector<std::pair<Point3Columns, Point3Columns>> lines;
   for (const auto& s : shapes) lines.emplace_back(point(table, s + "_from"), point(table, s + "_to"));
@@ -105,8 +132,7 @@ AnimationFrames animationFrames(const CsvTable& table, int fps) {
   for (const auto& f : feet) foot_columns.emplace_back(point(table, f), table.numbers(f + "_contact"));
 
   AnimationFrames out;
-  const double dt = 1.0 / fps;
-  const auto frames = static_cast<std::size_t>(std::floor((time.back() - time.front()) / dt + 1e-9)) + 1;
+  const auto frames = static_cast<std::size_t>(frame_count);
   for (std::size_t k = 0; k < frames; ++k) {
     const double t = time.front() + k * dt;
     // The sample at or just after t: the recorder's samples fall on its output rate.
@@ -133,7 +159,8 @@ AnimationFrames animationFrames(const CsvTable& table, int fps) {
 }
 
 std::vector<std::string> animateResults(const std::string& results_dir,
-                                        const AnimationOptions& options) {
+                                        const AnimationOptions& options,
+                                        const std::atomic<bool>* stop) {
   if (options.fps <= 0 || 100 % options.fps != 0 || options.fps > 50)
     throw InputError("--fps: must be 10, 20, 25 or 50 (a GIF frame lasts whole hundredths of a "
                      "second, so real time needs a rate that divides 100), got " +
@@ -152,12 +179,17 @@ std::vector<std::string> animateResults(const std::string& results_dir,
 
   // Every table read and checked first: a damaged one is named and nothing is drawn.
   std::vector<std::pair<fs::path, AnimationFrames>> work;
-  for (const fs::path& run : runs)
+  for (const fs::path& run : runs) {
+    if (stop != nullptr && stop->load()) return {};
     work.emplace_back(run, animationFrames(readCsvFile((run / "timeseries.csv").string()),
                                            options.fps));
+  }
 
+  // Stopped (Ctrl-C), the GIFs drawn so far are kept whole and the one being drawn is not
+  // written.
   std::vector<std::string> written;
   for (const auto& [run, frames] : work) {
+    if (stop != nullptr && stop->load()) return written;
     std::ostringstream segments, feet;
     for (std::size_t k = 0; k < frames.times.size(); ++k) {
       if (k > 0) {
@@ -175,8 +207,12 @@ std::vector<std::string> animateResults(const std::string& results_dir,
     writeFileAtomically((run / "animation.dat").string(), segments.str());
     writeFileAtomically((run / "animation_feet.dat").string(), feet.str());
     const fs::path gif = run / "animation.gif";
-    runGnuplot(gif, animationScript(frames, options, runTitle(run)), 1000, 380,
-               fmt::format("gif animate delay {} optimize", 100 / options.fps));
+    try {
+      runGnuplot(gif, animationScript(frames, options, runTitle(run)), 1000, 380,
+                 fmt::format("gif animate delay {} optimize", 100 / options.fps), stop);
+    } catch (const DrawingStopped&) {
+      return written;
+    }
     written.push_back(gif.string());
   }
   return written;

@@ -1,12 +1,16 @@
 #include "gaitforge/report/gnuplot.h"
 
-#include <algorithm>
-#include <cstdio>
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
 #include "gaitforge/core/atomic_file.h"
-#include "gaitforge/core/error.h"
+#include "gaitforge/core/subprocess.h"
 
 namespace gaitforge {
 
@@ -17,46 +21,106 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 std::string gnuplotLiteral(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+  std::string shown = text;
+  if (shown.size() > kMaxLabelBytes) {
+    std::size_t cut = kMaxLabelBytes;
+    // Not inside a UTF-8 character: continuation bytes are 10xxxxxx.
+    while (cut > 0 && (static_cast<unsigned char>(shown[cut]) & 0xC0) == 0x80) --cut;
+    shown = shown.substr(0, cut) + "...";
   }
-  return out + "\"";
+  std::string out = "'";
+  for (const char c : shown) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7F) out += '?';
+    else if (c == '\'') out += "''";
+    else out += c;
+  }
+  return out + "'";
 }
 
-std::string gnuplotQuoted(std::string text) {
-  std::replace(text.begin(), text.end(), '_', ' ');
-  return gnuplotLiteral(text);
+void checkDrawnCount(std::size_t count, std::size_t bound, const std::string& what,
+                     const std::string& where) {
+  if (count > bound)
+    throw InputError(fmt::format("{}: {} {}; a figure draws at most {}", where, count, what,
+                                 bound));
 }
 
-void runGnuplot(const fs::path& png, const std::string& body, int width, int height,
-                const std::string& terminal) {
-  fs::path script = png;
+std::string gnuplotColumn(std::size_t index) { return fmt::format("column({})", index + 1); }
+
+namespace {
+
+// The temporary gnuplot writes into, removed unless it became the image.
+class TemporaryImage {
+ public:
+  explicit TemporaryImage(const fs::path& image)
+      : path_(image.parent_path() /
+              (".gaitforge-tmp." + std::to_string(::getpid()) + "." + image.filename().string())) {
+    // Created here, new (O_EXCL) and not through a link (O_NOFOLLOW): gnuplot then opens a
+    // regular file of ours, never one a link planted at this name points to.
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw Error("plot: cannot create the temporary image " + path_.string() + ": " +
+                  std::strerror(errno));
+    ::close(fd);
+  }
+  ~TemporaryImage() {
+    if (!kept_) ::unlink(path_.c_str());
+  }
+  TemporaryImage(const TemporaryImage&) = delete;
+  TemporaryImage& operator=(const TemporaryImage&) = delete;
+
+  const fs::path& path() const { return path_; }
+
+  // Renames it over `image`: a link there is replaced, not followed.
+  void keepAs(const fs::path& image) {
+    struct stat drawn {};
+    if (::lstat(path_.c_str(), &drawn) != 0 || !S_ISREG(drawn.st_mode) || drawn.st_size == 0)
+      throw Error("plot: gnuplot wrote no image " + image.string());
+    if (::rename(path_.c_str(), image.c_str()) != 0)
+      throw Error("plot: cannot write " + image.string() + ": " + std::strerror(errno));
+    kept_ = true;
+  }
+
+ private:
+  fs::path path_;
+  bool kept_ = false;
+};
+
+}  // namespace
+
+void runGnuplot(const fs::path& image, const std::string& body, int width, int height,
+                const std::string& terminal, const std::atomic<bool>* stop) {
+  if (stop != nullptr && stop->load()) throw DrawingStopped();
+  fs::path script = image;
   script.replace_extension(".gp");
-  const std::string text =
-      fmt::format("set terminal {} size {},{} font \"DejaVu Sans,10\"\nset output {}\n"
-                  "set datafile separator \",\"\nset datafile columnheaders\n"
-                  "set key outside right top\nset grid\n{}",
-                  terminal, width, height, gnuplotLiteral(png.filename().string()), body);
+  const std::string name = image.filename().string();
+  // noenhanced: labels from data are drawn as they are (no `_` subscripts, `@` or `{}`).
+  // Comment characters off: a header cell starting with '#' would make gnuplot take the first
+  // row of numbers for the header.
+  const std::string text = fmt::format(
+      "set terminal {} size {},{} font 'DejaVu Sans,10'\nset termoption noenhanced\n"
+      "# gaitforge draws into a temporary file it names as ARG1; run by hand, this draws {}\n"
+      "set output (ARGC > 0 ? ARG1 : {})\n"
+      "set datafile separator ','\nset datafile columnheaders\nset datafile commentschars ''\n"
+      "set key outside right top\nset grid\n{}",
+      terminal, width, height, name, gnuplotLiteral(name), body);
   writeFileAtomically(script.string(), text);
-  // Run in the figure's folder so the script's relative file names work when re-run there.
-  const std::string command = fmt::format("cd '{}' && gnuplot '{}' 2>&1",
-                                          png.parent_path().string(), script.filename().string());
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) throw Error("plot: cannot start gnuplot");
-  std::string output;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  const int status = pclose(pipe);
-  if (status != 0) {
-    if (output.find("not found") != std::string::npos)
+
+  TemporaryImage drawn(image);
+  // In the figure's folder, so that the script's file names are those beside it.
+  const ProgramResult result =
+      runProgram({"gnuplot", "-c", script.filename().string(), drawn.path().filename().string()},
+                 {image.parent_path(), stop});
+  if (result.stopped) throw DrawingStopped();
+  if (!result.started) {
+    if (result.start_error == ENOENT)
       throw Error("plot: gnuplot is not installed (Debian package gnuplot-nox; scripts/setup.sh "
                   "installs it)");
-    throw Error("plot: gnuplot failed on " + script.string() + ":\n" + output);
+    throw Error("plot: cannot start gnuplot: " + std::string(std::strerror(result.start_error)));
   }
-  if (!fs::exists(png) || fs::file_size(png) == 0)
-    throw Error("plot: gnuplot wrote no image " + png.string());
+  if (result.exit_status != 0)
+    throw Error("plot: gnuplot failed on " + script.string() + ":\n" + result.output);
+  drawn.keepAs(image);
 }
 
 }  // namespace gaitforge

@@ -1,10 +1,12 @@
 #include "gaitforge/report/plots.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -24,6 +26,20 @@ namespace gaitforge {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The figures drawn so far, and the flag that stops the drawing (Ctrl-C).
+struct Drawing {
+  const std::atomic<bool>* stop = nullptr;
+  std::vector<std::string> written;
+
+  void draw(const fs::path& png, const std::string& body, int width, int height) {
+    runGnuplot(png, body, width, height, "pngcairo", stop);
+    written.push_back(png.string());
+  }
+  bool drew(const fs::path& png) const {
+    return std::find(written.begin(), written.end(), png.string()) != written.end();
+  }
+};
 
 struct RunLabel {
   std::string study, phase, optimizer;
@@ -55,79 +71,75 @@ RunLabel runLabel(const fs::path& run) {
   return label;
 }
 
-void plotFitness(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
+void plotFitness(const fs::path& run, const RunLabel& label, Drawing& out) {
   const CsvTable history = readCsvFile((run / "history.csv").string());
   if (!history.has("generation") || history.rows.empty()) return;
   const fs::path png = run / "fitness.png";
+  const std::string generation = gnuplotColumn(history.column("generation"));
   const std::string body = fmt::format(
-      "set title {}\nset xlabel \"generation\"\nset ylabel \"fitness (maximized)\"\n"
-      "plot \"history.csv\" using (column(\"generation\")):(column(\"best\")) with "
-      "linespoints title \"best\", \\\n"
-      "     \"history.csv\" using (column(\"generation\")):(column(\"mean\")) with "
-      "linespoints title \"mean\"\n",
-      gnuplotQuoted("Fitness per generation: " + label.text()));
-  runGnuplot(png, body, 900, 500);
-  out.push_back(png.string());
+      "set title {}\nset xlabel 'generation'\nset ylabel 'fitness (maximized)'\n"
+      "plot 'history.csv' using ({}):({}) with linespoints title 'best', \\\n"
+      "     'history.csv' using ({}):({}) with linespoints title 'mean'\n",
+      gnuplotLiteral("Fitness per generation: " + label.text()), generation,
+      gnuplotColumn(history.column("best")), generation, gnuplotColumn(history.column("mean")));
+  out.draw(png, body, 900, 500);
 }
 
 // A run's front (front.csv, run/front.h): for a trot's, cost of transport against forward
 // speed, trots by the touchdown rule filled and the rest open, and beside it the mean
 // positive power against speed where the front has it (speed_and_power's objectives); else
 // objective 2 against 1.
-void plotFront(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
+void plotFront(const fs::path& run, const RunLabel& label, Drawing& out) {
   const CsvTable front = readCsvFile((run / "front.csv").string());
   if (front.rows.empty()) return;
   const fs::path png = run / "front.png";
   const bool power = front.has("scored_positive_power_W");
+  auto column = [&](const char* name) { return gnuplotColumn(front.column(name)); };
   std::string body;
   if (front.has("forward_speed_m_s") && front.has("scored_cot_positive")) {
     // A CoT of 0 marks a run that went nowhere forward (undefined): not drawn.
-    const std::string cot =
-        "(column(\"scored_cot_positive\") > 0 ? column(\"scored_cot_positive\") : 1/0)";
+    const std::string cot = fmt::format("({0} > 0 ? {0} : 1/0)", column("scored_cot_positive"));
     // Three kinds of point: a trot by the touchdown rule, a gait that is none, and a run that
     // fell (touched the ground with another body, tilted, or needed more than a torque
     // limit), whose speed is up to the fall.
     std::string fell = "0";
     for (const char* flag : {"touched_ground", "tilted", "over_torque_limit"})
-      if (front.has(flag)) fell += fmt::format(" + column(\"{}\")", flag);
+      if (front.has(flag)) fell += " + " + column(flag);
     fell = "(" + fell + " > 0)";
     const std::string trot =
-        front.has("scored_td_trot") ? "(column(\"scored_td_trot\") == 1)" : "0";
+        front.has("scored_td_trot") ? "(" + column("scored_td_trot") + " == 1)" : "0";
     auto series = [&](const std::string& y, const std::string& when, const char* style,
                       const char* title) {
-      return fmt::format("\"front.csv\" using ({} ? column(\"forward_speed_m_s\") : 1/0):{} "
-                         "with points {} ps 1.5 title \"{}\"",
-                         when, y, style, title);
+      return fmt::format("'front.csv' using ({} ? {} : 1/0):{} with points {} ps 1.5 title '{}'",
+                         when, column("forward_speed_m_s"), y, style, title);
     };
     auto plot = [&](const std::string& y) {
       return "plot " + series(y, "!" + fell + " && " + trot, "pt 7", "trot by touchdowns") +
              ", \\\n     " + series(y, "!" + fell + " && !" + trot, "pt 6", "not a trot") +
              ", \\\n     " + series(y, fell, "pt 2", "fell") + "\n";
     };
-    const std::string axes = "set xlabel \"forward speed (m/s)\"\nset key inside top left\n";
+    const std::string axes = "set xlabel 'forward speed (m/s)'\nset key inside top left\n";
     if (power)
       body = fmt::format(
-          "set multiplot layout 1,2 title {}\n{}set title \"mean positive power\"\nset ylabel "
-          "\"positive work / time (W)\"\n{}set title \"cost of transport\"\nset ylabel "
-          "\"positive work / m g d\"\n{}unset multiplot\n",
-          gnuplotQuoted("Front, speed against power: " + label.text()), axes,
-          plot("(column(\"scored_positive_power_W\"))"), plot(cot));
+          "set multiplot layout 1,2 title {}\n{}set title 'mean positive power'\nset ylabel "
+          "'positive work / time (W)'\n{}set title 'cost of transport'\nset ylabel "
+          "'positive work / m g d'\n{}unset multiplot\n",
+          gnuplotLiteral("Front, speed against power: " + label.text()), axes,
+          plot("(" + column("scored_positive_power_W") + ")"), plot(cot));
     else
       body = fmt::format(
-          "set title {}\n{}set ylabel \"cost of transport (positive work / m g d)\"\n{}",
-          gnuplotQuoted("Front, speed against cost of transport: " + label.text()), axes,
+          "set title {}\n{}set ylabel 'cost of transport (positive work / m g d)'\n{}",
+          gnuplotLiteral("Front, speed against cost of transport: " + label.text()), axes,
           plot(cot));
   } else if (front.has("objective_1") && front.has("objective_2")) {
     body = fmt::format(
-        "set title {}\nset xlabel \"objective 1 (maximized)\"\nset ylabel \"objective 2 "
-        "(maximized)\"\nplot \"front.csv\" using (column(\"objective_1\")):"
-        "(column(\"objective_2\")) with points pt 7 ps 1.5 notitle\n",
-        gnuplotQuoted("Front: " + label.text()));
+        "set title {}\nset xlabel 'objective 1 (maximized)'\nset ylabel 'objective 2 "
+        "(maximized)'\nplot 'front.csv' using ({}):({}) with points pt 7 ps 1.5 notitle\n",
+        gnuplotLiteral("Front: " + label.text()), column("objective_1"), column("objective_2"));
   } else {
     return;
   }
-  runGnuplot(png, body, power ? 1400 : 900, 550);
-  out.push_back(png.string());
+  out.draw(png, body, power ? 1400 : 900, 550);
 }
 
 // The joint mobilities of a time series: "<joint>_<axis>" with _angle_rad, _speed_rad_s,
@@ -144,63 +156,98 @@ std::vector<std::string> mobilities(const CsvTable& series) {
   return names;
 }
 
-std::string linesOf(const std::vector<std::string>& mobility, const std::string& suffix) {
+// The <foot>_contact columns of a time series, in column order.
+std::vector<std::string> contactColumns(const CsvTable& series) {
+  std::vector<std::string> names;
+  for (const auto& h : series.header)
+    if (endsWith(h, "_contact")) names.push_back(h);
+  return names;
+}
+
+// What a motion sequence draws: the shapes (<shape>_from_x_m ...), the suspensions
+// (<spring>_top_x_m ...) and the feet with a position (<foot>_contact, _x_m, _y_m).
+struct StickParts {
+  std::vector<std::string> shapes, springs, feet;
+};
+StickParts stickParts(const CsvTable& series) {
+  StickParts parts;
+  for (const auto& h : series.header) {
+    if (endsWith(h, "_from_x_m")) parts.shapes.push_back(h.substr(0, h.size() - 9));
+    if (endsWith(h, "_top_x_m")) parts.springs.push_back(h.substr(0, h.size() - 8));
+  }
+  for (const auto& h : contactColumns(series)) {
+    const std::string foot = h.substr(0, h.size() - 8);
+    if (series.has(foot + "_x_m") && series.has(foot + "_y_m")) parts.feet.push_back(foot);
+  }
+  return parts;
+}
+
+// Refuses a time series whose figures would be sized beyond the bounds of report/gnuplot.h;
+// only its header is needed.
+void checkFigureSizes(const CsvTable& series) {
+  checkDrawnCount(mobilities(series).size(), kMaxMobilitiesDrawn,
+                  "joint mobilities (<joint>_angle_rad, _speed_rad_s, _torque_Nm, _power_W)",
+                  series.where);
+  checkDrawnCount(contactColumns(series).size(), kMaxFeetDrawn, "feet (<foot>_contact)",
+                  series.where);
+  const StickParts parts = stickParts(series);
+  checkDrawnCount(parts.shapes.size() + parts.springs.size(), kMaxSegmentsDrawn,
+                  "shapes and suspensions (<shape>_from_x_m, <spring>_top_x_m)", series.where);
+}
+
+// One line per mobility of `suffix`'s column against time, titled with the mobility's name.
+std::string linesOf(const CsvTable& series, const std::vector<std::string>& mobility,
+                    const std::string& suffix) {
   std::string plot = "plot ";
   for (std::size_t i = 0; i < mobility.size(); ++i)
-    plot += fmt::format("{}\"timeseries.csv\" using (column(\"time_s\")):(column(\"{}{}\")) "
-                        "with lines lw 1.5 title {}",
-                        i ? ", \\\n     " : "", mobility[i], suffix, gnuplotQuoted(mobility[i]));
+    plot += fmt::format("{}'timeseries.csv' using ({}):({}) with lines lw 1.5 title {}",
+                        i ? ", \\\n     " : "", gnuplotColumn(series.column("time_s")),
+                        gnuplotColumn(series.column(mobility[i] + suffix)),
+                        gnuplotLiteral(mobility[i]));
   return plot + "\n";
 }
 
 void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLabel& label,
-                        std::vector<std::string>& out);
-void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label,
-              std::vector<std::string>& out);
+                        Drawing& out);
+void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label, Drawing& out);
 
-void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
+void plotTimeSeries(const fs::path& run, const RunLabel& label, Drawing& out) {
   const CsvTable series = readCsvFile((run / "timeseries.csv").string());
   if (!series.has("time_s") || series.rows.size() < 2) return;
+  const std::string time = gnuplotColumn(series.column("time_s"));
   const std::vector<std::string> mobility = mobilities(series);
   if (!mobility.empty()) {
-    const fs::path png = run / "joints.png";
-    std::string body = fmt::format("set multiplot layout 3,1 title {}\nset xlabel \"time (s)\"\n",
-                                   gnuplotQuoted("Joints: " + label.text()));
-    body += "set ylabel \"angular velocity (rad/s)\"\n" + linesOf(mobility, "_speed_rad_s");
-    body += "set ylabel \"applied torque (N m)\"\n" + linesOf(mobility, "_torque_Nm");
-    body += "set ylabel \"power (W)\"\n" + linesOf(mobility, "_power_W");
+    std::string body = fmt::format("set multiplot layout 3,1 title {}\nset xlabel 'time (s)'\n",
+                                   gnuplotLiteral("Joints: " + label.text()));
+    body += "set ylabel 'angular velocity (rad/s)'\n" + linesOf(series, mobility, "_speed_rad_s");
+    body += "set ylabel 'applied torque (N m)'\n" + linesOf(series, mobility, "_torque_Nm");
+    body += "set ylabel 'power (W)'\n" + linesOf(series, mobility, "_power_W");
     body += "unset multiplot\n";
-    runGnuplot(png, body, 1000, 1100);
-    out.push_back(png.string());
+    out.draw(run / "joints.png", body, 1000, 1100);
 
-    const fs::path angles = run / "angles.png";
-    runGnuplot(angles,
-               fmt::format("set title {}\nset xlabel \"time (s)\"\nset ylabel \"angle (rad)\"\n",
-                           gnuplotQuoted("Joint angles: " + label.text())) +
-                   linesOf(mobility, "_angle_rad"),
-               1000, 500);
-    out.push_back(angles.string());
+    out.draw(run / "angles.png",
+             fmt::format("set title {}\nset xlabel 'time (s)'\nset ylabel 'angle (rad)'\n",
+                         gnuplotLiteral("Joint angles: " + label.text())) +
+                 linesOf(series, mobility, "_angle_rad"),
+             1000, 500);
   }
-  std::vector<std::string> feet;
-  for (const auto& h : series.header)
-    if (endsWith(h, "_contact")) feet.push_back(h);
+  const std::vector<std::string> feet = contactColumns(series);
   if (!feet.empty()) {
     // One bar per foot: drawn at height k where the foot touches the ground.
-    const fs::path png = run / "gait.png";
     std::string body = fmt::format(
-        "set title {}\nset xlabel \"time (s)\"\nset ylabel \"foot\"\nset yrange [0.3:{}]\n"
+        "set title {}\nset xlabel 'time (s)'\nset ylabel 'foot'\nset yrange [0.3:{}]\n"
         "set ytics (",
-        gnuplotQuoted("Gait diagram (ground contact): " + label.text()), feet.size() + 0.7);
+        gnuplotLiteral("Gait diagram (ground contact): " + label.text()), feet.size() + 0.7);
     for (std::size_t k = 0; k < feet.size(); ++k)
-      body += fmt::format("{}{} {}", k ? ", " : "", gnuplotQuoted(feet[k].substr(0, feet[k].size() - 8)),
+      body += fmt::format("{}{} {}", k ? ", " : "", gnuplotLiteral(feet[k].substr(0, feet[k].size() - 8)),
                           k + 1);
     body += ")\nunset key\nplot ";
     for (std::size_t k = 0; k < feet.size(); ++k)
-      body += fmt::format("{}\"timeseries.csv\" using (column(\"time_s\")):(column(\"{}\") > 0.5 ? "
-                          "{} : 1/0) with points pt 5 ps 0.6",
-                          k ? ", \\\n     " : "", feet[k], k + 1);
-    runGnuplot(png, body + "\n", 1000, 120 + 60 * static_cast<int>(feet.size()));
-    out.push_back(png.string());
+      body += fmt::format("{}'timeseries.csv' using ({}):({} > 0.5 ? {} : 1/0) with points pt 5 "
+                          "ps 0.6",
+                          k ? ", \\\n     " : "", time, gnuplotColumn(series.column(feet[k])),
+                          k + 1);
+    out.draw(run / "gait.png", body + "\n", 1000, 120 + 60 * static_cast<int>(feet.size()));
   }
   plotMotionSequence(run, series, label, out);
   plotPath(run, series, label, out);
@@ -210,17 +257,8 @@ void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std:
 // as a segment along its long axis, every suspension as a thin segment, every foot as a dot. Each figure is moved to start where
 // the previous one ended plus a gap, so they stand side by side; the time is written above.
 void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLabel& label,
-                        std::vector<std::string>& out) {
-  std::vector<std::string> shapes, springs, feet;
-  for (const auto& h : series.header) {
-    if (endsWith(h, "_from_x_m")) shapes.push_back(h.substr(0, h.size() - 9));
-    if (endsWith(h, "_top_x_m")) springs.push_back(h.substr(0, h.size() - 8));
-  }
-  for (const auto& h : series.header)
-    if (endsWith(h, "_contact")) {
-      const std::string foot = h.substr(0, h.size() - 8);
-      if (series.has(foot + "_x_m") && series.has(foot + "_y_m")) feet.push_back(foot);
-    }
+                        Drawing& out) {
+  const auto [shapes, springs, feet] = stickParts(series);
   if (shapes.empty()) return;
   const std::vector<double> time = series.numbers("time_s");
   auto value = [&](std::size_t row, const std::string& name) {
@@ -256,51 +294,51 @@ void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLa
       csv += fmt::format("{},{},foot,{:.6g},{:.6g},{:.6g},{:.6g}\n", k, time[row],
                          value(row, foot + "_x_m") + dx, value(row, foot + "_y_m"),
                          value(row, foot + "_x_m") + dx, value(row, foot + "_y_m"));
-    labels += fmt::format("set label {} \"{:.2f} s\" at {:.4g}, graph 0.95 center\n", k + 1,
+    labels += fmt::format("set label {} '{:.2f} s' at {:.4g}, graph 0.95 center\n", k + 1,
                           time[row], shift + (hi - lo) / 2);
     shift += (hi - lo) + 0.05;
   }
   writeFileAtomically((run / "motion_sequence.csv").string(), csv);
-  const fs::path png = run / "motion.png";
+  // motion_sequence.csv is ours: its kind column holds only these three words.
   const std::string body = fmt::format(
-      "set title {}\nset xlabel \"x (m), each figure moved next to the previous one\"\n"
-      "set ylabel \"height (m)\"\nset size ratio -1\nset yrange [-0.02:{:.3g}]\nunset key\n{}"
-      "plot \"motion_sequence.csv\" using 4:(strcol(3) eq \"segment\" ? column(5) : 1/0):($6-$4):($7-$5) "
-      "with vectors nohead lw 2 lc rgb \"#1f4e79\", \\\n"
-      "     \"motion_sequence.csv\" using 4:(strcol(3) eq \"spring\" ? column(5) : 1/0):($6-$4):($7-$5) "
-      "with vectors nohead lw 1 lc rgb \"#7f8c8d\", \\\n"
-      "     \"motion_sequence.csv\" using 4:(strcol(3) eq \"foot\" ? column(5) : 1/0) with points "
-      "pt 7 ps 0.8 lc rgb \"#c0392b\", 0 with lines lc rgb \"#555555\"\n",
-      gnuplotQuoted("Motion sequence (side view): " + label.text()), 1.25 * top, labels);
-  runGnuplot(png, body, 1400, 380);
-  out.push_back(png.string());
+      "set title {}\nset xlabel 'x (m), each figure moved next to the previous one'\n"
+      "set ylabel 'height (m)'\nset size ratio -1\nset yrange [-0.02:{:.3g}]\nunset key\n{}"
+      "plot 'motion_sequence.csv' using 4:(strcol(3) eq 'segment' ? column(5) : 1/0):($6-$4):($7-$5) "
+      "with vectors nohead lw 2 lc rgb '#1f4e79', \\\n"
+      "     'motion_sequence.csv' using 4:(strcol(3) eq 'spring' ? column(5) : 1/0):($6-$4):($7-$5) "
+      "with vectors nohead lw 1 lc rgb '#7f8c8d', \\\n"
+      "     'motion_sequence.csv' using 4:(strcol(3) eq 'foot' ? column(5) : 1/0) with points "
+      "pt 7 ps 0.8 lc rgb '#c0392b', 0 with lines lc rgb '#555555'\n",
+      gnuplotLiteral("Motion sequence (side view): " + label.text()), 1.25 * top, labels);
+  out.draw(run / "motion.png", body, 1400, 380);
 }
 
 // The top view of the torso's path (as Fig. 5.15): the middle of the drawn "torso" shape
 // (the quadruped's body, the cart model's beam to the girdle), or the centre of mass for a
 // model without one.
-void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label,
-              std::vector<std::string>& out) {
+void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label, Drawing& out) {
   const bool torso = series.has("torso_from_x_m") && series.has("torso_to_x_m") &&
                      series.has("torso_from_z_m") && series.has("torso_to_z_m");
   if (!torso && (!series.has("com_x_m") || !series.has("com_z_m"))) return;
-  const std::string x = torso ? "((column(\"torso_from_x_m\") + column(\"torso_to_x_m\")) / 2)"
-                              : "(column(\"com_x_m\"))";
-  const std::string z = torso ? "((column(\"torso_from_z_m\") + column(\"torso_to_z_m\")) / 2)"
-                              : "(column(\"com_z_m\"))";
-  const fs::path png = run / "path.png";
-  runGnuplot(png,
-             fmt::format("set title {}\nset xlabel \"forward x (m)\"\nset ylabel \"lateral z (m)\"\n"
-                         "set size ratio -1\nunset key\n"
-                         "plot \"timeseries.csv\" using {}:{} with lines lw 2\n",
-                         gnuplotQuoted(std::string(torso ? "Path of the torso" : "Path of the centre of mass") +
-                                " (top view): " + label.text()),
-                         x, z),
-             900, 500);
-  out.push_back(png.string());
+  auto column = [&](const char* name) { return gnuplotColumn(series.column(name)); };
+  const std::string x =
+      torso ? "((" + column("torso_from_x_m") + " + " + column("torso_to_x_m") + ") / 2)"
+            : "(" + column("com_x_m") + ")";
+  const std::string z =
+      torso ? "((" + column("torso_from_z_m") + " + " + column("torso_to_z_m") + ") / 2)"
+            : "(" + column("com_z_m") + ")";
+  out.draw(run / "path.png",
+           fmt::format("set title {}\nset xlabel 'forward x (m)'\nset ylabel 'lateral z (m)'\n"
+                       "set size ratio -1\nunset key\n"
+                       "plot 'timeseries.csv' using {}:{} with lines lw 2\n",
+                       gnuplotLiteral(std::string(torso ? "Path of the torso"
+                                                       : "Path of the centre of mass") +
+                                     " (top view): " + label.text()),
+                       x, z),
+           900, 500);
 }
 
-void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
+void plotComparison(const fs::path& dir, Drawing& out) {
   const CsvTable convergence = readCsvFile((dir / "convergence.csv").string());
   const CsvTable comparison = readCsvFile((dir / "comparison.csv").string());
   // Best so far of every run, as a step function of evaluations.
@@ -325,11 +363,17 @@ void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
   }
   const std::vector<double> budget = comparison.numbers("evaluations");
   for (double b : budget) max_evals = std::max(max_evals, b);
+  checkDrawnCount(optimizers.size(), kMaxOptimizersDrawn, "optimizers", convergence.where);
 
   // Quartiles over the runs on 201 evaluation counts spaced evenly on a log scale, 1 to the
   // budget: runs are told apart in their first hundred evaluations.
   std::string csv = "optimizer,evaluations,q1,median,q3\n";
-  for (const auto& optimizer : optimizers) {
+  // The same numbers for gnuplot, the optimizer by its number (1, 2, ...): its data reader
+  // takes a '"' in a cell for the start of a quoted field, so a name as data could misread
+  // the rest of its row, and a name in the script could be code.
+  std::string bands = "$bands << EOD\noptimizer,evaluations,q1,median,q3\n";
+  for (std::size_t o = 0; o < optimizers.size(); ++o) {
+    const std::string& optimizer = optimizers[o];
     for (int k = 0; k <= 200; ++k) {
       const double e = std::pow(max_evals, k / 200.0);
       std::vector<double> at;
@@ -342,8 +386,10 @@ void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
       if (at.empty()) continue;
       const Quartiles q = quartiles(at);
       csv += fmt::format("{},{},{:.10g},{:.10g},{:.10g}\n", optimizer, e, q.q1, q.median, q.q3);
+      bands += fmt::format("{},{},{:.10g},{:.10g},{:.10g}\n", o + 1, e, q.q1, q.median, q.q3);
     }
   }
+  bands += "EOD\n";
   writeFileAtomically((dir / "convergence_bands.csv").string(), csv);
 
   // The study's name from any of its run folders' study.toml, else the folder's name.
@@ -354,37 +400,39 @@ void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
       if (!label.study.empty()) study = label.study;
       break;
     }
-  std::string body = fmt::format(
-      "set title {}\nset xlabel \"evaluations\"\nset logscale x\nset ylabel \"best fitness so far\"\n"
+  std::string body = bands + fmt::format(
+      "set title {}\nset xlabel 'evaluations'\nset logscale x\nset ylabel 'best fitness so far'\n"
       "set style fill transparent solid 0.2 noborder\nplot ",
-      gnuplotQuoted("Convergence (median and interquartile band over seeds): " + study));
-  for (std::size_t i = 0; i < optimizers.size(); ++i) {
-    // gnuplotQuoted() turns underscores into spaces for display; the filter needs the exact name.
-    const std::string exact = "\"" + optimizers[i] + "\"";
+      gnuplotLiteral("Convergence (median and interquartile band over seeds): " + study));
+  for (std::size_t i = 0; i < optimizers.size(); ++i)
     body += fmt::format(
-        "{}\"convergence_bands.csv\" using 2:(strcol(1) eq {} ? column(3) : 1/0):(strcol(1) eq "
-        "{} ? column(5) : 1/0) with filledcurves lc {} notitle, \\\n"
-        "     \"convergence_bands.csv\" using 2:(strcol(1) eq {} ? column(4) : 1/0) with lines "
-        "lw 2 lc {} title {}",
-        i ? ", \\\n     " : "", exact, exact, i + 1, exact, i + 1, gnuplotQuoted(optimizers[i]));
-  }
-  runGnuplot(dir / "convergence.png", body + "\n", 1000, 550);
-  out.push_back((dir / "convergence.png").string());
+        "{0}$bands using 2:(column(1) == {1} ? column(3) : 1/0):(column(1) == {1} ? column(5) : "
+        "1/0) with filledcurves lc {1} notitle, \\\n"
+        "     $bands using 2:(column(1) == {1} ? column(4) : 1/0) with lines lw 2 lc {1} title {2}",
+        i ? ", \\\n     " : "", i + 1, gnuplotLiteral(optimizers[i]));
+  out.draw(dir / "convergence.png", body + "\n", 1000, 550);
 
-  std::string box = fmt::format(
-      "set title {}\nset ylabel \"final best fitness\"\nset style fill solid 0.3\n"
+  // The final best fitness of every run, by optimizer number as above.
+  const std::size_t c_final_opt = comparison.column("optimizer");
+  const std::vector<double> final_best = comparison.numbers("final_best");
+  std::string box = "$final << EOD\noptimizer,final_best\n";
+  for (std::size_t r = 0; r < comparison.rows.size(); ++r) {
+    const auto at = std::find(optimizers.begin(), optimizers.end(), comparison.rows[r][c_final_opt]);
+    if (at != optimizers.end())
+      box += fmt::format("{},{:.10g}\n", at - optimizers.begin() + 1, final_best[r]);
+  }
+  box += "EOD\n" + fmt::format(
+      "set title {}\nset ylabel 'final best fitness'\nset style fill solid 0.3\n"
       "set style data boxplot\nset boxwidth 0.5\nunset key\nset offsets 0, 0, graph 0.05, graph 0.05\n"
       "set xtics (",
-      gnuplotQuoted("Final fitness per optimizer: " + study));
+      gnuplotLiteral("Final fitness per optimizer: " + study));
   for (std::size_t i = 0; i < optimizers.size(); ++i)
-    box += fmt::format("{}{} {}", i ? ", " : "", gnuplotQuoted(optimizers[i]), i + 1);
+    box += fmt::format("{}{} {}", i ? ", " : "", gnuplotLiteral(optimizers[i]), i + 1);
   box += fmt::format(") rotate by -30\nset xrange [0.5:{}]\nplot ", optimizers.size() + 0.5);
   for (std::size_t i = 0; i < optimizers.size(); ++i)
-    box += fmt::format("{}\"comparison.csv\" using ({}):(strcol(2) eq \"{}\" ? column(4) : 1/0) "
-                       "lc {}",
-                       i ? ", \\\n     " : "", i + 1, optimizers[i], i + 1);
-  runGnuplot(dir / "final_fitness.png", box + "\n", 900, 550);
-  out.push_back((dir / "final_fitness.png").string());
+    box += fmt::format("{0}$final using ({1}):(column(1) == {1} ? column(2) : 1/0) lc {1}",
+                       i ? ", \\\n     " : "", i + 1);
+  out.draw(dir / "final_fitness.png", box + "\n", 900, 550);
 }
 
 }  // namespace
@@ -404,12 +452,20 @@ void checkNumericTable(const fs::path& path) {
     }
   }
 }
+
+// A CSV file's header line alone: the sizes of a run's figures follow from it.
+CsvTable csvHeader(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  return parseCsv(line, path.string());
+}
 }  // namespace
 
-std::vector<std::string> plotResults(const std::string& results_dir) {
+std::vector<std::string> plotResults(const std::string& results_dir,
+                                     const std::atomic<bool>* stop) {
   const fs::path root(results_dir);
   if (!fs::is_directory(root)) throw InputError(results_dir + ": not a folder");
-  std::vector<std::string> written;
   std::set<fs::path> run_folders;
   if (fs::exists(root / "history.csv")) run_folders.insert(root);
   for (const fs::path& folder : resultFolders(root))
@@ -430,31 +486,38 @@ std::vector<std::string> plotResults(const std::string& results_dir) {
     if (fs::exists(run / "front.csv")) tables.push_back(run / "front.csv");
   }
   for (const fs::path& table : tables) checkNumericTable(table);
+  for (const fs::path& run : run_folders)
+    if (fs::exists(run / "timeseries.csv")) checkFigureSizes(csvHeader(run / "timeseries.csv"));
 
-  if (fs::exists(root / "convergence.csv") && fs::exists(root / "comparison.csv"))
-    plotComparison(root, written);
-  for (const fs::path& run : run_folders) {
-    const RunLabel label = runLabel(run);
-    plotFitness(run, label, written);
-    if (fs::exists(run / "timeseries.csv")) plotTimeSeries(run, label, written);
-    if (fs::exists(run / "front.csv")) plotFront(run, label, written);
+  // Stopped (Ctrl-C), the figures drawn so far are kept whole and the one being drawn is
+  // not written.
+  Drawing drawing{stop, {}};
+  try {
+    if (fs::exists(root / "convergence.csv") && fs::exists(root / "comparison.csv"))
+      plotComparison(root, drawing);
+    for (const fs::path& run : run_folders) {
+      const RunLabel label = runLabel(run);
+      plotFitness(run, label, drawing);
+      if (fs::exists(run / "timeseries.csv")) plotTimeSeries(run, label, drawing);
+      if (fs::exists(run / "front.csv")) plotFront(run, label, drawing);
+    }
+    // A comparison's phase fronts over every run (run/front.h studyFrontCsv), labelled from
+    // one of the phase's runs.
+    for (const fs::path& run : run_folders) {
+      const fs::path phase = run.parent_path().parent_path();
+      if (phase.parent_path() != root || !fs::exists(phase / "front.csv")) continue;
+      if (drawing.drew(phase / "front.png")) continue;
+      RunLabel label = runLabel(run);
+      label.every_run = true;
+      plotFront(phase, label, drawing);
+    }
+  } catch (const DrawingStopped&) {
+    return drawing.written;
   }
-  // A comparison's phase fronts over every run (run/front.h studyFrontCsv), labelled from one
-  // of the phase's runs.
-  for (const fs::path& run : run_folders) {
-    const fs::path phase = run.parent_path().parent_path();
-    if (phase.parent_path() != root || !fs::exists(phase / "front.csv")) continue;
-    if (std::find(written.begin(), written.end(), (phase / "front.png").string()) !=
-        written.end())
-      continue;
-    RunLabel label = runLabel(run);
-    label.every_run = true;
-    plotFront(phase, label, written);
-  }
-  if (written.empty())
+  if (drawing.written.empty())
     throw InputError(results_dir + ": nothing to plot (no run folder with history.csv, no "
                                    "comparison with convergence.csv)");
-  return written;
+  return drawing.written;
 }
 
 }  // namespace gaitforge

@@ -22,14 +22,19 @@
 //   motion.png    side-view stick figures at 8 evenly spaced instants, side by side (as Figs.
 //                 3.9, 4.7, 6.12; data: motion_sequence.csv), from the shapes' end points
 //   path.png      top view of the centre of mass's path (as Fig. 5.15)
+#include <atomic>
 #include <string>
 #include <vector>
 
 namespace gaitforge {
 
 // Draws every figure of `results_dir` that its files allow and returns the PNG paths.
-// Throws InputError when `results_dir` holds no run or comparison, or Error when gnuplot is
-// missing or fails (its message included).
-std::vector<std::string> plotResults(const std::string& results_dir);
+// Throws InputError when `results_dir` holds no run or comparison, or a table is damaged or
+// sized beyond the bounds of report/gnuplot.h (before anything is drawn), or Error when
+// gnuplot is missing or fails (its message included). Names in the files stay text: none
+// reaches a shell or becomes a gnuplot command. When `stop` is set (Ctrl-C) the figure being
+// drawn is abandoned (gnuplot ended, nothing of it written) and those drawn are returned.
+std::vector<std::string> plotResults(const std::string& results_dir,
+                                     const std::atomic<bool>* stop = nullptr);
 
 }  // namespace gaitforge
