@@ -92,11 +92,12 @@ class UntrustedPlot : public CliTest {
     return found;
   }
 
-  // Waits until gnuplot is drawing (its temporary image exists); false after `timeout`.
+  // Waits until gnuplot is drawing (a process works in the test folder); false after
+  // `timeout`.
   bool waitForDrawing(std::chrono::seconds timeout) {
     const auto deadline = Clock::now() + timeout;
     while (Clock::now() < deadline) {
-      if (!temporaries().empty()) return true;
+      if (!processesInside().empty()) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return false;
@@ -140,8 +141,9 @@ TEST_F(UntrustedPlot, AFigureThatIsALinkIsReplacedNotWrittenThrough) {
   EXPECT_EQ(plotted.status, 0) << plotted.err;
   const Output animated = run({"animate", run_folder.string(), "--fps", "10"});
   EXPECT_EQ(animated.status, 0) << animated.err;
-  EXPECT_EQ(readFile(elsewhere), "a file of the user's, outside the results folder\n");
-  EXPECT_EQ(readFile(elsewhere_gif), "another\n");
+  EXPECT_TRUE(readFile(elsewhere) == "a file of the user's, outside the results folder\n")
+      << "the PNG was written through the link";
+  EXPECT_TRUE(readFile(elsewhere_gif) == "another\n") << "the GIF was written through the link";
   for (const char* figure : {"fitness.png", "animation.gif"}) {
     EXPECT_FALSE(fs::is_symlink(run_folder / figure)) << figure;
     EXPECT_GT(fs::file_size(run_folder / figure), 1000u) << figure;
