@@ -325,6 +325,29 @@ TEST_F(PlotFolder, AComparisonOfTooManyOptimizersIsRefusedBeforeAnyIsDrawn) {
   EXPECT_FALSE(fs::exists(dir_ / "convergence.png"));
 }
 
+TEST_F(PlotFolder, ALinkAtTheTemporaryNameIsNotFollowed) {
+  // gnuplot draws into .gaitforge-tmp.<our pid>.<figure>: a link planted at that name must
+  // neither be written through nor removed.
+  const fs::path run = dir_ / "walking" / "ga" / "seed-1";
+  addRun(run, 1, 0.0);
+  const fs::path elsewhere = dir_ / "elsewhere.txt";
+  std::ofstream(elsewhere) << "keep";
+  const fs::path planted = run / (".gaitforge-tmp." + std::to_string(::getpid()) + ".fitness.png");
+  fs::create_symlink(elsewhere, planted);
+  try {
+    plotResults(dir_.string());
+    FAIL() << "drawn although the temporary's name was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(planted.string()), std::string::npos) << e.what();
+  }
+  std::ifstream in(elsewhere);
+  std::string kept;
+  std::getline(in, kept);
+  EXPECT_EQ(kept, "keep");
+  EXPECT_TRUE(fs::is_symlink(planted));
+  EXPECT_FALSE(fs::exists(run / "fitness.png"));
+}
+
 TEST_F(PlotFolder, NothingToPlotIsAnInputError) {
   fs::create_directories(dir_);
   EXPECT_THROW(plotResults(dir_.string()), InputError);

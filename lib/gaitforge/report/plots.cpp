@@ -485,7 +485,10 @@ std::vector<std::string> plotResults(const std::string& results_dir,
     if (fs::exists(run / "timeseries.csv")) tables.push_back(run / "timeseries.csv");
     if (fs::exists(run / "front.csv")) tables.push_back(run / "front.csv");
   }
-  for (const fs::path& table : tables) checkNumericTable(table);
+  for (const fs::path& table : tables) {
+    if (stop != nullptr && stop->load()) return {};
+    checkNumericTable(table);
+  }
   for (const fs::path& run : run_folders)
     if (fs::exists(run / "timeseries.csv")) checkFigureSizes(csvHeader(run / "timeseries.csv"));
 
