@@ -107,7 +107,9 @@ void runGnuplot(const fs::path& image, const std::string& body, int width, int h
   writeFileAtomically(script.string(), text);
 
   TemporaryImage drawn(image);
-  // In the figure's folder, so that the script's file names are those beside it.
+  // In the figure's folder, so that the script's file names are those beside it. The names
+  // here are ours (fitness.png, ...), never from data; gnuplot would take an output name
+  // starting with '|' for a command, and the temporary's starts with '.'.
   const ProgramResult result =
       runProgram({"gnuplot", "-c", script.filename().string(), drawn.path().filename().string()},
                  {image.parent_path(), stop});
