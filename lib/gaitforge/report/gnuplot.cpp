@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/results_root.h"
 #include "gaitforge/core/subprocess.h"
 
 namespace gaitforge {
@@ -53,18 +54,23 @@ namespace {
 class TemporaryImage {
  public:
   explicit TemporaryImage(const fs::path& image)
-      : path_(image.parent_path() /
-              (".gaitforge-tmp." + std::to_string(::getpid()) + "." + image.filename().string())) {
-    // Created here, new (O_EXCL) and not through a link (O_NOFOLLOW): gnuplot then opens a
-    // regular file of ours, never one a link planted at this name points to.
-    const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-    if (fd < 0)
-      throw Error("plot: cannot create the temporary image " + path_.string() + ": " +
-                  std::strerror(errno));
-    ::close(fd);
+      : path_(image.parent_path() / temporaryNameFor(image.filename().string())) {
+    // Created here, new (O_EXCL) and not through a link (O_NOFOLLOW), reached from the results
+    // root without following a linked folder (core/results_root.h): gnuplot then opens a
+    // regular file of ours, never one a link planted on the way points to.
+    try {
+      openFileForWriting(path_.string(), O_WRONLY | O_CREAT | O_EXCL);
+    } catch (const Error& e) {
+      throw Error("plot: cannot create the temporary image " + path_.string() + ": " + e.what());
+    }
   }
   ~TemporaryImage() {
-    if (!kept_) ::unlink(path_.c_str());
+    if (kept_) return;
+    try {
+      removeForWriting(path_.string());
+    } catch (const Error&) {
+      // Nothing of ours to remove where the way there is no longer ours.
+    }
   }
   TemporaryImage(const TemporaryImage&) = delete;
   TemporaryImage& operator=(const TemporaryImage&) = delete;
@@ -76,8 +82,7 @@ class TemporaryImage {
     struct stat drawn {};
     if (::lstat(path_.c_str(), &drawn) != 0 || !S_ISREG(drawn.st_mode) || drawn.st_size == 0)
       throw Error("plot: gnuplot wrote no image " + image.string());
-    if (::rename(path_.c_str(), image.c_str()) != 0)
-      throw Error("plot: cannot write " + image.string() + ": " + std::strerror(errno));
+    renameForWriting(path_.string(), image.string());
     kept_ = true;
   }
 
