@@ -4,12 +4,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <cmath>
-#include <regex>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/decimal_number.h"
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_format.h"
 #include "gaitforge/run/phase_problem.h"
@@ -34,21 +34,22 @@ const study::PhaseSpec& findPhase(const study::StudySpec& spec, const std::strin
 }  // namespace
 
 std::vector<double> parseGeneList(const std::string& text) {
-  // Decimal numbers only: strtod alone would also take hex (0x1), inf and nan.
-  static const std::regex decimal(R"(\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*)");
+  // Decimal numbers only (core/decimal_number.h), each may have spaces around it.
   std::vector<double> values;
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = text.find(',', begin);
-    const std::string item =
-        text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-    if (!std::regex_match(item, decimal))
-      throw InputError("--genes: '" + item + "' (value " + std::to_string(values.size() + 1) +
-                       ") is not a decimal number (expected a,b,c,...)");
-    const double value = std::strtod(item.c_str(), nullptr);
-    if (!std::isfinite(value))
-      throw InputError("--genes: '" + item + "' is out of a double's range");
-    values.push_back(value);
+    const std::size_t end = comma == std::string::npos ? text.size() : comma;
+    std::string_view item = std::string_view(text).substr(begin, end - begin);
+    constexpr std::string_view kSpaces = " \t\r\n\f\v";
+    item.remove_prefix(std::min(item.size(), item.find_first_not_of(kSpaces)));
+    item.remove_suffix(item.size() - (item.find_last_not_of(kSpaces) + 1));
+    std::string problem;
+    const std::optional<double> value = parseDecimal(item, &problem);
+    if (!value)
+      throw InputError("--genes: value " + std::to_string(values.size() + 1) + ": " + problem +
+                       " (expected a,b,c,...)");
+    values.push_back(*value);
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
