@@ -221,9 +221,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*export_cmd) {
-      for (const auto& path : gaitforge::exportBestTimeSeries(export_dir, export_format))
+      std::signal(SIGINT, onInterrupt);
+      std::signal(SIGTERM, onInterrupt);
+      for (const auto& path : gaitforge::exportBestTimeSeries(export_dir, export_format, &g_stop))
         std::cout << path << "\n";
-      return 0;
+      return g_stop.load() ? kExitInterrupted : 0;
     }
     // Everything is validated before anything runs or any folder is created.
     checkWorkers("--threads", request.threads);

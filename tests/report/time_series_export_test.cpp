@@ -57,7 +57,7 @@ TEST(StoExport, ParsesBackToTheSameNumbersWithAnglesInDegrees) {
 
 TEST(StoExport, BadInputNamesFileAndLine) {
   try {
-    parseTimeSeriesCsv("a,b\n1,2\n3\n", "ragged.csv");
+    parseTimeSeriesCsv("time_s,b\n1,2\n3\n", "ragged.csv");
     FAIL() << "a ragged row was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("ragged.csv"), std::string::npos) << e.what();
@@ -67,6 +67,33 @@ TEST(StoExport, BadInputNamesFileAndLine) {
   EXPECT_THROW(parseSto("name\nversion=1\nnRows=3\nnColumns=1\ninDegrees=no\nendheader\ntime\n0\n",
                         "short.sto", nullptr),
                InputError);
+}
+
+// A series whose time goes back, or stands still, is no recording: refused at the row's line,
+// column 1 (the time's cell), naming the line before.
+TEST(TimeSeriesCsv, TimeThatDoesNotIncreaseIsRefusedAtItsLine) {
+  for (const char* third : {"0.01", "0.02", "-5"}) {
+    try {
+      parseTimeSeriesCsv(std::string("time_s,x_m\n0,1\n\n0.02,1\n") + third + ",1\n", "t.csv");
+      ADD_FAILURE() << "time " << third << " after 0.02 was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 5) << e.what();
+      EXPECT_EQ(e.column(), 1) << e.what();
+      EXPECT_NE(e.message().find("is not after 0.02 on line 4"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(TimeSeriesCsv, NonNumbersAreRefusedAtTheirColumn) {
+  for (const char* cell : {"nan", "inf", "-inf", "1e999", "0x1p3"}) {
+    try {
+      parseTimeSeriesCsv(std::string("time_s,x_m,y_m\n0,1,") + cell + "\n", "t.csv");
+      ADD_FAILURE() << cell << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 2) << e.what();
+      EXPECT_EQ(e.column(), 5) << e.what();
+    }
+  }
 }
 
 class ExportFolder : public ::testing::Test {
@@ -112,6 +139,14 @@ TEST_F(ExportFolder, TheBestRunOfEachPhaseIsExported) {
   std::stringstream csv_text;
   csv_text << csv_in.rdbuf();
   EXPECT_EQ(csv_text.str(), "time_s,x_rad\n0,1\n");  // the run's file as it is
+}
+
+// Ctrl-C before the export: nothing is written, not even the folder.
+TEST_F(ExportFolder, AStopRequestedWritesNothing) {
+  addRun("ga", 1, 0.8, kCsv);
+  const std::atomic<bool> stop{true};
+  EXPECT_TRUE(exportBestTimeSeries(dir_.string(), "sto", &stop).empty());
+  EXPECT_FALSE(fs::exists(dir_ / "export"));
 }
 
 TEST_F(ExportFolder, NoRunsOrUnknownFormatIsAnInputError) {

@@ -9,12 +9,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/atomic_file_writer.h"
+#include "gaitforge/core/decimal_number.h"
 #include "gaitforge/core/error.h"
-#include "gaitforge/core/text_file.h"
 #include "gaitforge/report/best_run.h"
 #include "gaitforge/report/csv_table.h"
 #include "gaitforge/report/result_folders.h"
+#include "gaitforge/report/time_series_reader.h"
 
 namespace gaitforge {
 
@@ -39,33 +40,16 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-}  // namespace
-
-TimeSeriesTable parseTimeSeriesCsv(const std::string& text, const std::string& where) {
-  const CsvTable csv = parseCsv(text, where);
-  // Recorder writes time_s; "time" is accepted too, as OpenSim names it.
-  if (csv.header.empty() || (csv.header.front() != "time_s" && csv.header.front() != "time"))
-    throw InputError(where, 1, 0,
-                     "the first column must be 'time_s', got '" +
-                         (csv.header.empty() ? std::string() : csv.header.front()) + "'");
-  if (csv.rows.empty()) throw InputError(where, 2, 0, "no rows");
-  TimeSeriesTable table;
-  table.columns = csv.header;
-  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
-    std::vector<double> row;
-    for (const std::string& cell : csv.rows[r])
-      row.push_back(parseNumberCell(cell, where, static_cast<int>(r + 2)));
-    table.rows.push_back(std::move(row));
-  }
-  return table;
-}
-
-std::string stoText(const TimeSeriesTable& table, const std::string& name) {
-  GF_CHECK(!table.columns.empty(), "stoText: a table without columns");
-  std::vector<std::string> columns;
+// The .sto names of our columns and the factor each value is multiplied by (header comment).
+struct StoColumns {
+  std::vector<std::string> names;
   std::vector<double> scale;
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    std::string column = table.columns[c];
+};
+
+StoColumns stoColumns(const std::vector<std::string>& columns) {
+  StoColumns sto;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    std::string column = columns[c];
     double factor = 1.0;
     if (c == 0) {
       column = "time";
@@ -76,20 +60,55 @@ std::string stoText(const TimeSeriesTable& table, const std::string& name) {
       column = column.substr(0, column.size() - 4) + "_deg";
       factor = kDegreesPerRadian;
     }
-    columns.push_back(column);
-    scale.push_back(factor);
+    sto.names.push_back(column);
+    sto.scale.push_back(factor);
   }
+  return sto;
+}
+
+std::string stoHeader(const StoColumns& sto, std::size_t rows, const std::string& name) {
   std::string out = name + "\nversion=1\n";
-  out += fmt::format("nRows={}\nnColumns={}\ninDegrees=yes\nendheader\n", table.rows.size(),
-                     columns.size());
-  for (std::size_t c = 0; c < columns.size(); ++c) out += (c ? "\t" : "") + columns[c];
-  out += '\n';
-  for (const auto& row : table.rows) {
-    GF_CHECK(row.size() == columns.size(), "stoText: a row of " << row.size() << " cells");
-    for (std::size_t c = 0; c < row.size(); ++c)
-      out += (c ? "\t" : "") + fmt::format("{:.10g}", row[c] * scale[c]);
-    out += '\n';
+  out += fmt::format("nRows={}\nnColumns={}\ninDegrees=yes\nendheader\n", rows,
+                     sto.names.size());
+  for (std::size_t c = 0; c < sto.names.size(); ++c) out += (c ? "\t" : "") + sto.names[c];
+  return out + '\n';
+}
+
+void appendStoRow(std::string& out, const StoColumns& sto, const std::vector<double>& row) {
+  GF_CHECK(row.size() == sto.names.size(), "stoText: a row of " << row.size() << " cells");
+  for (std::size_t c = 0; c < row.size(); ++c) {
+    if (c) out += '\t';
+    fmt::format_to(std::back_inserter(out), "{:.10g}", row[c] * sto.scale[c]);
   }
+  out += '\n';
+}
+
+// A .sto header's count (nRows, nColumns): a whole number.
+long stoCount(const std::string& text, const std::string& key, const std::string& where) {
+  std::string problem;
+  const auto value = parseDecimal(text, &problem);
+  if (!value || *value < 0 || *value != std::floor(*value) || *value > 1e15)
+    throw InputError(where, 0, 0, key + "=" + text + ": not a whole number");
+  return static_cast<long>(*value);
+}
+
+}  // namespace
+
+TimeSeriesTable parseTimeSeriesCsv(const std::string& text, const std::string& where) {
+  std::istringstream in(text);
+  TimeSeriesReader reader(in, where);
+  TimeSeriesTable table;
+  table.columns = reader.columns();
+  while (reader.next()) table.rows.push_back(reader.values());
+  if (table.rows.empty()) throw InputError(where, 2, 0, "no rows");
+  return table;
+}
+
+std::string stoText(const TimeSeriesTable& table, const std::string& name) {
+  GF_CHECK(!table.columns.empty(), "stoText: a table without columns");
+  const StoColumns sto = stoColumns(table.columns);
+  std::string out = stoHeader(sto, table.rows.size(), name);
+  for (const auto& row : table.rows) appendStoRow(out, sto, row);
   return out;
 }
 
@@ -112,7 +131,7 @@ TimeSeriesTable parseSto(const std::string& text, const std::string& where, std:
   if (i == all.size()) throw InputError(where, static_cast<int>(i), 0, "no column labels");
   TimeSeriesTable table;
   table.columns = splitCells(all[i], '\t');
-  const long n_columns = std::atol(header["nColumns"].c_str());
+  const long n_columns = stoCount(header["nColumns"], "nColumns", where);
   if (static_cast<long>(table.columns.size()) != n_columns)
     throw InputError(where, static_cast<int>(i + 1), 0,
                      fmt::format("{} column labels, nColumns says {}", table.columns.size(),
@@ -124,10 +143,11 @@ TimeSeriesTable parseSto(const std::string& text, const std::string& where, std:
     if (static_cast<long>(cells.size()) != n_columns)
       throw InputError(where, line, 0, fmt::format("{} cells, nColumns says {}", cells.size(), n_columns));
     std::vector<double> row;
-    for (const std::string& cell : cells) row.push_back(parseNumberCell(cell, where, line));
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      row.push_back(parseNumberCell(cells[c], where, line, cellColumn(cells, c)));
     table.rows.push_back(std::move(row));
   }
-  const long n_rows = std::atol(header["nRows"].c_str());
+  const long n_rows = stoCount(header["nRows"], "nRows", where);
   if (static_cast<long>(table.rows.size()) != n_rows)
     throw InputError(where, 0, 0, fmt::format("{} rows, nRows says {}", table.rows.size(), n_rows));
   return table;
@@ -165,40 +185,77 @@ std::vector<std::string> bestRunFolders(const std::string& results_dir) {
 }
 
 std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
-                                              const std::string& format) {
+                                              const std::string& format,
+                                              const std::atomic<bool>* stop) {
   if (format != "csv" && format != "sto")
     throw InputError("unknown export format '" + format + "'; valid formats: csv, sto");
+  // Ctrl-C is looked at every few thousand rows: a few milliseconds of reading.
+  constexpr long kRowsBetweenStopChecks = 4096;
+  auto stopped = [&](long row) {
+    return stop && row % kRowsBetweenStopChecks == 0 && stop->load();
+  };
   // Every input is read and checked before anything is written: a damaged file is named (and
-  // its line) and no export folder appears.
+  // its line and column) and no export folder appears. Only the row counts are kept (a .sto
+  // header states its rows).
   struct Export {
-    std::string label, csv;
-    TimeSeriesTable table;
+    std::string label;
+    fs::path csv;
+    long rows = 0;
   };
   std::vector<Export> exports;
   for (const std::string& folder : bestRunFolders(results_dir)) {
     const fs::path run(folder);
     const BestRun best = readBestRun((run / "best.json").string());
-    const fs::path csv_path = run / "timeseries.csv";
     Export e;
     e.label = fmt::format("{}_{}_seed-{}", best.phase, best.optimizer, best.seed);
-    e.csv = readTextFile(csv_path.string());
-    e.table = parseTimeSeriesCsv(e.csv, csv_path.string());
+    e.csv = run / "timeseries.csv";
+    TimeSeriesReader series(e.csv.string());
+    while (series.next())
+      if (stopped(series.rows())) return {};
+    if (series.rows() == 0) throw InputError(e.csv.string(), 2, 0, "no rows");
+    e.rows = series.rows();
     exports.push_back(std::move(e));
   }
+  if (stop && stop->load()) return {};
   std::vector<std::string> written;
+  const fs::path out_dir = fs::path(results_dir) / "export";
   for (const Export& e : exports) {
-    const std::string& label = e.label;
-    const std::string& csv = e.csv;
-    const fs::path out_dir = fs::path(results_dir) / "export";
-    fs::create_directories(out_dir);
     // Optimizer names such as nlopt:LN_SBPLX carry a colon: keep file names portable.
-    std::string file = label;
+    std::string file = e.label;
     for (char& ch : file)
       if (ch == ':' || ch == '/') ch = '-';
     const fs::path out = out_dir / (file + "." + format);
-    writeFileAtomically(out.string(),
-                        format == "sto" ? stoText(e.table, "gaitforge " + label) : csv);
+    // Streamed row by row from the series (read and checked again as it goes) to a temporary
+    // that becomes the export only when whole.
+    TimeSeriesReader series(e.csv.string());
+    AtomicFileWriter writer(out.string());
+    const StoColumns sto = stoColumns(series.columns());
+    std::string text;
+    if (format == "sto") {
+      writer.write(stoHeader(sto, static_cast<std::size_t>(e.rows), "gaitforge " + e.label));
+    } else {
+      for (std::size_t c = 0; c < series.columns().size(); ++c)
+        text += (c ? "," : "") + series.columns()[c];
+      writer.write(text + "\n");
+    }
+    while (series.next()) {
+      if (stopped(series.rows())) return written;  // the writer drops its temporary
+      text.clear();
+      if (format == "sto") {
+        appendStoRow(text, sto, series.values());
+      } else {
+        text = series.text();
+        text += '\n';
+      }
+      writer.write(text);
+    }
+    if (series.rows() != e.rows)
+      throw InputError(e.csv.string(), 0, 0,
+                       fmt::format("changed while it was exported ({} rows, then {})", e.rows,
+                                   series.rows()));
+    writer.commit();
     written.push_back(out.string());
+    if (stop && stop->load()) break;
   }
   return written;
 }

@@ -15,6 +15,7 @@
 // per second (_rad_s) is converted to degrees (_deg, _deg_s); other columns keep their units,
 // which stay in their names. The first column, time_s in our CSV, is named "time" as OpenSim
 // expects.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,9 @@ struct TimeSeriesTable {
   std::vector<std::vector<double>> rows;  // each as long as columns
 };
 
-// Parses a timeseries.csv (header line, then numbers). Throws InputError naming `where` and
-// the line for a ragged row or a cell that is not a number.
+// Parses a timeseries.csv (header line, then numbers) whole, as report/time_series_reader.h
+// reads it. Throws InputError naming `where`, the line and the column for a ragged row, a cell
+// that is not a number or a time that does not increase.
 TimeSeriesTable parseTimeSeriesCsv(const std::string& text, const std::string& where);
 
 // The .sto text of `table` (columns as in our CSV) under the name line `name`.
@@ -42,9 +44,14 @@ TimeSeriesTable parseSto(const std::string& text, const std::string& where, std:
 std::vector<std::string> bestRunFolders(const std::string& results_dir);
 
 // Writes the best run of each phase of `results_dir` into results_dir/export/ as
-// <phase>_<optimizer>_seed-<N>.<format> (format "csv": the run's timeseries.csv as it is;
-// "sto": converted), each atomically; returns the paths written.
+// <phase>_<optimizer>_seed-<N>.<format> (format "csv": the run's timeseries.csv as it is, its
+// lines ending in '\n'; "sto": converted), each atomically; returns the paths written. Every
+// series is checked (report/time_series_reader.h) before the first file is written, then
+// streamed from its file to the export: memory stays that of a few rows, whatever the length.
+// When `stop` is set (Ctrl-C) it stops within a few thousand rows and returns the files
+// finished before; the one being written is dropped whole.
 std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
-                                              const std::string& format);
+                                              const std::string& format,
+                                              const std::atomic<bool>* stop = nullptr);
 
 }  // namespace gaitforge
