@@ -18,6 +18,7 @@
 #include "gaitforge/report/gnuplot.h"
 #include "gaitforge/report/result_folders.h"
 #include "gaitforge/report/statistics.h"
+#include "gaitforge/report/time_series_reader.h"
 
 namespace gaitforge {
 
@@ -153,13 +154,17 @@ std::string linesOf(const std::vector<std::string>& mobility, const std::string&
   return plot + "\n";
 }
 
+// The motion sequence's instants, evenly spaced over the series.
+constexpr int kMotionFrames = 8;
+
 void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLabel& label,
                         std::vector<std::string>& out);
 void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label,
               std::vector<std::string>& out);
 
 void plotTimeSeries(const fs::path& run, const RunLabel& label, std::vector<std::string>& out) {
-  const CsvTable series = readCsvFile((run / "timeseries.csv").string());
+  // The header and the motion sequence's instants only: gnuplot reads the file itself.
+  const CsvTable series = readCsvSample((run / "timeseries.csv").string(), kMotionFrames);
   if (!series.has("time_s") || series.rows.size() < 2) return;
   const std::vector<std::string> mobility = mobilities(series);
   if (!mobility.empty()) {
@@ -225,9 +230,9 @@ void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLa
   const std::vector<double> time = series.numbers("time_s");
   auto value = [&](std::size_t row, const std::string& name) {
     return parseNumberCell(series.rows[row][series.column(name)], series.where,
-                           static_cast<int>(row + 2));
+                           series.lines[row]);
   };
-  constexpr int kFrames = 8;
+  constexpr int kFrames = kMotionFrames;
   std::string csv = "frame,time_s,kind,x1,y1,x2,y2\n";
   double shift = 0.0, top = 0.0;
   std::string labels;
@@ -391,16 +396,23 @@ void plotComparison(const fs::path& dir, std::vector<std::string>& out) {
 
 namespace {
 // Every cell of the table a number, except the name columns of a comparison's tables (an
-// evaluations_to_target cell may be empty: the run never reached the target).
+// evaluations_to_target cell may be empty: the run never reached the target); a time series
+// also with its time increasing (report/time_series_reader.h). Read row by row: a series of
+// any length is checked in memory of one row.
 void checkNumericTable(const fs::path& path) {
-  const CsvTable table = readCsvFile(path.string());
-  for (std::size_t c = 0; c < table.header.size(); ++c) {
-    const std::string& column = table.header[c];
-    if (column == "phase" || column == "optimizer") continue;
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      const std::string& cell = table.rows[r][c];
-      if (cell.empty() && column == "evaluations_to_target") continue;
-      parseNumberCell(cell, path.string(), static_cast<int>(r + 2));
+  if (path.filename() == "timeseries.csv") {
+    TimeSeriesReader series(path.string());
+    while (series.next()) {
+    }
+    return;
+  }
+  CsvReader table(path.string());
+  while (table.next()) {
+    for (std::size_t c = 0; c < table.header().size(); ++c) {
+      const std::string& column = table.header()[c];
+      if (column == "phase" || column == "optimizer") continue;
+      if (table.cells()[c].empty() && column == "evaluations_to_target") continue;
+      table.number(c);
     }
   }
 }
