@@ -101,8 +101,12 @@ std::vector<double> CsvTable::numbers(const std::string& name) const {
   std::vector<double> values;
   values.reserve(rows.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (const auto value = parseDecimal(rows[r][c])) {
+      values.push_back(*value);
+      continue;
+    }
     const int line = r < lines.size() ? lines[r] : static_cast<int>(r + 2);
-    values.push_back(parseNumberCell(rows[r][c], where, line, cellColumn(rows[r], c), name));
+    parseNumberCell(rows[r][c], where, line, cellColumn(rows[r], c), name);  // throws
   }
   return values;
 }
@@ -208,7 +212,10 @@ bool CsvReader::next() {
 }
 
 double CsvReader::number(std::size_t index) const {
-  return parseNumberCell(cells_.at(index), where_, line_, cellColumn(cells_, index),
+  // The column is counted only for the message: counting it for every cell would cost a
+  // row's width per cell.
+  if (const auto value = parseDecimal(cells_.at(index))) return *value;
+  return parseNumberCell(cells_[index], where_, line_, cellColumn(cells_, index),
                          header_.at(index));
 }
 

@@ -63,7 +63,8 @@ class CsvReader {
   const std::string& where() const { return where_; }
 
   // Reads the next row; false at the end of the file. Throws InputError at the row's line for
-  // a row whose cell count differs from the header's.
+  // a row whose cell count differs from the header's, or a line longer than 1 MiB (no table
+  // of ours has one; a file without line ends is not read into memory whole).
   bool next();
   // The current row: its cells, its text (without line end) and its line in the file.
   const std::vector<std::string>& cells() const { return cells_; }

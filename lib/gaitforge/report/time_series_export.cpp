@@ -189,11 +189,8 @@ std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
                                               const std::atomic<bool>* stop) {
   if (format != "csv" && format != "sto")
     throw InputError("unknown export format '" + format + "'; valid formats: csv, sto");
-  // Ctrl-C is looked at every few thousand rows: a few milliseconds of reading.
-  constexpr long kRowsBetweenStopChecks = 4096;
-  auto stopped = [&](long row) {
-    return stop && row % kRowsBetweenStopChecks == 0 && stop->load();
-  };
+  // Ctrl-C is looked at after every row (a row is at most 1 MiB, report/csv_table.h).
+  auto stopped = [&] { return stop && stop->load(std::memory_order_relaxed); };
   // Every input is read and checked before anything is written: a damaged file is named (and
   // its line and column) and no export folder appears. Only the row counts are kept (a .sto
   // header states its rows).
@@ -211,12 +208,12 @@ std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
     e.csv = run / "timeseries.csv";
     TimeSeriesReader series(e.csv.string());
     while (series.next())
-      if (stopped(series.rows())) return {};
+      if (stopped()) return {};
     if (series.rows() == 0) throw InputError(e.csv.string(), 2, 0, "no rows");
     e.rows = series.rows();
     exports.push_back(std::move(e));
   }
-  if (stop && stop->load()) return {};
+  if (stopped()) return {};
   std::vector<std::string> written;
   const fs::path out_dir = fs::path(results_dir) / "export";
   for (const Export& e : exports) {
@@ -239,7 +236,7 @@ std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
       writer.write(text + "\n");
     }
     while (series.next()) {
-      if (stopped(series.rows())) return written;  // the writer drops its temporary
+      if (stopped()) return written;  // the writer drops its temporary
       text.clear();
       if (format == "sto") {
         appendStoRow(text, sto, series.values());
@@ -255,7 +252,7 @@ std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
                                    series.rows()));
     writer.commit();
     written.push_back(out.string());
-    if (stop && stop->load()) break;
+    if (stopped()) break;
   }
   return written;
 }

@@ -48,8 +48,8 @@ std::vector<std::string> bestRunFolders(const std::string& results_dir);
 // lines ending in '\n'; "sto": converted), each atomically; returns the paths written. Every
 // series is checked (report/time_series_reader.h) before the first file is written, then
 // streamed from its file to the export: memory stays that of a few rows, whatever the length.
-// When `stop` is set (Ctrl-C) it stops within a few thousand rows and returns the files
-// finished before; the one being written is dropped whole.
+// When `stop` is set (Ctrl-C) it stops after the row it is at and returns the files finished
+// before; the one being written is dropped whole.
 std::vector<std::string> exportBestTimeSeries(const std::string& results_dir,
                                               const std::string& format,
                                               const std::atomic<bool>* stop = nullptr);
