@@ -39,19 +39,16 @@ void refuseNumbersBeyondRange(const std::string& text, const std::string& where)
 
 }  // namespace
 
-nlohmann::json parseJsonText(const std::string& text, const std::string& where) {
+nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
+  const std::string text = readTextFile(path, what);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     // The parser refuses a number beyond a double's range itself (out_of_range.406), but
     // names neither its line nor its column, and quotes it whole however long it is.
-    refuseNumbersBeyondRange(text, where);
-    throw InputError(where + ": not valid JSON: " + e.what());
+    refuseNumbersBeyondRange(text, path);
+    throw InputError(path + ": not valid JSON: " + e.what());
   }
-}
-
-nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
-  return parseJsonText(readTextFile(path, what), path);
 }
 
 }  // namespace gaitforge

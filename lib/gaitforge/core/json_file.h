@@ -12,7 +12,4 @@ namespace gaitforge {
 // number it does not have (report/best_run.h).
 nlohmann::json readJsonFile(const std::string& path, const std::string& what);
 
-// The same for JSON text already read; `where` names it in messages.
-nlohmann::json parseJsonText(const std::string& text, const std::string& where);
-
 }  // namespace gaitforge
