@@ -38,43 +38,76 @@ std::optional<pid_t> temporaryOwner(const std::string& name) {
   return static_cast<pid_t>(pid);
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-  const std::filesystem::path target(path);
-  const std::string name = target.filename().string();
-  GF_CHECK(!name.empty() && name != "." && name != "..", "cannot write " << path
-                                                                         << ": not a file name");
-  const std::string folder_path = target.parent_path().string();
-  const FileDescriptor folder = openFolderForWriting(folder_path, path);
-  const std::string temp_name = temporaryNameFor(name);
-  const std::string temp = (target.parent_path() / temp_name).string();
+namespace {
+constexpr std::size_t kBufferBytes = std::size_t(1) << 16;
+}  // namespace
+
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  const std::filesystem::path target(path_);
+  name_ = target.filename().string();
+  GF_CHECK(!name_.empty() && name_ != "." && name_ != "..",
+           "cannot write " << path_ << ": not a file name");
+  folder_ = openFolderForWriting(target.parent_path().string(), path_);
+  temp_name_ = temporaryNameFor(name_);
   constexpr int kFlags = O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC;
-  int fd = ::openat(folder.get(), temp_name.c_str(), kFlags, 0644);
+  int fd = ::openat(folder_.get(), temp_name_.c_str(), kFlags, 0644);
   if (fd < 0 && errno == EEXIST) {
     // Left by an earlier process that had our id and was killed (or a link placed there): the
     // name is ours, so what it holds goes, unfollowed, and the temporary is made anew.
-    ::unlinkat(folder.get(), temp_name.c_str(), 0);
-    fd = ::openat(folder.get(), temp_name.c_str(), kFlags, 0644);
+    ::unlinkat(folder_.get(), temp_name_.c_str(), 0);
+    fd = ::openat(folder_.get(), temp_name_.c_str(), kFlags, 0644);
   }
-  GF_CHECK(fd >= 0, "cannot create " << temp << ": " << std::strerror(errno));
-  FileDescriptor file(fd);
-  auto fail = [&](const std::string& what, int err) {
-    ::unlinkat(folder.get(), temp_name.c_str(), 0);
-    throw Error("cannot write " + what + ": " + std::strerror(err));
-  };
+  GF_CHECK(fd >= 0, "cannot create " << (target.parent_path() / temp_name_).string() << ": "
+                                     << std::strerror(errno));
+  file_ = FileDescriptor(fd);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (!committed_ && folder_.valid()) ::unlinkat(folder_.get(), temp_name_.c_str(), 0);
+}
+
+void AtomicFileWriter::fail(const std::string& what, int err) {
+  file_ = FileDescriptor();
+  ::unlinkat(folder_.get(), temp_name_.c_str(), 0);
+  committed_ = true;  // nothing left to remove
+  throw Error("cannot write " + what + ": " + std::strerror(err));
+}
+
+void AtomicFileWriter::write(std::string_view text) {
+  GF_CHECK(!committed_, "AtomicFileWriter: " << path_ << " written after its commit");
+  buffer_.append(text);
+  if (buffer_.size() >= kBufferBytes) flush();
+}
+
+void AtomicFileWriter::flush() {
   std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(file.get(), content.data() + written, content.size() - written);
+  while (written < buffer_.size()) {
+    const ssize_t n = ::write(file_.get(), buffer_.data() + written, buffer_.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;  // Ctrl-C arrived mid-write: keep writing
-      fail(temp, errno);
+      fail(path_, errno);
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(file.get()) != 0) fail(path, errno);
-  // renameat replaces a link at `name` (or a file of the user's there) instead of writing
+  buffer_.clear();
+}
+
+void AtomicFileWriter::commit() {
+  GF_CHECK(!committed_, "AtomicFileWriter: " << path_ << " committed twice");
+  flush();
+  if (::fsync(file_.get()) != 0) fail(path_, errno);
+  file_ = FileDescriptor();
+  // renameat replaces a link at the name (or a file of the user's there) instead of writing
   // through it; a folder there makes it fail.
-  if (::renameat(folder.get(), temp_name.c_str(), folder.get(), name.c_str()) != 0)
-    fail(path, errno);
+  if (::renameat(folder_.get(), temp_name_.c_str(), folder_.get(), name_.c_str()) != 0)
+    fail(path_, errno);
+  committed_ = true;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  AtomicFileWriter writer(path);
+  writer.write(content);
+  writer.commit();
 }
 
 }  // namespace gaitforge

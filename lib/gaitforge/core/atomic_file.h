@@ -11,10 +11,41 @@
 // ResultsRoot no link is followed.
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <sys/types.h>
 
+#include "gaitforge/core/file_descriptor.h"
+
 namespace gaitforge {
+
+// A file written whole or not at all whose text arrives piece by piece (an export too large to
+// hold in memory): the pieces go, buffered, to the temporary, which commit() syncs and renames
+// over the target. A writer destroyed before commit() (an error, Ctrl-C) removes its
+// temporary, so the target is the previous file or none, never part of one.
+class AtomicFileWriter {
+ public:
+  // Opens the target's folder (created if absent, no link followed below a results root) and
+  // creates the temporary; throws Error naming the path when it cannot.
+  explicit AtomicFileWriter(std::string path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  // Appends `text`; throws Error when the disk refuses it.
+  void write(std::string_view text);
+  // Flushes, syncs and renames the temporary over the target; throws Error when it cannot.
+  void commit();
+
+ private:
+  void flush();
+  [[noreturn]] void fail(const std::string& what, int err);
+
+  std::string path_, name_, temp_name_;
+  FileDescriptor folder_, file_;
+  std::string buffer_;
+  bool committed_ = false;
+};
 
 // Throws gaitforge::Error when the file cannot be written, naming the path (and the link, when
 // a symbolic link inside the results folder is in the way).

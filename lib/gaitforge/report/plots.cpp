@@ -20,6 +20,7 @@
 #include "gaitforge/report/gnuplot.h"
 #include "gaitforge/report/result_folders.h"
 #include "gaitforge/report/statistics.h"
+#include "gaitforge/report/time_series_reader.h"
 
 namespace gaitforge {
 
@@ -207,12 +208,16 @@ std::string linesOf(const CsvTable& series, const std::vector<std::string>& mobi
   return plot + "\n";
 }
 
+// The motion sequence's instants, evenly spaced over the series.
+constexpr int kMotionFrames = 8;
+
 void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLabel& label,
                         Drawing& out);
 void plotPath(const fs::path& run, const CsvTable& series, const RunLabel& label, Drawing& out);
 
 void plotTimeSeries(const fs::path& run, const RunLabel& label, Drawing& out) {
-  const CsvTable series = readCsvFile((run / "timeseries.csv").string());
+  // The header and the motion sequence's instants only: gnuplot reads the file itself.
+  const CsvTable series = readCsvSample((run / "timeseries.csv").string(), kMotionFrames);
   if (!series.has("time_s") || series.rows.size() < 2) return;
   const std::string time = gnuplotColumn(series.column("time_s"));
   const std::vector<std::string> mobility = mobilities(series);
@@ -263,9 +268,9 @@ void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLa
   const std::vector<double> time = series.numbers("time_s");
   auto value = [&](std::size_t row, const std::string& name) {
     return parseNumberCell(series.rows[row][series.column(name)], series.where,
-                           static_cast<int>(row + 2));
+                           series.lines[row]);
   };
-  constexpr int kFrames = 8;
+  constexpr int kFrames = kMotionFrames;
   std::string csv = "frame,time_s,kind,x1,y1,x2,y2\n";
   double shift = 0.0, top = 0.0;
   std::string labels;
@@ -439,26 +444,41 @@ void plotComparison(const fs::path& dir, Drawing& out) {
 
 namespace {
 // Every cell of the table a number, except the name columns of a comparison's tables (an
-// evaluations_to_target cell may be empty: the run never reached the target).
-void checkNumericTable(const fs::path& path) {
-  const CsvTable table = readCsvFile(path.string());
-  for (std::size_t c = 0; c < table.header.size(); ++c) {
-    const std::string& column = table.header[c];
-    if (column == "phase" || column == "optimizer") continue;
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      const std::string& cell = table.rows[r][c];
-      if (cell.empty() && column == "evaluations_to_target") continue;
-      parseNumberCell(cell, path.string(), static_cast<int>(r + 2));
-    }
+// evaluations_to_target cell may be empty: the run never reached the target); a time series
+// also with its time increasing (report/time_series_reader.h). Read row by row: a series of
+// any length is checked in memory of one row.
+// False when `stop` was set before the check ended (looked at every few thousand rows, so a
+// long series answers Ctrl-C at once).
+bool checkNumericTable(const fs::path& path, const std::atomic<bool>* stop) {
+  constexpr long kRowsBetweenStopChecks = 4096;
+  auto stopped = [&](long row) {
+    return row % kRowsBetweenStopChecks == 0 && stop != nullptr && stop->load();
+  };
+  if (path.filename() == "timeseries.csv") {
+    TimeSeriesReader series(path.string());
+    while (series.next())  // each row is checked as it is read
+      if (stopped(series.rows())) return false;
+    return true;
   }
+  CsvReader table(path.string());
+  for (long row = 1; table.next(); ++row) {
+    for (std::size_t c = 0; c < table.header().size(); ++c) {
+      const std::string& column = table.header()[c];
+      if (column == "phase" || column == "optimizer") continue;
+      if (table.cells()[c].empty() && column == "evaluations_to_target") continue;
+      table.number(c);
+    }
+    if (stopped(row)) return false;
+  }
+  return true;
 }
 
-// A CSV file's header line alone: the sizes of a run's figures follow from it.
+// A CSV file's header alone (a table without rows): the sizes of a run's figures follow from it.
 CsvTable csvHeader(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::getline(in, line);
-  return parseCsv(line, path.string());
+  CsvTable table;
+  table.where = path.string();
+  table.header = CsvReader(path.string()).header();
+  return table;
 }
 }  // namespace
 
@@ -486,8 +506,7 @@ std::vector<std::string> plotResults(const std::string& results_dir,
     if (fs::exists(run / "front.csv")) tables.push_back(run / "front.csv");
   }
   for (const fs::path& table : tables) {
-    if (stop != nullptr && stop->load()) return {};
-    checkNumericTable(table);
+    if ((stop != nullptr && stop->load()) || !checkNumericTable(table, stop)) return {};
   }
   for (const fs::path& run : run_folders)
     if (fs::exists(run / "timeseries.csv")) checkFigureSizes(csvHeader(run / "timeseries.csv"));
