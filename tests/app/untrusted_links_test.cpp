@@ -112,3 +112,34 @@ TEST_F(UntrustedLinksTest, UserFilesNamedLikeTemporariesSurviveARun) {
 }
 
 }  // namespace
+
+namespace {
+
+// plot and animate draw into every run folder below the one named: a run folder that is a link
+// to a run kept elsewhere gets no script, figure or temporary written into it.
+TEST_F(UntrustedLinksTest, PlotAndAnimateWriteNothingThroughALinkedRunFolder) {
+  ASSERT_EQ(run({"run", smallStudy().string(), "--out", out().string(), "--seed", "1",
+                 "--threads", "1"})
+                .status,
+            0);
+  const fs::path linked = out() / "spring" / "ga" / "seed-1";
+  const fs::path kept = dir_ / "their-run";
+  fs::rename(linked, kept);
+  fs::create_symlink(kept, linked);
+  auto names = [&] {
+    std::vector<std::string> all;
+    for (const auto& entry : fs::directory_iterator(kept)) all.push_back(entry.path().filename());
+    std::sort(all.begin(), all.end());
+    return all;
+  };
+  const std::vector<std::string> before = names();
+  for (const char* command : {"plot", "animate"}) {
+    const Output result = run({command, out().string()});
+    EXPECT_NE(result.status, 0) << command << ": " << result.err;
+    expectRefusalNaming(result, linked);
+    EXPECT_EQ(names(), before) << command << " wrote into the linked run folder";
+  }
+  expectElsewhereUntouched();
+}
+
+}  // namespace
