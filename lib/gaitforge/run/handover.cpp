@@ -1,33 +1,37 @@
 #include "gaitforge/run/handover.h"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "gaitforge/core/error.h"
-#include "gaitforge/core/json_file.h"
+#include "gaitforge/core/json_position.h"
+#include "gaitforge/core/text_file.h"
+#include "gaitforge/core/text_format.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/study/checked_toml.h"  // isNameChar
+#include "gaitforge/study/phase_reader.h"  // kMinDuration, kMaxDuration
 
 namespace gaitforge {
 
 namespace {
 
+using nlohmann::json;
+
+// A hand-over is a chain's phase specs and genes and one state: a few kB. A file far larger is
+// not one, and is refused before it is parsed.
+constexpr std::size_t kMaxHandoverBytes = std::size_t(16) << 20;
+
 // A settings table's values as one JSON object: numbers as numbers, choices as strings.
-nlohmann::json settingValuesJson(const SettingValues& values) {
-  nlohmann::json j = nlohmann::json::object();
+json settingValuesJson(const SettingValues& values) {
+  json j = json::object();
   for (const auto& [key, number] : values.numbers) j[key] = number;
   for (const auto& [key, choice] : values.choices) j[key] = choice;
   return j;
 }
 
-SettingValues settingValuesFromJson(const nlohmann::json& j) {
-  SettingValues values;
-  for (const auto& [key, value] : j.items()) {
-    if (value.is_string()) values.choices[key] = value.get<std::string>();
-    else values.numbers[key] = value.get<double>();
-  }
-  return values;
-}
-
-nlohmann::json phaseJson(const study::PhaseSpec& p) {
-  nlohmann::json genes = nlohmann::json::array();
+json phaseJson(const study::PhaseSpec& p) {
+  json genes = json::array();
   for (const auto& g : p.genes)
     genes.push_back({{"name", g.name}, {"min", g.min}, {"max", g.max}, {"unit", g.unit},
                      {"resolution", g.resolution}});
@@ -41,33 +45,315 @@ nlohmann::json phaseJson(const study::PhaseSpec& p) {
           {"genes", genes}};
 }
 
-study::PhaseSpec phaseFromJson(const nlohmann::json& j) {
-  study::PhaseSpec p;
-  p.name = j.at("name").get<std::string>();
-  p.model = j.at("model").get<std::string>();
-  p.cost = j.at("cost").get<std::string>();
-  p.duration = j.at("duration").get<double>();
-  p.simulation = settingValuesFromJson(j.at("simulation"));
-  // Hand-overs written before the simulation settings had their study-file keys name the
-  // output rate output_rate_hz.
-  const auto legacy = p.simulation.numbers.find("output_rate_hz");
-  if (legacy != p.simulation.numbers.end()) {
-    p.simulation.numbers["output_rate"] = legacy->second;
-    p.simulation.numbers.erase(legacy);
-  }
-  p.options.choices = j.at("choices").get<std::map<std::string, std::string>>();
-  p.options.numbers = j.at("values").get<std::map<std::string, double>>();
-  for (const auto& g : j.at("genes")) {
-    Gene gene;
-    gene.name = g.at("name").get<std::string>();
-    gene.min = g.at("min").get<double>();
-    gene.max = g.at("max").get<double>();
-    gene.unit = g.value("unit", "");
-    gene.resolution = g.value("resolution", 0.0);
-    p.genes.push_back(gene);
-  }
-  return p;
+// Text from a file, quoted for a message: control characters escaped, so that a name holding a
+// newline cannot split the message.
+std::string quotedText(const std::string& text) {
+  return json(text).dump(-1, ' ', false, json::error_handler_t::replace);
 }
+
+// A place in a hand-over document: the JSON pointer that finds it in the text, and its name in
+// messages, written as the study parser writes key paths ("steps[1].phase.duration").
+struct Place {
+  json::json_pointer pointer;
+  std::string name;
+
+  Place key(const std::string& k) const { return {pointer / k, name.empty() ? k : name + "." + k}; }
+  Place item(std::size_t i) const { return {pointer / i, name + "[" + std::to_string(i) + "]"}; }
+};
+
+// One setting as a hand-over writes it: its key, its value and where it is.
+struct WrittenSetting {
+  std::string key;
+  const json* value;
+  Place place;
+};
+
+// Reads a hand-over document, each recorded phase checked as the study parser checks a
+// [[phase]]: the same catalog (models, costs, genes), the same settings tables with their
+// ranges, choices and rules ([phase.simulation], [phase.options]) and the same duration bounds;
+// the state's sizes are those of the last step's model. A refusal is an InputError at the
+// value's line and column in the file (without a file, naming the value alone).
+class HandoverReader {
+ public:
+  // `text`: the file's text, for the positions of errors; null for a document that came
+  // without one (another rank's chain).
+  HandoverReader(std::string file, const std::string* text)
+      : file_(std::move(file)), text_(text) {}
+
+  Handover handover(const json& j) const {
+    const Place root;
+    const auto format = j.is_object() ? j.find("format") : j.end();
+    if (format == j.end() || *format != "gaitforge-handover-1")
+      fail(format == j.end() ? root : root.key("format"),
+           "not a gaitforge hand-over (format 'gaitforge-handover-1' expected)");
+    checkKeys(j, root, "a hand-over", {"format", "steps", "final_state"});
+    Handover h;
+    h.steps = steps(member(j, root, "steps"), root.key("steps"));
+
+    const Place state = root.key("final_state");
+    const json& s = member(j, root, "final_state");
+    object(s, state, "the state the last step ended in");
+    checkKeys(s, state, "final_state", {"time_s", "q", "u"});
+    h.time = number(member(s, state, "time_s"), state.key("time_s"));
+    // The state is the last step's, on its model as its options build it (the roll-pitch-yaw
+    // cart has more coordinates than the pitch-only one).
+    const study::PhaseSpec& last = h.steps.back().spec;
+    const std::unique_ptr<Phase> built = phaseFactory(last, {})();
+    const SimTK::State& rest = built->mechanism().initialState();
+    h.q = numbers(member(s, state, "q"), state.key("q"), rest.getNQ(), "generalized coordinates",
+                  last);
+    h.u = numbers(member(s, state, "u"), state.key("u"), rest.getNU(), "generalized speeds", last);
+    return h;
+  }
+
+  std::vector<HandoverStep> steps(const json& j, const Place& at) const {
+    array(j, at, "the chain of phases");
+    if (j.empty()) fail(at, at.name + ": a hand-over needs at least one step");
+    std::vector<HandoverStep> steps;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const Place step_at = at.item(i);
+      const json& step = j[i];
+      object(step, step_at, "a step (its phase and genes)");
+      checkKeys(step, step_at, "a step", {"phase", "genes"});
+      HandoverStep s;
+      s.spec = phase(member(step, step_at, "phase"), step_at.key("phase"));
+      const Place genes_at = step_at.key("genes");
+      const json& genes = member(step, step_at, "genes");
+      array(genes, genes_at, "the step's gene values");
+      if (genes.size() != s.spec.genes.size())
+        fail(genes_at, genes_at.name + " has " + std::to_string(genes.size()) +
+                           " values for the phase's " + std::to_string(s.spec.genes.size()) +
+                           " genes");
+      // The chain is re-simulated: genes outside the ranges it records were never optimized.
+      for (std::size_t g = 0; g < genes.size(); ++g) {
+        const double value = number(genes[g], genes_at.item(g));
+        const Gene& gene = s.spec.genes[g];
+        if (!(value >= gene.min && value <= gene.max))
+          fail(genes_at.item(g), genes_at.item(g).name + ": " + gene.name + " = " +
+                                     formatNumber(value) + " is outside its range [" +
+                                     formatNumber(gene.min) + ", " + formatNumber(gene.max) + "]");
+        s.genes.push_back(value);
+      }
+      steps.push_back(std::move(s));
+    }
+    return steps;
+  }
+
+ private:
+  [[noreturn]] void fail(const Place& at, const std::string& message) const {
+    if (text_ == nullptr) throw InputError("hand-over: " + message);
+    const TextPosition position = jsonPosition(*text_, at.pointer);
+    throw InputError(file_, position.line, position.column, message);
+  }
+
+  std::string named(const Place& at) const { return at.name.empty() ? "the file" : at.name; }
+
+  void object(const json& j, const Place& at, const std::string& what) const {
+    if (!j.is_object()) fail(at, named(at) + " must be an object (" + what + "), got " + j.type_name());
+  }
+  void array(const json& j, const Place& at, const std::string& what) const {
+    if (!j.is_array()) fail(at, named(at) + " must be an array (" + what + "), got " + j.type_name());
+  }
+
+  const json& member(const json& object, const Place& at, const std::string& key) const {
+    const auto it = object.find(key);
+    if (it == object.end()) fail(at, named(at) + " lacks '" + key + "'");
+    return *it;
+  }
+
+  // A misspelt or foreign key is refused, as in a study file.
+  void checkKeys(const json& object, const Place& at, const std::string& what,
+                 const std::vector<std::string>& valid) const {
+    for (const auto& [key, value] : object.items())
+      if (std::find(valid.begin(), valid.end(), key) == valid.end())
+        fail(at.key(key), "unknown key " + quotedText(key) + " in " + what + " (" + named(at) +
+                              "); valid keys: " + joinNames(valid));
+  }
+
+  std::string string(const json& j, const Place& at) const {
+    if (!j.is_string()) fail(at, at.name + " must be a string, got " + j.type_name());
+    return j.get<std::string>();
+  }
+
+  // nlohmann reads 1e999 as infinity: refused here with NaN's other spellings.
+  double number(const json& j, const Place& at) const {
+    if (!j.is_number()) fail(at, at.name + " must be a number, got " + j.type_name());
+    const double x = j.get<double>();
+    if (!std::isfinite(x)) fail(at, at.name + " must be a finite number, got " + j.dump());
+    return x;
+  }
+
+  std::vector<double> numbers(const json& j, const Place& at, int size, const std::string& what,
+                              const study::PhaseSpec& last) const {
+    array(j, at, what);
+    if (j.size() != static_cast<std::size_t>(size))
+      fail(at, at.name + " has " + std::to_string(j.size()) + " values; the last step's model '" +
+                   last.model + "' has " + std::to_string(size) + " " + what);
+    std::vector<double> values;
+    for (std::size_t i = 0; i < j.size(); ++i) values.push_back(number(j[i], at.item(i)));
+    return values;
+  }
+
+  study::PhaseSpec phase(const json& j, const Place& at) const {
+    object(j, at, "a phase as its study gave it");
+    checkKeys(j, at, "a recorded phase",
+              {"name", "model", "cost", "duration", "simulation", "choices", "values", "genes"});
+    const study::Catalog& known = catalog();
+    study::PhaseSpec p;
+
+    const Place name_at = at.key("name");
+    p.name = string(member(j, at, "name"), name_at);
+    if (p.name.empty() || !std::all_of(p.name.begin(), p.name.end(), study::isNameChar))
+      fail(name_at, name_at.name + " " + quotedText(p.name) +
+                        " must be a phase name: letters, digits, '_' and '-'");
+
+    const Place model_at = at.key("model");
+    p.model = string(member(j, at, "model"), model_at);
+    const study::ModelInfo* model = nullptr;
+    std::vector<std::string> simulated;
+    for (const auto& info : known.models) {
+      if (info.analytic) continue;
+      simulated.push_back(info.name);
+      if (info.name == p.model) model = &info;
+    }
+    if (model == nullptr)
+      fail(model_at, model_at.name + ": unknown model " + quotedText(p.model) +
+                         " for a hand-over; valid models: " + joinNames(simulated));
+
+    const Place cost_at = at.key("cost");
+    p.cost = string(member(j, at, "cost"), cost_at);
+    const study::CostInfo* cost = nullptr;
+    for (const auto& info : model->costs)
+      if (info.name == p.cost) cost = &info;
+    if (cost == nullptr)
+      fail(cost_at, cost_at.name + ": unknown cost " + quotedText(p.cost) + "; valid costs for model '" +
+                        model->name + "': " + joinNames(study::namesOf(model->costs)));
+
+    const Place duration_at = at.key("duration");
+    p.duration = number(member(j, at, "duration"), duration_at);
+    if (!(p.duration >= study::kMinDuration && p.duration <= study::kMaxDuration))
+      fail(duration_at, duration_at.name + " must be between " + formatNumber(study::kMinDuration) +
+                            " and " + formatNumber(study::kMaxDuration) + " (seconds), got " +
+                            formatNumber(p.duration));
+
+    const Place simulation_at = at.key("simulation");
+    const json& simulation = member(j, at, "simulation");
+    object(simulation, simulation_at, "[phase.simulation]");
+    std::vector<WrittenSetting> written;
+    for (const auto& [key, value] : simulation.items()) {
+      // Hand-overs written before the simulation settings had their study-file keys name the
+      // output rate output_rate_hz.
+      const bool legacy = key == "output_rate_hz";
+      if (legacy && simulation.contains("output_rate"))
+        fail(simulation_at.key(key), simulation_at.name + " gives the output rate twice "
+                                                         "(output_rate and output_rate_hz)");
+      written.push_back({legacy ? "output_rate" : key, &value, simulation_at.key(key)});
+    }
+    p.simulation = settings(written, simulation_at, known.simulation);
+
+    // [phase.options], recorded as its choices and its numbers.
+    written.clear();
+    for (const char* part : {"choices", "values"}) {
+      const Place part_at = at.key(part);
+      const json& values = member(j, at, part);
+      object(values, part_at, "[phase.options]");
+      for (const auto& [key, value] : values.items())
+        written.push_back({key, &value, part_at.key(key)});
+    }
+    p.options = settings(written, at, model->options);
+
+    p.genes = genes(member(j, at, "genes"), at.key("genes"), *model, *cost);
+    return p;
+  }
+
+  // Settings through their table's schema (settings/setting.h) as SettingsReader reads a study
+  // table: unknown keys, wrong kinds, values out of range, unknown choices and broken rules are
+  // refused. The values are returned as written; the table fills in the defaults of the rest.
+  SettingValues settings(const std::vector<WrittenSetting>& written, const Place& owner,
+                         const SettingsSchema& schema) const {
+    SettingValues values;
+    for (const WrittenSetting& w : written) {
+      const SettingInfo* info = schema.find(w.key);
+      if (info == nullptr)
+        fail(w.place, "unknown setting " + quotedText(w.key) + " (" + w.place.name + "); valid keys: " +
+                          joinNames(schema.keys()));
+      const std::string described = info->help.empty() ? w.place.name : w.place.name + " (" + info->help + ")";
+      if (info->kind == SettingKind::Choice) {
+        if (!w.value->is_string()) fail(w.place, described + ": must be one of " + joinNames(info->choices) + ", got " + w.value->type_name());
+        const std::string choice = w.value->get<std::string>();
+        const std::string problem = info->problemWith(choice);
+        if (!problem.empty()) fail(w.place, described + ": " + problem);
+        values.choices[w.key] = choice;
+      } else {
+        const double x = number(*w.value, w.place);
+        const std::string problem = info->problemWith(x);
+        if (!problem.empty()) fail(w.place, described + " " + problem);
+        values.numbers[w.key] = x;
+      }
+    }
+    SettingValues complete = schema.defaults();
+    for (const auto& [key, x] : values.numbers) complete.numbers[key] = x;
+    for (const auto& [key, choice] : values.choices) complete.choices[key] = choice;
+    if (const auto broken = schema.checkRules(complete)) {
+      Place at = owner.key(broken->key);
+      for (const WrittenSetting& w : written)
+        if (w.key == broken->key) at = w.place;
+      fail(at, at.name + " " + broken->message);
+    }
+    return values;
+  }
+
+  // The phase's genes as [[phase.gene]] declares them: each a gene of the cost, once, with
+  // min < max and a resolution within the span; every gene the cost drives is there.
+  std::vector<Gene> genes(const json& j, const Place& at, const study::ModelInfo& model,
+                          const study::CostInfo& cost) const {
+    array(j, at, "[[phase.gene]]");
+    const std::string valid = "; valid genes for model '" + model.name + "' with cost '" +
+                              cost.name + "': " + joinNames(cost.genes);
+    std::vector<Gene> genes;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const Place gene_at = at.item(i);
+      const json& g = j[i];
+      object(g, gene_at, "a gene");
+      checkKeys(g, gene_at, "a gene", {"name", "min", "max", "unit", "resolution"});
+      Gene gene;
+      gene.name = string(member(g, gene_at, "name"), gene_at.key("name"));
+      if (std::find(cost.genes.begin(), cost.genes.end(), gene.name) == cost.genes.end())
+        fail(gene_at.key("name"), gene_at.key("name").name + ": unknown gene " + quotedText(gene.name) + valid);
+      for (const Gene& other : genes)
+        if (other.name == gene.name)
+          fail(gene_at.key("name"), gene_at.key("name").name + ": gene '" + gene.name + "' is recorded twice");
+      gene.min = number(member(g, gene_at, "min"), gene_at.key("min"));
+      gene.max = number(member(g, gene_at, "max"), gene_at.key("max"));
+      if (!(gene.min < gene.max))
+        fail(gene_at.key("max"), gene_at.key("max").name + ": gene '" + gene.name + "': min (" +
+                                     formatNumber(gene.min) + ") must be below max (" +
+                                     formatNumber(gene.max) + ")");
+      if (g.contains("unit")) gene.unit = string(g["unit"], gene_at.key("unit"));
+      if (g.contains("resolution")) {
+        gene.resolution = number(g["resolution"], gene_at.key("resolution"));
+        const double span = gene.max - gene.min;
+        if (!(gene.resolution >= 0.0 && gene.resolution <= span))
+          fail(gene_at.key("resolution"), gene_at.key("resolution").name +
+                                              " must be >= 0 and <= max - min (" +
+                                              formatNumber(span) + "), got " +
+                                              formatNumber(gene.resolution));
+      }
+      genes.push_back(std::move(gene));
+    }
+    std::vector<std::string> missing;
+    for (const std::string& name : cost.genes)
+      if (std::none_of(genes.begin(), genes.end(), [&](const Gene& g) { return g.name == name; }))
+        missing.push_back(name);
+    if (!missing.empty())
+      fail(at, at.name + " lacks genes for model '" + model.name + "' with cost '" + cost.name +
+                   "': " + joinNames(missing));
+    return genes;
+  }
+
+  std::string file_;
+  const std::string* text_;
+};
 
 }  // namespace
 
@@ -82,60 +368,41 @@ Handover handoverAfter(const std::vector<HandoverStep>& prelude, const study::Ph
   return handover;
 }
 
-nlohmann::json preludeJson(const std::vector<HandoverStep>& prelude) {
-  nlohmann::json steps = nlohmann::json::array();
+json preludeJson(const std::vector<HandoverStep>& prelude) {
+  json steps = json::array();
   for (const auto& step : prelude)
     steps.push_back({{"phase", phaseJson(step.spec)}, {"genes", step.genes}});
   return steps;
 }
 
-std::vector<HandoverStep> preludeFromJson(const nlohmann::json& steps) {
-  std::vector<HandoverStep> prelude;
-  for (const auto& step : steps) {
-    HandoverStep s;
-    s.spec = phaseFromJson(step.at("phase"));
-    s.genes = step.at("genes").get<std::vector<double>>();
-    // The chain is re-simulated: genes outside the ranges it records were never optimized.
-    const std::string problem = geneRangeProblem(s.spec.genes, s.genes);
-    GF_CHECK(problem.empty(), "step '" << s.spec.name << "': " << problem);
-    prelude.push_back(std::move(s));
-  }
-  return prelude;
+std::vector<HandoverStep> preludeFromJson(const json& steps) {
+  if (steps.is_array() && steps.empty()) return {};  // a phase that starts at its model's rest
+  return HandoverReader("", nullptr).steps(steps, Place{json::json_pointer(), "steps"});
 }
 
-nlohmann::json handoverJson(const Handover& h) {
+json handoverJson(const Handover& h) {
   return {{"format", "gaitforge-handover-1"},
           {"steps", preludeJson(h.steps)},
           {"final_state", {{"time_s", h.time}, {"q", h.q}, {"u", h.u}}}};
 }
 
-Handover handoverFromJson(const nlohmann::json& j, const std::string& where) {
+Handover handoverFromJson(const std::string& text, const std::string& where) {
+  json j;
   try {
-    GF_CHECK(j.value("format", "") == "gaitforge-handover-1",
-             "not a gaitforge hand-over (format 'gaitforge-handover-1' expected)");
-    Handover h;
-    h.steps = preludeFromJson(j.at("steps"));
-    GF_CHECK(!h.steps.empty(), "a hand-over needs at least one step");
-    const auto& state = j.at("final_state");
-    h.time = state.at("time_s").get<double>();
-    h.q = state.at("q").get<std::vector<double>>();
-    h.u = state.at("u").get<std::vector<double>>();
-    GF_CHECK(std::isfinite(h.time) && !h.q.empty() && !h.u.empty(),
-             "final_state needs a finite time_s and non-empty q and u");
-    for (const double x : h.q) GF_CHECK(std::isfinite(x), "final_state.q holds " << x);
-    for (const double x : h.u) GF_CHECK(std::isfinite(x), "final_state.u holds " << x);
-    return h;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(where + ": malformed hand-over: " + e.what());
-  } catch (const InputError&) {
-    throw;
-  } catch (const Error& e) {
-    throw InputError(where + ": " + e.what());
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    const TextPosition at = positionOfByte(text, e.byte > 0 ? e.byte - 1 : 0);
+    throw InputError(where, at.line, at.column, std::string("not valid JSON: ") + e.what());
+  } catch (const json::exception& e) {
+    // A number beyond a double's range (1e999) is the one other refusal of nlohmann's parser.
+    const TextPosition at = firstOverflowingNumber(text).value_or(TextPosition{});
+    throw InputError(where, at.line, at.column, std::string("not valid JSON: ") + e.what());
   }
+  return HandoverReader(where, &text).handover(j);
 }
 
 Handover readHandoverFile(const std::string& path) {
-  return handoverFromJson(readJsonFile(path, "hand-over file"), path);
+  return handoverFromJson(readTextFile(path, "hand-over file", kMaxHandoverBytes), path);
 }
 
 }  // namespace gaitforge

@@ -31,11 +31,19 @@ Handover handoverAfter(const std::vector<HandoverStep>& prelude, const study::Ph
 
 nlohmann::json handoverJson(const Handover& handover);
 // A hand-over's chain alone (its "steps"), e.g. sent to the other ranks of an MPI job;
-// preludeFromJson throws Error for genes outside a step's ranges, json exceptions for the rest.
+// preludeFromJson checks it as readHandoverFile does, throwing InputError without a position.
 nlohmann::json preludeJson(const std::vector<HandoverStep>& prelude);
 std::vector<HandoverStep> preludeFromJson(const nlohmann::json& steps);
-// Reads a handover.json file; throws InputError naming the file and what is wrong.
+
+// A hand-over file is read as strictly as a study file: every recorded step's phase through
+// the catalog the parser uses (model, cost, its genes and their ranges), its duration within
+// the study's bounds (study/phase_reader.h), its simulation settings and options through
+// their settings tables (ranges, choices, rules); unknown keys refused; the step's genes
+// within their recorded ranges; the final state's q and u finite and exactly as many as the
+// last step's model has. A refusal is an InputError at the file, line and column of the value
+// (core/json_position.h), before anything is simulated. Files over 16 MiB are refused unread.
 Handover readHandoverFile(const std::string& path);
-Handover handoverFromJson(const nlohmann::json& json, const std::string& where);
+// The same from a hand-over's text; `where` names it in errors.
+Handover handoverFromJson(const std::string& text, const std::string& where);
 
 }  // namespace gaitforge

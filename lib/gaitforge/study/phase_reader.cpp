@@ -7,12 +7,6 @@
 
 namespace gaitforge::study {
 
-namespace {
-// A phase's simulated duration, in seconds (the reason is where it is checked).
-constexpr double kMinDuration = 0.01;
-constexpr double kMaxDuration = 600.0;
-}  // namespace
-
 PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
                             const std::vector<PhaseSpec>& earlier) const {
   const std::string where = "in [[phase]]";

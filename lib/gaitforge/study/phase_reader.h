@@ -17,6 +17,11 @@
 
 namespace gaitforge::study {
 
+// A simulated phase's duration, in seconds (the reason is where PhaseReader checks it); a
+// hand-over file's recorded phases are held to the same bounds (run/handover.cpp).
+constexpr double kMinDuration = 0.01;
+constexpr double kMaxDuration = 600.0;
+
 class PhaseReader : private CheckedToml {
  public:
   // base_dir: the folder a relative start_file is resolved from ("" for a study given as
