@@ -26,6 +26,7 @@
 #include "gaitforge/run/replay.h"
 #include "gaitforge/run/results_folder.h"
 #include "gaitforge/run/runner.h"
+#include "gaitforge/sim/simulation_guard.h"  // Interrupted
 #include "gaitforge/study/catalog_markdown.h"
 #include "gaitforge/study/parser.h"
 #include "gaitforge/study/trials_file.h"
@@ -199,6 +200,9 @@ int main(int argc, char** argv) {
   }
 
   try {
+    // Before any command's work: every long operation below is given &g_stop.
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
     if (gaitforge::distributed::size() > 1 && !*run && !*compare)
       throw gaitforge::InputError(
           "only run and compare spread over the processes of an MPI job: start '" +
@@ -208,7 +212,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*replay_cmd) {
-      gaitforge::replayBestRun(replay_request, std::cerr);
+      gaitforge::replayBestRun(replay_request, std::cerr, &g_stop);
       return 0;
     }
     if (*animate_cmd) {
@@ -234,10 +238,6 @@ int main(int argc, char** argv) {
     // serve it (run/distributed_run.h, run/distributed_compare.h).
     namespace mpi = gaitforge::distributed;
     const bool spread = mpi::size() > 1 && (*run || *compare);
-    if (spread) {
-      std::signal(SIGINT, onInterrupt);
-      std::signal(SIGTERM, onInterrupt);
-    }
     g_ranks_talking = spread;
     if (spread && !mpi::isRoot()) {
       if (*run) gaitforge::serveEvaluations(spec, request.threads, &g_stop);
@@ -255,16 +255,16 @@ int main(int argc, char** argv) {
     std::vector<gaitforge::TrialSpec> trials;
     if (*evaluate) {
       gene_values = gaitforge::parseGeneList(gene_text);
-      gaitforge::checkGenes(spec, phase_name, gene_values);
+      gaitforge::checkEvaluation(spec, phase_name, gene_values, start_file);
       if (!trials_file.empty()) trials = gaitforge::study::readTrialsFile(trials_file);
       if (evaluate->count("--out") > 0) folder.emplace(evaluate_out);
     }
 
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
+    // An evaluation that Ctrl-C cuts short throws Interrupted: nothing of it is printed or
+    // written.
     if (*evaluate && !trials.empty()) {
       const auto outcomes =
-          gaitforge::evaluateTrials(spec, phase_name, gene_values, start_file, trials);
+          gaitforge::evaluateTrials(spec, phase_name, gene_values, start_file, trials, &g_stop);
       if (!evaluate_out.empty())
         gaitforge::writeFileAtomically(
             (std::filesystem::path(evaluate_out) / "trials.csv").string(),
@@ -273,7 +273,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*evaluate) {
-      const auto result = gaitforge::evaluateGenes(spec, phase_name, gene_values, start_file);
+      const auto result =
+          gaitforge::evaluateGenes(spec, phase_name, gene_values, start_file, &g_stop);
       if (!evaluate_out.empty()) gaitforge::writeEvaluationFolder(evaluate_out, result);
       std::cout << gaitforge::evaluationJson(result).dump(2) << "\n";
       return result.outcome.evaluation.countsAsFailed() ? kExitFailure : 0;
@@ -290,6 +291,8 @@ int main(int argc, char** argv) {
                 << gaitforge::formatSummary(runs);
     }
     return g_stop.load() ? kExitInterrupted : 0;
+  } catch (const gaitforge::Interrupted& e) {
+    return fail(e.what(), kExitInterrupted);
   } catch (const gaitforge::InputError& e) {
     return fail(e.what(), kExitBadInput);
   } catch (const std::exception& e) {

@@ -15,6 +15,7 @@
 #include "gaitforge/run/phase_problem.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/results.h"
+#include "gaitforge/sim/simulation_guard.h"
 
 namespace gaitforge {
 
@@ -98,28 +99,40 @@ std::vector<HandoverStep> preludeOf(const study::PhaseSpec& phase, const std::st
 
 }  // namespace
 
+void checkEvaluation(const study::StudySpec& spec, const std::string& phase_name,
+                     const std::vector<double>& values, const std::string& start_file) {
+  checkGenes(spec, phase_name, values);
+  preludeOf(findPhase(spec, phase_name), start_file);
+}
+
 GeneEvaluation evaluateGenes(const study::StudySpec& spec, const std::string& phase_name,
-                             const std::vector<double>& values, const std::string& start_file) {
+                             const std::vector<double>& values, const std::string& start_file,
+                             const std::atomic<bool>* stop) {
   checkGenes(spec, phase_name, values);
   const study::PhaseSpec& phase = findPhase(spec, phase_name);
   const std::vector<HandoverStep> prelude = preludeOf(phase, start_file);
 
-  GeneEvaluation result;
-  result.phase = phase.name;
-  result.genes = phase.genes;
-  result.values = values;
-  PhaseInstance instance = makePhaseInstance(phase, 1, prelude);
-  if (!instance.simulated) {
-    result.outcome.evaluation = instance.problem->evaluate({values}).front();
+  // The chain is re-simulated when the phase is built, so that is interruptible too.
+  return interruptible(stop, [&] {
+    GeneEvaluation result;
+    result.phase = phase.name;
+    result.genes = phase.genes;
+    result.values = values;
+    PhaseInstance instance = makePhaseInstance(phase, 1, prelude);
+    if (!instance.simulated) {
+      result.outcome.evaluation = instance.problem->evaluate({values}).front();
+      return result;
+    }
+    Phase& simulated = instance.simulated->phase(0);
+    Recorder recorder(simulated.prepare(values));
+    result.outcome = simulated.run(values, &recorder);
+    // Before the recording is formatted: a long run's table takes a while to write out.
+    if (stop != nullptr && stop->load()) throw Interrupted();
+    result.timeseries_csv = recorder.toCsv();
+    if (result.outcome.final_state)
+      result.handover = handoverAfter(prelude, phase, values, *result.outcome.final_state);
     return result;
-  }
-  Phase& simulated = instance.simulated->phase(0);
-  Recorder recorder(simulated.prepare(values));
-  result.outcome = simulated.run(values, &recorder);
-  result.timeseries_csv = recorder.toCsv();
-  if (result.outcome.final_state)
-    result.handover = handoverAfter(prelude, phase, values, *result.outcome.final_state);
-  return result;
+  });
 }
 
 nlohmann::json evaluationJson(const GeneEvaluation& e) {
@@ -140,13 +153,19 @@ std::vector<TrialOutcome> evaluateTrials(const study::StudySpec& spec,
                                          const std::string& phase_name,
                                          const std::vector<double>& values,
                                          const std::string& start_file,
-                                         const std::vector<TrialSpec>& trials) {
+                                         const std::vector<TrialSpec>& trials,
+                                         const std::atomic<bool>* stop) {
   checkGenes(spec, phase_name, values);
   const study::PhaseSpec& phase = findPhase(spec, phase_name);
-  PhaseInstance instance = makePhaseInstance(phase, 1, preludeOf(phase, start_file));
-  if (!instance.simulated)
+  if (phaseDescriptor(phase.model).info.analytic)
     throw InputError("phase '" + phase.name + "' is analytic: it has no robustness trials");
-  return instance.simulated->phase(0).runTrials(values, trials);
+  const std::vector<HandoverStep> prelude = preludeOf(phase, start_file);
+  // Each trial's simulation ends at its next step once *stop is set; those after it at their
+  // first.
+  return interruptible(stop, [&] {
+    PhaseInstance instance = makePhaseInstance(phase, 1, prelude);
+    return instance.simulated->phase(0).runTrials(values, trials);
+  });
 }
 
 std::string trialsCsv(const std::vector<TrialOutcome>& outcomes) {

@@ -6,6 +6,7 @@
 // The run is rebuilt from its folder alone: a run that handed over (handover.json) carries
 // its phase, genes and the chain of earlier phases it started from; any other run is its
 // study.toml copy and best.json's genes.
+#include <atomic>
 #include <ostream>
 #include <string>
 
@@ -19,7 +20,9 @@ struct ReplayRequest {
 
 // Throws InputError for a folder without runs, an unknown phase, a speed <= 0, or no X
 // display (DISPLAY unset: run it under xvfb-run on a headless machine); Error when the
-// visualizer cannot be started.
-void replayBestRun(const ReplayRequest& request, std::ostream& log);
+// visualizer cannot be started. Once *stop is true (Ctrl-C) the replay (and the re-simulation
+// of a hand-over chain before it) ends within a frame and Interrupted is thrown.
+void replayBestRun(const ReplayRequest& request, std::ostream& log,
+                   const std::atomic<bool>* stop = nullptr);
 
 }  // namespace gaitforge

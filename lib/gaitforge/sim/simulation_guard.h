@@ -7,6 +7,7 @@
 #include <chrono>
 #include <string>
 
+#include "gaitforge/core/error.h"
 #include "gaitforge/sim/integrator_settings.h"
 
 namespace gaitforge {
@@ -23,6 +24,7 @@ long stepBudget(const IntegratorSettings& settings, double duration);
 // While one lives, simulations on this thread end as failed ("interrupted") at their next step
 // once *stop is true. The optimizer's evaluations run inside one (run/phase_problem.cpp), so
 // that Ctrl-C does not wait for a generation; the best run's recording, outside, completes.
+// `evaluate` and `replay` run inside one too (interruptible() below), hand-over chains included.
 class EvaluationStopScope {
  public:
   explicit EvaluationStopScope(const std::atomic<bool>* stop);
@@ -33,6 +35,33 @@ class EvaluationStopScope {
  private:
   const std::atomic<bool>* previous_;
 };
+
+// Thrown by work that a stop request (Ctrl-C, SIGTERM) cut short and that has nothing whole
+// to show for it: an evaluation whose simulation was interrupted is no result, and nothing of
+// it is reported or written (main exits 130).
+class Interrupted : public Error {
+ public:
+  Interrupted() : Error("stopped (Ctrl-C or SIGTERM) before the work was done; nothing written") {}
+};
+
+// Runs `work` inside an EvaluationStopScope of `stop`; throws Interrupted if *stop was set by
+// the time it ended, whether the work then returned (a simulation ended as failed) or threw
+// (a hand-over step's re-simulation failed).
+template <typename Work>
+auto interruptible(const std::atomic<bool>* stop, Work&& work) {
+  const EvaluationStopScope scope(stop);
+  const auto stopped = [stop] { return stop != nullptr && stop->load(); };
+  try {
+    auto result = work();
+    if (stopped()) throw Interrupted();
+    return result;
+  } catch (const Interrupted&) {
+    throw;
+  } catch (...) {
+    if (stopped()) throw Interrupted();
+    throw;
+  }
+}
 
 class SimulationGuard {
  public:
