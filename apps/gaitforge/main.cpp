@@ -71,6 +71,16 @@ std::uint64_t parseSeed(const std::string& text) {
                               ": must be a whole number from 0 to 9223372036854775807 (2^63 - 1)");
 }
 
+// `path` made absolute against the working folder the program started in ("" stays ""). The
+// paths a command is given are resolved so once, before any work: simbody-cmaes makes a scratch
+// folder the process's working folder while Simbody's c-cmaes runs (simopt/simbody_cmaes.cpp),
+// and a relative path that another thread used meanwhile (a comparison's tables, a run's files,
+// a hand-over read) would resolve inside it: "cannot write two/summary.md" on rank 0 of an MPI
+// comparison.
+std::string absolutePath(const std::string& path) {
+  return path.empty() ? path : std::filesystem::absolute(path).string();
+}
+
 // Set once the ranks of an MPI job start talking to each other.
 bool g_ranks_talking = false;
 
@@ -203,6 +213,9 @@ int main(int argc, char** argv) {
     // Before any command's work: every long operation below is given &g_stop.
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
+    for (std::string* path : {&study_path, &request.out_dir, &compare_request.out_dir, &start_file,
+                              &evaluate_out, &trials_file})
+      *path = absolutePath(*path);
     if (gaitforge::distributed::size() > 1 && !*run && !*compare)
       throw gaitforge::InputError(
           "only run and compare spread over the processes of an MPI job: start '" +

@@ -205,6 +205,53 @@ TEST_F(DistributedTest, CtrlCOnAnotherRankAloneStopsTheRunAsRankZerosWould) {
   });
 }
 
+// Paths mean the same on every rank (issue 38): a study and a results folder named relative to
+// the folder the job starts in. Rank 0 wrote its tables through the relative path while its own
+// simbody-cmaes run had made c-cmaes's scratch folder the process's working folder, and the
+// job aborted after a few runs ("cannot write two/...: No such file or directory").
+TEST_F(DistributedTest, ARelativeResultsFolderGivesTheOneProcessTables) {
+  writeFile(dir_ / "sphere.toml", R"([study]
+name = "relative_out"
+description = "the GA and Simbody's CMA-ES side by side, so that c-cmaes runs while results are written"
+seeds = [1, 2, 3, 4]
+reference = "ga"
+
+[budget]
+quick = 1000
+full = 2000
+
+[[phase]]
+name = "sphere"
+model = "analytic"
+cost = "sphere"
+dimension = 10
+min = -4.0
+max = 6.0
+
+[[optimizer]]
+name = "ga"
+population = 20
+
+[[optimizer]]
+name = "simbody-cmaes"
+)");
+  const Output alone = run({"compare", (dir_ / "sphere.toml").string(), "--out",
+                            (dir_ / "alone").string(), "--budget", "quick", "--jobs", "1"});
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  const fs::path started_in = fs::current_path();
+  fs::current_path(dir_);
+  const Output spread = runCommand(
+      mpirun(2, {"compare", "sphere.toml", "--out", "two", "--budget", "quick", "--jobs", "2"}));
+  fs::current_path(started_in);
+  ASSERT_EQ(spread.status, 0) << spread.err;
+  EXPECT_EQ(readCsv(dir_ / "two" / "comparison.csv").rows.size(), 8u);
+  EXPECT_EQ(withoutWallColumn(readFile(dir_ / "two" / "comparison.csv")),
+            withoutWallColumn(readFile(dir_ / "alone" / "comparison.csv")));
+  EXPECT_EQ(readFile(dir_ / "two" / "convergence.csv"),
+            readFile(dir_ / "alone" / "convergence.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "two" / "summary.md"));
+}
+
 TEST_F(DistributedTest, OtherCommandsAreRefusedOnceUnderMpirun) {
   const Output refused = runCommand(mpirun(2, {"catalog"}));
   EXPECT_EQ(refused.status, 2) << refused.err;
