@@ -212,7 +212,7 @@ TEST_F(DistributedTest, CtrlCOnAnotherRankAloneStopsTheRunAsRankZerosWould) {
 TEST_F(DistributedTest, ARelativeResultsFolderGivesTheOneProcessTables) {
   writeFile(dir_ / "sphere.toml", R"([study]
 name = "relative_out"
-description = "the GA and Simbody's CMA-ES side by side, so that c-cmaes runs while results are written"
+description = "the GA and Simbody's CMA-ES side by side: c-cmaes runs while results are written"
 seeds = [1, 2, 3, 4]
 reference = "ga"
 

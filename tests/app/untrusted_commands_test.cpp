@@ -110,7 +110,8 @@ TEST_F(UntrustedCommandsTest, SigtermEndsEvaluateWhileItReplaysTheStudysLongStar
 // in each report, and SIGTERM killed the program outright.
 TEST_F(UntrustedCommandsTest, SigtermEndsAVerySlowReplayWithinTwoSeconds) {
   const fs::path xvfb = "/usr/bin/Xvfb";
-  ASSERT_TRUE(fs::exists(xvfb)) << "Xvfb (Debian package xvfb) is needed; scripts/setup.sh installs it";
+  ASSERT_TRUE(fs::exists(xvfb))
+      << "Xvfb (Debian package xvfb) is needed; scripts/setup.sh installs it";
   const fs::path run = dir_ / "results" / "spring" / "ga" / "seed-1";
   fs::create_directories(run);
   writeFile(run / "study.toml", readFile(kStudy));
@@ -149,7 +150,7 @@ TEST_F(UntrustedCommandsTest, SigtermEndsAVerySlowReplayWithinTwoSeconds) {
   ASSERT_TRUE(replaying) << readFile(errPath());
 }
 
-// --- hand-over files read as strictly as study files ----------------------------------------------
+// --- hand-over files read as strictly as study files -------------------------------------------
 
 // A hostile hand-over: the chapter 4 file with one recorded value changed, the text marking the
 // line it must be refused at (its first occurrence in the file as written), and a word the

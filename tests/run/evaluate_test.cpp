@@ -140,7 +140,8 @@ TEST(EvaluateGenes, AStopRequestEndsALongPhaseWithoutAResult) {
 
 TEST(EvaluateGenes, AStopRequestEndsTheReplayOfALongHandOverChain) {
   // The chapter 4 chain with its standing step made ten steps of ten minutes each.
-  nlohmann::json chain = nlohmann::json::parse(readText(kStudies / "handover" / "ch4_intermediate.json"));
+  nlohmann::json chain =
+      nlohmann::json::parse(readText(kStudies / "handover" / "ch4_intermediate.json"));
   nlohmann::json standing = chain["steps"][0];
   standing["phase"]["duration"] = 600.0;
   nlohmann::json steps = nlohmann::json::array();

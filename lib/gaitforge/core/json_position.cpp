@@ -84,7 +84,8 @@ class Scanner {
             if (peek() == 'u') {
               advance();
               const unsigned low = hex4();
-              if (low >= 0xDC00 && low <= 0xDFFF) code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+              if (low >= 0xDC00 && low <= 0xDFFF)
+                code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
               else reset(before);
             } else {
               reset(before);
@@ -183,7 +184,8 @@ std::optional<std::size_t> indexOf(const std::string& token) {
 
 TextPosition jsonPosition(const std::string& text, const nlohmann::json::json_pointer& pointer) {
   std::vector<std::string> tokens;
-  for (nlohmann::json::json_pointer p = pointer; !p.empty(); p.pop_back()) tokens.push_back(p.back());
+  for (nlohmann::json::json_pointer p = pointer; !p.empty(); p.pop_back())
+    tokens.push_back(p.back());
   std::reverse(tokens.begin(), tokens.end());
 
   Scanner scan(text);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/json_position.h"
@@ -149,10 +148,12 @@ class HandoverReader {
   std::string named(const Place& at) const { return at.name.empty() ? "the file" : at.name; }
 
   void object(const json& j, const Place& at, const std::string& what) const {
-    if (!j.is_object()) fail(at, named(at) + " must be an object (" + what + "), got " + j.type_name());
+    if (!j.is_object())
+      fail(at, named(at) + " must be an object (" + what + "), got " + j.type_name());
   }
   void array(const json& j, const Place& at, const std::string& what) const {
-    if (!j.is_array()) fail(at, named(at) + " must be an array (" + what + "), got " + j.type_name());
+    if (!j.is_array())
+      fail(at, named(at) + " must be an array (" + what + "), got " + j.type_name());
   }
 
   const json& member(const json& object, const Place& at, const std::string& key) const {
@@ -226,8 +227,9 @@ class HandoverReader {
     for (const auto& info : model->costs)
       if (info.name == p.cost) cost = &info;
     if (cost == nullptr)
-      fail(cost_at, cost_at.name + ": unknown cost " + quotedText(p.cost) + "; valid costs for model '" +
-                        model->name + "': " + joinNames(study::namesOf(model->costs)));
+      fail(cost_at, cost_at.name + ": unknown cost " + quotedText(p.cost) +
+                        "; valid costs for model '" + model->name +
+                        "': " + joinNames(study::namesOf(model->costs)));
 
     const Place duration_at = at.key("duration");
     p.duration = number(member(j, at, "duration"), duration_at);
@@ -275,11 +277,15 @@ class HandoverReader {
     for (const WrittenSetting& w : written) {
       const SettingInfo* info = schema.find(w.key);
       if (info == nullptr)
-        fail(w.place, "unknown setting " + quotedText(w.key) + " (" + w.place.name + "); valid keys: " +
-                          joinNames(schema.keys()));
-      const std::string described = info->help.empty() ? w.place.name : w.place.name + " (" + info->help + ")";
+        fail(w.place, "unknown setting " + quotedText(w.key) + " (" + w.place.name +
+                          "); valid keys: " + joinNames(schema.keys()));
+      // Range and choice errors say what the setting is: its name alone may not.
+      const std::string described =
+          info->help.empty() ? w.place.name : w.place.name + " (" + info->help + ")";
       if (info->kind == SettingKind::Choice) {
-        if (!w.value->is_string()) fail(w.place, described + ": must be one of " + joinNames(info->choices) + ", got " + w.value->type_name());
+        if (!w.value->is_string())
+          fail(w.place, described + ": must be one of " + joinNames(info->choices) + ", got " +
+                            w.value->type_name());
         const std::string choice = w.value->get<std::string>();
         const std::string problem = info->problemWith(choice);
         if (!problem.empty()) fail(w.place, described + ": " + problem);
@@ -319,10 +325,12 @@ class HandoverReader {
       Gene gene;
       gene.name = string(member(g, gene_at, "name"), gene_at.key("name"));
       if (std::find(cost.genes.begin(), cost.genes.end(), gene.name) == cost.genes.end())
-        fail(gene_at.key("name"), gene_at.key("name").name + ": unknown gene " + quotedText(gene.name) + valid);
+        fail(gene_at.key("name"),
+             gene_at.key("name").name + ": unknown gene " + quotedText(gene.name) + valid);
       for (const Gene& other : genes)
         if (other.name == gene.name)
-          fail(gene_at.key("name"), gene_at.key("name").name + ": gene '" + gene.name + "' is recorded twice");
+          fail(gene_at.key("name"),
+               gene_at.key("name").name + ": gene '" + gene.name + "' is recorded twice");
       gene.min = number(member(g, gene_at, "min"), gene_at.key("min"));
       gene.max = number(member(g, gene_at, "max"), gene_at.key("max"));
       if (!(gene.min < gene.max))

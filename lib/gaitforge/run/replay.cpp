@@ -64,7 +64,8 @@ class ShowingRecorder : public Recorder {
     while (!stopped()) {
       const auto now = std::chrono::steady_clock::now();
       if (now >= due) break;
-      std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(due - now, kStopLatency));
+      std::this_thread::sleep_for(
+          std::min<std::chrono::steady_clock::duration>(due - now, kStopLatency));
     }
     // Once stopped the simulation ends at its next step (sim/simulation_guard.h); nothing more
     // is drawn. A frame already late by more than one wait is dropped, as a real-time display
