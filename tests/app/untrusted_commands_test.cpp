@@ -2,7 +2,8 @@
 // and SIGTERM as `run` does, within 2 s with exit 130 and nothing written, however long the
 // phase, the trials or the hand-over chain they were given; a hand-over file is read as
 // strictly as a study file, each recorded setting refused at its file and line with exit 2
-// before anything is simulated or any folder made. Each test failed on the code before.
+// before anything is simulated or any folder made; a relative results folder means the same
+// folder throughout a comparison. Each test failed on the code before.
 #include <functional>
 
 #include "cli_harness.h"
@@ -223,6 +224,52 @@ TEST_F(UntrustedCommandsTest, AHostileStartFileIsRefusedWhenTheStudyIsRead) {
                 {file.string() + ":" + std::to_string(lineOf(text, "\"Bogus\"")) + ":",
                  "steps[0].phase.simulation.integrator", "unknown choice 'Bogus'"},
                 {"RungeKuttaMerson"});
+}
+
+// --- paths given relative to the working folder --------------------------------------------
+
+// simbody-cmaes makes c-cmaes's scratch folder the process's working folder while it runs; a
+// comparison with runs side by side wrote another run's files through the relative --out
+// meanwhile ("cannot write rel/sphere/simbody-cmaes/seed-2/history.csv"). The MPI case is in
+// distributed_test.cpp.
+TEST_F(UntrustedCommandsTest, ARelativeResultsFolderHoldsWhileSimbodyCmaesRunsBesideOtherRuns) {
+  writeFile(dir_ / "sphere.toml", R"([study]
+name = "relative_out"
+description = "the GA and Simbody's CMA-ES side by side: c-cmaes runs while results are written"
+seeds = [1, 2, 3, 4]
+reference = "ga"
+
+[budget]
+quick = 1000
+full = 2000
+
+[[phase]]
+name = "sphere"
+model = "analytic"
+cost = "sphere"
+dimension = 10
+min = -4.0
+max = 6.0
+
+[[optimizer]]
+name = "ga"
+population = 20
+
+[[optimizer]]
+name = "simbody-cmaes"
+)");
+  const Output alone = run({"compare", (dir_ / "sphere.toml").string(), "--out",
+                            (dir_ / "alone").string(), "--budget", "quick", "--jobs", "1"});
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  const fs::path started_in = fs::current_path();
+  fs::current_path(dir_);
+  const Output side_by_side =
+      run({"compare", "sphere.toml", "--out", "rel", "--budget", "quick", "--jobs", "2"});
+  fs::current_path(started_in);
+  ASSERT_EQ(side_by_side.status, 0) << side_by_side.err;
+  EXPECT_EQ(withoutWallColumn(readFile(dir_ / "rel" / "comparison.csv")),
+            withoutWallColumn(readFile(dir_ / "alone" / "comparison.csv")));
+  EXPECT_EQ(readCsv(dir_ / "rel" / "comparison.csv").rows.size(), 8u);
 }
 
 }  // namespace
