@@ -27,6 +27,7 @@
 #include "gaitforge/run/replay.h"
 #include "gaitforge/run/results_folder.h"
 #include "gaitforge/run/runner.h"
+#include "gaitforge/sim/simulation_guard.h"  // Interrupted
 #include "gaitforge/study/catalog_markdown.h"
 #include "gaitforge/study/parser.h"
 #include "gaitforge/study/trials_file.h"
@@ -69,6 +70,16 @@ std::uint64_t parseSeed(const std::string& text) {
   }
   throw gaitforge::InputError("--seed " + text +
                               ": must be a whole number from 0 to 9223372036854775807 (2^63 - 1)");
+}
+
+// `path` made absolute against the working folder the program started in ("" stays ""). The
+// paths a command is given are resolved so once, before any work: simbody-cmaes makes a scratch
+// folder the process's working folder while Simbody's c-cmaes runs (simopt/simbody_cmaes.cpp),
+// and a relative path that another thread used meanwhile (a comparison's tables, a run's files,
+// a hand-over read) would resolve inside it: "cannot write two/summary.md" on rank 0 of an MPI
+// comparison.
+std::string absolutePath(const std::string& path) {
+  return path.empty() ? path : std::filesystem::absolute(path).string();
 }
 
 // Set once the ranks of an MPI job start talking to each other.
@@ -202,6 +213,12 @@ int main(int argc, char** argv) {
   }
 
   try {
+    // Before any command's work: every long operation below is given &g_stop.
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    for (std::string* path : {&study_path, &request.out_dir, &compare_request.out_dir, &start_file,
+                              &evaluate_out, &trials_file})
+      *path = absolutePath(*path);
     if (gaitforge::distributed::size() > 1 && !*run && !*compare)
       throw gaitforge::InputError(
           "only run and compare spread over the processes of an MPI job: start '" +
@@ -211,7 +228,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*replay_cmd) {
-      gaitforge::replayBestRun(replay_request, std::cerr);
+      gaitforge::replayBestRun(replay_request, std::cerr, &g_stop);
       return 0;
     }
     // The folder a command writes into is the root of its writes: no link inside it is
@@ -249,10 +266,6 @@ int main(int argc, char** argv) {
     // serve it (run/distributed_run.h, run/distributed_compare.h).
     namespace mpi = gaitforge::distributed;
     const bool spread = mpi::size() > 1 && (*run || *compare);
-    if (spread) {
-      std::signal(SIGINT, onInterrupt);
-      std::signal(SIGTERM, onInterrupt);
-    }
     g_ranks_talking = spread;
     if (spread && !mpi::isRoot()) {
       if (*compare) root.emplace(compare_request.out_dir);  // these ranks write run folders too
@@ -271,16 +284,16 @@ int main(int argc, char** argv) {
     std::vector<gaitforge::TrialSpec> trials;
     if (*evaluate) {
       gene_values = gaitforge::parseGeneList(gene_text);
-      gaitforge::checkGenes(spec, phase_name, gene_values);
+      gaitforge::checkEvaluation(spec, phase_name, gene_values, start_file);
       if (!trials_file.empty()) trials = gaitforge::study::readTrialsFile(trials_file);
       if (evaluate->count("--out") > 0) folder.emplace(evaluate_out);
     }
 
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
+    // An evaluation that Ctrl-C cuts short throws Interrupted: nothing of it is printed or
+    // written.
     if (*evaluate && !trials.empty()) {
       const auto outcomes =
-          gaitforge::evaluateTrials(spec, phase_name, gene_values, start_file, trials);
+          gaitforge::evaluateTrials(spec, phase_name, gene_values, start_file, trials, &g_stop);
       if (!evaluate_out.empty())
         gaitforge::writeFileAtomically(
             (std::filesystem::path(evaluate_out) / "trials.csv").string(),
@@ -289,7 +302,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*evaluate) {
-      const auto result = gaitforge::evaluateGenes(spec, phase_name, gene_values, start_file);
+      const auto result =
+          gaitforge::evaluateGenes(spec, phase_name, gene_values, start_file, &g_stop);
       if (!evaluate_out.empty()) gaitforge::writeEvaluationFolder(evaluate_out, result);
       std::cout << gaitforge::evaluationJson(result).dump(2) << "\n";
       return result.outcome.evaluation.countsAsFailed() ? kExitFailure : 0;
@@ -306,6 +320,8 @@ int main(int argc, char** argv) {
                 << gaitforge::formatSummary(runs);
     }
     return g_stop.load() ? kExitInterrupted : 0;
+  } catch (const gaitforge::Interrupted& e) {
+    return fail(e.what(), kExitInterrupted);
   } catch (const gaitforge::InputError& e) {
     return fail(e.what(), kExitBadInput);
   } catch (const std::exception& e) {
