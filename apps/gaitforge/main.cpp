@@ -237,10 +237,6 @@ int main(int argc, char** argv) {
     if (*animate_cmd) root.emplace(animate_dir, /*create=*/false);
     if (*plot_cmd) root.emplace(plot_dir, /*create=*/false);
     if (*export_cmd) root.emplace(export_dir, /*create=*/false);
-    if (*animate_cmd || *plot_cmd) {
-      std::signal(SIGINT, onInterrupt);
-      std::signal(SIGTERM, onInterrupt);
-    }
     if (*animate_cmd) {
       for (const auto& path : gaitforge::animateResults(animate_dir, animation, &g_stop))
         std::cout << path << "\n";
@@ -251,8 +247,6 @@ int main(int argc, char** argv) {
       return g_stop.load() ? kExitInterrupted : 0;
     }
     if (*export_cmd) {
-      std::signal(SIGINT, onInterrupt);
-      std::signal(SIGTERM, onInterrupt);
       for (const auto& path : gaitforge::exportBestTimeSeries(export_dir, export_format, &g_stop))
         std::cout << path << "\n";
       return g_stop.load() ? kExitInterrupted : 0;

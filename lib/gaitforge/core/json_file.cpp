@@ -4,6 +4,7 @@
 
 #include "gaitforge/core/decimal_number.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/json_position.h"
 #include "gaitforge/core/text_file.h"
 
 namespace gaitforge {
@@ -39,16 +40,22 @@ void refuseNumbersBeyondRange(const std::string& text, const std::string& where)
 
 }  // namespace
 
-nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
-  const std::string text = readTextFile(path, what);
+nlohmann::json parseJsonText(const std::string& text, const std::string& where) {
   try {
     return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const TextPosition at = positionOfByte(text, e.byte > 0 ? e.byte - 1 : 0);
+    throw InputError(where, at.line, at.column, std::string("not valid JSON: ") + e.what());
   } catch (const nlohmann::json::exception& e) {
     // The parser refuses a number beyond a double's range itself (out_of_range.406), but
     // names neither its line nor its column, and quotes it whole however long it is.
-    refuseNumbersBeyondRange(text, path);
-    throw InputError(path + ": not valid JSON: " + e.what());
+    refuseNumbersBeyondRange(text, where);
+    throw InputError(where + ": not valid JSON: " + e.what());
   }
+}
+
+nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
+  return parseJsonText(readTextFile(path, what), path);
 }
 
 }  // namespace gaitforge

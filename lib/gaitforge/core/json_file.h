@@ -12,4 +12,8 @@ namespace gaitforge {
 // number it does not have (report/best_run.h).
 nlohmann::json readJsonFile(const std::string& path, const std::string& what);
 
+// `text` parsed as JSON, refused as readJsonFile refuses a file's text, at `where`:line:column
+// (the place nlohmann's parser stopped, or the number beyond a double's range).
+nlohmann::json parseJsonText(const std::string& text, const std::string& where);
+
 }  // namespace gaitforge

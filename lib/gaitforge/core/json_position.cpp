@@ -249,22 +249,4 @@ TextPosition positionOfByte(const std::string& text, std::size_t offset) {
   return position;
 }
 
-std::optional<TextPosition> firstOverflowingNumber(const std::string& text) {
-  Scanner scan(text);
-  while (!scan.atEnd()) {
-    const char c = scan.peek();
-    if (c == '"') {
-      scan.skipString();
-    } else if (c == '-' || (c >= '0' && c <= '9')) {
-      const Scanner::Mark start = scan.mark();
-      scan.skipValue();
-      const std::string number = text.substr(start.at, scan.mark().at - start.at);
-      if (std::isinf(std::strtod(number.c_str(), nullptr))) return start.position;
-    } else {
-      scan.advance();
-    }
-  }
-  return std::nullopt;
-}
-
 }  // namespace gaitforge

@@ -3,7 +3,6 @@
 // refuses a value after parsing (run/handover.cpp) finds its line and column in the text
 // afterwards, to point at it as the study parser points at a TOML node.
 #include <cstddef>
-#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -24,9 +23,5 @@ TextPosition jsonPosition(const std::string& text, const nlohmann::json::json_po
 
 // The position of byte `offset` (0-based) of `text`: where nlohmann's parse_error::byte points.
 TextPosition positionOfByte(const std::string& text, std::size_t offset);
-
-// The position of the first number in `text` (outside strings) too large for a double, such as
-// 1e999, which nlohmann refuses without saying where; nullopt when there is none.
-std::optional<TextPosition> firstOverflowingNumber(const std::string& text);
 
 }  // namespace gaitforge

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/json_file.h"
 #include "gaitforge/core/json_position.h"
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/core/text_format.h"
@@ -395,17 +396,7 @@ json handoverJson(const Handover& h) {
 }
 
 Handover handoverFromJson(const std::string& text, const std::string& where) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const TextPosition at = positionOfByte(text, e.byte > 0 ? e.byte - 1 : 0);
-    throw InputError(where, at.line, at.column, std::string("not valid JSON: ") + e.what());
-  } catch (const json::exception& e) {
-    // A number beyond a double's range (1e999) is the one other refusal of nlohmann's parser.
-    const TextPosition at = firstOverflowingNumber(text).value_or(TextPosition{});
-    throw InputError(where, at.line, at.column, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = parseJsonText(text, where);
   return HandoverReader(where, &text).handover(j);
 }
 
