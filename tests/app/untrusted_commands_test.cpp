@@ -107,6 +107,21 @@ TEST_F(UntrustedCommandsTest, SigtermEndsEvaluateWhileItReplaysTheStudysLongStar
   expectStoppedBy(SIGTERM, std::chrono::milliseconds(1500));
 }
 
+// `run` and `compare` re-simulate the same chain before their first evaluation: Ctrl-C waited
+// for the chain there too.
+TEST_F(UntrustedCommandsTest, SigtermEndsRunAndCompareWhileTheyReplayTheStudysLongStartFile) {
+  const fs::path chain = longChain(10, 600.0);
+  const fs::path study = writeStudy(
+      replaceOnce(readFile(kWalkStudy), "start_file = \"handover/ch4_intermediate.json\"",
+                  "start_file = \"" + chain.string() + "\""));
+  start({"run", study.string(), "--out", (dir_ / "run").string(), "--seed", "1", "--threads",
+         "1", "--budget", "quick"});
+  expectStoppedBy(SIGTERM, std::chrono::milliseconds(1500));
+  start({"compare", study.string(), "--out", (dir_ / "compare").string(), "--jobs", "1",
+         "--budget", "quick"});
+  expectStoppedBy(SIGTERM, std::chrono::milliseconds(1500));
+}
+
 // A replay at a thousandth of real time: Simbody's real-time mode waited a whole frame (10 s)
 // in each report, and SIGTERM killed the program outright.
 TEST_F(UntrustedCommandsTest, SigtermEndsAVerySlowReplayWithinTwoSeconds) {

@@ -26,6 +26,7 @@
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/results.h"
 #include "gaitforge/run/runner.h"
+#include "gaitforge/sim/simulation_guard.h"  // interruptible
 
 namespace gaitforge {
 
@@ -118,7 +119,9 @@ RunRecord runComparisonTask(const study::StudySpec& spec, const CompareRequest& 
                             const ComparisonTask& task, const std::vector<HandoverStep>& prelude,
                             const std::atomic<bool>* stop, std::ostream& progress) {
   // Each run owns its problem (its own Simbody systems) and runs single-threaded.
-  PhaseInstance instance = makePhaseInstance(*task.phase, 1, prelude);
+  // Its hand-over chain is re-simulated as the phase is built: Ctrl-C ends it there too.
+  PhaseInstance instance =
+      interruptible(stop, [&] { return makePhaseInstance(*task.phase, 1, prelude); });
   RunControl control;
   control.stop = stop;
   control.resume = request.resume;

@@ -12,6 +12,7 @@
 #include "gaitforge/opt/tracked_problem.h"
 #include "gaitforge/run/distributed_run.h"
 #include "gaitforge/run/phase_problem.h"
+#include "gaitforge/sim/simulation_guard.h"  // interruptible
 
 namespace gaitforge {
 
@@ -235,7 +236,11 @@ std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest
     if (phase_spec.start_from.empty()) {
       shared_prelude = book.preludeFor(phase_spec, "", 0);
       // Under MPI each batch is split over the job's ranks (run/distributed_run.h).
-      shared = spreadOverRanks(makePhaseInstance(phase_spec, request.threads, shared_prelude),
+      // The hand-over chain is re-simulated as the phase is built: Ctrl-C ends it there too.
+      shared = spreadOverRanks(interruptible(stop, [&] {
+                                 return makePhaseInstance(phase_spec, request.threads,
+                                                          shared_prelude);
+                               }),
                                phase_spec, shared_prelude);
     }
     for (const auto& optimizer_spec : spec.optimizers) {
@@ -258,7 +263,9 @@ std::vector<FinishedRun> runStudy(const study::StudySpec& spec, const RunRequest
         std::vector<HandoverStep> prelude = shared_prelude;
         if (!shared) {
           prelude = book.preludeFor(phase_spec, optimizer_spec.name, seed);
-          own = spreadOverRanks(makePhaseInstance(phase_spec, request.threads, prelude),
+          own = spreadOverRanks(interruptible(stop, [&] {
+                                  return makePhaseInstance(phase_spec, request.threads, prelude);
+                                }),
                                 phase_spec, prelude);
         }
         PhaseInstance& instance = shared ? *shared : *own;
