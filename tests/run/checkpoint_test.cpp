@@ -3,7 +3,9 @@
 #include "gaitforge/run/checkpoint.h"
 
 #include <atomic>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "../opt/same_run.h"
+#include "gaitforge/core/error.h"
 #include "gaitforge/opt/analytic.h"
 #include "gaitforge/opt/nsga2.h"
 #include "gaitforge/opt/tracked_problem.h"
@@ -229,6 +232,182 @@ TEST_F(CheckpointTest, WithoutResumeAJournalIsReplaced) {
   const Outcome fresh = runOnce(spec, dir_ / "j", false, -1);
   EXPECT_EQ(fresh.replayed, 0);
   EXPECT_EQ(readJournal((dir_ / "j").string()).evaluations(), fresh.result.evaluations);
+}
+
+std::string fileText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Sets an environment variable for one scope.
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const char* value) : name_(name) {
+    ::setenv(name, value, 1);
+  }
+  ~ScopedEnvironment() { ::unsetenv(name_); }
+
+ private:
+  const char* name_;
+};
+
+// Issue 38: the journal held every gene of every evaluation in hexadecimal, about 20 bytes
+// per gene: an analytic run of 1000 genes wrote 3 GB in 15 s. Its size per evaluation no
+// longer depends on the gene count.
+TEST_F(CheckpointTest, AJournalsSizeDoesNotGrowWithTheGeneCount) {
+  const study::OptimizerSpec spec = specFor(catalog().optimizers.front());  // ga
+  ASSERT_EQ(spec.algorithm, "ga");
+  auto bytesPerEvaluation = [&](int genes) {
+    AnalyticProblem sphere("sphere", genes, -4.0, 6.0);
+    const fs::path path = dir_ / ("sphere-" + std::to_string(genes));
+    const Outcome done = runOn(sphere, spec, path, false, -1, 1000, 3);
+    EXPECT_EQ(readJournal(path.string()).evaluations(), done.evaluated);
+    EXPECT_GT(done.evaluated, 900);
+    return static_cast<double>(fs::file_size(path)) / static_cast<double>(done.evaluated);
+  };
+  const double few = bytesPerEvaluation(4);
+  const double many = bytesPerEvaluation(1000);
+  EXPECT_LT(many, 64.0) << "a 1000-gene journal holds the genes";
+  EXPECT_NEAR(many, few, 4.0);
+}
+
+// A run whose journal would pass GAITFORGE_JOURNAL_LIMIT ends with the journal whole and
+// within the limit; resumed under a higher limit it ends as if it had never been stopped.
+TEST_F(CheckpointTest, ABatchPastTheJournalsLimitEndsTheRunAndAResumeFinishesIt) {
+  const study::OptimizerSpec spec = specFor(catalog().optimizers.front());
+  const Outcome reference = runOnce(spec, dir_ / "ref", false, -1);
+  const fs::path path = dir_ / "limited";
+  {
+    const ScopedEnvironment limit("GAITFORGE_JOURNAL_LIMIT", "3000");
+    try {
+      runOnce(spec, path, false, -1);
+      FAIL() << "a journal of " << fs::file_size(path) << " bytes passed a limit of 3000";
+    } catch (const ProblemBroken& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+      EXPECT_NE(message.find("limit of 2.93 KiB"), std::string::npos) << message;
+      EXPECT_NE(message.find("GAITFORGE_JOURNAL_LIMIT"), std::string::npos) << message;
+    }
+  }
+  EXPECT_LE(fs::file_size(path), 3000u);
+  const long journaled = readJournal(path.string()).evaluations();
+  EXPECT_GT(journaled, 0);
+  const Outcome resumed = runOnce(spec, path, true, -1);
+  test_support::expectSameRun(reference.result, resumed.result);
+  EXPECT_EQ(resumed.replayed, journaled);
+}
+
+TEST_F(CheckpointTest, ALimitThatIsNotOneIsRefusedNamingTheVariable) {
+  for (const char* bad : {"lots", "-5", "0", "1.5GiB", "3 GiB", "2GB", "99999999999999999999"}) {
+    const ScopedEnvironment limit(kJournalLimitVariable, bad);
+    try {
+      journalLimit();
+      FAIL() << bad << " was taken for a limit";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("GAITFORGE_JOURNAL_LIMIT=") + bad),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  const ScopedEnvironment limit(kJournalLimitVariable, "4GiB");
+  EXPECT_EQ(journalLimit(), std::uint64_t(4) << 30);
+}
+
+// Records every batch that reaches `inner`, and its outcomes.
+class RecordingProblem : public Problem {
+ public:
+  explicit RecordingProblem(Problem& inner) : inner_(inner) {}
+  const std::vector<Gene>& genes() const override { return inner_.genes(); }
+  double failureFitness() const override { return inner_.failureFitness(); }
+  std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& batch) override {
+    std::vector<Evaluation> out = inner_.evaluate(batch);
+    batches.push_back(batch);
+    outcomes.push_back(out);
+    return out;
+  }
+  std::vector<std::vector<std::vector<double>>> batches;
+  std::vector<std::vector<Evaluation>> outcomes;
+
+ private:
+  Problem& inner_;
+};
+
+std::string hexDouble(double x) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::hex).ptr;
+  return std::string(buffer, end);
+}
+
+// The first `count` batches of `run` as a journal of 5f9e2a7 and before ("gaitforge
+// checkpoint 1": every gene in hexadecimal), for single-objective outcomes.
+std::string journalOfGenes(const RecordingProblem& run, std::size_t count) {
+  std::string text = "gaitforge checkpoint 1\n";
+  for (const auto& [key, value] : kIdentity) text += key + " " + value + "\n";
+  text += "---\n";
+  for (std::size_t b = 0; b < count; ++b) {
+    std::string body = "batch " + std::to_string(run.batches[b].size()) + "\n";
+    for (std::size_t i = 0; i < run.batches[b].size(); ++i) {
+      const Evaluation& e = run.outcomes[b][i];
+      EXPECT_TRUE(e.objectives.empty() && e.constraint_violation == 0.0);
+      body += std::string(e.failed ? "1" : "0") + " " + hexDouble(e.fitness);
+      for (double g : run.batches[b][i]) body += " " + hexDouble(g);
+      body += "\n";
+    }
+    text += body + "sum " + fingerprint(body) + "\n";
+  }
+  return text;
+}
+
+// Journals written by an older build hold the genes; a resume reads them, ends the run as if
+// it had never been stopped, and continues the journal in fingerprints.
+TEST_F(CheckpointTest, AJournalOfGenesFromAnOlderBuildStillResumes) {
+  for (const char* name : {"ga", "nlopt:LN_SBPLX"}) {
+    SCOPED_TRACE(name);
+    const study::OptimizerInfo* info = nullptr;
+    for (const auto& o : catalog().optimizers)
+      if (o.name == name) info = &o;
+    ASSERT_NE(info, nullptr);
+    const study::OptimizerSpec spec = specFor(*info);
+    AnalyticProblem analytic("rosenbrock", 4, -3.0, 6.0);
+    RecordingProblem recorded(analytic);
+    const Outcome reference = runOn(recorded, spec, dir_ / (std::string(name) + "-ref"), false,
+                                    -1, 300, 7);
+    const std::size_t kept = recorded.batches.size() / 2;
+    long kept_evaluations = 0;
+    for (std::size_t b = 0; b < kept; ++b)
+      kept_evaluations += static_cast<long>(recorded.batches[b].size());
+    const fs::path path = dir_ / (std::string(name) + "-old");
+    std::ofstream(path, std::ios::binary) << journalOfGenes(recorded, kept);
+    ASSERT_EQ(readJournal(path.string()).evaluations(), kept_evaluations);
+
+    const Outcome resumed = runOnce(spec, path, true, -1);
+    test_support::expectSameRun(reference.result, resumed.result);
+    EXPECT_EQ(resumed.replayed, kept_evaluations);
+    const std::string after = fileText(path);
+    EXPECT_EQ(after.substr(0, after.find('\n')), "gaitforge checkpoint 2");
+    EXPECT_EQ(readJournal(path.string()).evaluations(), reference.result.evaluations);
+  }
+}
+
+// A journal that is a symbolic link (a results folder from elsewhere) is refused on resume:
+// the file it points to is neither replayed nor appended to.
+TEST_F(CheckpointTest, AJournalThatIsASymbolicLinkIsRefused) {
+  const study::OptimizerSpec spec = specFor(catalog().optimizers.front());
+  const fs::path elsewhere = dir_ / "elsewhere";
+  runOnce(spec, elsewhere, false, 50);
+  const std::string before = fileText(elsewhere);
+  const fs::path link = dir_ / "linked";
+  fs::create_symlink(elsewhere, link);
+  try {
+    runOnce(spec, link, true, -1);
+    FAIL() << "a journal reached through a symbolic link was resumed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(link.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("symbolic link"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(fileText(elsewhere), before);
 }
 
 }  // namespace
