@@ -288,6 +288,15 @@ std::string NloptOptimizer::problemWith(std::size_t dimension, long budget) cons
   const AlgorithmSpec spec = resolve(algorithm_, settings_);
   if (spec.main == nlopt::GN_AGS && dimension > 10)
     return "GN_AGS takes at most 10 genes, the phase has " + std::to_string(dimension);
+  // Measured: NEWUOA refuses 1 gene when it starts ("dimension 1 must be >= 2"); as MLSL's
+  // local algorithm every local search fails so, and MLSL runs on as its sampling alone.
+  const bool newuoa = spec.main == nlopt::LN_NEWUOA_BOUND ||
+                      (spec.has_local && spec.local == nlopt::LN_NEWUOA_BOUND);
+  if (newuoa && dimension < 2)
+    return "LN_NEWUOA_BOUND needs at least 2 genes, the phase has " + std::to_string(dimension) +
+           (spec.has_local ? " (as MLSL's local algorithm each of its local searches would fail)"
+                           : "") +
+           "; LN_BOBYQA, LN_SBPLX and LN_COBYLA take 1";
   // Measured: LN_BOBYQA (alone or inside MLSL) fails before any evaluation with "insufficient
   // space between the bounds" above 1, half the encoding's width; the others accept up to 2.
   const bool bobyqa =

@@ -75,8 +75,9 @@ class NloptOptimizer : public Optimizer {
   // Requires options.budget >= 1. Uses exactly the budget unless stopped, or unless NLopt
   // returns without evaluating anything.
   OptimizationResult run(Problem& problem, const RunOptions& options) override;
-  // GN_AGS takes at most 10 genes; BOBYQA's first trust region (initial_step) must fit in the
-  // box: NLopt refuses both only when it starts.
+  // GN_AGS takes at most 10 genes, LN_NEWUOA_BOUND (alone or inside MLSL) at least 2, and
+  // BOBYQA's first trust region (initial_step) must fit in the box: NLopt refuses these only
+  // when it starts.
   std::string problemWith(std::size_t dimension, long budget) const override;
 
  private:

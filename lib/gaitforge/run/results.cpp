@@ -14,11 +14,8 @@ namespace gaitforge {
 
 std::string runFolder(const std::string& out_dir, const std::string& phase,
                       const std::string& optimizer, std::uint64_t seed) {
-  // An optimizer name such as "nlopt:LN_SBPLX" must stay one folder name.
-  std::string safe = optimizer;
-  for (char& c : safe)
-    if (c == ':' || c == '/') c = '_';
-  return (std::filesystem::path(out_dir) / phase / safe / ("seed-" + std::to_string(seed)))
+  return (std::filesystem::path(out_dir) / phase / study::optimizerFolder(optimizer) /
+          ("seed-" + std::to_string(seed)))
       .string();
 }
 

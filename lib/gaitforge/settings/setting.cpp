@@ -39,7 +39,7 @@ std::string SettingInfo::problemWith(const std::string& choice) const {
   if (kind != SettingKind::Choice) return "must be a number";
   for (const auto& have : choices)
     if (have == choice) return "";
-  return "unknown choice '" + choice + "'; valid choices: " + joinNames(choices);
+  return "unknown choice '" + escapeControls(choice) + "'; valid choices: " + joinNames(choices);
 }
 
 const SettingInfo* SettingsSchema::find(const std::string& key) const {

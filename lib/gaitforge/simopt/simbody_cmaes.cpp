@@ -231,6 +231,13 @@ long SimbodyCmaes::firstBatch(std::size_t dimension) const {
   return simbodyCmaesPopulation(settings_, dimension);
 }
 
+std::string SimbodyCmaes::problemWith(std::size_t dimension, long budget) const {
+  if (dimension < 2)
+    return "Simbody's CMAES needs at least 2 genes, the phase has " + std::to_string(dimension) +
+           "; use cmaes, gaitforge's own CMA-ES, which takes 1";
+  return Optimizer::problemWith(dimension, budget);
+}
+
 int simbodyCmaesSeed(std::uint64_t seed) { return static_cast<int>(seed % kSeedModulus) + 1; }
 
 SimbodyCmaes::SimbodyCmaes(SimbodyCmaesSettings settings) : settings_(settings) {

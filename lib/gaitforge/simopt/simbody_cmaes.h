@@ -88,6 +88,8 @@ class SimbodyCmaes : public Optimizer {
   std::string name() const override { return "simbody-cmaes"; }
   const SimbodyCmaesSettings& settings() const { return settings_; }
   long firstBatch(std::size_t dimension) const override;
+  // Simbody's CMAES refuses a problem of 1 gene only when it starts: said at parse time.
+  std::string problemWith(std::size_t dimension, long budget) const override;
 
   // Requires a problem with at least 2 genes and options.budget >= 1. Ends as described above.
   OptimizationResult run(Problem& problem, const RunOptions& options) override;

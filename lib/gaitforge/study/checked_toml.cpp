@@ -23,15 +23,23 @@ bool isBareKey(const std::string& key) {
   return true;
 }
 
+bool sameFolderName(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (lower(a[i]) != lower(b[i])) return false;
+  return true;
+}
+
 std::string child(const std::string& path, const std::string& key) {
   std::string written = key;
   if (!isBareKey(key)) {
-    written = "\"";
+    std::string inner;
     for (char c : key) {
-      if (c == '"' || c == '\\') written += '\\';
-      written += c;
+      if (c == '"' || c == '\\') inner += '\\';
+      inner += c;
     }
-    written += '"';
+    written = "\"" + escapeControls(inner) + "\"";
   }
   return path.empty() ? written : path + "." + written;
 }

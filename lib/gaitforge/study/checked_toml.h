@@ -15,14 +15,19 @@
 namespace gaitforge::study {
 
 // Messages here format numbers and name lists as everywhere else (core/text_format.h).
+using ::gaitforge::escapeControls;
 using ::gaitforge::formatNumber;
 using ::gaitforge::joinNames;
 // ASCII letters, digits, '_' and '-': the characters of a TOML bare key (and of phase names,
 // which become folders).
 bool isNameChar(char c);
 bool isBareKey(const std::string& key);
+// Whether two folder names are one folder on every file system results folders travel to:
+// equal but for ASCII case (macOS's and Windows's file systems ignore case by default).
+bool sameFolderName(const std::string& a, const std::string& b);
 // The path of a key below `path`, written as in TOML, so that a quoted key such as "a.b"
-// stays one key: child("phase[0]", "gene") is "phase[0].gene".
+// stays one key: child("phase[0]", "gene") is "phase[0].gene". Control characters in a key
+// are shown escaped (escapeControls), so that a message stays one line.
 std::string child(const std::string& path, const std::string& key);
 // The path of an array element: item("study.seeds", 2) is "study.seeds[2]".
 std::string item(const std::string& path, std::size_t index);

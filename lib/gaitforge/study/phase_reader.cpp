@@ -28,7 +28,7 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   if (phase.name.empty()) fail(name, name_path + " must not be empty");
   for (char c : phase.name) {
     if (!isNameChar(c)) {
-      fail(name, name_path + " '" + phase.name +
+      fail(name, name_path + " '" + escapeControls(phase.name) +
                      "' may use only letters, digits, '_' and '-' (it names a folder)");
     }
   }
@@ -36,6 +36,13 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
     if (other.name == phase.name) {
       fail(name, name_path + ": phase '" + phase.name + "' is already defined at line " +
                      std::to_string(other.where.line) + "; phase names must be unique");
+    }
+    if (sameFolderName(other.name, phase.name)) {
+      fail(name, name_path + ": phase '" + phase.name + "' would write its runs into the folder " +
+                     other.name + "/ of phase '" + other.name + "' (line " +
+                     std::to_string(other.where.line) +
+                     "): folder names that differ only in case are one folder on macOS and "
+                     "Windows; rename one of them");
     }
   }
 
@@ -49,7 +56,7 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
     if (info.name == phase.model) model = &info;
   }
   if (model == nullptr) {
-    fail(model_node, model_path + ": unknown model '" + phase.model +
+    fail(model_node, model_path + ": unknown model '" + escapeControls(phase.model) +
                          "'; valid models: " + joinNames(models));
   }
 
@@ -62,7 +69,7 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   for (const auto& info : model->costs) {
     if (info.name == phase.cost) cost = &info;
   }
-  if (cost == nullptr) fail(cost_node, cost_path + ": unknown cost '" + phase.cost + "'" + costs);
+  if (cost == nullptr) fail(cost_node, cost_path + ": unknown cost '" + escapeControls(phase.cost) + "'" + costs);
 
   // Simulated and analytic models take different keys; refuse the other kind's.
   const std::vector<std::string> foreign =
@@ -174,7 +181,7 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
       if (other.name == phase.start_from) source = &other;
     }
     if (source == nullptr) {
-      fail(*from, key + ": '" + phase.start_from + "' is not an earlier phase of this study" +
+      fail(*from, key + ": '" + escapeControls(phase.start_from) + "' is not an earlier phase of this study" +
                       (names.empty() ? "; there are no earlier phases"
                                      : "; earlier phases: " + joinNames(names)));
     }
@@ -195,10 +202,12 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
   std::error_code error;
   const auto status = std::filesystem::status(resolved, error);
   if (!std::filesystem::exists(status)) {
-    fail(*file, key + ": hand-over file '" + resolved.string() + "' does not exist");
+    fail(*file, key + ": hand-over file '" + escapeControls(resolved.string()) +
+                    "' does not exist");
   }
   if (!std::filesystem::is_regular_file(status)) {
-    fail(*file, key + ": hand-over file '" + resolved.string() + "' is not a regular file");
+    fail(*file, key + ": hand-over file '" + escapeControls(resolved.string()) +
+                   "' is not a regular file");
   }
   phase.start_file = resolved.string();
   // The file is read whole now, so that a damaged or foreign hand-over is reported here and
@@ -212,8 +221,8 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
   }
   for (std::size_t i = 0; i < models.size(); ++i)
     checkStartsFrom(*file, key, model, models[i],
-                    "step " + std::to_string(i + 1) + " of hand-over file '" + phase.start_file +
-                        "'");
+                    "step " + std::to_string(i + 1) + " of hand-over file '" +
+                        escapeControls(phase.start_file) + "'");
 }
 
 void PhaseReader::checkStartsFrom(const toml::node& node, const std::string& key,
@@ -260,7 +269,7 @@ Gene PhaseReader::readGene(const toml::table& table, const std::string& path,
   gene.name = asString(name, name_path);
   bool known = false;
   for (const auto& have : cost.genes) known = known || have == gene.name;
-  if (!known) fail(name, name_path + ": unknown gene '" + gene.name + "'" + genes);
+  if (!known) fail(name, name_path + ": unknown gene '" + escapeControls(gene.name) + "'" + genes);
 
   gene.min = asNumber(required(table, path, "min", where), child(path, "min"));
   const toml::node& max = required(table, path, "max", where);

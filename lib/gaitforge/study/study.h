@@ -58,6 +58,16 @@ struct OptimizerSpec {
   SourceLocation where;
 };
 
+// The folder name of an optimizer's runs (DIR/<phase>/<folder>/seed-<N>/): its name with ':'
+// and '/' (of an algorithm's name such as "nlopt:LN_SBPLX") made '_', so that it stays one
+// folder. The parser refuses two optimizers of a study whose folders would be one.
+inline std::string optimizerFolder(const std::string& optimizer) {
+  std::string folder = optimizer;
+  for (char& c : folder)
+    if (c == ':' || c == '/') c = '_';
+  return folder;
+}
+
 struct StudySpec {
   std::string path;         // the file it was read from ("" for a string)
   std::string source;       // the file's text, copied into every results folder
