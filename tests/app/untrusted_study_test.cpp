@@ -57,7 +57,8 @@ TEST_F(UntrustedStudyTest, AThousandGeneRunsJournalStaysSmall) {
   ASSERT_TRUE(status.has_value());
   ASSERT_EQ(*status, 130) << readFile(errPath());
   const std::string text = readFile(journal());
-  const int evaluations = 100 * count(text, "\nsum ");  // batches of the GA's population
+  // One line per evaluation, starting with its outcome: 0, or 1 for a failed one.
+  const int evaluations = count(text, "\n0 ") + count(text, "\n1 ");
   ASSERT_GE(evaluations, 500) << text.substr(0, 300);
   const double per_evaluation = static_cast<double>(text.size()) / evaluations;
   EXPECT_LT(per_evaluation, 64.0) << text.size() << " bytes for " << evaluations;
