@@ -128,6 +128,31 @@ TEST_F(UntrustedStudyTest, OptimizersThatCannotRunOneGeneAreRefusedAtTheirLine) 
   }
 }
 
+// simbody-cmaes on 100 genes drew each point hundreds of thousands of times before it lay in
+// the box, deaf to Ctrl-C and SIGTERM (1000 genes: still going after 30 minutes); refused at
+// its line, naming the largest initial_step that would do. (On the code before, killed after
+// 60 s.)
+TEST_F(UntrustedStudyTest, SimbodyCmaesWhoseSamplingWouldNotEndIsRefusedAtItsLine) {
+  const std::string text = analyticStudy(100, {"name = \"simbody-cmaes\""});
+  const fs::path study = writeStudy(text);
+  const Output result = runCommand({"timeout", "-s", "KILL", "60", GAITFORGE_BIN, "run",
+                                    study.string(), "--out", out().string()});
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_NE(result.err.find(study.string() + ":" +
+                            std::to_string(lineOf(text, "[[optimizer]]")) + ":"),
+            std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("lower initial_step to at most 0.22"), std::string::npos)
+      << result.err;
+  EXPECT_FALSE(fs::exists(out()));
+  // With a smaller step the same genes run, in a second.
+  const std::string lowered = replaceOnce(text, "name = \"simbody-cmaes\"",
+                                          "name = \"simbody-cmaes\"\ninitial_step = 0.1");
+  const Output ran = runCommand({"timeout", "-s", "KILL", "60", GAITFORGE_BIN, "run",
+                                 writeStudy(lowered).string(), "--out", out().string()});
+  EXPECT_EQ(ran.status, 0) << ran.err;
+}
+
 // Every optimizer of the catalog either runs a 1-gene phase or is refused at its
 // [[optimizer]] line (exit 2, nothing written): none fails once it has started.
 TEST_F(UntrustedStudyTest, EveryOptimizerRunsAOneGenePhaseOrRefusesItAtItsLine) {

@@ -19,6 +19,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/rng.h"
+#include "gaitforge/core/text_format.h"
 
 namespace gaitforge {
 
@@ -231,10 +232,31 @@ long SimbodyCmaes::firstBatch(std::size_t dimension) const {
   return simbodyCmaesPopulation(settings_, dimension);
 }
 
+double simbodyCmaesStartingDraws(double initial_step, std::size_t dimension) {
+  // A coordinate of a mean uniform in [-1, 1] plus initial_step * N(0, 1) leaves the box with
+  // probability initial_step * E[max(Z, 0)] = initial_step / sqrt(2 pi) (for steps below 1).
+  const double outside = initial_step / std::sqrt(2.0 * M_PI);
+  return std::exp(-static_cast<double>(dimension) * std::log1p(-std::min(outside, 0.999)));
+}
+
 std::string SimbodyCmaes::problemWith(std::size_t dimension, long budget) const {
   if (dimension < 2)
     return "Simbody's CMAES needs at least 2 genes, the phase has " + std::to_string(dimension) +
            "; use cmaes, gaitforge's own CMA-ES, which takes 1";
+  const double draws = simbodyCmaesStartingDraws(settings_.initial_step, dimension);
+  if (draws > kSimbodyCmaesMaxStartingDraws) {
+    // The largest step that keeps the draws within the bound, rounded down to 3 digits.
+    const double step = std::floor(1000.0 * std::sqrt(2.0 * M_PI) *
+                                   -std::expm1(-std::log(kSimbodyCmaesMaxStartingDraws) /
+                                               static_cast<double>(dimension))) /
+                        1000.0;
+    return "c-cmaes redraws each point until it lies inside the genes' box, about " +
+           formatNumber(std::round(draws)) + " draws per point at the start with initial_step " +
+           formatNumber(settings_.initial_step) + " on " + std::to_string(dimension) +
+           " genes (more than " + formatNumber(kSimbodyCmaesMaxStartingDraws) +
+           ", and Ctrl-C is not seen while it draws); lower initial_step to at most " +
+           formatNumber(step) + ", or use cmaes";
+  }
   return Optimizer::problemWith(dimension, budget);
 }
 

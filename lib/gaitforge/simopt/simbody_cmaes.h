@@ -75,6 +75,17 @@ struct SimbodyCmaesSettings {
 // The study-file keys of SimbodyCmaesSettings, with their ranges; population 1 is refused.
 const SettingsTable<SimbodyCmaesSettings>& simbodyCmaesSettingsTable();
 
+// c-cmaes redraws every sampled point until it lies in the box [-1, 1]^n: at the start, with
+// a mean uniform in the box and step initial_step, about (1 - initial_step / sqrt(2 pi))^-n
+// draws per point, each costing O(n^2), and its loop does not see the stop flag. Measured
+// for 200 evaluations at initial_step 0.3 (expected draws in brackets): 60 genes 0.2 s
+// (2e3), 80 genes 10 s (3e4), 90 genes over 20 s (1e5), 100 genes over 120 s (3e5), 1000
+// genes still going after 30 min and deaf to SIGTERM. Settings above 1e4 draws (at
+// initial_step 0.3: above 72 genes), where sampling a point starts to cost about what a
+// simulated evaluation does, are refused at the study's [[optimizer]] line (problemWith).
+inline constexpr double kSimbodyCmaesMaxStartingDraws = 1e4;
+double simbodyCmaesStartingDraws(double initial_step, std::size_t dimension);
+
 // The lambda c-cmaes uses for these settings in dimension n >= 1.
 int simbodyCmaesPopulation(const SimbodyCmaesSettings& settings, std::size_t dimension);
 
@@ -88,7 +99,8 @@ class SimbodyCmaes : public Optimizer {
   std::string name() const override { return "simbody-cmaes"; }
   const SimbodyCmaesSettings& settings() const { return settings_; }
   long firstBatch(std::size_t dimension) const override;
-  // Simbody's CMAES refuses a problem of 1 gene only when it starts: said at parse time.
+  // Simbody's CMAES refuses a problem of 1 gene only when it starts, and its sampling does
+  // not end in a reasonable time past kSimbodyCmaesMaxStartingDraws: both said at parse time.
   std::string problemWith(std::size_t dimension, long budget) const override;
 
   // Requires a problem with at least 2 genes and options.budget >= 1. Ends as described above.
