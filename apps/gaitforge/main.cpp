@@ -229,6 +229,7 @@ int main(int argc, char** argv) {
     checkWorkers("--threads", request.threads);
     checkWorkers("--jobs", compare_request.jobs);
     if (*seed_option) request.seed = parseSeed(seed_text);
+    if (*run || *compare) gaitforge::journalLimit();  // a bad GAITFORGE_JOURNAL_LIMIT, refused
     const auto spec = gaitforge::study::parseStudyFile(study_path, gaitforge::catalog());
     // In an MPI job, rank 0 alone claims the results folder and writes results; the others
     // serve it (run/distributed_run.h, run/distributed_compare.h).

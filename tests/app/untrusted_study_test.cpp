@@ -90,9 +90,12 @@ TEST_F(UntrustedStudyTest, ARunWhoseJournalWouldPassItsLimitStopsAndResumesUnder
   EXPECT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_TRUE(fs::exists(journal().parent_path() / "best.json"));
 
+  // A limit that is not one is refused before the results folder exists.
+  fs::remove_all(out());
   const Output refused = runCommand(thousandGenes("much"));
   EXPECT_EQ(refused.status, 2) << refused.err;
   EXPECT_NE(refused.err.find("GAITFORGE_JOURNAL_LIMIT=much"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(out()));
 }
 
 // --- one folder per optimizer entry ----------------------------------------------------------------
