@@ -20,7 +20,7 @@
 // 5f9e2a7: 19 bytes per gene per evaluation, 2.8 GB for an analytic run of 1000 genes)
 // are still read, in bounded memory, and written again as fingerprints when resumed.
 // Measured (doc/study-files.md, "Checkpoints"), whatever the number of genes: 39 to 41 bytes
-// per evaluation for optimizers that evaluate a generation per batch (ga, nsga2, cmaes; 39.8
+// per evaluation for optimizers that evaluate a generation per batch (ga, nsga2, cmaes; about 40
 // for the GA at 1000 genes, where version 1 wrote 18 992), 68 for those that evaluate one
 // point per batch (NLopt, simbody-cmaes); about 23 more per objective or constraint violation.
 //
