@@ -18,6 +18,7 @@
 
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/results_root.h"
 
 namespace gaitforge {
 
@@ -430,8 +431,8 @@ CheckpointedProblem::CheckpointedProblem(Problem& inner, std::string path,
     journal_.version = 2;
     journal_.valid_bytes = text.size();
   }
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
-  GF_CHECK(fd_ >= 0, "cannot open " << path_ << ": " << std::strerror(errno));
+  // Reached from the results root without following a link (core/results_root.h).
+  fd_ = openFileForWriting(path_, O_WRONLY | O_APPEND).release();
   // A torn last batch is cut off, so that the next one appends after whole batches.
   if (::ftruncate(fd_, static_cast<off_t>(journal_.valid_bytes)) != 0) {
     const int err = errno;
@@ -499,8 +500,11 @@ void CheckpointedProblem::append(const std::vector<std::vector<double>>& batch,
 void CheckpointedProblem::discard() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
-  std::error_code ignored;
-  std::filesystem::remove(path_, ignored);
+  try {
+    removeForWriting(path_);
+  } catch (const Error&) {
+    // A journal no longer reachable without a link is not ours to remove.
+  }
 }
 
 }  // namespace gaitforge
