@@ -248,31 +248,9 @@ TEST_F(UntrustedCommandsTest, AHostileStartFileIsRefusedWhenTheStudyIsRead) {
 // meanwhile ("cannot write rel/sphere/simbody-cmaes/seed-2/history.csv"). The MPI case is in
 // distributed_test.cpp.
 TEST_F(UntrustedCommandsTest, ARelativeResultsFolderHoldsWhileSimbodyCmaesRunsBesideOtherRuns) {
-  writeFile(dir_ / "sphere.toml", R"([study]
-name = "relative_out"
-description = "the GA and Simbody's CMA-ES side by side: c-cmaes runs while results are written"
-seeds = [1, 2, 3, 4]
-reference = "ga"
-
-[budget]
-quick = 1000
-full = 2000
-
-[[phase]]
-name = "sphere"
-model = "analytic"
-cost = "sphere"
-dimension = 10
-min = -4.0
-max = 6.0
-
-[[optimizer]]
-name = "ga"
-population = 20
-
-[[optimizer]]
-name = "simbody-cmaes"
-)");
+  // Copied into the test folder, which the relative paths below start from.
+  writeFile(dir_ / "sphere.toml", readFile(kSource / "tests" / "data" / "studies" /
+                                           "ga_beside_simbody_cmaes.toml"));
   const Output alone = run({"compare", (dir_ / "sphere.toml").string(), "--out",
                             (dir_ / "alone").string(), "--budget", "quick", "--jobs", "1"});
   ASSERT_EQ(alone.status, 0) << alone.err;
