@@ -1,8 +1,12 @@
 // What one evaluation costs on each model at the settings its study ran with: the stored best
 // genes of each study, simulated as an optimizer evaluates them (no recorder, early
-// termination on), R times. Prints the median wall time, the integrator's steps, and the
-// realizations per evaluation (Simbody's count of Acceleration-stage realizations: one per
-// derivative evaluation of the integrator, plus the costs' own).
+// termination on), R times. Prints the median wall time, the integrator's steps (accepted and
+// rejected by its error test) and the realizations per evaluation: Simbody's count of
+// Acceleration-stage realizations over the whole evaluation, and those of its main simulation's
+// integrator (its stages and retries), also per accepted step. The difference is what else
+// realized the system: the observers and costs, and the replays a phase scores beside its main
+// run (a mirrored or backward replay simulates again, and its steps are not among the main
+// run's).
 //
 //   build/bin/bench_model_costs [--repeats R] SOURCE...
 //
@@ -54,8 +58,9 @@ int main(int argc, char** argv) try {
   if (sources.empty()) sources = regressionHandovers();
 
   std::printf("%d repeats per run, median wall time of one evaluation on one thread\n", repeats);
-  std::printf("%-38s %-12s %6s %-22s %7s %9s %9s %9s\n", "source", "phase", "sim s", "integrator",
-              "steps", "realiz.", "ms/eval", "ms/sim s");
+  std::printf("%-38s %-12s %6s %-22s %7s %7s %9s %9s %7s %9s %9s\n", "source", "phase", "sim s",
+              "integrator", "steps", "reject.", "realiz.", "by integ.", "/step", "ms/eval",
+              "ms/sim s");
   for (const std::string& source : sources) {
     const StoredRun run = loadStoredRun(source);
     const std::unique_ptr<Phase> phase = phaseFactory(run.spec, run.prelude)();
@@ -81,9 +86,12 @@ int main(int argc, char** argv) try {
     const IntegratorSettings settings = integratorOf(run.spec);
     std::snprintf(integrator, sizeof integrator, "%s %g",
                   integratorName(settings.integrator).c_str(), settings.accuracy);
-    std::printf("%-38s %-12s %6.2f %-22s %7ld %9ld %9.1f %9.1f%s\n", name.c_str(),
-                run.spec.name.c_str(), outcome.status.end_time, integrator, outcome.status.steps,
-                realizations, t, t / std::max(outcome.status.end_time, 1e-9),
+    const SimulationStatus& status = outcome.status;
+    std::printf("%-38s %-12s %6.2f %-22s %7ld %7ld %9ld %9ld %7.1f %9.1f %9.1f%s\n",
+                name.c_str(), run.spec.name.c_str(), status.end_time, integrator, status.steps,
+                status.rejected_steps, realizations, status.integrator_realizations,
+                static_cast<double>(status.integrator_realizations) / std::max(status.steps, 1L),
+                t, t / std::max(status.end_time, 1e-9),
                 outcome.evaluation.failed ? "  FAILED" : "");
   }
   return 0;

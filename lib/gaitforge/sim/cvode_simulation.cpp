@@ -226,6 +226,9 @@ SimulationStatus simulateWithCvode(const Mechanism& mechanism, double duration,
     long error_test_failures = 0;
     CVodeGetNumErrTestFails(run.cvode, &error_test_failures);
     status.rejected_steps = error_test_failures;
+    long rhs_calls = 0;
+    CVodeGetNumRhsEvals(run.cvode, &rhs_calls);
+    status.integrator_realizations = rhs_calls;
     status.end_time = t - t0;
     if (final_state) {
       mechanism.matter.convertToQuaternions(seen, *final_state);

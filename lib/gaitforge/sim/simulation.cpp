@@ -129,6 +129,7 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
     status.end_time = integ->getTime();
     status.steps = integ->getNumStepsTaken();
     status.rejected_steps = integ->getNumErrorTestFailures();
+    status.integrator_realizations = integ->getNumRealizations();
     if (final_state) *final_state = integ->getState();
   } catch (const std::exception& e) {
     status.outcome = SimulationOutcome::Failed;

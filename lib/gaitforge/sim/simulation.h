@@ -38,6 +38,10 @@ struct SimulationStatus {
   double end_time = 0.0;      // simulated time reached
   long steps = 0;             // internal integrator steps taken (0 when it threw)
   long rejected_steps = 0;    // steps tried and rejected by the error test (redone smaller)
+  // Derivative evaluations the integrator itself asked for (its stages, error estimates and
+  // retries; CVODE's right-hand-side calls). The system's count of Acceleration realizations
+  // minus this is what observers, costs and controllers realized beside it.
+  long integrator_realizations = 0;
   std::string failure;        // why it failed (empty unless Failed)
   bool failed() const { return outcome == SimulationOutcome::Failed; }
 };
