@@ -145,7 +145,8 @@ TEST_F(UntrustedFilesTest, ExportStopsOnSigtermWithinTwoSecondsWritingNothingHal
   ASSERT_TRUE(status.has_value()) << "export did not exit after SIGTERM";
   EXPECT_EQ(*status, 130) << readFile(errPath());
   EXPECT_LT(secondsSince(stopped), 2.0);
-  EXPECT_TRUE(fs::is_empty(out() / "export")) << "a part of the export was left";
+  EXPECT_TRUE(!fs::exists(out() / "export") || fs::is_empty(out() / "export"))
+      << "a part of the export was left";
 }
 
 }  // namespace

@@ -114,33 +114,40 @@ TEST_F(Subprocess, OurDescriptorsDoNotReachTheProgram) {
 
 TEST_F(Subprocess, TheStopFlagEndsTheProgramWithinASecond) {
   std::atomic<bool> stop{false};
+  Clock::time_point raised;
   std::thread later([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    raised = Clock::now();
     stop = true;
   });
-  const auto start = Clock::now();
   const ProgramResult result = runProgram({"sleep", "30"}, {{}, &stop});
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   later.join();
+  // From the moment the flag was raised: a loaded machine may oversleep the 200 ms.
+  const double seconds = std::chrono::duration<double>(Clock::now() - raised).count();
   EXPECT_TRUE(result.stopped);
   EXPECT_EQ(result.signal, SIGTERM);
-  EXPECT_LT(seconds, 1.5);
+  EXPECT_LT(seconds, 1.3);
   EXPECT_FALSE(result.succeeded());
 }
 
 TEST_F(Subprocess, AProgramThatIgnoresSigtermIsKilled) {
   // A program that ignores SIGTERM: sleep with SIGTERM ignored, as an ignored signal stays
   // ignored across exec (the shell here is the program under test, not a way to start one).
+  // The flag is raised once the shell has set its trap (it then writes `ready`), not after a
+  // guess at how long that takes on a loaded machine.
   std::atomic<bool> stop{false};
+  Clock::time_point raised;
+  const fs::path ready = dir_ / "ready";
   std::thread later([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the trap set by then
+    for (int i = 0; i < 1000 && !fs::exists(ready); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    raised = Clock::now();
     stop = true;
   });
-  const auto start = Clock::now();
   const ProgramResult result =
-      runProgram({"sh", "-c", "trap '' TERM; exec sleep 30"}, {{}, &stop});
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      runProgram({"sh", "-c", "trap '' TERM; : > ready; exec sleep 30"}, {dir_, &stop});
   later.join();
+  const double seconds = std::chrono::duration<double>(Clock::now() - raised).count();
   EXPECT_TRUE(result.stopped);
   EXPECT_EQ(result.signal, SIGKILL);
   EXPECT_LT(seconds, 2.0);

@@ -380,6 +380,7 @@ TEST_F(CheckpointTest, AJournalOfGenesFromAnOlderBuildStillResumes) {
       kept_evaluations += static_cast<long>(recorded.batches[b].size());
     const fs::path path = dir_ / (std::string(name) + "-old");
     std::ofstream(path, std::ios::binary) << journalOfGenes(recorded, kept);
+    ASSERT_GT(kept_evaluations, 0) << "the older journal must hold batches to replay";
     ASSERT_EQ(readJournal(path.string()).evaluations(), kept_evaluations);
 
     const Outcome resumed = runOnce(spec, path, true, -1);
@@ -398,6 +399,7 @@ TEST_F(CheckpointTest, AJournalThatIsASymbolicLinkIsRefused) {
   const fs::path elsewhere = dir_ / "elsewhere";
   runOnce(spec, elsewhere, false, 50);
   const std::string before = fileText(elsewhere);
+  ASSERT_FALSE(before.empty()) << "the file the link points to must hold something to keep";
   const fs::path link = dir_ / "linked";
   fs::create_symlink(elsewhere, link);
   try {

@@ -15,14 +15,9 @@ namespace {
 // line and column. Outside strings a JSON number is the only token holding a digit or '-', so
 // a scan that skips strings finds each one.
 void refuseNumbersBeyondRange(const std::string& text, const std::string& where) {
-  int line = 1;
-  std::size_t line_start = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
-    if (c == '\n') {
-      ++line;
-      line_start = i + 1;
-    } else if (c == '"') {
+    if (c == '"') {
       for (++i; i < text.size() && text[i] != '"'; ++i)
         if (text[i] == '\\') ++i;  // an escaped character, perhaps a quote
     } else if (c == '-' || (c >= '0' && c <= '9')) {
@@ -31,8 +26,10 @@ void refuseNumbersBeyondRange(const std::string& text, const std::string& where)
                                       std::string_view::npos)
         ++end;
       std::string problem;
-      if (!parseDecimal(std::string_view(text).substr(i, end - i), &problem))
-        throw InputError(where, line, static_cast<int>(i - line_start + 1), problem);
+      if (!parseDecimal(std::string_view(text).substr(i, end - i), &problem)) {
+        const TextPosition at = positionOfByte(text, i);
+        throw InputError(where, at.line, at.column, problem);
+      }
       i = end - 1;
     }
   }

@@ -87,20 +87,16 @@ std::string animationScript(const AnimationFrames& f, const AnimationOptions& op
 AnimationFrames animationFrames(const CsvTable& table, int fps) {
   const std::vector<double> time = table.numbers("time_s");
   if (time.size() < 2) throw InputError(table.where + ": fewer than two samples to animate");
-  // The frames are looked up by time: a time that is not a number, or one that goes back,
-  // would make the count meaningless (a nan span allocated until memory ran out).
-  const int time_column = static_cast<int>(table.column("time_s")) + 1;
-  for (std::size_t i = 0; i < time.size(); ++i) {
-    const int line = static_cast<int>(i) + 2;
-    if (!std::isfinite(time[i]))
-      throw InputError(table.where, line, time_column,
-                       fmt::format("time_s {} is not a finite number", time[i]));
-    if (i > 0 && !(time[i] > time[i - 1]))
-      throw InputError(table.where, line, time_column,
+  // The frames are looked up by time: a time that goes back would make the count meaningless
+  // (numbers() has refused what is not a finite number: a nan span allocated until memory ran
+  // out).
+  const std::size_t time_index = table.column("time_s");
+  for (std::size_t i = 1; i < time.size(); ++i)
+    if (!(time[i] > time[i - 1]))
+      throw InputError(table.where, table.lineOf(i), cellColumn(table.rows[i], time_index),
                        fmt::format("time_s {} does not come after the previous sample's {}: "
                                    "times must increase",
                                    time[i], time[i - 1]));
-  }
   const double dt = 1.0 / fps;
   const double span = time.back() - time.front();
   const double frame_count = std::floor(span / dt + 1e-9) + 1;

@@ -96,6 +96,10 @@ bool CsvTable::has(const std::string& name) const {
   return false;
 }
 
+int CsvTable::lineOf(std::size_t row) const {
+  return row < lines.size() ? lines[row] : static_cast<int>(row + 2);
+}
+
 std::vector<double> CsvTable::numbers(const std::string& name) const {
   const std::size_t c = column(name);
   std::vector<double> values;
@@ -105,8 +109,7 @@ std::vector<double> CsvTable::numbers(const std::string& name) const {
       values.push_back(*value);
       continue;
     }
-    const int line = r < lines.size() ? lines[r] : static_cast<int>(r + 2);
-    parseNumberCell(rows[r][c], where, line, cellColumn(rows[r], c), name);  // throws
+    parseNumberCell(rows[r][c], where, lineOf(r), cellColumn(rows[r], c), name);  // throws
   }
   return values;
 }
@@ -189,12 +192,6 @@ void CsvReader::readHeader() {
     throw InputError(where_, 1, 0, "no header line");
   line_ = 1;
   splitInto(line, ',', header_);
-}
-
-bool CsvReader::has(const std::string& name) const {
-  for (const auto& h : header_)
-    if (h == name) return true;
-  return false;
 }
 
 bool CsvReader::next() {

@@ -26,6 +26,8 @@ struct CsvTable {
   std::string where;  // the file, for messages
   // The file's line of each row (empty lines are skipped, so not always index + 2).
   std::vector<int> lines;
+  // The file's line of row `row` (index + 2 for a table built without `lines`).
+  int lineOf(std::size_t row) const;
 };
 
 // Throws InputError naming `where` and the line for a missing header or a ragged row.
@@ -59,7 +61,6 @@ class CsvReader {
   CsvReader(std::istream& in, std::string where);
 
   const std::vector<std::string>& header() const { return header_; }
-  bool has(const std::string& name) const;
   const std::string& where() const { return where_; }
 
   // Reads the next row; false at the end of the file. Throws InputError at the row's line for

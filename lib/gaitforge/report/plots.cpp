@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 
@@ -268,15 +267,14 @@ void plotMotionSequence(const fs::path& run, const CsvTable& series, const RunLa
   const std::vector<double> time = series.numbers("time_s");
   auto value = [&](std::size_t row, const std::string& name) {
     return parseNumberCell(series.rows[row][series.column(name)], series.where,
-                           series.lines[row]);
+                           series.lineOf(row));
   };
-  constexpr int kFrames = kMotionFrames;
   std::string csv = "frame,time_s,kind,x1,y1,x2,y2\n";
   double shift = 0.0, top = 0.0;
   std::string labels;
-  for (int k = 0; k < kFrames; ++k) {
+  for (int k = 0; k < kMotionFrames; ++k) {
     const std::size_t row = static_cast<std::size_t>(
-        std::lround(static_cast<double>(k) * (time.size() - 1) / (kFrames - 1)));
+        std::lround(static_cast<double>(k) * (time.size() - 1) / (kMotionFrames - 1)));
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& shape : shapes)
       for (const char* end : {"_from_x_m", "_to_x_m"}) {
@@ -456,6 +454,11 @@ bool checkNumericTable(const fs::path& path, const std::atomic<bool>* stop) {
   };
   if (path.filename() == "timeseries.csv") {
     TimeSeriesReader series(path.string());
+    // The sizes of the run's figures follow from the header.
+    CsvTable header;
+    header.where = path.string();
+    header.header = series.columns();
+    checkFigureSizes(header);
     while (series.next())  // each row is checked as it is read
       if (stopped(series.rows())) return false;
     return true;
@@ -473,13 +476,6 @@ bool checkNumericTable(const fs::path& path, const std::atomic<bool>* stop) {
   return true;
 }
 
-// A CSV file's header alone (a table without rows): the sizes of a run's figures follow from it.
-CsvTable csvHeader(const fs::path& path) {
-  CsvTable table;
-  table.where = path.string();
-  table.header = CsvReader(path.string()).header();
-  return table;
-}
 }  // namespace
 
 std::vector<std::string> plotResults(const std::string& results_dir,
@@ -508,8 +504,6 @@ std::vector<std::string> plotResults(const std::string& results_dir,
   for (const fs::path& table : tables) {
     if ((stop != nullptr && stop->load()) || !checkNumericTable(table, stop)) return {};
   }
-  for (const fs::path& run : run_folders)
-    if (fs::exists(run / "timeseries.csv")) checkFigureSizes(csvHeader(run / "timeseries.csv"));
 
   // Stopped (Ctrl-C), the figures drawn so far are kept whole and the one being drawn is
   // not written.

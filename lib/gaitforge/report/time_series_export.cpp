@@ -85,8 +85,7 @@ void appendStoRow(std::string& out, const StoColumns& sto, const std::vector<dou
 
 // A .sto header's count (nRows, nColumns): a whole number.
 long stoCount(const std::string& text, const std::string& key, const std::string& where) {
-  std::string problem;
-  const auto value = parseDecimal(text, &problem);
+  const auto value = parseDecimal(text);
   if (!value || *value < 0 || *value != std::floor(*value) || *value > 1e15)
     throw InputError(where, 0, 0, key + "=" + text + ": not a whole number");
   return static_cast<long>(*value);

@@ -26,11 +26,10 @@ class TimeSeriesReader {
   // Reads and checks the next row; false at the end. Throws InputError at file:line:column
   // for a ragged row, a cell that is not a number, or a time not after the previous row's.
   bool next();
-  // The current row: its numbers (as many as the columns), its text as in the file (without
-  // the line end), its line; and the rows read so far.
+  // The current row: its numbers (as many as the columns) and its text as in the file
+  // (without the line end); and the rows read so far.
   const std::vector<double>& values() const { return values_; }
   const std::string& text() const { return csv_.text(); }
-  int line() const { return csv_.line(); }
   long rows() const { return rows_; }
 
  private:

@@ -8,6 +8,7 @@
 #include "gaitforge/core/json_position.h"
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/core/text_format.h"
+#include "gaitforge/opt/problem.h"  // geneRangeProblem
 #include "gaitforge/run/registry.h"
 #include "gaitforge/study/checked_toml.h"  // isNameChar
 #include "gaitforge/study/phase_reader.h"  // kMinDuration, kMaxDuration
@@ -127,11 +128,8 @@ class HandoverReader {
       // The chain is re-simulated: genes outside the ranges it records were never optimized.
       for (std::size_t g = 0; g < genes.size(); ++g) {
         const double value = number(genes[g], genes_at.item(g));
-        const Gene& gene = s.spec.genes[g];
-        if (!(value >= gene.min && value <= gene.max))
-          fail(genes_at.item(g), genes_at.item(g).name + ": " + gene.name + " = " +
-                                     formatNumber(value) + " is outside its range [" +
-                                     formatNumber(gene.min) + ", " + formatNumber(gene.max) + "]");
+        const std::string problem = geneRangeProblem({s.spec.genes[g]}, {value});
+        if (!problem.empty()) fail(genes_at.item(g), genes_at.item(g).name + ": " + problem);
         s.genes.push_back(value);
       }
       steps.push_back(std::move(s));

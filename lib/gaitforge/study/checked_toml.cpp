@@ -63,9 +63,12 @@ std::string typeName(const toml::node& node) {
   }
 }
 
+// Every refusal of a study or trials file passes here: the names and keys its message quotes
+// come from the file, so control characters in them are shown escaped (one line, nothing a
+// terminal would act on).
 void CheckedToml::fail(const toml::source_region& where, const std::string& message) const {
   throw InputError(file_, static_cast<int>(where.begin.line),
-                   static_cast<int>(where.begin.column), message);
+                   static_cast<int>(where.begin.column), escapeControls(message));
 }
 void CheckedToml::fail(const toml::node& node, const std::string& message) const {
   fail(node.source(), message);

@@ -142,7 +142,7 @@ class StudyReader : private CheckedToml {
         for (std::size_t j = 0; j < names.size(); ++j) {
           const std::string name = asString(*names.get(j), item(key, j));
           if (!isStudyOptimizer(name))
-            fail(*names.get(j), item(key, j) + ": '" + escapeControls(name) + "' is not an optimizer of this study" +
+            fail(*names.get(j), item(key, j) + ": '" + name + "' is not an optimizer of this study" +
                                     valid);
           if (std::find(phase.optimizers.begin(), phase.optimizers.end(), name) !=
               phase.optimizers.end())
@@ -158,7 +158,7 @@ class StudyReader : private CheckedToml {
           fail(*start, key + " applies only to a phase with start_from (it names whose run of "
                              "that phase to start from)");
         if (!isStudyOptimizer(phase.start_optimizer))
-          fail(*start, key + ": '" + escapeControls(phase.start_optimizer) + "' is not an optimizer of this study" +
+          fail(*start, key + ": '" + phase.start_optimizer + "' is not an optimizer of this study" +
                            valid);
       }
       if (phase.start_from.empty()) continue;
@@ -209,7 +209,7 @@ class StudyReader : private CheckedToml {
       if (candidate.name == optimizer.algorithm) info = &candidate;
     }
     if (info == nullptr) {
-      fail(name, name_path + ": unknown optimizer '" + escapeControls(optimizer.algorithm) + "'" + valid);
+      fail(name, name_path + ": unknown optimizer '" + optimizer.algorithm + "'" + valid);
     }
     // A label names one configuration of an algorithm, so that a study can compare several
     // (cmaes with and without restarts, say); it names a folder.
@@ -221,7 +221,7 @@ class StudyReader : private CheckedToml {
       if (optimizer.name.empty()) fail(*label, label_path + " must not be empty");
       for (char c : optimizer.name)
         if (!isNameChar(c))
-          fail(*label, label_path + " '" + escapeControls(optimizer.name) +
+          fail(*label, label_path + " '" + optimizer.name +
                            "' may use only letters, digits, '_' and '-' (it names a folder)");
     }
     const toml::node& named = label != nullptr ? *label : name;
@@ -289,7 +289,7 @@ class StudyReader : private CheckedToml {
     spec.reference = asString(*node, "study.reference");
     for (const auto& o : spec.optimizers)
       if (o.name == spec.reference) return;
-    fail(*node, "study.reference: '" + escapeControls(spec.reference) + "' is not an optimizer of this study" +
+    fail(*node, "study.reference: '" + spec.reference + "' is not an optimizer of this study" +
                     "; valid optimizers (this study's): " + joinNames(namesOf(spec.optimizers)));
   }
 

@@ -22,7 +22,7 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   if (phase.name.empty()) fail(name, name_path + " must not be empty");
   for (char c : phase.name) {
     if (!isNameChar(c)) {
-      fail(name, name_path + " '" + escapeControls(phase.name) +
+      fail(name, name_path + " '" + phase.name +
                      "' may use only letters, digits, '_' and '-' (it names a folder)");
     }
   }
@@ -50,7 +50,7 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
     if (info.name == phase.model) model = &info;
   }
   if (model == nullptr) {
-    fail(model_node, model_path + ": unknown model '" + escapeControls(phase.model) +
+    fail(model_node, model_path + ": unknown model '" + phase.model +
                          "'; valid models: " + joinNames(models));
   }
 
@@ -63,7 +63,7 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   for (const auto& info : model->costs) {
     if (info.name == phase.cost) cost = &info;
   }
-  if (cost == nullptr) fail(cost_node, cost_path + ": unknown cost '" + escapeControls(phase.cost) + "'" + costs);
+  if (cost == nullptr) fail(cost_node, cost_path + ": unknown cost '" + phase.cost + "'" + costs);
 
   // Simulated and analytic models take different keys; refuse the other kind's.
   const std::vector<std::string> foreign =
@@ -175,7 +175,7 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
       if (other.name == phase.start_from) source = &other;
     }
     if (source == nullptr) {
-      fail(*from, key + ": '" + escapeControls(phase.start_from) + "' is not an earlier phase of this study" +
+      fail(*from, key + ": '" + phase.start_from + "' is not an earlier phase of this study" +
                       (names.empty() ? "; there are no earlier phases"
                                      : "; earlier phases: " + joinNames(names)));
     }
@@ -196,11 +196,11 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
   std::error_code error;
   const auto status = std::filesystem::status(resolved, error);
   if (!std::filesystem::exists(status)) {
-    fail(*file, key + ": hand-over file '" + escapeControls(resolved.string()) +
+    fail(*file, key + ": hand-over file '" + resolved.string() +
                     "' does not exist");
   }
   if (!std::filesystem::is_regular_file(status)) {
-    fail(*file, key + ": hand-over file '" + escapeControls(resolved.string()) +
+    fail(*file, key + ": hand-over file '" + resolved.string() +
                    "' is not a regular file");
   }
   phase.start_file = resolved.string();
@@ -216,7 +216,7 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
   for (std::size_t i = 0; i < models.size(); ++i)
     checkStartsFrom(*file, key, model, models[i],
                     "step " + std::to_string(i + 1) + " of hand-over file '" +
-                        escapeControls(phase.start_file) + "'");
+                        phase.start_file + "'");
 }
 
 void PhaseReader::checkStartsFrom(const toml::node& node, const std::string& key,
@@ -263,7 +263,7 @@ Gene PhaseReader::readGene(const toml::table& table, const std::string& path,
   gene.name = asString(name, name_path);
   bool known = false;
   for (const auto& have : cost.genes) known = known || have == gene.name;
-  if (!known) fail(name, name_path + ": unknown gene '" + escapeControls(gene.name) + "'" + genes);
+  if (!known) fail(name, name_path + ": unknown gene '" + gene.name + "'" + genes);
 
   gene.min = asNumber(required(table, path, "min", where), child(path, "min"));
   const toml::node& max = required(table, path, "max", where);

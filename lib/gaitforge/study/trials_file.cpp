@@ -26,7 +26,7 @@ std::vector<TrialSpec> TrialTablesReader::read(const toml::node& node, const std
     const std::string text = asString(name, child(at, "name"));
     if (text.empty()) fail(name, child(at, "name") + ": a trial's name must not be empty");
     for (const TrialSpec& other : trials)
-      if (other.name == text) fail(name, child(at, "name") + ": trial '" + escapeControls(text) +
+      if (other.name == text) fail(name, child(at, "name") + ": trial '" + text +
                                              "' is named twice");
     TrialSpec trial = trialSettingsTable().read(settings_.read(&table, table, at, schema));
     trial.name = text;
