@@ -16,38 +16,38 @@ target_link_libraries(gaitforge_base PUBLIC Threads::Threads fmt::fmt
 file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS
   gaitforge/model/*.cpp gaitforge/sim/*.cpp gaitforge/phase/*.cpp gaitforge/cost/*.cpp gaitforge/run/*.cpp
   gaitforge/simopt/*.cpp gaitforge/control/*.cpp gaitforge/distributed/*.cpp)
-list(REMOVE_ITEM sim_sources ${CMAKE_CURRENT_SOURCE_DIR}/gaitforge/sim/cvode_simulation.cpp)
+list(REMOVE_ITEM sim_sources ${CMAKE_CURRENT_SOURCE_DIR}/gaitforge/sim/sundials_simulation.cpp)
 
-# The CVODE integrator, sealed off from Simbody's own SUNDIALS. libSimTKmath carries the
+# The SUNDIALS integrators (CVODE, ARKODE), sealed off from Simbody's own SUNDIALS. libSimTKmath carries the
 # SUNDIALS 2 copy inside CPodes and exports its N_Vector functions (N_VNew_Serial, ...) under
 # the same names as SUNDIALS 6.4's, with another struct layout: linked normally, one of the
 # two binds to the other's and fails (seen here: SUNLinSol_Dense refused the vectors). So
-# cvode_simulation.cpp and Debian's static SUNDIALS 6 archives are linked into one relocatable
+# sundials_simulation.cpp and Debian's static SUNDIALS 6 archives are linked into one relocatable
 # object whose symbols are all made local except gaitforge's own: inside it every SUNDIALS
 # call binds to SUNDIALS 6, and Simbody keeps its copy. Its COMDAT groups (inline functions,
 # vtables) are dissolved too, or the final link would drop them as duplicates of other
 # objects' while the now-local references still point into them.
-add_library(gaitforge_cvode_objects OBJECT gaitforge/sim/cvode_simulation.cpp)
-target_include_directories(gaitforge_cvode_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(gaitforge_cvode_objects SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-target_compile_options(gaitforge_cvode_objects PRIVATE -Wall -Wextra)
-target_link_libraries(gaitforge_cvode_objects PRIVATE SUNDIALS::cvode_static)
-set(cvode_bundle ${CMAKE_CURRENT_BINARY_DIR}/gaitforge_cvode_bundle.o)
-set(cvode_archives)
-foreach(lib cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint generic)
-  list(APPEND cvode_archives $<TARGET_FILE:SUNDIALS::${lib}_static>)
+add_library(gaitforge_sundials_objects OBJECT gaitforge/sim/sundials_simulation.cpp)
+target_include_directories(gaitforge_sundials_objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gaitforge_sundials_objects SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(gaitforge_sundials_objects PRIVATE -Wall -Wextra)
+target_link_libraries(gaitforge_sundials_objects PRIVATE SUNDIALS::cvode_static SUNDIALS::arkode_static)
+set(sundials_bundle ${CMAKE_CURRENT_BINARY_DIR}/gaitforge_sundials_bundle.o)
+set(sundials_archives)
+foreach(lib cvode arkode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint generic)
+  list(APPEND sundials_archives $<TARGET_FILE:SUNDIALS::${lib}_static>)
 endforeach()
-add_custom_command(OUTPUT ${cvode_bundle}
-  COMMAND ${CMAKE_LINKER} -r -o ${cvode_bundle}.partial $<TARGET_OBJECTS:gaitforge_cvode_objects>
-          --start-group ${cvode_archives} --end-group
+add_custom_command(OUTPUT ${sundials_bundle}
+  COMMAND ${CMAKE_LINKER} -r -o ${sundials_bundle}.partial $<TARGET_OBJECTS:gaitforge_sundials_objects>
+          --start-group ${sundials_archives} --end-group
   COMMAND ${CMAKE_OBJCOPY} --wildcard --keep-global-symbol=_ZN9gaitforge*
-          --remove-section=.group ${cvode_bundle}.partial ${cvode_bundle}
-  DEPENDS gaitforge_cvode_objects $<TARGET_OBJECTS:gaitforge_cvode_objects>
+          --remove-section=.group ${sundials_bundle}.partial ${sundials_bundle}
+  DEPENDS gaitforge_sundials_objects $<TARGET_OBJECTS:gaitforge_sundials_objects>
   COMMAND_EXPAND_LISTS VERBATIM
-  COMMENT "Sealing CVODE (SUNDIALS 6) into one object")
-set_source_files_properties(${cvode_bundle} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+  COMMENT "Sealing CVODE and ARKODE (SUNDIALS 6) into one object")
+set_source_files_properties(${sundials_bundle} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
 
-add_library(gaitforge_sim STATIC ${sim_sources} ${cvode_bundle})
+add_library(gaitforge_sim STATIC ${sim_sources} ${sundials_bundle})
 target_include_directories(gaitforge_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Simbody headers are system headers: their std::iterator deprecation warnings are not ours.
 target_include_directories(gaitforge_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

@@ -101,7 +101,7 @@ TEST(Simulation, NanSpeedIsAFailedRunNotAnException) {
 TEST(Simulation, EveryIntegratorAStudyCanNameRuns) {
   const SettingsSchema schema = integratorSettingsTable().schema();
   const SettingInfo& integrators = *schema.find("integrator");
-  ASSERT_EQ(integrators.choices.size(), 8u);
+  ASSERT_EQ(integrators.choices.size(), 11u);
   for (const auto& name : integrators.choices) {
     auto m = pendulum(1.0, 0.2, false);
     SettingValues values;
@@ -127,9 +127,39 @@ TEST(Simulation, FixedStepTakesStepsOfThatLength) {
   EXPECT_EQ(status.rejected_steps, 0);
   settings.integrator = Integrator::CvodeBdf;
   EXPECT_THROW(integratorSettingsTable().check(settings), Error);
+  settings.integrator = Integrator::ArkodeBs3;
+  EXPECT_THROW(integratorSettingsTable().check(settings), Error);
 }
 
-// ---- SUNDIALS CVODE (sim/cvode_simulation.h), both methods ----
+// The settings that only some integrators have are refused with the others, naming why.
+TEST(Simulation, SettingsOfOneIntegratorFamilyAreRefusedWithTheOthers) {
+  auto problem = [](const IntegratorSettings& s) {
+    try {
+      integratorSettingsTable().check(s);
+      return std::string();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+  };
+  IntegratorSettings s;
+  s.step_controller = StepController::Pi;
+  EXPECT_NE(problem(s).find("step_controller is for the ARKODE_* integrators"), std::string::npos)
+      << problem(s);
+  s.integrator = Integrator::ArkodeDp5;
+  EXPECT_EQ(problem(s), "");
+  s.integrator = Integrator::CvodeBdf;
+  EXPECT_NE(problem(s), "");
+  s = IntegratorSettings();
+  s.absolute_accuracy = 1e-3;
+  EXPECT_NE(problem(s).find("absolute_accuracy is for CVODE and ARKODE"), std::string::npos)
+      << problem(s);
+  s.integrator = Integrator::CvodeAdams;
+  EXPECT_EQ(problem(s), "");
+  s.integrator = Integrator::ArkodeBs3;
+  EXPECT_EQ(problem(s), "");
+}
+
+// ---- SUNDIALS CVODE (sim/sundials_simulation.h): CVODE and ARKODE ----
 
 class ConstantSpeed : public JointFunction {
  public:
@@ -144,8 +174,8 @@ class ConstantSpeed : public JointFunction {
   double w_;
 };
 
-// The CVODE methods, with RungeKuttaMerson as the control that the expectations are right.
-class CvodeSimulation : public ::testing::TestWithParam<Integrator> {
+// The SUNDIALS methods, with RungeKuttaMerson as the control that the expectations are right.
+class SundialsSimulation : public ::testing::TestWithParam<Integrator> {
  protected:
   IntegratorSettings settings(double accuracy) const {
     IntegratorSettings s;
@@ -155,7 +185,7 @@ class CvodeSimulation : public ::testing::TestWithParam<Integrator> {
   }
 };
 
-TEST_P(CvodeSimulation, SmallPendulumSwingsWithItsClosedFormPeriod) {
+TEST_P(SundialsSimulation, SmallPendulumSwingsWithItsClosedFormPeriod) {
   const double length = 0.5, q0 = 0.01;
   const double period = 2 * Pi * std::sqrt(length / 9.81);
   auto m = pendulum(length, q0, false);
@@ -171,7 +201,7 @@ TEST_P(CvodeSimulation, SmallPendulumSwingsWithItsClosedFormPeriod) {
   EXPECT_NEAR(x[2], length * std::sin(q0), 1e-6);   // back where it started
 }
 
-TEST_P(CvodeSimulation, SamplesAtTheOutputRateFromZeroToTheEnd) {
+TEST_P(SundialsSimulation, SamplesAtTheOutputRateFromZeroToTheEnd) {
   auto m = pendulum(1.0, 0.1, false);
   Recorder recorder(*m);
   IntegratorSettings s = settings(1e-4);
@@ -184,7 +214,7 @@ TEST_P(CvodeSimulation, SamplesAtTheOutputRateFromZeroToTheEnd) {
   for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(t[i], i / 40.0, 1e-12);
 }
 
-TEST_P(CvodeSimulation, PrescribedSpeedIsFollowed) {
+TEST_P(SundialsSimulation, PrescribedSpeedIsFollowed) {
   // Driven at 0.3 rad/s whatever gravity does: the angle grows by 0.3 rad per second.
   auto m = pendulum(1.0, 0.1, true);
   m->joints[0].motion->setFunction(0, std::make_unique<ConstantSpeed>(0.3));
@@ -195,7 +225,7 @@ TEST_P(CvodeSimulation, PrescribedSpeedIsFollowed) {
   EXPECT_NEAR(end.getU()[0], 0.3, 1e-12);
 }
 
-TEST_P(CvodeSimulation, FreeBodyFallsAndSpinsAndEndsInQuaternions) {
+TEST_P(SundialsSimulation, FreeBodyFallsAndSpinsAndEndsInQuaternions) {
   // A free ball thrown up and spinning about its own z axis: y = v t - g t^2 / 2 and the
   // rotation after t is z by w t. CVODE runs on Euler angles; the end state is handed back
   // with the quaternion (7 q) the other integrators use.
@@ -219,7 +249,7 @@ TEST_P(CvodeSimulation, FreeBodyFallsAndSpinsAndEndsInQuaternions) {
   EXPECT_LT(std::abs(error.convertRotationToAngleAxis()[0]), 1e-6);
 }
 
-TEST_P(CvodeSimulation, NanSpeedIsAFailedRunNotAnException) {
+TEST_P(SundialsSimulation, NanSpeedIsAFailedRunNotAnException) {
   auto m = pendulum(1.0, 0.1, true);
   m->joints[0].motion->setFunction(0, std::make_unique<NanAfterHalfSecond>());
   SimulationStatus status;
@@ -229,10 +259,101 @@ TEST_P(CvodeSimulation, NanSpeedIsAFailedRunNotAnException) {
   EXPECT_LT(status.end_time, 2.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothMethods, CvodeSimulation,
+INSTANTIATE_TEST_SUITE_P(EveryMethod, SundialsSimulation,
                          ::testing::Values(Integrator::CvodeBdf, Integrator::CvodeAdams,
+                                           Integrator::ArkodeBs3,
+                                           Integrator::ArkodeZonneveld4, Integrator::ArkodeDp5,
                                            Integrator::RungeKuttaMerson),
                          [](const auto& info) { return integratorName(info.param); });
+
+// ---- ARKODE's explicit methods: what their tables and controllers promise ----
+
+// The steps follow the error estimate of each table's embedded method: an embedding of order
+// p estimates a local error of order h^(p+1), so on a smooth motion tightening the tolerance
+// 1000 times multiplies the steps by about 1000^(1/(p+1)): 10 for BS3's (p = 2), 5.6 for
+// Zonneveld's (p = 3), 4.0 for DP5's (p = 4). Another ratio would mean the table is not the
+// one named.
+TEST(ArkodeSimulation, StepsGrowWithTheToleranceAsTheEmbeddingsOrderSays) {
+  auto m = pendulum(1.0, 0.5, false);
+  auto growth = [&](Integrator integrator, double loose) {
+    IntegratorSettings s;
+    s.integrator = integrator;
+    s.accuracy = loose;
+    const auto a = simulate(*m, 2.0, s, {});
+    s.accuracy = loose * 1e-3;
+    const auto b = simulate(*m, 2.0, s, {});
+    EXPECT_EQ(a.outcome, SimulationOutcome::Completed) << a.failure;
+    EXPECT_EQ(b.outcome, SimulationOutcome::Completed) << b.failure;
+    EXPECT_GT(a.steps, 10) << integratorName(integrator);
+    return static_cast<double>(b.steps) / static_cast<double>(a.steps);
+  };
+  EXPECT_NEAR(growth(Integrator::ArkodeBs3, 1e-5), 10.0, 1.5);
+  EXPECT_NEAR(growth(Integrator::ArkodeZonneveld4, 1e-6), 5.6, 1.0);
+  EXPECT_NEAR(growth(Integrator::ArkodeDp5, 1e-6), 4.0, 0.7);
+}
+
+// What each attempted step costs, counted by the Simbody system itself (every Acceleration
+// realization, whoever asked for it). BS3 and DP5 are first-same-as-last: an accepted step's
+// last stage is the next step's first, so an attempt costs 3 (BS3) and 6 (DP5) new
+// realizations, not 4 and 7. Zonneveld's last stage is at 3/4 of the step, so ARKODE
+// evaluates the derivative at the step's end anew: 5 stages' worth. ARKODE's count agrees.
+TEST(ArkodeSimulation, RealizationsPerAttemptAreTheTablesNewStages) {
+  auto m = pendulum(1.0, 0.5, false);
+  auto perAttempt = [&](Integrator integrator) {
+    IntegratorSettings s;
+    s.integrator = integrator;
+    s.accuracy = 1e-7;
+    const int before = m->system.getNumRealizationsOfThisStage(Stage::Acceleration);
+    const auto status = simulate(*m, 2.0, s, {});
+    const int realized = m->system.getNumRealizationsOfThisStage(Stage::Acceleration) - before;
+    EXPECT_EQ(status.outcome, SimulationOutcome::Completed) << status.failure;
+    const double attempts = static_cast<double>(status.steps + status.rejected_steps);
+    EXPECT_NEAR(status.integrator_realizations / attempts, realized / attempts, 0.05)
+        << integratorName(integrator);
+    return realized / attempts;
+  };
+  EXPECT_NEAR(perAttempt(Integrator::ArkodeBs3), 3.0, 0.05);
+  EXPECT_NEAR(perAttempt(Integrator::ArkodeZonneveld4), 5.0, 0.1);
+  EXPECT_NEAR(perAttempt(Integrator::ArkodeDp5), 6.0, 0.1);
+}
+
+// max_step bounds every step, for ARKODE, CVODE and Simbody's integrators alike: a 1 s run at
+// 0.01 s takes at least 100 steps where the error control alone takes far fewer.
+TEST(ArkodeSimulation, MaxStepBoundsTheSteps) {
+  auto m = pendulum(1.0, 0.1, false);
+  for (Integrator integrator :
+       {Integrator::ArkodeBs3, Integrator::CvodeBdf, Integrator::RungeKuttaMerson}) {
+    IntegratorSettings s;
+    s.integrator = integrator;
+    s.accuracy = 1e-3;
+    const long free_steps = simulate(*m, 1.0, s, {}).steps;
+    s.max_step = 0.01;
+    const auto bounded = simulate(*m, 1.0, s, {});
+    EXPECT_EQ(bounded.outcome, SimulationOutcome::Completed) << bounded.failure;
+    EXPECT_LT(free_steps, 50) << integratorName(integrator);
+    EXPECT_GE(bounded.steps, 100) << integratorName(integrator);
+    EXPECT_LE(bounded.steps, 110) << integratorName(integrator);
+  }
+}
+
+// Each controller reaches the same answer (the pendulum's period) at its own cost: the choice
+// is the controller's, not a change of the problem.
+TEST(ArkodeSimulation, EveryControllerKeepsTheClosedFormPeriod) {
+  const double length = 0.5, q0 = 0.01;
+  const double period = 2 * Pi * std::sqrt(length / 9.81);
+  auto m = pendulum(length, q0, false);
+  for (StepController controller : {StepController::Pid, StepController::Pi, StepController::I,
+                                    StepController::ExplicitGustafsson}) {
+    IntegratorSettings s;
+    s.integrator = Integrator::ArkodeBs3;
+    s.accuracy = 1e-9;
+    s.step_controller = controller;
+    SimTK::State end;
+    const auto status = simulate(*m, period, s, {}, &end);
+    ASSERT_EQ(status.outcome, SimulationOutcome::Completed) << status.failure;
+    EXPECT_NEAR(end.getQ()[0], q0, 2e-6);
+  }
+}
 
 }  // namespace
 }  // namespace gaitforge

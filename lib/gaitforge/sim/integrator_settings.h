@@ -15,9 +15,25 @@ enum class Integrator {
   SemiExplicitEuler2,
   Verlet,
   CPodes,              // Simbody's own BDF (SUNDIALS 2 inside Simbody)
-  CvodeBdf,            // SUNDIALS 6 CVODE (sim/cvode_simulation.h)
+  CvodeBdf,            // SUNDIALS 6 CVODE (sim/sundials_simulation.h)
   CvodeAdams,
+  // SUNDIALS 6 ARKODE's explicit Runge-Kutta methods (ERKStep), by order and embedding.
+  // Not Heun-Euler: ERKStep 6.4 takes any table whose last stage is at the step's end for
+  // first-same-as-last and reuses that stage as the next step's first (fixed in SUNDIALS
+  // 6.7); Heun-Euler's is not, so it would integrate another, wrong method.
+  ArkodeBs3,           // Bogacki-Shampine 3(2), 4 stages, first same as last
+  ArkodeZonneveld4,    // Zonneveld 4(3), 5 stages
+  ArkodeDp5,           // Dormand-Prince 5(4), 7 stages, first same as last
 };
+
+// How ARKODE measures a step's error estimate against the tolerances: SUNDIALS's weighted
+// root mean square over all states, or the largest weighted component (as Simbody's integrators
+// offer with setUseInfinityNorm). On our models a few contact states carry the error among a
+// hundred, so the RMS divides it by about ten.
+enum class ErrorNorm { Rms, Max };
+
+// ARKODE's step-size controllers (ERKStepSetAdaptivityMethod), with its default parameters.
+enum class StepController { Pid, Pi, I, ExplicitGustafsson };
 
 struct IntegratorSettings {
   Integrator integrator = Integrator::RungeKuttaMerson;
@@ -26,6 +42,13 @@ struct IntegratorSettings {
   // > 0: every step this long, the error control off (Simbody's integrators); 0 = steps chosen
   // by the error control for `accuracy`.
   double fixed_step = 0.0;       // s
+  // > 0: no step longer than this (s); 0 = no limit.
+  double max_step = 0.0;
+  // The SUNDIALS integrators' absolute tolerance on every state; 0 = `accuracy` (their
+  // default). Simbody's integrators have one accuracy and refuse it.
+  double absolute_accuracy = 0.0;
+  StepController step_controller = StepController::Pid;  // ARKODE only
+  ErrorNorm error_norm = ErrorNorm::Rms;                  // ARKODE only
   // Budgets of one simulation, beyond which it ends as failed (sim/simulation_guard.h): a
   // study with runaway genes is scored and counted, never hung. 0 steps = automatic.
   int max_steps = 0;
@@ -36,6 +59,13 @@ const SettingsTable<IntegratorSettings>& integratorSettingsTable();
 
 // The name a study file writes ("RungeKuttaMerson", "CVODE_BDF").
 std::string integratorName(Integrator integrator);
+// True for SUNDIALS CVODE's methods, ARKODE's, and either.
+bool isCvodeIntegrator(Integrator integrator);
+bool isArkodeIntegrator(Integrator integrator);
+inline bool isSundialsIntegrator(Integrator integrator) {
+  return isCvodeIntegrator(integrator) || isArkodeIntegrator(integrator);
+}
+
 // For test output: the integrator by name.
 inline void PrintTo(Integrator integrator, std::ostream* os) { *os << integratorName(integrator); }
 

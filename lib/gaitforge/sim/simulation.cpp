@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "gaitforge/core/error.h"
-#include "gaitforge/sim/cvode_simulation.h"
+#include "gaitforge/sim/sundials_simulation.h"
 #include "gaitforge/sim/simulation_guard.h"
 
 namespace gaitforge {
@@ -34,10 +34,14 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
       break;
     case Integrator::CvodeBdf:
     case Integrator::CvodeAdams:
+    case Integrator::ArkodeBs3:
+    case Integrator::ArkodeZonneveld4:
+    case Integrator::ArkodeDp5:
       throw Error("not a Simbody integrator: " + integratorName(settings.integrator));
   }
   integ->setAccuracy(settings.accuracy);
   if (settings.fixed_step > 0) integ->setFixedStepSize(settings.fixed_step);
+  if (settings.max_step > 0) integ->setMaximumStepSize(settings.max_step);
   // Every internal step is reported so costs see extremes between output samples.
   integ->setReturnEveryInternalStep(true);
   return integ;
@@ -57,8 +61,8 @@ SimulationStatus simulate(const Mechanism& mechanism, double duration,
                           SimTK::State* final_state) {
   GF_CHECK(duration > 0, "simulation duration must be positive, got " << duration);
   GF_CHECK(settings.output_rate_hz > 0, "output rate must be positive");
-  if (isCvodeIntegrator(settings.integrator))
-    return simulateWithCvode(mechanism, duration, settings, observers, final_state);
+  if (isSundialsIntegrator(settings.integrator))
+    return simulateWithSundials(mechanism, duration, settings, observers, final_state);
   SimulationStatus status;
   const SimTK::System& system = mechanism.system;
   SimulationGuard guard(settings, duration);
