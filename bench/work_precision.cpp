@@ -5,6 +5,9 @@
 //   build/bin/bench_work_precision STUDY [--random N] [--best best.json]... [--csv FILE]
 //       [--reference INTEGRATOR:ACCURACY] [--settings I:A,I:A,...] [--range R]
 //
+// A setting may add [phase.simulation] keys: ARKODE_BS3:1e-3:step_controller=PI:max_step=0.01
+// (bench/integrator_choice.h).
+//
 // Vectors: every --best file's genes (a study's best runs, found with the study's own setting)
 // plus N random ones (seed 1, the GA's initial-population grid; default 8). A phase that starts
 // from a hand-over file starts there, re-simulated with the hand-over's own settings, as in a
@@ -39,39 +42,16 @@
 #include "gaitforge/run/registry.h"
 #include "gaitforge/run/stored_run.h"
 #include "gaitforge/study/parser.h"
+#include "integrator_choice.h"
 
 using namespace gaitforge;
 
 namespace {
 
-struct Setting {
-  std::string integrator;
-  double accuracy = 0.0;
-  std::string label() const {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%s %.0e", integrator.c_str(), accuracy);
-    return buf;
-  }
-};
-
-Setting parseSetting(const std::string& text) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw InputError("setting '" + text + "': want INTEGRATOR:ACCURACY");
-  return {text.substr(0, colon), std::atof(text.substr(colon + 1).c_str())};
-}
-
-std::vector<Setting> parseSettings(const std::string& text) {
-  std::vector<Setting> settings;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const auto comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!item.empty()) settings.push_back(parseSetting(item));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return settings;
-}
+using bench::IntegratorChoice;
+using Setting = IntegratorChoice;
+const auto parseSetting = bench::parseIntegratorChoice;
+const auto parseSettings = bench::parseIntegratorChoices;
 
 struct Run {
   double fitness = 0.0;
@@ -79,14 +59,16 @@ struct Run {
   double ms = 0.0;
   long steps = 0;
   long rejected = 0;  // steps redone smaller after the error test failed
+  long realizations = 0;  // the main simulation's integrator's
+  double end_time = 0.0;  // simulated time the main simulation reached (early end: a fall)
+  std::string note;       // the phase's note (which body touched the ground when)
 };
 
 // Every vector once under one setting, single-threaded, each timed on its own.
 std::vector<Run> runAll(study::PhaseSpec phase, const Setting& setting,
                         const std::vector<HandoverStep>& prelude,
                         const std::vector<std::vector<double>>& vectors) {
-  phase.simulation.choices["integrator"] = setting.integrator;
-  phase.simulation.numbers["accuracy"] = setting.accuracy;
+  setting.applyTo(phase.simulation);
   const std::unique_ptr<Phase> worker = phaseFactory(phase, prelude)();
   std::vector<Run> runs;
   for (const auto& genes : vectors) {
@@ -95,7 +77,9 @@ std::vector<Run> runAll(study::PhaseSpec phase, const Setting& setting,
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     runs.push_back({outcome.evaluation.fitness, outcome.evaluation.countsAsFailed(),
-                    1000.0 * seconds, outcome.status.steps, outcome.status.rejected_steps});
+                    1000.0 * seconds, outcome.status.steps, outcome.status.rejected_steps,
+                    outcome.status.integrator_realizations, outcome.status.end_time,
+                    outcome.note});
   }
   return runs;
 }
@@ -152,28 +136,38 @@ int main(int argc, char** argv) try {
   std::ofstream csv;
   if (!csv_path.empty()) {
     csv.open(csv_path);
-    csv << "setting,vector,fitness,reference_fitness,failed,ms,steps,rejected\n";
+    csv << "setting,vector,fitness,reference_fitness,failed,ms,steps,rejected,realizations,"
+           "end_time,note\n";
   }
   auto writeRows = [&](const Setting& s, const std::vector<Run>& runs) {
     if (!csv) return;
     for (std::size_t v = 0; v < runs.size(); ++v)
       csv << s.label() << ',' << names[v] << ',' << fmt::format("{:.17g}", runs[v].fitness) << ','
           << fmt::format("{:.17g}", ref[v].fitness) << ',' << (runs[v].failed ? 1 : 0) << ','
-          << runs[v].ms << ',' << runs[v].steps << ',' << runs[v].rejected << '\n';
+          << runs[v].ms << ',' << runs[v].steps << ',' << runs[v].rejected << ','
+          << runs[v].realizations << ',' << runs[v].end_time << ",\"" << runs[v].note << "\"\n";
   };
   writeRows(reference, ref);
 
-  std::printf("%-26s %10s %8s %8s %12s %12s %9s %7s  %s\n", "setting", "ms/eval", "steps",
-              "rejected", "max|dfit|", "best |dfit|", "spearman", "failed", "acceptable");
+  std::printf("%-26s %10s %8s %8s %7s %12s %12s %9s %7s  %s\n", "setting", "ms/eval", "steps",
+              "rejected", "/step", "max|dfit|", "best |dfit|", "spearman", "failed", "acceptable");
   auto medianOf = [](const std::vector<Run>& runs, auto field) {
     std::vector<double> v;
     for (const Run& r : runs) v.push_back(field(r));
     return median(v);
   };
-  std::printf("%-26s %10.1f %8.0f %8.0f %12s %12s %9s %7s  reference\n",
+  // Realizations per accepted step: the integrator's stages and retries over the accepted
+  // steps, summed over the vectors.
+  auto perStep = [](const std::vector<Run>& runs) {
+    double realizations = 0, steps = 0;
+    for (const Run& r : runs) { realizations += r.realizations; steps += r.steps; }
+    return realizations / std::max(steps, 1.0);
+  };
+  std::printf("%-26s %10.1f %8.0f %8.0f %7.2f %12s %12s %9s %7s  reference\n",
               reference.label().c_str(), medianOf(ref, [](const Run& r) { return r.ms; }),
               medianOf(ref, [](const Run& r) { return double(r.steps); }),
-              medianOf(ref, [](const Run& r) { return double(r.rejected); }), "-", "-", "-", "-");
+              medianOf(ref, [](const Run& r) { return double(r.rejected); }), perStep(ref), "-",
+              "-", "-", "-");
   std::string fastest;
   double fastest_ms = INFINITY;
   for (const Setting& s : settings) {
@@ -200,9 +194,10 @@ int main(int argc, char** argv) try {
       fastest_ms = ms;
       fastest = s.label();
     }
-    std::printf("%-26s %10.1f %8.0f %8.0f %12.2e %12.2e %9.4f %7d  %s\n", s.label().c_str(), ms,
-                medianOf(runs, [](const Run& r) { return double(r.steps); }),
-                medianOf(runs, [](const Run& r) { return double(r.rejected); }), worst,
+    std::printf("%-26s %10.1f %8.0f %8.0f %7.2f %12.2e %12.2e %9.4f %7d  %s\n", s.label().c_str(),
+                ms, medianOf(runs, [](const Run& r) { return double(r.steps); }),
+                medianOf(runs, [](const Run& r) { return double(r.rejected); }), perStep(runs),
+                worst,
                 best_files.empty() ? NAN : best_vectors, rho, failed, ok ? "yes" : "no");
     std::fflush(stdout);
   }
