@@ -163,9 +163,9 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch5_walk_case3", 0.95, 0.08},
                                            Stored{"ch5_walk_case4", 0.8, 0.09},
                                            Stored{"ch6_standing", 0.85, 0},
-                                           // a trot by the rule at 0.080 m/s: just below the
-                                           // thesis's 0.083
-                                           Stored{"ch6_trot", 0.7, 0.078, true},
+                                           // a trot by the rule at 0.110 m/s (ARKODE_RK4
+                                           // since issue 39; 0.080 m/s before)
+                                           Stored{"ch6_trot", 0.75, 0.083, true},
                                            // not a trot by the rule, and -0.044 m/s mirrored:
                                            // short of the -0.05 asked (doc/results.md)
                                            Stored{"ch6_trot_backward", 0.7, 0.078, false, NAN,

@@ -101,7 +101,7 @@ TEST(Simulation, NanSpeedIsAFailedRunNotAnException) {
 TEST(Simulation, EveryIntegratorAStudyCanNameRuns) {
   const SettingsSchema schema = integratorSettingsTable().schema();
   const SettingInfo& integrators = *schema.find("integrator");
-  ASSERT_EQ(integrators.choices.size(), 11u);
+  ASSERT_EQ(integrators.choices.size(), 12u);
   for (const auto& name : integrators.choices) {
     auto m = pendulum(1.0, 0.2, false);
     SettingValues values;
@@ -263,6 +263,7 @@ INSTANTIATE_TEST_SUITE_P(EveryMethod, SundialsSimulation,
                          ::testing::Values(Integrator::CvodeBdf, Integrator::CvodeAdams,
                                            Integrator::ArkodeBs3,
                                            Integrator::ArkodeZonneveld4, Integrator::ArkodeDp5,
+                                           Integrator::ArkodeRk4,
                                            Integrator::RungeKuttaMerson),
                          [](const auto& info) { return integratorName(info.param); });
 
@@ -290,6 +291,11 @@ TEST(ArkodeSimulation, StepsGrowWithTheToleranceAsTheEmbeddingsOrderSays) {
   EXPECT_NEAR(growth(Integrator::ArkodeBs3, 1e-5), 10.0, 1.5);
   EXPECT_NEAR(growth(Integrator::ArkodeZonneveld4, 1e-6), 5.6, 1.0);
   EXPECT_NEAR(growth(Integrator::ArkodeDp5, 1e-6), 4.0, 0.7);
+  // ARKODE_RK4's embedding is of order 3 and meets two of the four 4th-order conditions too:
+  // between DP5's 4.0 and Zonneveld's 5.6 (4.2 measured).
+  const double rk4 = growth(Integrator::ArkodeRk4, 1e-6);
+  EXPECT_GT(rk4, 3.5);
+  EXPECT_LT(rk4, 6.5);
 }
 
 // What each attempted step costs, counted by the Simbody system itself (every Acceleration
@@ -315,6 +321,7 @@ TEST(ArkodeSimulation, RealizationsPerAttemptAreTheTablesNewStages) {
   EXPECT_NEAR(perAttempt(Integrator::ArkodeBs3), 3.0, 0.05);
   EXPECT_NEAR(perAttempt(Integrator::ArkodeZonneveld4), 5.0, 0.1);
   EXPECT_NEAR(perAttempt(Integrator::ArkodeDp5), 6.0, 0.1);
+  EXPECT_NEAR(perAttempt(Integrator::ArkodeRk4), 4.0, 0.1);  // first same as last too
 }
 
 // max_step bounds every step, for ARKODE, CVODE and Simbody's integrators alike: a 1 s run at

@@ -18,7 +18,8 @@ const std::vector<std::pair<std::string, Integrator>>& integratorNames() {
       {"CVODE_Adams", Integrator::CvodeAdams},
       {"ARKODE_BS3", Integrator::ArkodeBs3},
       {"ARKODE_Zonneveld4", Integrator::ArkodeZonneveld4},
-      {"ARKODE_DP5", Integrator::ArkodeDp5}};
+      {"ARKODE_DP5", Integrator::ArkodeDp5},
+      {"ARKODE_RK4", Integrator::ArkodeRk4}};
   return names;
 }
 
@@ -95,7 +96,8 @@ bool isCvodeIntegrator(Integrator integrator) {
 
 bool isArkodeIntegrator(Integrator integrator) {
   return integrator == Integrator::ArkodeBs3 ||
-         integrator == Integrator::ArkodeZonneveld4 || integrator == Integrator::ArkodeDp5;
+         integrator == Integrator::ArkodeZonneveld4 || integrator == Integrator::ArkodeDp5 ||
+         integrator == Integrator::ArkodeRk4;
 }
 
 std::string integratorName(Integrator integrator) {

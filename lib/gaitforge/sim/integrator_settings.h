@@ -24,6 +24,11 @@ enum class Integrator {
   ArkodeBs3,           // Bogacki-Shampine 3(2), 4 stages, first same as last
   ArkodeZonneveld4,    // Zonneveld 4(3), 5 stages
   ArkodeDp5,           // Dormand-Prince 5(4), 7 stages, first same as last
+  // The classical 4th-order Runge-Kutta method with a 3rd-order embedding through a fifth,
+  // first-same-as-last stage at the step's end (sim/sundials_simulation.cpp): 4 new stages
+  // per step, and the classical method's stability on the imaginary axis (2.83, against
+  // BS3's 1.73 for 3 stages), which is what bounds the steps on a bouncing foot.
+  ArkodeRk4,
 };
 
 // How ARKODE measures a step's error estimate against the tolerances: SUNDIALS's weighted

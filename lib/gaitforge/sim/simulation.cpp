@@ -37,6 +37,7 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const SimTK::System& system,
     case Integrator::ArkodeBs3:
     case Integrator::ArkodeZonneveld4:
     case Integrator::ArkodeDp5:
+    case Integrator::ArkodeRk4:
       throw Error("not a Simbody integrator: " + integratorName(settings.integrator));
   }
   integ->setAccuracy(settings.accuracy);

@@ -198,6 +198,25 @@ class CvodeStepper : public Stepper {
   int flag_ = 0;
 };
 
+// ARKODE_RK4's table. Stages 1-4 are the classical method (c = 0, 1/2, 1/2, 1; b = 1/6, 1/3,
+// 1/3, 1/6); stage 5 is the derivative at the new solution (its row of A is b), which the next
+// step reuses as its first. The embedding d = (1/6, 1/3, 1/3, 0, 1/6) meets the four
+// 3rd-order conditions (sum d = 1, sum d c = 1/2, sum d c^2 = 1/3, sum d A c = 1/6) and two of
+// the four of 4th order (sum d c^3 = 1/4, sum d c A c = 1/8), so the error estimate,
+// h/6 (k4 - k5), the derivative at the end from the 4th stage's predictor against the one
+// from the solution, is small.
+ARKodeButcherTable classicalRk4WithEmbedding() {
+  sunrealtype c[5] = {0.0, 0.5, 0.5, 1.0, 1.0};
+  sunrealtype A[25] = {0.0,       0.0,       0.0,       0.0,       0.0,  //
+                       0.5,       0.0,       0.0,       0.0,       0.0,  //
+                       0.0,       0.5,       0.0,       0.0,       0.0,  //
+                       0.0,       0.0,       1.0,       0.0,       0.0,  //
+                       1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0, 0.0};
+  sunrealtype b[5] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0, 0.0};
+  sunrealtype d[5] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 0.0, 1.0 / 6.0};
+  return ARKodeButcherTable_Create(5, 4, 3, c, A, b, d);
+}
+
 ARKODE_ERKTableID butcherTable(Integrator integrator) {
   switch (integrator) {
     case Integrator::ArkodeBs3: return ARKODE_BOGACKI_SHAMPINE_4_2_3;
@@ -226,7 +245,14 @@ class ErkStepper : public Stepper {
     mem_ = ERKStepCreate(rightHandSide, t0, y, context);
     if (!mem_) throw Error("ARKODE: ERKStepCreate failed");
     check(ERKStepSetUserData(mem_, &ode), "ERKStepSetUserData");
-    check(ERKStepSetTableNum(mem_, butcherTable(settings.integrator)), "ERKStepSetTableNum");
+    if (settings.integrator == Integrator::ArkodeRk4) {
+      ARKodeButcherTable table = classicalRk4WithEmbedding();  // ERKStep keeps a copy
+      const int flag = ERKStepSetTable(mem_, table);
+      ARKodeButcherTable_Free(table);
+      check(flag, "ERKStepSetTable");
+    } else {
+      check(ERKStepSetTableNum(mem_, butcherTable(settings.integrator)), "ERKStepSetTableNum");
+    }
     check(ERKStepSStolerances(mem_, settings.accuracy, absoluteTolerance(settings)),
           "ERKStepSStolerances");
     // The controller's own default parameters (idefault = 1), driven by the embedding's
