@@ -13,8 +13,8 @@ namespace {
 
 using namespace SimTK;
 
-// With each kind of integrator: Simbody's, and CVODE's (both land a step on the push's start
-// and end; a falling free body is smooth enough that either would step over 0.1 s).
+// With each kind of integrator: Simbody's, CVODE's and ARKODE's (all land a step on the push's
+// start, middle and end; a falling free body is smooth enough that any would step over 0.1 s).
 class BodyPushesWith : public ::testing::TestWithParam<Integrator> {};
 
 TEST_P(BodyPushesWith, AFreeBodyGainsTheImpulseOverItsMass) {
@@ -44,7 +44,10 @@ TEST_P(BodyPushesWith, AFreeBodyGainsTheImpulseOverItsMass) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, BodyPushesWith,
-                         ::testing::Values(Integrator::RungeKuttaMerson, Integrator::CvodeBdf));
+                         ::testing::Values(Integrator::RungeKuttaMerson, Integrator::CvodeBdf,
+                                           Integrator::ArkodeBs3, Integrator::ArkodeZonneveld4,
+                                           Integrator::ArkodeDp5, Integrator::ArkodeRk4),
+                         [](const auto& info) { return integratorName(info.param); });
 
 }  // namespace
 }  // namespace gaitforge
