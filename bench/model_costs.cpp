@@ -100,6 +100,8 @@ int main(int argc, char** argv) try {
     const StoredRun run = loadStoredRun(source);
     std::vector<Row> rows;
     auto addRow = [&](study::PhaseSpec spec, std::string label) {
+      // No wall-time budget on a loaded machine: a starved evaluation must not fail.
+      spec.simulation.numbers["max_wall_time"] = 86400;
       Row row;
       row.label = std::move(label);
       row.phase = phaseFactory(spec, run.prelude)();

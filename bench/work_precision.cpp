@@ -69,6 +69,9 @@ std::vector<Run> runAll(study::PhaseSpec phase, const Setting& setting,
                         const std::vector<HandoverStep>& prelude,
                         const std::vector<std::vector<double>>& vectors) {
   setting.applyTo(phase.simulation);
+  // A bench on a loaded machine must not fail evaluations by the study's wall-time budget
+  // (seen: a 1e-7 reference starved of CPU failed at 60 s and scored as fallen).
+  phase.simulation.numbers["max_wall_time"] = 86400;
   const std::unique_ptr<Phase> worker = phaseFactory(phase, prelude)();
   std::vector<Run> runs;
   for (const auto& genes : vectors) {
