@@ -166,10 +166,11 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            // a trot by the rule at 0.110 m/s (ARKODE_RK4
                                            // since issue 39; 0.080 m/s before)
                                            Stored{"ch6_trot", 0.75, 0.083, true},
-                                           // not a trot by the rule, and -0.044 m/s mirrored:
-                                           // short of the -0.05 asked (doc/results.md)
-                                           Stored{"ch6_trot_backward", 0.7, 0.078, false, NAN,
-                                                  -0.04}),
+                                           // not a trot by the rule, -0.163 m/s mirrored
+                                           // (ARKODE_RK4 since issue 39; -0.044 before,
+                                           // short of the -0.05 asked: doc/results.md)
+                                           Stored{"ch6_trot_backward", 0.75, 0.083, false, NAN,
+                                                  -0.05}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
