@@ -74,8 +74,20 @@ struct Row {
   std::vector<double> ms;
   PhaseOutcome outcome;
   long realizations = 0;  // all the system's, over the last repeat
-  long plain_steps = 0;
 };
+
+// Runs `work` once for `row`: its wall time joins row.ms, the system's Acceleration
+// realizations during it become row.realizations.
+template <typename Work>
+void timeOnce(Row& row, Work&& work) {
+  const SimTK::System& system = row.mechanism->system;
+  const int before = system.getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  row.ms.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  row.realizations = system.getNumRealizationsOfThisStage(SimTK::Stage::Acceleration) - before;
+}
 
 int main(int argc, char** argv) try {
   int repeats = 5;
@@ -120,38 +132,23 @@ int main(int argc, char** argv) try {
       variant.applyTo(spec.simulation);
       addRow(spec, variant.label());
     }
+    if (baseline) {
+      Row plain;
+      plain.label = "plain Simbody, SemiExplicitEuler 1 ms";
+      plain.mechanism = rows.front().mechanism;  // the stored setting's
+      rows.push_back(std::move(plain));
+    }
     for (int r = 0; r < repeats; ++r) {
       for (Row& row : rows) {
-        if (!row.phase) continue;  // the plain program, timed below
-        const SimTK::System& system = row.mechanism->system;
-        const int before = system.getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
-        const auto start = std::chrono::steady_clock::now();
-        row.outcome = row.phase->run(run.genes, nullptr);
-        row.ms.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count());
-        row.realizations = system.getNumRealizationsOfThisStage(SimTK::Stage::Acceleration) - before;
-      }
-      if (baseline) {
-        // The plain program over the stored setting's simulated time, on its mechanism.
-        if (rows.size() == 1 + variants.size()) {
-          Row plain;
-          plain.label = "plain Simbody, SemiExplicitEuler 1 ms";
-          plain.mechanism = rows.front().mechanism;
-          rows.push_back(std::move(plain));
+        if (row.phase) {
+          timeOnce(row, [&] { row.outcome = row.phase->run(run.genes, nullptr); });
+          continue;
         }
-        Row& plain = rows.back();
-        const SimTK::System& system = plain.mechanism->system;
-        const int before = system.getNumRealizationsOfThisStage(SimTK::Stage::Acceleration);
-        const auto start = std::chrono::steady_clock::now();
-        plain.plain_steps = plainSimbodySteps(*plain.mechanism, rows.front().outcome.status.end_time);
-        plain.ms.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count());
-        plain.realizations = system.getNumRealizationsOfThisStage(SimTK::Stage::Acceleration) - before;
-        plain.outcome.status.end_time = rows.front().outcome.status.end_time;
-        plain.outcome.status.steps = plain.plain_steps;
-        plain.outcome.status.integrator_realizations = plain.realizations;
+        // The plain program over the stored setting's simulated time (rows.front() ran first).
+        SimulationStatus& status = row.outcome.status;
+        status.end_time = rows.front().outcome.status.end_time;
+        timeOnce(row, [&] { status.steps = plainSimbodySteps(*row.mechanism, status.end_time); });
+        status.integrator_realizations = row.realizations;
       }
     }
     const double plain_ms = baseline ? median(rows.back().ms) : 0.0;

@@ -48,10 +48,7 @@ using namespace gaitforge;
 
 namespace {
 
-using bench::IntegratorChoice;
-using Setting = IntegratorChoice;
-const auto parseSetting = bench::parseIntegratorChoice;
-const auto parseSettings = bench::parseIntegratorChoices;
+using Setting = bench::IntegratorChoice;
 
 struct Run {
   double fitness = 0.0;
@@ -95,7 +92,7 @@ int main(int argc, char** argv) try {
   double range = 1.0;
   std::vector<std::string> best_files;
   Setting reference{"RungeKuttaMerson", 1e-7};
-  std::vector<Setting> settings = parseSettings(
+  std::vector<Setting> settings = bench::parseIntegratorChoices(
       "RungeKuttaMerson:1e-3,RungeKuttaMerson:1e-4,RungeKuttaMerson:1e-5,"
       "RungeKuttaFeldberg:1e-3,RungeKuttaFeldberg:1e-4,RungeKutta3:1e-3,RungeKutta3:1e-4,"
       "SemiExplicitEuler2:1e-2,SemiExplicitEuler2:1e-3,Verlet:1e-3,Verlet:1e-4,"
@@ -106,8 +103,8 @@ int main(int argc, char** argv) try {
     if (arg == "--random" && has_value) random_count = std::atoi(argv[++i]);
     else if (arg == "--best" && has_value) best_files.push_back(argv[++i]);
     else if (arg == "--csv" && has_value) csv_path = argv[++i];
-    else if (arg == "--reference" && has_value) reference = parseSetting(argv[++i]);
-    else if (arg == "--settings" && has_value) settings = parseSettings(argv[++i]);
+    else if (arg == "--reference" && has_value) reference = bench::parseIntegratorChoice(argv[++i]);
+    else if (arg == "--settings" && has_value) settings = bench::parseIntegratorChoices(argv[++i]);
     else if (arg == "--range" && has_value) range = std::atof(argv[++i]);
     else study_path = arg;
   }

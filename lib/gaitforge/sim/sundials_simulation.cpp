@@ -409,8 +409,10 @@ SimulationStatus simulateWithSundials(const Mechanism& mechanism, double duratio
         for (auto* o : observers) o->onSample(*now);
         ++next_sample;
       }
-      t_end = t;
-      N_VScale(1.0, run.y, run.y_end);
+      if (final_state) {  // kept only for the final state
+        t_end = t;
+        N_VScale(1.0, run.y, run.y_end);
+      }
       if (stop) { status.outcome = SimulationOutcome::Terminated; break; }
       if (at_end) break;
     }
