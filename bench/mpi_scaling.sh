@@ -13,8 +13,10 @@ repeats=${2:-3}
 bin=build/bin/gaitforge
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# (its hand-over file is named relative to the study's folder, so that path is made absolute)
+# (its hand-over and body files are named relative to the study's folder, so those paths are
+# made absolute)
 sed -e "s/^quick = 100 .*/quick = $evals/" -e "s|^start_file = \"|start_file = \"$PWD/studies/thesis/|" \
+  -e "s|^body = \"|body = \"$PWD/studies/thesis/|" \
   studies/thesis/ch6_quadruped_trot.toml > "$work/trot.toml"
 # Open MPI refuses root without these; one machine needs no network transport.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader

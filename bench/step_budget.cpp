@@ -57,9 +57,14 @@ std::vector<IntegratorChoice> parseIntegrators(const std::string& text) {
 
 // The heavier feet of a variant take their mass from the torso, so the quadruped keeps its
 // 4 kg (the thesis's totals).
+// Every leg's limb changed alike.
+void everyLimb(QuadrupedSpec& spec, const std::function<void(ForelimbSpec&)>& change) {
+  for (LegSpec& leg : spec.body.legs) change(leg.limb);
+}
+
 void setFootMass(QuadrupedSpec& spec, double foot_mass) {
-  spec.torso_mass -= 4 * (foot_mass - spec.limb.foot_mass);
-  spec.limb.foot_mass = foot_mass;
+  spec.body.torso_mass -= 4 * (foot_mass - spec.limb().foot_mass);
+  everyLimb(spec, [&](ForelimbSpec& l) { l.foot_mass = foot_mass; });
 }
 
 }  // namespace
@@ -96,26 +101,30 @@ int main(int argc, char** argv) try {
   // contact"): Simbody's compliant contact, light feet.
   const Change old_model = [](QuadrupedSpec& s) {
     setFootMass(s, 0.05);
-    s.limb.spring_damping = 20.0;
-    s.limb.contact.model = ContactModel::SimbodyCompliant;
-    s.limb.contact.material.stiffness = 1e6;
-    s.limb.contact.material.dissipation = 1.0;
-    s.limb.contact.transition_speed = 0.03;
+    everyLimb(s, [](ForelimbSpec& l) {
+      l.spring_damping = 20.0;
+      l.contact.model = ContactModel::SimbodyCompliant;
+      l.contact.material.stiffness = 1e6;
+      l.contact.material.dissipation = 1.0;
+      l.contact.transition_speed = 0.03;
+    });
   };
   const std::vector<std::pair<std::string, Change>> variants = {
       {"until now: compliant, 0.05 kg, vt 0.03, E 1e6", old_model},
       {"compliant, 0.2 kg, vt 0.1, E 1e7 (creeps)",
        [](QuadrupedSpec& s) {
-         s.limb.contact.model = ContactModel::SimbodyCompliant;
-         s.limb.contact.transition_speed = 0.1;
+         everyLimb(s, [](ForelimbSpec& l) {
+           l.contact.model = ContactModel::SimbodyCompliant;
+           l.contact.transition_speed = 0.1;
+         });
        }},
       {"now: friction spring, 0.2 kg, E 1e7", [](QuadrupedSpec&) {}},
       {"  with 0.05 kg feet", [](QuadrupedSpec& s) { setFootMass(s, 0.05); }},
       {"  with 0.1 kg feet", [](QuadrupedSpec& s) { setFootMass(s, 0.1); }},
-      {"  with E 3e7", [](QuadrupedSpec& s) { s.limb.contact.material.stiffness = 3e7; }},
+      {"  with E 3e7", [](QuadrupedSpec& s) { everyLimb(s, [](ForelimbSpec& l) { l.contact.material.stiffness = 3e7; }); }},
       {"  with kt 5e4 N/m",
-       [](QuadrupedSpec& s) { s.limb.contact.material.tangential_stiffness = 5e4; }},
-      {"  with c 1 s/m", [](QuadrupedSpec& s) { s.limb.contact.material.dissipation = 1.0; }},
+       [](QuadrupedSpec& s) { everyLimb(s, [](ForelimbSpec& l) { l.contact.material.tangential_stiffness = 5e4; }); }},
+      {"  with c 1 s/m", [](QuadrupedSpec& s) { everyLimb(s, [](ForelimbSpec& l) { l.contact.material.dissipation = 1.0; }); }},
   };
 
   std::printf("genes %s, %.1f s from the rest posture, %d repeats, median of one evaluation\n",

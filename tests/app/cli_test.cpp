@@ -153,6 +153,8 @@ TEST_F(CliTest, TheSlipTermScoresEachFootsSlipAgainstTheStride) {
   text = replaceOnce(
       text, "\"handover/ch6_standing.json\"",
       "\"" + (kSource / "studies/thesis/handover/ch6_standing.json").string() + "\"");
+  text = replaceOnce(text, "\"../bodies/thesis_quadruped.toml\"",
+                     "\"" + (kSource / "studies/bodies/thesis_quadruped.toml").string() + "\"");
   const fs::path study = dir_ / "slip.toml";
   writeFile(study, text);
   const std::string genes =
@@ -507,6 +509,8 @@ TEST_F(CliTest, EnergyStudyComparesFrontsByHypervolume) {
   text = replaceOnce(text, "\"../thesis/handover/ch6_standing.json\"",
                      "\"" + (kSource / "studies/thesis/handover/ch6_standing.json").string() +
                          "\"");
+  text = replaceOnce(text, "\"../bodies/thesis_quadruped.toml\"",
+                     "\"" + (kSource / "studies/bodies/thesis_quadruped.toml").string() + "\"");
   const fs::path study = dir_ / "energy.toml";
   writeFile(study, text);
   const Output result = run({"compare", study.string(), "--out", out().string(), "--budget",

@@ -70,16 +70,16 @@ TEST(Quadruped, RestGeometryMassAndJoints) {
   const double h = 0.1703133;
   // Front right: the forelimb of tests/model/forelimb_test.cpp at (0.15, h, 0.05).
   const Vec3 A(0.15, h, 0.05);
-  expectNear(q.front_right.jointA(s), A, 1e-6);
-  expectNear(q.front_right.jointB(s), A + Vec3(0.0566925, -0.0800689, 0.06), 1e-6);
+  expectNear(q.frontRight().jointA(s), A, 1e-6);
+  expectNear(q.frontRight().jointB(s), A + Vec3(0.0566925, -0.0800689, 0.06), 1e-6);
   // Hind right: eq. 6.1-6.3 above, from O = (-0.15, h, 0.05), B offset outboard by d.
   const Vec3 O(-0.15, h, 0.05);
-  expectNear(q.hind_right.jointA(s), O, 1e-6);
-  expectNear(q.hind_right.jointB(s), Vec3(-0.15 + 0.0258878, 0.0756834, 0.11), 1e-6);
-  expectNear(q.hind_right.jointC(s), Vec3(-0.15 - 0.0559321, 0.1331769, 0.11), 1e-6);
-  expectNear(q.hind_right.footCentre(s), Vec3(-0.15 - 0.0350943, 0.015, 0.11), 1e-6);
+  expectNear(q.hindRight().jointA(s), O, 1e-6);
+  expectNear(q.hindRight().jointB(s), Vec3(-0.15 + 0.0258878, 0.0756834, 0.11), 1e-6);
+  expectNear(q.hindRight().jointC(s), Vec3(-0.15 - 0.0559321, 0.1331769, 0.11), 1e-6);
+  expectNear(q.hindRight().footCentre(s), Vec3(-0.15 - 0.0350943, 0.015, 0.11), 1e-6);
   for (const Forelimb* limb : q.limbs())
-    EXPECT_NEAR(limb->footCentre(s)[1], spec.limb.foot_radius, 1e-6) << limb->name;
+    EXPECT_NEAR(limb->footCentre(s)[1], spec.limb().foot_radius, 1e-6) << limb->name;
   EXPECT_NEAR(q.frontHeight(s) - q.hindHeight(s), 0.0, 1e-9);  // level
 }
 
@@ -97,7 +97,7 @@ TEST(Quadruped, LeftIsTheMirrorImageOfRightWhileMoving) {
   m.system.realize(end, SimTK::Stage::Position);
   const auto mirrored = [](const Vec3& v) { return Vec3(v[0], v[1], -v[2]); };
   const std::pair<const Forelimb*, const Forelimb*> pairs[] = {
-      {&q.front_left, &q.front_right}, {&q.hind_left, &q.hind_right}};
+      {&q.frontLeft(), &q.frontRight()}, {&q.hindLeft(), &q.hindRight()}};
   for (const auto& [left, right] : pairs) {
     expectNear(left->jointB(end), mirrored(right->jointB(end)), 1e-6);
     expectNear(left->jointC(end), mirrored(right->jointC(end)), 1e-6);
@@ -105,7 +105,7 @@ TEST(Quadruped, LeftIsTheMirrorImageOfRightWhileMoving) {
   }
   // And the motion was real: the feet moved.
   const SimTK::State& s0 = m.initialState();
-  EXPECT_GT((q.hind_right.footCentre(end) - q.hind_right.footCentre(s0)).norm(), 0.01);
+  EXPECT_GT((q.hindRight().footCentre(end) - q.hindRight().footCentre(s0)).norm(), 0.01);
 }
 
 TEST(Quadruped, RestsOnFourFeetWithoutSliding) {
@@ -154,13 +154,13 @@ TEST(Quadruped, StandingFeetSinkLessThanAMillimetreAndDoNotCreep) {
 
 TEST(Quadruped, RefusesInvalidSpecs) {
   QuadrupedSpec spec;
-  spec.torso_mass = -1;
+  spec.body.torso_mass = -1;
   EXPECT_THROW(buildQuadruped(spec), Error);
   spec = QuadrupedSpec{};
-  spec.limb.slant_deg = 95;
+  spec.body.legs[2].limb.slant_deg = 95;
   EXPECT_THROW(buildQuadruped(spec), Error);
   spec = QuadrupedSpec{};
-  spec.hip_height = 0.4;  // the hind limbs cannot reach the ground
+  spec.body.hip_height = 0.4;  // the hind limbs cannot reach the ground
   EXPECT_THROW(buildQuadruped(spec), Error);
 }
 

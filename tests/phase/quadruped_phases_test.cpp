@@ -30,11 +30,11 @@ const JointFunction& functionOf(const Phase& phase, const std::string& joint_nam
 }
 
 // A model dimension set in [phase.options] reaches the built model: four feet of foot_mass
-// each, the rest of the quadruped unchanged.
+// each, the rest of the quadruped unchanged; its default, 0, leaves the body's.
 TEST(QuadrupedPhaseSettings, FootMassOptionWeighsEveryFoot) {
   const SettingsSchema schema = quadrupedSettingsTable().schema();
   ASSERT_NE(schema.find("foot_mass"), nullptr);
-  EXPECT_EQ(schema.find("foot_mass")->default_number, ForelimbSpec{}.foot_mass);
+  EXPECT_EQ(schema.find("foot_mass")->default_number, 0.0);
   SettingValues values = schema.defaults();
   values.numbers["foot_mass"] = 0.3;
   QuadrupedPhaseSettings settings = quadrupedSettingsTable().read(values);
@@ -45,21 +45,25 @@ TEST(QuadrupedPhaseSettings, FootMassOptionWeighsEveryFoot) {
   };
   EXPECT_NEAR(mass(light), 4.0, 1e-12);
   EXPECT_NEAR(mass(heavy) - mass(light), 4 * (0.3 - ForelimbSpec{}.foot_mass), 1e-12);
-  values.numbers["foot_mass"] = 0.0;  // below the range: refused
+  values.numbers["foot_mass"] = -0.1;  // below the range: refused
   EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
 }
 
-// The feet's pad dissipation option sets the model spec's foot contact (which the mechanism is
-// built from, model/quadruped.cpp); its default is the model's.
+// The feet's pad dissipation option sets every leg's foot contact (which the mechanism is
+// built from, model/legged_body.cpp); its default, -1, leaves the body's.
 TEST(QuadrupedPhaseSettings, FootDissipationOptionSetsThePads) {
   const SettingsSchema schema = quadrupedSettingsTable().schema();
   ASSERT_NE(schema.find("foot_dissipation"), nullptr);
-  EXPECT_EQ(schema.find("foot_dissipation")->default_number,
-            defaultFootContact().material.dissipation);
+  EXPECT_EQ(schema.find("foot_dissipation")->default_number, -1.0);
   SettingValues values = schema.defaults();
+  EXPECT_EQ(withFootOverrides(quadrupedSettingsTable().read(values))
+                .model.limb().contact.material.dissipation,
+            defaultFootContact().material.dissipation);
   values.numbers["foot_dissipation"] = 6.0;
-  EXPECT_EQ(quadrupedSettingsTable().read(values).model.limb.contact.material.dissipation, 6.0);
-  values.numbers["foot_dissipation"] = -1.0;
+  const QuadrupedSpec model = withFootOverrides(quadrupedSettingsTable().read(values)).model;
+  for (const LegSpec& leg : model.body.legs)
+    EXPECT_EQ(leg.limb.contact.material.dissipation, 6.0) << leg.name;
+  values.numbers["foot_dissipation"] = -1.5;
   EXPECT_THROW(quadrupedSettingsTable().read(values), Error);
 }
 

@@ -11,6 +11,7 @@
 #include "gaitforge/opt/problem.h"  // geneRangeProblem
 #include "gaitforge/run/registry.h"
 #include "gaitforge/study/checked_toml.h"  // isNameChar
+#include "gaitforge/study/body_file.h"     // kMaxLegs
 #include "gaitforge/study/phase_reader.h"  // kMinDuration, kMaxDuration
 
 namespace gaitforge {
@@ -36,14 +37,22 @@ json phaseJson(const study::PhaseSpec& p) {
   for (const auto& g : p.genes)
     genes.push_back({{"name", g.name}, {"min", g.min}, {"max", g.max}, {"unit", g.unit},
                      {"resolution", g.resolution}});
-  return {{"name", p.name},
-          {"model", p.model},
-          {"cost", p.cost},
-          {"duration", p.duration},
-          {"simulation", settingValuesJson(p.simulation)},
-          {"choices", p.options.choices},
-          {"values", p.options.numbers},
-          {"genes", genes}};
+  json phase = {{"name", p.name},
+                {"model", p.model},
+                {"cost", p.cost},
+                {"duration", p.duration},
+                {"simulation", settingValuesJson(p.simulation)},
+                {"choices", p.options.choices},
+                {"values", p.options.numbers},
+                {"genes", genes}};
+  // The body's values, not its file: a hand-over replays without the file it came from.
+  if (p.body) {
+    json legs = json::array();
+    for (const auto& leg : p.body->legs)
+      legs.push_back({{"name", leg.name}, {"settings", settingValuesJson(leg.settings)}});
+    phase["body"] = {{"torso", settingValuesJson(p.body->torso)}, {"legs", legs}};
+  }
+  return phase;
 }
 
 // Text from a file, quoted for a message: control characters escaped, so that a name holding a
@@ -197,7 +206,8 @@ class HandoverReader {
   study::PhaseSpec phase(const json& j, const Place& at) const {
     object(j, at, "a phase as its study gave it");
     checkKeys(j, at, "a recorded phase",
-              {"name", "model", "cost", "duration", "simulation", "choices", "values", "genes"});
+              {"name", "model", "cost", "duration", "simulation", "choices", "values", "genes",
+               "body"});
     const study::Catalog& known = catalog();
     study::PhaseSpec p;
 
@@ -264,7 +274,58 @@ class HandoverReader {
     p.options = settings(written, at, model->options);
 
     p.genes = genes(member(j, at, "genes"), at.key("genes"), *model, *cost);
+    if (j.contains("body")) p.body = body(j["body"], at.key("body"), *model);
     return p;
+  }
+
+  // A recorded body (phaseJson): its torso and legs through the model's body tables, and what
+  // the model says they cannot build refused, as a body file's are (study/body_file.h).
+  study::BodyDescription body(const json& j, const Place& at, const study::ModelInfo& model) const {
+    if (!model.body) fail(at, at.name + ": model '" + model.name + "' takes no body");
+    object(j, at, "a body");
+    checkKeys(j, at, "a body", {"torso", "legs"});
+    study::BodyDescription b;
+    b.file = "(recorded)";
+    b.torso = filledSettings(member(j, at, "torso"), at.key("torso"), model.body_torso, "[torso]");
+    const Place legs_at = at.key("legs");
+    const json& legs = member(j, at, "legs");
+    array(legs, legs_at, "the body's legs");
+    if (legs.empty() || legs.size() > study::kMaxLegs)
+      fail(legs_at, legs_at.name + " must hold 1 to " + std::to_string(study::kMaxLegs) + " legs");
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      const Place leg_at = legs_at.item(i);
+      object(legs[i], leg_at, "a leg");
+      checkKeys(legs[i], leg_at, "a leg", {"name", "settings"});
+      study::LegDescription leg;
+      leg.name = string(member(legs[i], leg_at, "name"), leg_at.key("name"));
+      if (!study::isBareKey(leg.name))
+        fail(leg_at.key("name"), leg_at.key("name").name + " " + quotedText(leg.name) +
+                                     " must be a leg name: letters, digits, '_' and '-'");
+      for (const auto& other : b.legs)
+        if (other.name == leg.name)
+          fail(leg_at.key("name"), leg_at.name + ": leg " + quotedText(leg.name) + " twice");
+      leg.settings = filledSettings(member(legs[i], leg_at, "settings"), leg_at.key("settings"),
+                                    model.body_leg, "[[leg]]");
+      b.legs.push_back(std::move(leg));
+    }
+    if (model.body_problem)
+      if (const auto problem = model.body_problem(b))
+        fail(at, at.name + (problem->first.empty() ? "" : " (leg " + problem->first + ")") +
+                     ": " + problem->second);
+    return b;
+  }
+
+  // A settings object through `schema`, every key filled (defaults for those not written).
+  SettingValues filledSettings(const json& j, const Place& at, const SettingsSchema& schema,
+                               const std::string& what) const {
+    object(j, at, what);
+    std::vector<WrittenSetting> written;
+    for (const auto& [key, value] : j.items()) written.push_back({key, &value, at.key(key)});
+    const SettingValues values = settings(written, at, schema);
+    SettingValues complete = schema.defaults();
+    for (const auto& [key, x] : values.numbers) complete.numbers[key] = x;
+    for (const auto& [key, choice] : values.choices) complete.choices[key] = choice;
+    return complete;
   }
 
   // Settings through their table's schema (settings/setting.h) as SettingsReader reads a study

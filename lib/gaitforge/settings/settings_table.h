@@ -62,17 +62,25 @@ class SettingsTable {
   template <typename E>
   SettingsTable& choice(std::string key, E S::*member, std::vector<std::pair<std::string, E>> names,
                         std::string help) {
+    return choice<E>(
+        std::move(key), [member](S& s) -> E& { return s.*member; }, std::move(names),
+        std::move(help));
+  }
+  // A choice reached through `at` (a member of a member).
+  template <typename E>
+  SettingsTable& choice(std::string key, std::function<E&(S&)> at,
+                        std::vector<std::pair<std::string, E>> names, std::string help) {
     Row row = makeRow(std::move(key), SettingKind::Choice, "", std::move(help));
     for (const auto& [name, value] : names) row.info.choices.push_back(name);
     const std::string k = row.info.key, owner = owner_;
-    row.read = [member, names, k](const SettingValues& v, S& s) {
+    row.read = [at, names, k](const SettingValues& v, S& s) {
       const std::string& chosen = v.choices.at(k);
       for (const auto& [name, value] : names)
-        if (name == chosen) s.*member = value;
+        if (name == chosen) at(s) = value;
     };
-    row.write = [member, names, k, owner](const S& s, SettingValues& v) {
+    row.write = [at, names, k, owner](const S& s, SettingValues& v) {
       for (const auto& [name, value] : names)
-        if (value == s.*member) {
+        if (value == at(const_cast<S&>(s))) {
           v.choices[k] = name;
           return;
         }

@@ -5,10 +5,12 @@
 // (settings/settings_table.h), so that the parser itself stays free of Simbody.
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gaitforge/settings/setting.h"
+#include "gaitforge/study/study.h"
 
 namespace gaitforge::study {
 
@@ -33,6 +35,14 @@ struct ModelInfo {
   std::vector<std::string> starts_from;
   // Its phases may list robustness trials ([[phase.trial]], study/trial_spec.h).
   bool trials = false;
+  // Its phases may name a body file (`body`, doc/bodies.md), read against these tables; what
+  // the file's values together cannot build (a posture a leg cannot reach, a leg the model's
+  // phases need and the body lacks) is body_problem's to say: the leg it concerns ("" = the
+  // body as a whole) and why, or nothing.
+  bool body = false;
+  SettingsSchema body_torso, body_leg;
+  std::function<std::optional<std::pair<std::string, std::string>>(const BodyDescription&)>
+      body_problem;
 };
 
 struct OptimizerInfo {

@@ -70,6 +70,13 @@ std::string catalogMarkdown(const Catalog& catalog) {
           << (cost.genes.empty() ? "by dimension" : codes(cost.genes)) << " |\n";
     out << "\nOptions (`[phase.options]`):\n\n";
     settingsTable(out, model.options);
+    if (model.body) {
+      out << "\nBody file (`body`, doc/bodies.md), `[torso]`:\n\n";
+      settingsTable(out, model.body_torso);
+      out << "\nEach `[[leg]]` (a `name`, and these; `[limb]` gives any of them to every leg):"
+             "\n\n";
+      settingsTable(out, model.body_leg);
+    }
   }
   out << "\n## `[phase.simulation]` (every simulated phase)\n\n";
   settingsTable(out, catalog.simulation);

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/study/body_file.h"
 
 namespace gaitforge::study {
 
@@ -12,7 +13,8 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   const std::string where = "in [[phase]]";
   checkKeys(table, path, where,
             {"name", "model", "cost", "duration", "simulation", "gene", "options", "start_from",
-             "start_file", "start_optimizer", "optimizers", "dimension", "min", "max", "trial"});
+             "start_file", "start_optimizer", "optimizers", "dimension", "min", "max", "trial",
+             "body"});
   PhaseSpec phase;
   phase.where = locate(table);
 
@@ -79,6 +81,13 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
                       (model->analytic ? "dimension, min, max"
                                        : "duration, simulation, gene, options"));
     }
+  }
+  if (const toml::node* body = table.get("body")) {
+    const std::string key = child(path, "body");
+    if (!model->body)
+      fail(*body, key + ": model '" + model->name +
+                      "' takes no body file (the quadruped's phases do)");
+    phase.body = readBodyFile(existingFile(*body, key, "body file"), *model);
   }
   readOptions(table, child(path, "options"), *model, phase);
   readHandover(table, path, *model, earlier, phase);
@@ -189,21 +198,7 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
     return;
   }
 
-  const std::string written = asString(*file, key);
-  if (written.empty()) fail(*file, key + " must not be empty");
-  // A relative path is relative to the study file, so a study runs from any folder.
-  const std::filesystem::path resolved = (base_dir_ / written).lexically_normal();
-  std::error_code error;
-  const auto status = std::filesystem::status(resolved, error);
-  if (!std::filesystem::exists(status)) {
-    fail(*file, key + ": hand-over file '" + resolved.string() +
-                    "' does not exist");
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    fail(*file, key + ": hand-over file '" + resolved.string() +
-                   "' is not a regular file");
-  }
-  phase.start_file = resolved.string();
+  phase.start_file = existingFile(*file, key, "hand-over file");
   // The file is read whole now, so that a damaged or foreign hand-over is reported here and
   // not after the run has started.
   if (!catalog_.handover_file_models) return;
@@ -217,6 +212,21 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
     checkStartsFrom(*file, key, model, models[i],
                     "step " + std::to_string(i + 1) + " of hand-over file '" +
                         phase.start_file + "'");
+}
+
+std::string PhaseReader::existingFile(const toml::node& node, const std::string& key,
+                                      const std::string& what) const {
+  const std::string written = asString(node, key);
+  if (written.empty()) fail(node, key + " must not be empty");
+  // A relative path is relative to the study file, so a study runs from any folder.
+  const std::filesystem::path resolved = (base_dir_ / written).lexically_normal();
+  std::error_code error;
+  const auto status = std::filesystem::status(resolved, error);
+  if (!std::filesystem::exists(status))
+    fail(node, key + ": " + what + " '" + resolved.string() + "' does not exist");
+  if (!std::filesystem::is_regular_file(status))
+    fail(node, key + ": " + what + " '" + resolved.string() + "' is not a regular file");
+  return resolved.string();
 }
 
 void PhaseReader::checkStartsFrom(const toml::node& node, const std::string& key,

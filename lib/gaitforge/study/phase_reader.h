@@ -42,6 +42,10 @@ class PhaseReader : private CheckedToml {
                    const ModelInfo& model, PhaseSpec& phase) const;
   void readHandover(const toml::table& table, const std::string& path, const ModelInfo& model,
                     const std::vector<PhaseSpec>& earlier, PhaseSpec& phase) const;
+  // The file `node` names (key path `key`), resolved from the study's folder; fails unless it
+  // is a regular file. `what` names it in messages ("hand-over file").
+  std::string existingFile(const toml::node& node, const std::string& key,
+                           const std::string& what) const;
   // Fails at `node` unless `model`'s phases can start from the final state of `source_model`
   // (`source` names where that state comes from, for the message).
   void checkStartsFrom(const toml::node& node, const std::string& key, const ModelInfo& model,

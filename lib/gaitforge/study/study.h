@@ -20,6 +20,18 @@ struct SourceLocation {
   int column = 0;
 };
 
+// A body file (doc/bodies.md) as read and checked: its [torso] and each [[leg]] with the
+// [limb] table applied, every key filled (ModelInfo::body_torso, body_leg).
+struct LegDescription {
+  std::string name;
+  SettingValues settings;
+};
+struct BodyDescription {
+  std::string file;         // as the study names it, resolved from the study's folder
+  SettingValues torso;
+  std::vector<LegDescription> legs;
+};
+
 struct PhaseSpec {
   std::string name;         // results go under DIR/<name>/
   std::string model;        // one of Catalog::models
@@ -38,6 +50,9 @@ struct PhaseSpec {
   std::vector<std::string> optimizers;  // the study's optimizers that run it ("" = all)
   // [[phase.trial]]: robustness trials the fitness is also taken over (ModelInfo::trials).
   std::vector<TrialSpec> trials;
+  // `body`: the body file the phase's model is built from (ModelInfo::body); none = the
+  // model's own body.
+  std::optional<BodyDescription> body;
   SourceLocation where;
 };
 

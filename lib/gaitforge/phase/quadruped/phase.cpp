@@ -1,5 +1,8 @@
 #include "gaitforge/phase/quadruped/phase.h"
 
+#include "gaitforge/model/legged_body_settings.h"
+#include "gaitforge/phase/body_description.h"
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -50,7 +53,7 @@ std::vector<std::pair<std::string, double>> endMetrics(const Quadruped& model,
 QuadrupedPhase::QuadrupedPhase(QuadrupedPhaseSettings settings,
                                const std::vector<std::string>& gene_order,
                                const std::vector<QuadrupedPrelude>& prelude)
-    : settings_(std::move(settings)),
+    : settings_(withFootOverrides(std::move(settings))),
       rig_(settings_.model, prelude),
       slots_(quadrupedGeneNames(settings_.task), gene_order, "quadruped") {}
 
@@ -176,7 +179,7 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
         trot ? trotScore(rig_, settings_, p, scored, rig_.speedFromStart(scored), at.fell,
                          {watches_feet ? &feet : nullptr, watches_attitude ? &attitude : nullptr,
                           meters_work ? &work : nullptr})
-             : standingScore(model, settings_.model.limb, scored);
+             : standingScore(model, settings_.model.limb(), scored);
     outcome.metrics = score.terms;
     if (settings_.torque_limit > 0 && !penalty) {
       outcome.metrics.push_back({"over_torque_limit", torque.exceeded() ? 1.0 : 0.0});
@@ -253,6 +256,7 @@ QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   settings.task = taskOfCost(quadrupedCosts(), spec);
   settings.duration = spec.duration;
   settings.integrator = integratorOf(spec);
+  settings.model.body = bodySpecOf(spec, thesisQuadrupedBody());
   settings.model.limb_clocks = settings.task == QuadrupedTask::TrotClosedLoop;
   settings.trials = spec.trials;
   return settings;
@@ -270,6 +274,27 @@ PhaseDescriptor quadrupedDescriptor() {
   d.info.options = quadrupedSettingsTable().schema();
   d.info.handover = true;
   d.info.trials = true;
+  d.info.body = true;
+  d.info.body_torso = bodyTorsoTable().schema(thesisQuadrupedBody());
+  d.info.body_leg = legTable().schema();
+  d.info.body_problem = [](const study::BodyDescription& description) {
+    QuadrupedSpec spec;
+    spec.body = bodySpecOf(description);
+    auto problem = bodyProblem(spec.body);
+    if (!problem) {
+      try {
+        spec.validate();  // the four legs the quadruped's phases take
+      } catch (const Error& e) {
+        // At the first leg out of place, if one is.
+        std::string leg;
+        for (std::size_t i = 0; i < spec.body.legs.size() && leg.empty(); ++i)
+          if (std::string(e.what()).find("'" + spec.body.legs[i].name + "'") != std::string::npos)
+            leg = spec.body.legs[i].name;
+        problem = std::pair{leg, std::string(e.what())};
+      }
+    }
+    return problem;
+  };
   d.info.starts_from = {"quadruped"};
   d.phases = [starts_from = d.info.starts_from](const study::PhaseSpec& spec,
                                                 const std::vector<HandoverStep>& handover) {
@@ -277,6 +302,13 @@ PhaseDescriptor quadrupedDescriptor() {
     const std::vector<QuadrupedPrelude> prelude = preludeSteps<QuadrupedPhaseSettings>(
         spec, handover, starts_from, settingsOf,
         [](const QuadrupedPhaseSettings& s) { return quadrupedGeneNames(s.task); });
+    // The chain is re-simulated on this phase's body (phase/quadruped/rig.h), so it must be
+    // the body the chain ran on.
+    for (std::size_t i = 0; i < prelude.size(); ++i)
+      GF_CHECK(sameBody(prelude[i].settings.model.body, settings.model.body),
+               "phase '" << spec.name << "' starts from a hand-over whose step " << i + 1
+                         << " ('" << handover[i].spec.name
+                         << "') ran on another body: a hand-over continues on its own body");
     const std::vector<std::string> genes = geneNamesOf(spec);
     return PhaseFactory([=]() -> std::unique_ptr<Phase> {
       return std::make_unique<QuadrupedPhase>(settings, genes, prelude);

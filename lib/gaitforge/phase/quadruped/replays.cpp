@@ -22,8 +22,8 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
   const Quadruped& model = rig.model();
   GaitRecording r;
   r.time = validation.channel("time_s");
-  const Forelimb* limbs[] = {&model.front_left, &model.front_right, &model.hind_left,
-                             &model.hind_right};
+  const Forelimb* limbs[] = {&model.frontLeft(), &model.frontRight(), &model.hindLeft(),
+                             &model.hindRight()};
   for (std::size_t f = 0; f < 4; ++f) {
     const auto index = static_cast<std::size_t>(limbs[f]->foot_index);
     const std::string& foot = rig.mechanism().feet.at(index).name;
@@ -98,8 +98,8 @@ void addValidation(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
   auto contact = [&](const Forelimb& limb) {
     return validation.footContact(static_cast<std::size_t>(limb.foot_index));
   };
-  const QuadrupedContacts contacts{contact(model.front_left), contact(model.front_right),
-                                   contact(model.hind_left), contact(model.hind_right)};
+  const QuadrupedContacts contacts{contact(model.frontLeft()), contact(model.frontRight()),
+                                   contact(model.hindLeft()), contact(model.hindRight())};
   const QuadrupedGaitMetrics gait = quadrupedGaitMetrics(
       validation.channel("time_s"), contacts, 1.0 / settings.frequency_hz);
   outcome.metrics.insert(outcome.metrics.end(),

@@ -113,7 +113,7 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
   if (settings.task == QuadrupedTask::Stand) {
     const LimbPulses hind = hindPulses(genes);
     for (const Forelimb* limb : model_.limbs()) {
-      const bool front = limb == &model_.front_left || limb == &model_.front_right;
+      const bool front = limb == &model_.frontLeft() || limb == &model_.frontRight();
       setLimbPulses(m, *limb, kPitch, front ? settings.front_pulses : hind);
     }
     return;
@@ -142,11 +142,11 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
                                                        : std::move(speed);
   };
   for (const Forelimb* limb : model_.limbs()) {
-    const bool front = limb == &model_.front_left || limb == &model_.front_right;
+    const bool front = limb == &model_.frontLeft() || limb == &model_.frontRight();
     const TrotLimbGenes& a = front ? trot.front : trot.hind;
     // Table 6.1's support half first for front right and hind left; front left and hind
     // right half a period later.
-    const bool first_pair = limb == &model_.front_right || limb == &model_.hind_left;
+    const bool first_pair = limb == &model_.frontRight() || limb == &model_.hindLeft();
     const double phase = (first_pair ? 0.0 : SimTK::Pi) +
                          (front ? 0.0 : settings.hind_phase_deg / kDegreesPerRadian);
     const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward

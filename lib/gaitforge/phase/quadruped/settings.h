@@ -22,6 +22,10 @@ struct QuadrupedPhaseSettings {
   QuadrupedSpec model;
   // The forelimbs' standing pulses (section 6.2.1). The default holds them still; a study
   // states the forelimb study's solution (studies/thesis/ch6_quadruped_stand.toml).
+  // Every foot's mass and pad dissipation in place of the body's (phases written before
+  // bodies were files set them here); 0 and -1 leave the body's (withFootOverrides).
+  double foot_mass = 0.0;                // kg
+  double foot_dissipation = -1.0;        // s/m
   LimbPulses front_pulses;
   double standing_height = 0.24;         // m
   double frequency_hz = 0.8;
@@ -138,6 +142,16 @@ struct QuadrupedPhaseSettings {
   Motion backward_reading = Motion::TimeReversed;  // the backward term's replay
 };
 
+// `settings` with its model's feet given foot_mass and foot_dissipation where those are set.
+inline QuadrupedPhaseSettings withFootOverrides(QuadrupedPhaseSettings settings) {
+  for (LegSpec& leg : settings.model.body.legs) {
+    if (settings.foot_mass > 0) leg.limb.foot_mass = settings.foot_mass;
+    if (settings.foot_dissipation >= 0)
+      leg.limb.contact.material.dissipation = settings.foot_dissipation;
+  }
+  return settings;
+}
+
 inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
   using S = QuadrupedPhaseSettings;
   using Range = SettingRange;
@@ -243,14 +257,13 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "of the standing posture), a quarter cycle on (mid_range: angles oscillate "
                 "about it, a skewed elbow off its own mid-swing aside), or so and every angle "
                 "moved onto the posture in the first cycle (centred)")
-        .number("foot_mass", [](S& s) -> double& { return s.model.limb.foot_mass; },
-                Range::closed(0.001, 1), "kg",
-                "each sphere foot's mass (the thesis gives none; doc/models.md)")
-        .number("foot_dissipation",
-                [](S& s) -> double& { return s.model.limb.contact.material.dissipation; },
-                Range::closed(0, 50), "s/m",
-                "the foot pads' Hunt-Crossley dissipation (the model's 2 s/m: restitution "
-                "about 0.4 at 0.5 m/s; doc/models.md)");
+        .number("foot_mass", &S::foot_mass, Range::closed(0, 1), "kg",
+                "every sphere foot's mass, in place of the body's; 0 = the body's (the thesis "
+                "gives none; doc/models.md)")
+        .number("foot_dissipation", &S::foot_dissipation, Range::closed(-1, 50), "s/m",
+                "every foot pad's Hunt-Crossley dissipation, in place of the body's; -1 = the "
+                "body's (the thesis quadruped's 2 s/m: restitution about 0.4 at 0.5 m/s; "
+                "doc/models.md)");
     return t;
   }();
   return table;

@@ -32,7 +32,7 @@ TrialConditions::TrialConditions(Quadruped& model, const QuadrupedSpec& spec,
                                SimTK::Vec3(trial.push_forward, 0.0, trial.push_sideways)}});
   if (trial.friction > 0.0)
     model_.mechanism->ground.setFrictionScale(trial.friction /
-                                              spec.limb.contact.material.friction_dynamic);
+                                              spec.limb().contact.material.friction_dynamic);
   if (trial.bump_height > 0.0) {
     std::vector<GroundRidge> ridges;
     for (double x = start_x + trial.bump_start; x < start_x + reach_m && ridges.size() < 10000;

@@ -1,0 +1,87 @@
+#pragma once
+// A body described as data (doc/bodies.md): a box torso, a free body, with any number of legs
+// of the thesis's limb design (model/forelimb.h), each mounted on one side of the torso at a
+// point along its length, resting in the forelimb's folded posture or the hind limb's of eq.
+// 6.1-6.3, and in a group ("front", "middle", "hind") that design genes and gait patterns
+// take together. The thesis quadruped is one such body (thesisQuadrupedBody(), and the body
+// file studies/bodies/thesis_quadruped.toml that holds the same values).
+//
+// Where the thesis leaves the layout open:
+// - every scapula-body joint A sits on the torso's side, at half its width from the midline
+//   (the thesis's girdle joins the left and right joints) and at its centre height;
+// - `position` places A along the torso, -1 at its back end to +1 at its front end, so that a
+//   torso length gene moves the legs with it;
+// - the torso rests at the legs' rest heights: its height and pitch are the least-squares line
+//   through each A's rest height against its place along the torso (exact for legs at two
+//   places, as the quadruped's; otherwise some feet start a little off the ground and settle).
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gaitforge/model/forelimb.h"
+#include "gaitforge/model/hind_rest_posture.h"
+#include "gaitforge/sim/body_pushes.h"
+
+namespace gaitforge {
+
+enum class LegPosture { Fore, Hind };
+
+struct LegSpec {
+  std::string name;                 // its joints are "<name>_scapula", ...; its foot "<name>_foot"
+  std::string group = "front";      // legs a design gene or a gait pattern takes together
+  int side = 1;                     // +1 right (+Z), -1 left
+  double position = 1.0;            // along the torso: -1 its back end, +1 its front end
+  ForelimbSpec limb;
+  LegPosture posture = LegPosture::Fore;
+  HindRestPostureSpec hind;         // theta_a, theta_b with posture Hind
+};
+
+struct LeggedBodySpec {
+  double torso_length = 0.3;        // m, along X
+  double torso_width = 0.1;         // m, along Z: the left and right joints' distance
+  double torso_height = 0.02;       // m
+  double torso_mass = 0.2;          // kg
+  // m, every A's height above the ground at rest; 0 = the rest height of the first leg in
+  // the fore posture (the hind posture is then solved to reach the ground from there).
+  double hip_height = 0.0;
+  std::vector<LegSpec> legs;
+
+  // Throws gaitforge::Error naming the first invalid field, or the leg whose rest posture
+  // cannot reach the ground from the hip height.
+  void validate() const;
+  double hipHeight() const;
+  double totalMass() const;         // torso and legs
+  // The leg's rest posture: the fore fold of its limb, or eq. 6.1-6.3 from the hip height.
+  LimbRestPosture restPosture(const LegSpec& leg) const;
+  // The legs' groups in the order they first appear.
+  std::vector<std::string> groups() const;
+};
+
+// The thesis's quadruped (chapter 6): four legs of the forelimb design with a roll-pitch-yaw
+// scapula joint, front left, front right, hind left, hind right, the front pair at the torso's
+// front end in the fore posture and the hind pair at its back end in eq. 6.1-6.3's.
+LeggedBodySpec thesisQuadrupedBody();
+
+struct LeggedBody {
+  std::unique_ptr<Mechanism> mechanism;
+  SimTK::MobilizedBody torso;       // free body; origin at the torso's centre
+  std::vector<Forelimb> legs;       // in the spec's order
+  std::vector<std::string> leg_groups;  // each leg's group
+  std::optional<BodyPushes> pushes;     // on the torso; none unless a trial sets them
+
+  // The leg called `name`; throws gaitforge::Error if there is none.
+  const Forelimb& leg(const std::string& name) const;
+  // The mean height of the A joints of `group`'s legs (Stage::Position).
+  double groupHeight(const SimTK::State& s, const std::string& group) const;
+  SimTK::Vec3 massCenter(const SimTK::State& s) const;
+};
+
+// Builds the body at rest, every leg in its rest posture with its foot's lowest point on the
+// ground and its spring at rest length (the torso as the top says). `before_finalize` may add
+// to the mechanism (the limb clocks) before its system is finalized.
+LeggedBody buildLeggedBody(const LeggedBodySpec& spec,
+                           const std::function<void(LeggedBody&)>& before_finalize = {});
+
+}  // namespace gaitforge

@@ -1,0 +1,162 @@
+// Body files (study/body_file.h, doc/bodies.md) read against the quadruped's body tables of the
+// real catalog: the thesis quadruped's file is the body the code builds by default, a mistake
+// is refused at its line, the values reach the built model, and a hand-over keeps the body.
+#include "gaitforge/study/body_file.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/core/atomic_file.h"
+#include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
+#include "gaitforge/model/legged_body_settings.h"
+#include "gaitforge/phase/body_description.h"
+#include "gaitforge/phase/quadruped/phase.h"
+#include "gaitforge/run/handover.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/sim/recorder.h"
+#include "gaitforge/study/parser.h"
+
+namespace gaitforge {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kThesisBody = fs::path(GAITFORGE_SOURCE_DIR) / "studies/bodies/thesis_quadruped.toml";
+
+const study::ModelInfo& quadrupedInfo() {
+  for (const auto& info : catalog().models)
+    if (info.name == "quadruped") return info;
+  throw Error("no quadruped in the catalog");
+}
+
+// The thesis body's legs with one line changed: `replace` in place of `find`.
+std::string thesisBodyWith(const std::string& find, const std::string& replace) {
+  std::string text = readTextFile(kThesisBody.string(), "body file", 1 << 20);
+  const std::size_t at = text.find(find);
+  if (at == std::string::npos) throw Error("no '" + find + "' in the thesis body file");
+  return text.replace(at, find.size(), replace);
+}
+
+int lineOf(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  return at == std::string::npos
+             ? -1
+             : 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+void expectRefusedAt(const std::string& text, int line, const std::string& needle) {
+  try {
+    study::parseBodyText(text, "body.toml", quadrupedInfo());
+    ADD_FAILURE() << "accepted:\n" << text;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "body.toml");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(BodyFile, TheThesisQuadrupedsFileIsTheBodyTheCodeBuilds) {
+  const LeggedBodySpec file = bodySpecOf(study::readBodyFile(kThesisBody.string(), quadrupedInfo()));
+  const LeggedBodySpec code = thesisQuadrupedBody();
+  EXPECT_TRUE(sameBody(file, code));
+  ASSERT_EQ(file.legs.size(), 4u);
+  EXPECT_EQ(file.legs[2].name, "hind_left");
+  EXPECT_EQ(file.legs[2].posture, LegPosture::Hind);
+  EXPECT_EQ(file.legs[2].side, -1);
+  EXPECT_EQ(file.legs[2].limb.scapula_joint, ScapulaJoint::RollPitchYaw);  // from [limb]
+  // sameBody compares every value: one changed leg value makes another body.
+  LeggedBodySpec other = code;
+  other.legs[3].limb.humerus_length += 1e-9;
+  EXPECT_FALSE(sameBody(other, code));
+}
+
+TEST(BodyFile, RefusesMistakesAtTheirLine) {
+  std::string text = thesisBodyWith("length = 0.3", "lenght = 0.3");
+  expectRefusedAt(text, lineOf(text, "lenght"), "valid keys: length, width");
+  text = thesisBodyWith("length = 0.3", "length = 9.0");
+  expectRefusedAt(text, lineOf(text, "length = 9"), "length");
+  text = thesisBodyWith("side = \"left\"\nposition = 1.0", "side = \"up\"\nposition = 1.0");
+  expectRefusedAt(text, lineOf(text, "\"up\""), "left, right");
+  text = thesisBodyWith("name = \"front_right\"", "name = \"front_left\"");
+  expectRefusedAt(text, lineOf(text, "name = \"front_left\"\ngroup = \"front\"\nside = \"right\""),
+                  "named twice");
+  text = thesisBodyWith("scapula_joint = \"roll_pitch_yaw\"", "scapula_joint = \"ball\"");
+  expectRefusedAt(text, lineOf(text, "\"ball\""), "pitch, roll_pitch_yaw");
+  expectRefusedAt("[torso]\nlength = 0.3\n", 1, "at least one leg");
+}
+
+TEST(BodyFile, RefusesAPostureALegCannotReachNamingTheLeg) {
+  // From 0.4 m the hind legs' chain of eq. 6.1-6.3 cannot close on the ground.
+  const std::string text = thesisBodyWith("hip_height = 0.0", "hip_height = 0.4");
+  expectRefusedAt(text, lineOf(text, "name = \"hind_left\"") - 1, "hind_left");
+}
+
+TEST(BodyFile, RefusesABodyTheQuadrupedsPhasesCannotRun) {
+  std::string text = thesisBodyWith("name = \"hind_right\"", "name = \"hind_rite\"");
+  expectRefusedAt(text, lineOf(text, "name = \"hind_rite\"") - 1, "hind_right");
+  // Three legs: refused as a whole, at the file's top.
+  text = text.substr(0, text.find("[[leg]]\nname = \"hind_rite\""));
+  expectRefusedAt(text, 1, "has 3 legs");
+}
+
+// A value of the file reaches the built model: 0.5 kg more torso is 0.5 kg more quadruped.
+TEST(BodyFile, ItsValuesBuildTheModel) {
+  const std::string text = thesisBodyWith("mass = 0.2", "mass = 0.7");
+  QuadrupedSpec spec;
+  spec.body = bodySpecOf(study::parseBodyText(text, "body.toml", quadrupedInfo()));
+  const Quadruped heavy = buildQuadruped(spec);
+  const Quadruped thesis = buildQuadruped(QuadrupedSpec{});
+  const double m_heavy = heavy.mechanism->matter.calcSystemMass(heavy.mechanism->initialState());
+  const double m_thesis = thesis.mechanism->matter.calcSystemMass(thesis.mechanism->initialState());
+  EXPECT_NEAR(m_thesis, 4.0, 1e-12);
+  EXPECT_NEAR(m_heavy - m_thesis, 0.5, 1e-12);
+}
+
+// A study's phase names the file relative to itself; the hand-over it writes records the
+// body's values, and reading them back gives the same body.
+TEST(BodyFile, AStudyNamesItAndAHandOverKeepsIt) {
+  const fs::path dir = fs::temp_directory_path() / "gaitforge_body_file_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bodies");
+  fs::copy_file(kThesisBody, dir / "bodies/thesis.toml");
+  // The shipped standing study, shortened, naming a copy of the thesis body.
+  std::string study = readTextFile(
+      (fs::path(GAITFORGE_SOURCE_DIR) / "studies/thesis/ch6_quadruped_stand.toml").string());
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"duration = 2.0", "duration = 0.2"},
+        {"body = \"../bodies/thesis_quadruped.toml\"", "body = \"bodies/thesis.toml\""}}) {
+    ASSERT_NE(study.find(from), std::string::npos) << from;
+    study.replace(study.find(from), from.size(), to);
+  }
+  const fs::path study_path = dir / "stand.toml";
+  writeFileAtomically(study_path.string(), study);
+  const study::StudySpec spec = study::parseStudyFile(study_path.string(), catalog());
+  ASSERT_TRUE(spec.phases[0].body.has_value());
+  EXPECT_TRUE(sameBody(bodySpecOf(*spec.phases[0].body), thesisQuadrupedBody()));
+
+  std::vector<double> genes;
+  for (const Gene& gene : spec.phases[0].genes) genes.push_back((gene.min + gene.max) / 2);
+  std::unique_ptr<Phase> phase = phaseFactory(spec.phases[0], {})();
+  Recorder recorder(phase->prepare(genes));
+  const PhaseOutcome outcome = phase->run(genes, &recorder);
+  ASSERT_TRUE(outcome.final_state.has_value());
+  const Handover handover = handoverAfter({}, spec.phases[0], genes, *outcome.final_state);
+  const Handover back = handoverFromJson(handoverJson(handover).dump(), "handover.json");
+  ASSERT_TRUE(back.steps[0].spec.body.has_value());
+  EXPECT_TRUE(sameBody(bodySpecOf(*back.steps[0].spec.body), thesisQuadrupedBody()));
+  EXPECT_EQ(back.steps[0].spec.body->legs[3].settings, spec.phases[0].body->legs[3].settings);
+
+  // The same phase without the file runs the same body: the same fitness to the bit.
+  study::PhaseSpec plain = spec.phases[0];
+  plain.body.reset();
+  EXPECT_EQ(phaseFactory(plain, {})()->run(genes, nullptr).evaluation.fitness,
+            outcome.evaluation.fitness);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gaitforge
