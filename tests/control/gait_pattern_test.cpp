@@ -27,7 +27,9 @@ TEST(GaitPattern, TheQuadrupedsTrotIsTheThesissDiagonalPairs) {
   EXPECT_EQ(patternOffsets("bound", pairs(2)), (std::vector<double>{0.0, 0.0, 0.5, 0.5}));
   // The lateral-sequence walk: left hind, left fore, right hind, right fore.
   EXPECT_EQ(patternOffsets("walk", pairs(2)), (std::vector<double>{0.25, 0.75, 0.0, 0.5}));
-  EXPECT_EQ(patternsFor(pairs(2)), (std::vector<std::string>{"trot", "pace", "bound", "walk"}));
+  EXPECT_EQ(patternsFor(pairs(2)),
+            (std::vector<std::string>{"alternating", "trot", "pace", "bound", "walk"}));
+  EXPECT_EQ(patternOffsets("alternating", pairs(2)), patternOffsets("trot", pairs(2)));
 }
 
 TEST(GaitPattern, TheHexapodsTripodRippleAndWave) {
@@ -61,7 +63,8 @@ TEST(GaitPattern, RefusesAPatternTheLegsCannotWalk) {
     patternOffsets("gallop", pairs(3));
     ADD_FAILURE();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("tripod, ripple, wave"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("alternating, tripod, ripple, wave"), std::string::npos)
+        << e.what();
   }
   // Three legs, or two on one side of a row, are not left-right pairs.
   EXPECT_TRUE(patternsFor({{0, false}, {0, true}, {1, false}}).empty());

@@ -35,10 +35,11 @@ double fraction(int n, int d) {
 
 std::vector<std::string> patternsFor(const std::vector<LegPlace>& legs) {
   switch (pairedRows(legs)) {
-    case 2: return {"trot", "pace", "bound", "walk"};
-    case 3: return {"tripod", "ripple", "wave"};
-    case 4: return {"tetrapod", "wave"};
-    default: return {};
+    case 0: return {};
+    case 2: return {"alternating", "trot", "pace", "bound", "walk"};
+    case 3: return {"alternating", "tripod", "ripple", "wave"};
+    case 4: return {"alternating", "tetrapod", "wave"};
+    default: return {"alternating", "pace", "wave"};
   }
 }
 
@@ -55,7 +56,8 @@ std::vector<double> patternOffsets(const std::string& pattern, const std::vector
   std::vector<double> offsets;
   for (const LegPlace& leg : legs) {
     const int k = leg.row, b = rows - 1 - leg.row, s = leg.right ? 1 : 0;
-    if (pattern == "trot" || pattern == "tripod" || pattern == "tetrapod")
+    if (pattern == "alternating" || pattern == "trot" || pattern == "tripod" ||
+        pattern == "tetrapod")
       offsets.push_back(fraction(k + s + 1, 2));
     else if (pattern == "pace")
       offsets.push_back(fraction(1 - s, 2));

@@ -20,7 +20,8 @@
 //                                          cycle apart, each a leg and its diagonal neighbour
 //                                          one row ahead on the other side.
 // The names a study writes: trot, pace, bound and walk for four legs; tripod, ripple and wave
-// for six; tetrapod and wave for eight (patternsFor()); or an offset per leg.
+// for six; tetrapod and wave for eight; pace and wave for any other number of pairs; and
+// alternating for any, which is the trot, the tripod or the tetrapod (patternsFor()).
 #include <string>
 #include <vector>
 

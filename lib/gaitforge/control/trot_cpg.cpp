@@ -1,6 +1,7 @@
 #include "gaitforge/control/trot_cpg.h"
 
 #include <cmath>
+#include <utility>
 
 #include "gaitforge/core/error.h"
 
@@ -15,24 +16,25 @@ constexpr double kCorrectionScale = 0.5;  // rad, E of S(e) = E tanh(e / E)
 class LimbClocks::Impl : public Force::Custom::Implementation {
  public:
   Impl(const GeneralForceSubsystem& forces, const GroundContact& ground,
-       const std::array<std::size_t, 4>& spheres, const std::array<double, 4>& offsets,
-       double quarter_weight)
+       std::vector<std::size_t> spheres, std::vector<double> offsets, double weight_share)
       : forces_(forces),
         ground_(ground),
-        spheres_(spheres),
-        offsets_(offsets),
-        quarter_weight_(quarter_weight) {}
+        spheres_(std::move(spheres)),
+        offsets_(std::move(offsets)),
+        weight_share_(weight_share) {}
+
+  int count() const { return static_cast<int>(spheres_.size()); }
 
   TrotCpgGains gains;
 
   void realizeTopology(State& s) const override {
-    first_z_ = s.allocateZ(forces_.getMySubsystemIndex(), Vector(4, 0.0));
+    first_z_ = s.allocateZ(forces_.getMySubsystemIndex(), Vector(count(), 0.0));
   }
   void calcForce(const State&, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector&) const override {}
   Real calcPotentialEnergy(const State&) const override { return 0.0; }
   void realizeAcceleration(const State& s) const override {
     Vector& zdot = forces_.updZDot(s);
-    for (int i = 0; i < 4; ++i) zdot[first_z_ + i] = rate(s, i);
+    for (int i = 0; i < count(); ++i) zdot[first_z_ + i] = rate(s, i);
   }
 
   double clock(const State& s, int limb) const { return forces_.getZ(s)[first_z_ + limb]; }
@@ -44,14 +46,15 @@ class LimbClocks::Impl : public Force::Custom::Implementation {
     const double tau = clock(s, limb);
     double x = 0.0;
     if (gains.contact != 0.0) {
-      const double load = ground_.normalForce(s, spheres_[limb]) / quarter_weight_;
-      x += gains.contact * load * std::cos(w * tau + offsets_[limb] - gains.contact_phase);
+      const auto i = static_cast<std::size_t>(limb);
+      const double load = ground_.normalForce(s, spheres_[i]) / weight_share_;
+      x += gains.contact * load * std::cos(w * tau + offsets_[i] - gains.contact_phase);
     }
-    if (gains.coupling != 0.0) {
+    if (gains.coupling != 0.0 && count() > 1) {
       double pull = 0.0;
-      for (int j = 0; j < 4; ++j)
+      for (int j = 0; j < count(); ++j)
         if (j != limb) pull += std::sin(w * (clock(s, j) - tau));
-      x += gains.coupling / 3.0 * pull;
+      x += gains.coupling / static_cast<double>(count() - 1) * pull;
     }
     return 1.0 + std::tanh(x / w);
   }
@@ -59,17 +62,20 @@ class LimbClocks::Impl : public Force::Custom::Implementation {
  private:
   const GeneralForceSubsystem& forces_;
   const GroundContact& ground_;
-  std::array<std::size_t, 4> spheres_;
-  std::array<double, 4> offsets_;
-  double quarter_weight_;
+  std::vector<std::size_t> spheres_;
+  std::vector<double> offsets_;
+  double weight_share_;
   mutable ZIndex first_z_;
 };
 
 LimbClocks::LimbClocks(GeneralForceSubsystem& forces, const GroundContact& ground,
-                       const std::array<std::size_t, 4>& spheres,
-                       const std::array<double, 4>& offsets, double quarter_weight)
-    : impl_(new Impl(forces, ground, spheres, offsets, quarter_weight)) {
-  GF_CHECK(quarter_weight > 0, "limb clocks: the weight must be positive");
+                       std::vector<std::size_t> spheres, std::vector<double> offsets,
+                       double weight_share) {
+  GF_CHECK(weight_share > 0, "limb clocks: the weight must be positive");
+  GF_CHECK(!spheres.empty() && spheres.size() == offsets.size(),
+           "limb clocks: one foot and one offset per limb, got " << spheres.size() << " and "
+                                                                  << offsets.size());
+  impl_ = new Impl(forces, ground, std::move(spheres), std::move(offsets), weight_share);
   Force::Custom(forces, impl_);  // the subsystem takes ownership
 }
 
@@ -81,13 +87,15 @@ void LimbClocks::setGains(const TrotCpgGains& gains) {
   impl_->gains = gains;
 }
 const TrotCpgGains& LimbClocks::gains() const { return impl_->gains; }
+int LimbClocks::limbs() const { return impl_->count(); }
 double LimbClocks::clock(const State& s, int limb) const { return impl_->clock(s, limb); }
 double LimbClocks::rate(const State& s, int limb) const { return impl_->rate(s, limb); }
 void LimbClocks::reset(State& s) const {
-  for (int i = 0; i < 4; ++i) impl_->setClock(s, i, 0.0);
+  for (int i = 0; i < impl_->count(); ++i) impl_->setClock(s, i, 0.0);
 }
 void LimbClocks::setClock(State& s, int limb, double tau) const {
-  GF_CHECK(limb >= 0 && limb < 4, "limb clocks: limb " << limb << " out of range 0..3");
+  GF_CHECK(limb >= 0 && limb < impl_->count(),
+           "limb clocks: limb " << limb << " out of range 0.." << impl_->count() - 1);
   impl_->setClock(s, limb, tau);
 }
 
@@ -167,7 +175,8 @@ std::unique_ptr<StateSpeed> cpgJointSpeed(const LimbClocks& clocks, int limb,
                                           std::unique_ptr<JointFunction> shape,
                                           CpgFeedback feedback, double side,
                                           const MobilizedBody& torso) {
-  GF_CHECK(limb >= 0 && limb < 4, "limb clocks: limb " << limb << " out of range 0..3");
+  GF_CHECK(limb >= 0 && limb < clocks.limbs(),
+           "limb clocks: limb " << limb << " out of range 0.." << clocks.limbs() - 1);
   return std::make_unique<CpgJointSpeed>(clocks, limb, std::move(shape), feedback, side, torso);
 }
 

@@ -1,20 +1,21 @@
 #pragma once
 // The closed-loop trot (issue 24; doc/models.md "Closed-loop trot"): a central pattern
-// generator of four limb clocks, fed back from the feet's loads and the torso's heading and
+// generator of one clock per limb, fed back from the feet's loads and the torso's heading and
 // roll. The open-loop trot drives every joint with a function of time f(t); here each limb's
 // joints run the same functions of their limb's clock instead, f(tau_i), and the yaw and roll
 // joints add a correction of the torso's heading and roll.
 //
-// Limb clock i (seconds, a state; 0 where every run starts):
+// Limb clock i of n (seconds, a state; 0 where every run starts):
 //   dtau_i/dt = 1 + tanh(x_i / omega),
 //   x_i = contact * L_i * cos(omega tau_i + o_i - contact_phase)
-//         + coupling / 3 * sum_{j != i} sin(omega (tau_j - tau_i)),
-// L_i the foot's normal force over a quarter of the weight, o_i the limb's place in the trot
-// (0 for front right and hind left, pi for the other pair). The load term is the "local load
+//         + coupling / (n - 1) * sum_{j != i} sin(omega (tau_j - tau_i)),
+// L_i the foot's normal force over its share of the weight (a quarter on four legs), o_i the
+// limb's place in the gait pattern (control/gait_pattern.h; in the trot 0 for front right and
+// hind left, pi for the other pair). The load term is the "local load
 // feedback" of Owaki et al. (2013, Sci. Rep. 3:3644) on a clock: a foot loaded where its
 // cycle says it should be lifting holds its clock back, one loaded early (a touchdown before
 // its time) pushes it on, which is a phase reset made continuous. The coupling term pulls the
-// four clocks together (the trot's pattern kept by the oscillators, Kuramoto-style). tanh
+// clocks together (the pattern kept by the oscillators, Kuramoto-style). tanh
 // bounds the rate to (0, 2): a clock never runs backwards, nor more than twice real time.
 // With every gain 0 the clocks are time itself and the gait is the open-loop one.
 //
@@ -30,6 +31,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include <Simbody.h>
 
@@ -48,18 +50,18 @@ struct TrotCpgGains {
   double roll = 0.0;           // rad/s per rad of roll
 };
 
-// Limbs in Quadruped::limbs() order: front left, front right, hind left, hind right.
+// Limbs in the body's leg order (model/legged_body.h).
 class LimbClocks {
  public:
   // Adds the clocks to `forces` (which owns them); before the topology is realized.
-  // `spheres`: each limb's foot among `ground`'s spheres; `offsets`: o_i above (rad);
-  // `quarter_weight`: N.
+  // `spheres`: each limb's foot among `ground`'s spheres; `offsets`: o_i above (rad), one per
+  // limb; `weight_share`: N, the weight each foot carries when all stand alike.
   LimbClocks(SimTK::GeneralForceSubsystem& forces, const GroundContact& ground,
-             const std::array<std::size_t, 4>& spheres, const std::array<double, 4>& offsets,
-             double quarter_weight);
+             std::vector<std::size_t> spheres, std::vector<double> offsets, double weight_share);
 
   void setGains(const TrotCpgGains& gains);
   const TrotCpgGains& gains() const;
+  int limbs() const;
   double clock(const SimTK::State& s, int limb) const;  // s
   double rate(const SimTK::State& s, int limb) const;   // dtau/dt; Stage::Velocity
   void reset(SimTK::State& s) const;                    // every clock to 0

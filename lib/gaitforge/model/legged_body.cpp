@@ -1,6 +1,8 @@
 #include "gaitforge/model/legged_body.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "gaitforge/core/error.h"
@@ -81,6 +83,19 @@ std::vector<std::string> LeggedBodySpec::groups() const {
   return names;
 }
 
+std::vector<LegPlace> LeggedBodySpec::legPlaces() const {
+  std::vector<double> rows;  // positions, front first
+  for (const LegSpec& leg : legs)
+    if (std::find(rows.begin(), rows.end(), leg.position) == rows.end()) rows.push_back(leg.position);
+  std::sort(rows.begin(), rows.end(), std::greater<double>());
+  std::vector<LegPlace> places;
+  for (const LegSpec& leg : legs) {
+    const auto row = std::find(rows.begin(), rows.end(), leg.position) - rows.begin();
+    places.push_back({static_cast<int>(row), leg.side > 0});
+  }
+  return places;
+}
+
 LeggedBodySpec thesisQuadrupedBody() {
   LeggedBodySpec spec;
   ForelimbSpec limb;
@@ -134,6 +149,7 @@ LeggedBody buildLeggedBody(const LeggedBodySpec& spec,
                            const std::function<void(LeggedBody&)>& before_finalize) {
   spec.validate();
   LeggedBody body;
+  body.spec = spec;
   body.mechanism = std::make_unique<Mechanism>(spec.legs.front().limb.contact);
   Mechanism& m = *body.mechanism;
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitforge/control/gait_pattern.h"
 #include "gaitforge/model/forelimb.h"
 #include "gaitforge/model/hind_rest_posture.h"
 #include "gaitforge/sim/body_pushes.h"
@@ -57,6 +58,9 @@ struct LeggedBodySpec {
   LimbRestPosture restPosture(const LegSpec& leg) const;
   // The legs' groups in the order they first appear.
   std::vector<std::string> groups() const;
+  // Each leg's row (0 = the front-most place along the torso) and side, for its gait pattern
+  // (control/gait_pattern.h).
+  std::vector<LegPlace> legPlaces() const;
 };
 
 // The thesis's quadruped (chapter 6): four legs of the forelimb design with a roll-pitch-yaw
@@ -65,6 +69,7 @@ struct LeggedBodySpec {
 LeggedBodySpec thesisQuadrupedBody();
 
 struct LeggedBody {
+  LeggedBodySpec spec;              // what it was built from
   std::unique_ptr<Mechanism> mechanism;
   SimTK::MobilizedBody torso;       // free body; origin at the torso's centre
   std::vector<Forelimb> legs;       // in the spec's order

@@ -28,6 +28,11 @@ void QuadrupedSpec::validate() const {
                                << "'; the quadruped phases take '" << expected[i].name
                                << "' in group '" << expected[i].group << "' there");
   }
+  patternOffsets();  // throws naming the patterns these legs take
+}
+
+std::vector<double> QuadrupedSpec::patternOffsets() const {
+  return gaitforge::patternOffsets(pattern, body.legPlaces());
 }
 
 double Quadruped::standingHeight(const State& s) const {
@@ -42,11 +47,15 @@ Quadruped buildQuadruped(const QuadrupedSpec& spec) {
     Mechanism& m = *b.mechanism;
     GF_CHECK(spec.limb().contact.model == ContactModel::FrictionSpring,
              "quadruped: the limb clocks read the feet's loads from the friction-spring contact");
-    std::array<std::size_t, 4> spheres{};
-    for (std::size_t i = 0; i < 4; ++i) spheres[i] = static_cast<std::size_t>(b.legs[i].foot_index);
-    // Front right and hind left lead the trot (phase/quadruped/rig.h): offset 0; the others pi.
-    model.clocks.emplace(m.forces, m.ground, spheres, std::array<double, 4>{Pi, 0.0, 0.0, Pi},
-                   spec.totalMass() * m.gravity.getDefaultMagnitude() / 4);
+    std::vector<std::size_t> spheres;
+    for (const Forelimb& leg : b.legs) spheres.push_back(static_cast<std::size_t>(leg.foot_index));
+    // Each clock's place in the pattern (in the trot, front right and hind left lead:
+    // phase/quadruped/rig.h): 0 or pi.
+    std::vector<double> offsets;
+    for (const double f : spec.patternOffsets()) offsets.push_back(2 * Pi * f);
+    const double legs = static_cast<double>(b.legs.size());
+    model.clocks.emplace(m.forces, m.ground, spheres, offsets,
+                         spec.totalMass() * m.gravity.getDefaultMagnitude() / legs);
   });
   static_cast<LeggedBody&>(model) = std::move(body);
   return model;

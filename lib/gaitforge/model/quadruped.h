@@ -12,6 +12,8 @@
 // much as the cart model's torso and girdle did for each pair of limbs (doc/models.md).
 #include <array>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "gaitforge/control/trot_cpg.h"
 #include "gaitforge/model/legged_body.h"
@@ -23,6 +25,8 @@ struct QuadrupedSpec {
   // The closed-loop trot's limb clocks (control/trot_cpg.h): four more states, built only for
   // the phases that use them.
   bool limb_clocks = false;
+  // The gait pattern the legs keep (control/gait_pattern.h): the trot's diagonal pairs.
+  std::string pattern = "alternating";
 
   // Throws gaitforge::Error naming the first invalid field, or what the quadruped's phases
   // need of the body and it lacks (its four legs by name and group).
@@ -30,6 +34,8 @@ struct QuadrupedSpec {
   double totalMass() const { return body.totalMass(); }
   // The limb design of every leg (the quadruped's legs share one; validate() checks it).
   const ForelimbSpec& limb() const { return body.legs.front().limb; }
+  // Each leg's offset in the pattern, as a fraction of the cycle.
+  std::vector<double> patternOffsets() const;
 };
 
 struct Quadruped : LeggedBody {

@@ -96,6 +96,10 @@ WatchedRun QuadrupedRig::runWatched(const QuadrupedPhaseSettings& settings,
   return run;
 }
 
+bool QuadrupedRig::foreLeg(std::size_t leg) const {
+  return model_.spec.legs[leg].posture == LegPosture::Fore;
+}
+
 double QuadrupedRig::speedFromStart(const SimTK::State& s) const {
   const SimTK::MultibodySystem& system = model_.mechanism->system;
   system.realize(start_, SimTK::Stage::Position);
@@ -112,10 +116,9 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
   if (model_.clocks) model_.clocks->setGains({});
   if (settings.task == QuadrupedTask::Stand) {
     const LimbPulses hind = hindPulses(genes);
-    for (const Forelimb* limb : model_.limbs()) {
-      const bool front = limb == &model_.frontLeft() || limb == &model_.frontRight();
-      setLimbPulses(m, *limb, kPitch, front ? settings.front_pulses : hind);
-    }
+    // Legs in the fore posture run the settings' front pulses, those in the hind one the genes.
+    for (std::size_t i = 0; i < model_.legs.size(); ++i)
+      setLimbPulses(m, model_.legs[i], kPitch, foreLeg(i) ? settings.front_pulses : hind);
     return;
   }
 
@@ -141,13 +144,15 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
     return settings.joint_start == JointStart::Centred ? centredOnStart(std::move(speed), period)
                                                        : std::move(speed);
   };
-  for (const Forelimb* limb : model_.limbs()) {
-    const bool front = limb == &model_.frontLeft() || limb == &model_.frontRight();
+  // Each leg's place in the gait pattern (model/quadruped.h): in the trot, Table 6.1's support
+  // half first for front right and hind left, front left and hind right half a period later.
+  const std::vector<double> offsets = settings.model.patternOffsets();
+  for (std::size_t i = 0; i < model_.legs.size(); ++i) {
+    const Forelimb* limb = &model_.legs[i];
+    // The fore-posture legs run the front genes, the hind-posture ones the hind genes.
+    const bool front = foreLeg(i);
     const TrotLimbGenes& a = front ? trot.front : trot.hind;
-    // Table 6.1's support half first for front right and hind left; front left and hind
-    // right half a period later.
-    const bool first_pair = limb == &model_.frontRight() || limb == &model_.hindLeft();
-    const double phase = (first_pair ? 0.0 : SimTK::Pi) +
+    const double phase = 2 * SimTK::Pi * offsets[i] +
                          (front ? 0.0 : settings.hind_phase_deg / kDegreesPerRadian);
     const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward
     const double elbow_lead =
@@ -183,9 +188,8 @@ void QuadrupedRig::closeTheLoop(const QuadrupedPhaseSettings& settings,
   model_.clocks->setGains({kTwoPi * settings.frequency_hz, genes.contact, genes.contact_phase,
                            genes.coupling, genes.heading, genes.roll});
   Mechanism& m = *model_.mechanism;
-  const auto limbs = model_.limbs();
-  for (int i = 0; i < 4; ++i) {
-    const Forelimb& limb = *limbs[static_cast<std::size_t>(i)];
+  for (int i = 0; i < static_cast<int>(model_.legs.size()); ++i) {
+    const Forelimb& limb = model_.legs[static_cast<std::size_t>(i)];
     // Right limbs sit at +z (model/quadruped.cpp); the sign makes a positive gain corrective
     // (measured: doc/models.md "Closed-loop trot").
     const double side = limb.side > 0 ? -1.0 : 1.0;

@@ -76,6 +76,8 @@ class QuadrupedRig {
   // TrotClosedLoop: every limb's joints driven through its clock (control/trot_cpg.h), the
   // functions setJointFunctions set becoming the clocks' shapes.
   void closeTheLoop(const QuadrupedPhaseSettings& settings, const CpgGeneGains& genes);
+  // Whether leg `leg` rests in the fore posture (and so runs the front genes).
+  bool foreLeg(std::size_t leg) const;
 
   Quadruped model_;
   SimTK::State start_;

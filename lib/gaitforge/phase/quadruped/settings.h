@@ -257,6 +257,13 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "of the standing posture), a quarter cycle on (mid_range: angles oscillate "
                 "about it, a skewed elbow off its own mid-swing aside), or so and every angle "
                 "moved onto the posture in the first cycle (centred)")
+        .choice<std::string>(
+            "gait_pattern", [](S& s) -> std::string& { return s.model.pattern; },
+            {{"alternating", "alternating"}, {"trot", "trot"}, {"pace", "pace"},
+             {"bound", "bound"}, {"walk", "walk"}, {"tripod", "tripod"}, {"ripple", "ripple"},
+             {"wave", "wave"}, {"tetrapod", "tetrapod"}},
+            "when each leg starts its support half (control/gait_pattern.h): alternating (the "
+            "trot, tripod or tetrapod by the body's legs), or a pattern its legs take")
         .number("foot_mass", &S::foot_mass, Range::closed(0, 1), "kg",
                 "every sphere foot's mass, in place of the body's; 0 = the body's (the thesis "
                 "gives none; doc/models.md)")
