@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -24,7 +26,7 @@ constexpr double kPeriod = 1.0;
 // 4 cycles; the centre of mass moves at `speed`; each stance slips `slip` forward; the torso
 // yaws `yaw_amplitude` rad around `heading` plus `drift` rad per cycle.
 struct Synthetic {
-  std::array<double, 4> phase = {0.0, 0.5, 0.5, 0.0};  // fl, fr, hl, hr: a trot
+  std::vector<double> phase = {0.0, 0.5, 0.5, 0.0};  // fl, fr, hl, hr: a trot
   double duty = 0.6;
   double speed = 0.2;
   double slip = 0.0;
@@ -33,10 +35,11 @@ struct Synthetic {
 
   GaitRecording make() const {
     GaitRecording r;
+    r.feet.resize(phase.size());
     for (double t = 0.0; t <= 4.0 + 1e-9; t += kDt) {
       const double now = std::round(t / kDt) * kDt;
       r.time.push_back(now);
-      for (std::size_t f = 0; f < 4; ++f) {
+      for (std::size_t f = 0; f < phase.size(); ++f) {
         double u = now / kPeriod - phase[f] - 0.1;
         u -= std::floor(u);  // position in this foot's cycle, 0 = touchdown
         bool down = u < duty;
@@ -226,6 +229,47 @@ TEST(TouchdownGait, RefusesSeriesOfTheWrongLength) {
   r.roll.pop_back();
   EXPECT_THROW(analyseGait(r, kPeriod, 0.0, 0.12), Error);
   EXPECT_THROW(analyseGait(Synthetic().make(), kPeriod, 0.0, 0.0), Error);
+}
+
+// The pattern rule for any number of feet (patternProblems) on footfalls made to a pattern:
+// a hexapod's tripod keeps the tripod's offsets and breaks the wave's, naming the feet.
+TEST(TouchdownGait, APatternRuleHoldsForTheFootfallsOfItsPattern) {
+  const std::vector<std::string> names = {"l1", "r1", "l2", "r2", "l3", "r3"};
+  const std::vector<double> tripod = {0.5, 0.0, 0.0, 0.5, 0.5, 0.0};
+  Synthetic six;
+  six.phase = tripod;
+  six.duty = 0.55;
+  const GaitReport g = analyseGait(six.make(), kPeriod, 0.0, 0.12);
+  ASSERT_EQ(g.feet.size(), 6u);
+  EXPECT_EQ(patternProblems(g, tripod, names), "");
+  EXPECT_TRUE(std::isnan(g.fl_hr.mean));  // the quadruped's named lags need four feet
+  EXPECT_NEAR(touchdownLag(g, 0, 3).mean, 0.0, kSample);  // l1 and r2 land together
+  const std::vector<double> wave = {2.0 / 6, 5.0 / 6, 1.0 / 6, 4.0 / 6, 0.0, 0.5};
+  const std::string problems = patternProblems(g, wave, names);
+  EXPECT_NE(problems.find("l2 lands 0.50 of a cycle after l1 (pattern: 0.83"), std::string::npos)
+      << problems;
+  // One foot landing a quarter cycle late breaks its group's lag, and only that.
+  six.phase[5] = 0.25;
+  const std::string late = patternProblems(analyseGait(six.make(), kPeriod, 0.0, 0.12), tripod,
+                                           names);
+  EXPECT_NE(late.find("r3 lands 0.25 of a cycle after r1"), std::string::npos) << late;
+  EXPECT_EQ(late.find("l2"), std::string::npos) << late;
+}
+
+// On a quadruped's trot the pattern rule agrees with the trot rule.
+TEST(TouchdownGait, OnATrotThePatternRuleIsTheTrotRule) {
+  const std::vector<std::string> names = {"fl", "fr", "hl", "hr"};
+  const std::vector<double> trot = {0.5, 0.0, 0.0, 0.5};
+  Synthetic ideal;
+  const GaitReport g = analyseGait(ideal.make(), kPeriod, 0.0, 0.12);
+  EXPECT_EQ(touchdownTrotProblems(g), "");
+  EXPECT_EQ(patternProblems(g, trot, names), "");
+  Synthetic pace;
+  pace.phase = {0.0, 0.5, 0.0, 0.5};
+  const GaitReport p = analyseGait(pace.make(), kPeriod, 0.0, 0.12);
+  EXPECT_NE(touchdownTrotProblems(p), "");
+  EXPECT_NE(patternProblems(p, trot, names), "");
+  EXPECT_EQ(patternProblems(p, {0.5, 0.0, 0.5, 0.0}, names), "");  // a pace by the pace's offsets
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kLagTolerance = 0.125;
 constexpr double kDutySpread = 0.1;
 constexpr double kCountTolerance = 0.1;
+constexpr double kPatternCountTolerance = 0.25;  // patternProblems: 0.75 to 1.25 a cycle
 
 void checkSize(const std::vector<double>& series, std::size_t n, const char* name) {
   GF_CHECK(series.size() == n, "analyseGait: " << name << " has " << series.size()
@@ -41,8 +42,8 @@ double median(std::vector<double> v) {
 // x wrapped into [-0.5, 0.5).
 double wrapHalf(double x) { return x - std::floor(x + 0.5); }
 
-TouchdownLag touchdownLag(const std::vector<double>& a, const std::vector<double>& b,
-                          double period, const GaitWindow& w) {
+TouchdownLag lagOfTouchdowns(const std::vector<double>& a, const std::vector<double>& b,
+                             double period, const GaitWindow& w) {
   std::vector<double> lags;
   for (double ta : a) {
     if (!inside(ta, w)) continue;
@@ -143,9 +144,15 @@ GaitReport analyseGait(const GaitRecording& r, double period, double start_s,
 
   GaitReport out;
   out.cycles = w.cycles;
-  std::array<FootEvents, 4> events;
+  out.period_s = period;
+  out.window_start_s = w.w0;
+  out.window_end_s = w.w1;
+  const std::size_t feet = r.feet.size();
+  out.feet.resize(feet);
+  std::vector<FootEvents>& events = out.events;
+  events.resize(feet);
   std::vector<double> intervals;
-  for (std::size_t f = 0; f < 4; ++f) {
+  for (std::size_t f = 0; f < feet; ++f) {
     const FootTrack& foot = r.feet[f];
     events[f] = footEvents(r.time, foot.contact);
     FootGait& g = out.feet[f];
@@ -179,14 +186,18 @@ GaitReport analyseGait(const GaitRecording& r, double period, double start_s,
       g.slip_forward_mean_m += forward_slips[k] / static_cast<double>(slips.size());
     }
   }
-  const auto& fl = events[0].touchdowns;
-  const auto& fr = events[1].touchdowns;
-  const auto& hl = events[2].touchdowns;
-  const auto& hr = events[3].touchdowns;
-  out.fl_hr = touchdownLag(fl, hr, period, w);
-  out.fr_hl = touchdownLag(fr, hl, period, w);
-  out.front = touchdownLag(fl, fr, period, w);
-  out.hind = touchdownLag(hl, hr, period, w);
+  if (feet == 4) {
+    const auto& fl = events[0].touchdowns;
+    const auto& fr = events[1].touchdowns;
+    const auto& hl = events[2].touchdowns;
+    const auto& hr = events[3].touchdowns;
+    out.fl_hr = lagOfTouchdowns(fl, hr, period, w);
+    out.fr_hl = lagOfTouchdowns(fr, hl, period, w);
+    out.front = lagOfTouchdowns(fl, fr, period, w);
+    out.hind = lagOfTouchdowns(hl, hr, period, w);
+  } else {
+    out.fl_hr = out.fr_hl = out.front = out.hind = {kNaN, kNaN, kNaN, 0};
+  }
 
   out.stride_period_s = median(intervals);
   out.stride_frequency_hz = 1.0 / out.stride_period_s;
@@ -211,6 +222,67 @@ GaitReport analyseGait(const GaitRecording& r, double period, double start_s,
   return out;
 }
 
+TouchdownLag touchdownLag(const GaitReport& report, std::size_t a, std::size_t b) {
+  GF_CHECK(a < report.events.size() && b < report.events.size(),
+           "touchdownLag: feet " << a << " and " << b << " of " << report.events.size());
+  const GaitWindow w{report.window_start_s, report.window_end_s, report.cycles};
+  return lagOfTouchdowns(report.events[a].touchdowns, report.events[b].touchdowns,
+                         report.period_s, w);
+}
+
+std::string patternProblems(const GaitReport& g, const std::vector<double>& offsets,
+                            const std::vector<std::string>& names) {
+  GF_CHECK(offsets.size() == g.feet.size() && names.size() == g.feet.size(),
+           "patternProblems: " << g.feet.size() << " feet, " << offsets.size() << " offsets, "
+                               << names.size() << " names");
+  std::vector<std::string> problems;
+  auto off = [](double lag, double target) {
+    return std::isnan(lag) || circularDistance(lag, target) > kLagTolerance;
+  };
+  // The groups: feet of equal offset, in order of first appearance.
+  std::vector<std::size_t> leaders;  // each group's first foot
+  std::vector<std::size_t> leader_of(offsets.size());
+  for (std::size_t f = 0; f < offsets.size(); ++f) {
+    std::size_t found = leaders.size();
+    for (std::size_t k = 0; k < leaders.size(); ++k)
+      if (circularDistance(offsets[f], offsets[leaders[k]]) < 1e-9) found = k;
+    if (found == leaders.size()) leaders.push_back(f);
+    leader_of[f] = leaders[found];
+  }
+  for (std::size_t f = 0; f < offsets.size(); ++f) {
+    const std::size_t lead = leader_of[f];
+    if (lead != f) {
+      const double lag = touchdownLag(g, lead, f).mean;
+      if (off(lag, 0.0))
+        problems.push_back(fmt::format("{} lands {:.2f} of a cycle after {}, its group's first "
+                                       "(within {})", names[f], lag, names[lead], kLagTolerance));
+    } else if (f != leaders.front()) {
+      const double expected = offsets[f] - offsets[leaders.front()];
+      const double want = expected - std::floor(expected);
+      const double lag = touchdownLag(g, leaders.front(), f).mean;
+      if (off(lag, want))
+        problems.push_back(fmt::format("{} lands {:.2f} of a cycle after {} (pattern: {:.2f} "
+                                       "+- {})", names[f], lag, names[leaders.front()], want,
+                                       kLagTolerance));
+    }
+  }
+  double duty_min = 1.0, duty_max = 0.0;
+  for (std::size_t f = 0; f < g.feet.size(); ++f) {
+    const FootGait& foot = g.feet[f];
+    if (!(std::abs(foot.touchdowns_per_cycle - 1.0) <= kPatternCountTolerance))
+      problems.push_back(fmt::format("{} touches down {:.2f} times per cycle (0.75 to 1.25)",
+                                     names[f], foot.touchdowns_per_cycle));
+    duty_min = std::min(duty_min, foot.duty);
+    duty_max = std::max(duty_max, foot.duty);
+  }
+  if (duty_max - duty_min > kDutySpread)
+    problems.push_back(fmt::format("duty factors from {:.2f} to {:.2f} (within {})", duty_min,
+                                   duty_max, kDutySpread));
+  std::string out;
+  for (const auto& p : problems) out += (out.empty() ? "" : "; ") + p;
+  return out;
+}
+
 std::string touchdownTrotProblems(const GaitReport& g) {
   std::vector<std::string> problems;
   auto near = [](double lag, double target) {
@@ -227,6 +299,7 @@ std::string touchdownTrotProblems(const GaitReport& g) {
     problems.push_back(fmt::format("the pairs land {:.2f} of a cycle apart (trot: 0.5 +- {})",
                                    g.front.mean, kLagTolerance));
   static const char* const kFeet[] = {"front left", "front right", "hind left", "hind right"};
+  GF_CHECK(g.feet.size() == 4, "the trot rule takes four feet, got " << g.feet.size());
   double duty_min = 1.0, duty_max = 0.0;
   for (std::size_t f = 0; f < 4; ++f) {
     const FootGait& foot = g.feet[f];
@@ -257,7 +330,7 @@ double touchdownTrotScore(const GaitReport& g, TouchdownGrading grading) {
   double touchdowns = 0.0, worst_foot = 1.0, duty_min = 1.0, duty_max = 0.0;
   for (const FootGait& foot : g.feet) {
     const double count = graded(std::abs(foot.touchdowns_per_cycle - 1.0), kCountTolerance, 1.0);
-    touchdowns += count / 4;
+    touchdowns += count / static_cast<double>(g.feet.size());
     worst_foot = std::min(worst_foot, count);
     duty_min = std::min(duty_min, foot.duty);
     duty_max = std::max(duty_max, foot.duty);

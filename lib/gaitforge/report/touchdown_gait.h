@@ -9,7 +9,6 @@
 // The analysis window is gait_metrics.h's: whole periods T of the drive from start_s. A foot
 // touches down where its contact goes from 0 to 1 between two samples (the later sample's
 // time), and lifts off where it goes from 1 to 0; contact values are thresholded at 0.5.
-#include <array>
 #include <string>
 #include <vector>
 
@@ -22,12 +21,13 @@ struct FootTrack {
   std::vector<double> z;  // lateral
 };
 
-// What the analysis reads, every series as long as `time`. Feet in the order front left,
-// front right, hind left, hind right. Attitude in rad (sim/mechanism.h AttitudeBody: yaw may
-// be wrapped to (-pi, pi]; it is unwrapped here).
+// What the analysis reads, every series as long as `time`. Feet in the body's leg order (a
+// quadruped's: front left, front right, hind left, hind right, which its named lags below
+// take). Attitude in rad (sim/mechanism.h AttitudeBody: yaw may be wrapped to (-pi, pi]; it is
+// unwrapped here).
 struct GaitRecording {
   std::vector<double> time;
-  std::array<FootTrack, 4> feet;
+  std::vector<FootTrack> feet;
   std::vector<double> yaw, pitch, roll;
   std::vector<double> com_x, com_z;
 };
@@ -68,10 +68,14 @@ struct TouchdownLag {
 
 struct GaitReport {
   int cycles = 0;                          // whole periods in the window
-  std::array<FootGait, 4> feet;            // fl, fr, hl, hr
-  TouchdownLag fl_hr, fr_hl;               // the diagonal partners (hind after front)
-  // Right after left. `front` is also the second diagonal pair (fr, hl) after the first
-  // (fl, hr): the trot rule's pair lag.
+  std::vector<FootGait> feet;              // in the recording's order
+  // Each foot's touchdowns and the window, for lags between any two feet (touchdownLag()).
+  std::vector<FootEvents> events;
+  double period_s = 0.0, window_start_s = 0.0, window_end_s = 0.0;
+  // Four feet only (NaN otherwise), in the quadruped's order: the diagonal partners (hind
+  // after front), and right after left. `front` is also the second diagonal pair (fr, hl)
+  // after the first (fl, hr): the trot rule's pair lag.
+  TouchdownLag fl_hr, fr_hl;
   TouchdownLag front, hind;
   double stride_period_s = 0.0;            // median interval between a foot's touchdowns
   double stride_frequency_hz = 0.0;
@@ -89,6 +93,20 @@ struct GaitReport {
 // does; leg_length_m (hip height, for the Froude number) must be positive.
 GaitReport analyseGait(const GaitRecording& recording, double period_s, double start_s,
                        double leg_length_m);
+
+// Foot b's touchdowns against foot a's in the report's window (see TouchdownLag).
+TouchdownLag touchdownLag(const GaitReport& report, std::size_t a, std::size_t b);
+
+// A gait pattern's rule on touchdowns, for any number of feet (issue 40): `offsets` gives each
+// foot's place in the cycle (control/gait_pattern.h), feet with equal offsets form a group.
+// Every foot of a group lands within 1/8 cycle of the group's first foot; each group's first
+// foot lands at its offset after the first group's, within 1/8 cycle; every foot touches
+// down 0.75 to 1.25 times a cycle; the duty factors lie within 0.1 of each other. "" when the
+// gait keeps it, else every part it breaks, the feet named by `names`. On a quadruped's trot
+// it asks what touchdownTrotProblems() asks, but for the count: 0.75-1.25 where the trot
+// rule asks 0.9-1.1.
+std::string patternProblems(const GaitReport& report, const std::vector<double>& offsets,
+                            const std::vector<std::string>& names);
 
 // The trot rule on touchdowns (issue 24): each diagonal pair's partners land within 1/8 cycle
 // of each other (circular mean of fl_hr and fr_hl within 1/8 of 0), the two pairs 0.5 +- 1/8

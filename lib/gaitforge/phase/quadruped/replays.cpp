@@ -22,13 +22,11 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
   const Quadruped& model = rig.model();
   GaitRecording r;
   r.time = validation.channel("time_s");
-  const Forelimb* limbs[] = {&model.frontLeft(), &model.frontRight(), &model.hindLeft(),
-                             &model.hindRight()};
-  for (std::size_t f = 0; f < 4; ++f) {
-    const auto index = static_cast<std::size_t>(limbs[f]->foot_index);
+  for (const Forelimb& leg : model.legs) {
+    const auto index = static_cast<std::size_t>(leg.foot_index);
     const std::string& foot = rig.mechanism().feet.at(index).name;
-    r.feet[f] = {validation.footContact(index), validation.channel(foot + "_x_m"),
-                 validation.channel(foot + "_z_m")};
+    r.feet.push_back({validation.footContact(index), validation.channel(foot + "_x_m"),
+                      validation.channel(foot + "_z_m")});
   }
   r.yaw = validation.channel("torso_yaw_rad");
   r.pitch = validation.channel("torso_pitch_rad");
@@ -39,9 +37,10 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
   const double leg = 0.5 * (model.frontHeight(rig.start()) + model.hindHeight(rig.start()));
   const GaitReport g = analyseGait(r, 1.0 / settings.frequency_hz, 0.0, leg);
   const std::string problems = touchdownTrotProblems(g);
-  static const char* const kFeet[] = {"front_left", "front_right", "hind_left", "hind_right"};
-  for (std::size_t f = 0; f < 4; ++f) {
-    const std::string foot = kFeet[f];
+  std::vector<std::string> names;
+  for (const Forelimb& leg : model.legs) names.push_back(leg.name);
+  for (std::size_t f = 0; f < names.size(); ++f) {
+    const std::string& foot = names[f];
     outcome.metrics.insert(outcome.metrics.end(),
                            {{"td_touchdowns_per_cycle_" + foot, g.feet[f].touchdowns_per_cycle},
                             {"td_slip_mean_m_" + foot, g.feet[f].slip_mean_m},
@@ -70,6 +69,14 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
        {"td_roll_amplitude_deg", g.roll_amplitude_deg},
        {"td_trot", problems.empty() ? 1.0 : 0.0}});
   if (!problems.empty()) addNote(outcome, "not a trot by touchdowns: " + problems);
+  // The gait pattern's rule for any number of feet (report/touchdown_gait.h patternProblems).
+  const std::string off_pattern = patternProblems(g, settings.model.patternOffsets(), names);
+  outcome.metrics.push_back({"td_pattern", off_pattern.empty() ? 1.0 : 0.0});
+  // (On four legs the alternating pattern is the trot, whose note is above.)
+  const bool trot = model.legs.size() == 4 &&
+                    (settings.model.pattern == "alternating" || settings.model.pattern == "trot");
+  if (!off_pattern.empty() && !trot)
+    addNote(outcome, "off the " + settings.model.pattern + " pattern by touchdowns: " + off_pattern);
 }
 
 void addValidation(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,

@@ -59,7 +59,7 @@ GaitReport touchdownGaitOf(const FootContactTrace& feet, double period) {
   const std::vector<double> zeros(feet.times.size(), 0.0);
   const std::vector<double>* contacts[] = {&feet.contacts.front_left, &feet.contacts.front_right,
                                            &feet.contacts.hind_left, &feet.contacts.hind_right};
-  for (std::size_t f = 0; f < 4; ++f) r.feet[f] = {*contacts[f], feet.x[f], feet.z[f]};
+  for (std::size_t f = 0; f < 4; ++f) r.feet.push_back({*contacts[f], feet.x[f], feet.z[f]});
   r.yaw = r.pitch = r.roll = r.com_x = r.com_z = zeros;
   return analyseGait(r, period, period, 1.0);
 }
