@@ -18,6 +18,7 @@
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
 #include "gaitforge/sim/recorder.h"
+#include "gaitforge/sim/simulation.h"
 #include "gaitforge/study/parser.h"
 
 namespace gaitforge {
@@ -96,11 +97,53 @@ TEST(BodyFile, RefusesAPostureALegCannotReachNamingTheLeg) {
 }
 
 TEST(BodyFile, RefusesABodyTheQuadrupedsPhasesCannotRun) {
-  std::string text = thesisBodyWith("name = \"hind_right\"", "name = \"hind_rite\"");
-  expectRefusedAt(text, lineOf(text, "name = \"hind_rite\"") - 1, "hind_right");
-  // Three legs: refused as a whole, at the file's top.
-  text = text.substr(0, text.find("[[leg]]\nname = \"hind_rite\""));
-  expectRefusedAt(text, 1, "has 3 legs");
+  // Four legs out of the quadruped's order: refused at the leg.
+  std::string text = thesisBodyWith("name = \"hind_right\"\ngroup = \"hind\"\nside = \"right\"",
+                                    "name = \"hind_right\"\ngroup = \"hind\"\nside = \"left\"");
+  expectRefusedAt(text, lineOf(text, "name = \"hind_right\"") - 1, "must be the hind right one");
+  // Three legs are no left-right pairs: refused as a whole, at the file's top.
+  text = text.substr(0, text.find("[[leg]]\nname = \"hind_right\""));
+  expectRefusedAt(text, 1, "not left-right pairs");
+  // No hind leg: the standing terms have nothing to compare.
+  text = thesisBodyWith("group = \"hind\"\nside = \"left\"", "group = \"middle\"\nside = \"left\"");
+  const std::string right = "group = \"hind\"\nside = \"right\"";
+  text.replace(text.find(right), right.size(), "group = \"middle\"\nside = \"right\"");
+  expectRefusedAt(text, 1, "no leg in group 'hind'");
+}
+
+// The hexapod's and octopod's files build bodies of six and eight thesis limbs that stand on
+// all their feet: held still for a second, the feet carry the whole weight, m g, and the
+// torso stays level.
+TEST(BodyFile, TheHexapodAndOctopodStandOnAllTheirFeet) {
+  for (const auto& [file, legs] : {std::pair<std::string, std::size_t>{"hexapod", 6},
+                                   {"octopod", 8}}) {
+    QuadrupedSpec spec;
+    spec.body = bodySpecOf(study::readBodyFile(
+        (fs::path(GAITFORGE_SOURCE_DIR) / ("studies/bodies/" + file + ".toml")).string(),
+        quadrupedInfo()));
+    ASSERT_EQ(spec.body.legs.size(), legs) << file;
+    const Quadruped body = buildQuadruped(spec);
+    const Mechanism& m = *body.mechanism;
+    int mobilities = 0;
+    for (const DrivenJoint& joint : m.joints) mobilities += joint.motion->mobilities();
+    EXPECT_EQ(mobilities, static_cast<int>(5 * legs)) << file;  // roll, yaw, pitch; 2 pitch
+    const double mass = 0.1 * static_cast<double>(legs) / 2 + 0.95 * static_cast<double>(legs);
+    EXPECT_NEAR(m.matter.calcSystemMass(m.initialState()), mass, 1e-12) << file;
+    SimTK::State end;
+    IntegratorSettings accurate;
+    accurate.accuracy = 1e-6;
+    ASSERT_FALSE(simulate(m, 1.0, accurate, {}, &end).failed()) << file;
+    m.system.realize(end, SimTK::Stage::Velocity);
+    double carried = 0.0;
+    for (const Forelimb& leg : body.legs) {
+      const double load = m.ground.normalForce(end, static_cast<std::size_t>(leg.foot_index));
+      EXPECT_GT(load, 0.05 * mass * 9.81 / static_cast<double>(legs)) << file << " " << leg.name;
+      carried += load;
+    }
+    EXPECT_NEAR(carried, mass * 9.81, 1e-2) << file;
+    EXPECT_LT(std::abs(body.frontHeight(end) - body.hindHeight(end)), 2e-3) << file;
+    EXPECT_LT(body.torso.getBodyOriginVelocity(end).norm(), 1e-2) << file;
+  }
 }
 
 // A value of the file reaches the built model: 0.5 kg more torso is 0.5 kg more quadruped.

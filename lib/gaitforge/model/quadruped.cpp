@@ -1,5 +1,6 @@
 #include "gaitforge/model/quadruped.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gaitforge/core/error.h"
@@ -10,23 +11,27 @@ using namespace SimTK;
 
 void QuadrupedSpec::validate() const {
   body.validate();
-  // The quadruped phases find each leg by its place in this order (front right and hind left
-  // lead the trot, phase/quadruped/rig.h) until they take any legs.
-  const struct {
-    const char* name;
-    const char* group;
-  } expected[] = {{"front_left", "front"}, {"front_right", "front"}, {"hind_left", "hind"},
-                  {"hind_right", "hind"}};
-  GF_CHECK(body.legs.size() == 4,
-           "quadruped: the body has " << body.legs.size()
-                                      << " legs; the quadruped phases take four: front_left, "
-                                         "front_right, hind_left, hind_right");
-  for (std::size_t i = 0; i < 4; ++i) {
-    const LegSpec& leg = body.legs[i];
-    GF_CHECK(leg.name == expected[i].name && leg.group == expected[i].group,
-             "quadruped: leg " << i + 1 << " is '" << leg.name << "' in group '" << leg.group
-                               << "'; the quadruped phases take '" << expected[i].name
-                               << "' in group '" << expected[i].group << "' there");
+  // The standing and level terms compare the front legs' height with the hind legs'.
+  const std::vector<std::string> groups = body.groups();
+  for (const char* group : {"front", "hind"})
+    GF_CHECK(std::find(groups.begin(), groups.end(), group) != groups.end(),
+             "legged body: no leg in group '" << group
+                                              << "' (the standing terms compare front and hind)");
+  // On four legs the quadruped's named metrics and lags read them in this order.
+  if (body.legs.size() == 4) {
+    const struct {
+      const char* what;
+      const char* group;
+      int side;
+    } expected[] = {{"front left", "front", -1}, {"front right", "front", +1},
+                    {"hind left", "hind", -1}, {"hind right", "hind", +1}};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const LegSpec& leg = body.legs[i];
+      GF_CHECK(leg.group == expected[i].group && leg.side == expected[i].side,
+               "quadruped: leg " << i + 1 << " ('" << leg.name << "') must be the "
+                                 << expected[i].what
+                                 << " one (front left, front right, hind left, hind right)");
+    }
   }
   patternOffsets();  // throws naming the patterns these legs take
 }

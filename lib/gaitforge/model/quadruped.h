@@ -1,7 +1,8 @@
 #pragma once
-// The thesis's quadruped (chapter 6, Figs. 6.3, 6.9) as the quadruped phases run it: a body
-// described as data (model/legged_body.h) with four legs named front_left, front_right,
-// hind_left and hind_right in the groups "front" and "hind" (by default thesisQuadrupedBody():
+// A legged body as the quadruped phases run it: a body described as data (model/legged_body.h)
+// whose legs are left-right pairs, with legs in the groups "front" and "hind", four of them in
+// the order front left, front right, hind left, hind right (by default thesisQuadrupedBody(),
+// the thesis's quadruped of chapter 6, Figs. 6.3, 6.9:
 // a torso and four limbs of the forelimb design, each with a roll-pitch-yaw scapula-body
 // joint, shoulder and elbow pitch joints and the passive suspension: 20 active joints; the
 // front pair in the forelimb's folded rest posture, the hind pair in the dog-like one of eq.
@@ -29,7 +30,7 @@ struct QuadrupedSpec {
   std::string pattern = "alternating";
 
   // Throws gaitforge::Error naming the first invalid field, or what the quadruped's phases
-  // need of the body and it lacks (its four legs by name and group).
+  // need of the body and it lacks (see the top).
   void validate() const;
   double totalMass() const { return body.totalMass(); }
   // The limb design of every leg (the quadruped's legs share one; validate() checks it).
@@ -41,6 +42,7 @@ struct QuadrupedSpec {
 struct Quadruped : LeggedBody {
   std::optional<LimbClocks> clocks;  // when QuadrupedSpec::limb_clocks
 
+  // Four legs only (QuadrupedSpec::validate orders them).
   const Forelimb& frontLeft() const { return legs[0]; }
   const Forelimb& frontRight() const { return legs[1]; }
   const Forelimb& hindLeft() const { return legs[2]; }

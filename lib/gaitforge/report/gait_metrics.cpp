@@ -220,4 +220,19 @@ double trotPatternScore(const std::vector<double>& times, const QuadrupedContact
   return contactHarmonic(times, pairs, period_s, start_s).amplitude / kSquareWaveAmplitude;
 }
 
+double patternScore(const std::vector<double>& times,
+                    const std::vector<std::vector<double>>& contacts,
+                    const std::vector<double>& offsets, double period_s, double start_s) {
+  GF_CHECK(!contacts.empty() && contacts.size() == offsets.size(),
+           "patternScore: " << contacts.size() << " feet and " << offsets.size() << " offsets");
+  constexpr double kTwoPi = 6.283185307179586;
+  std::complex<double> sum = 0.0;
+  for (std::size_t f = 0; f < contacts.size(); ++f) {
+    const ContactHarmonic h = contactHarmonic(times, contacts[f], period_s, start_s);
+    sum += std::polar(h.amplitude, -kTwoPi * (h.phase - offsets[f]));
+  }
+  constexpr double kSquareWaveAmplitude = 0.6366197723675814;  // 2 / pi
+  return std::abs(sum) / static_cast<double>(contacts.size()) / kSquareWaveAmplitude;
+}
+
 }  // namespace gaitforge

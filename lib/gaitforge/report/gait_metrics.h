@@ -134,4 +134,14 @@ QuadrupedGaitMetrics quadrupedGaitMetrics(const std::vector<double>& times,
 double trotPatternScore(const std::vector<double>& times, const QuadrupedContacts& contacts,
                         double period_s, double start_s = 0.0);
 
+// The same for any number of feet and any gait pattern (control/gait_pattern.h): each foot's
+// first harmonic turned back by its offset in the pattern and the N summed,
+// |sum_f F_f exp(2 pi i offset_f)| / (N * 2/pi) in amplitude terms, so 1 for feet that keep
+// the pattern as square waves of duty 0.5, less as they drift from it. On a quadruped's trot
+// (offsets 0.5, 0, 0, 0.5) it is trotPatternScore() to rounding. Throws Error as
+// contactHarmonic() does, and when the sizes differ.
+double patternScore(const std::vector<double>& times,
+                    const std::vector<std::vector<double>>& contacts,
+                    const std::vector<double>& offsets, double period_s, double start_s = 0.0);
+
 }  // namespace gaitforge

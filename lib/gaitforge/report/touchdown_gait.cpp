@@ -230,15 +230,21 @@ TouchdownLag touchdownLag(const GaitReport& report, std::size_t a, std::size_t b
                          report.period_s, w);
 }
 
-std::string patternProblems(const GaitReport& g, const std::vector<double>& offsets,
-                            const std::vector<std::string>& names) {
-  GF_CHECK(offsets.size() == g.feet.size() && names.size() == g.feet.size(),
-           "patternProblems: " << g.feet.size() << " feet, " << offsets.size() << " offsets, "
-                               << names.size() << " names");
-  std::vector<std::string> problems;
-  auto off = [](double lag, double target) {
-    return std::isnan(lag) || circularDistance(lag, target) > kLagTolerance;
-  };
+namespace {
+
+// What the pattern rule checks of one foot's landing: its lag after `from` (its group's first
+// foot, or the first group's for a group's first foot) and the lag the pattern wants. The
+// pattern's very first foot has none.
+struct PatternLag {
+  std::size_t foot, from;
+  double lag, want;
+  bool in_group;
+};
+
+std::vector<PatternLag> patternLags(const GaitReport& g, const std::vector<double>& offsets) {
+  GF_CHECK(offsets.size() == g.feet.size(),
+           "the gait pattern has " << offsets.size() << " offsets for " << g.feet.size()
+                                   << " feet");
   // The groups: feet of equal offset, in order of first appearance.
   std::vector<std::size_t> leaders;  // each group's first foot
   std::vector<std::size_t> leader_of(offsets.size());
@@ -249,22 +255,37 @@ std::string patternProblems(const GaitReport& g, const std::vector<double>& offs
     if (found == leaders.size()) leaders.push_back(f);
     leader_of[f] = leaders[found];
   }
+  std::vector<PatternLag> lags;
   for (std::size_t f = 0; f < offsets.size(); ++f) {
     const std::size_t lead = leader_of[f];
     if (lead != f) {
-      const double lag = touchdownLag(g, lead, f).mean;
-      if (off(lag, 0.0))
-        problems.push_back(fmt::format("{} lands {:.2f} of a cycle after {}, its group's first "
-                                       "(within {})", names[f], lag, names[lead], kLagTolerance));
+      lags.push_back({f, lead, touchdownLag(g, lead, f).mean, 0.0, true});
     } else if (f != leaders.front()) {
       const double expected = offsets[f] - offsets[leaders.front()];
-      const double want = expected - std::floor(expected);
-      const double lag = touchdownLag(g, leaders.front(), f).mean;
-      if (off(lag, want))
-        problems.push_back(fmt::format("{} lands {:.2f} of a cycle after {} (pattern: {:.2f} "
-                                       "+- {})", names[f], lag, names[leaders.front()], want,
-                                       kLagTolerance));
+      lags.push_back({f, leaders.front(), touchdownLag(g, leaders.front(), f).mean,
+                      expected - std::floor(expected), false});
     }
+  }
+  return lags;
+}
+
+}  // namespace
+
+std::string patternProblems(const GaitReport& g, const std::vector<double>& offsets,
+                            const std::vector<std::string>& names) {
+  GF_CHECK(names.size() == g.feet.size(),
+           "patternProblems: " << g.feet.size() << " feet, " << names.size() << " names");
+  std::vector<std::string> problems;
+  for (const PatternLag& p : patternLags(g, offsets)) {
+    if (!std::isnan(p.lag) && circularDistance(p.lag, p.want) <= kLagTolerance) continue;
+    if (p.in_group)
+      problems.push_back(fmt::format("{} lands {:.2f} of a cycle after {}, its group's first "
+                                     "(within {})", names[p.foot], p.lag, names[p.from],
+                                     kLagTolerance));
+    else
+      problems.push_back(fmt::format("{} lands {:.2f} of a cycle after {} (pattern: {:.2f} +- {})",
+                                     names[p.foot], p.lag, names[p.from], p.want,
+                                     kLagTolerance));
   }
   double duty_min = 1.0, duty_max = 0.0;
   for (std::size_t f = 0; f < g.feet.size(); ++f) {
@@ -281,6 +302,34 @@ std::string patternProblems(const GaitReport& g, const std::vector<double>& offs
   std::string out;
   for (const auto& p : problems) out += (out.empty() ? "" : "; ") + p;
   return out;
+}
+
+double patternTouchdownScore(const GaitReport& g, const std::vector<double>& offsets,
+                             TouchdownGrading grading) {
+  auto graded = [](double error, double tolerance, double fall) {
+    return std::isnan(error) ? 0.0 : std::clamp(1.0 - (error - tolerance) / fall, 0.0, 1.0);
+  };
+  double worst = 1.0, lags = 0.0, counts = 0.0;
+  const std::vector<PatternLag> pattern = patternLags(g, offsets);
+  for (const PatternLag& p : pattern) {
+    const double part =
+        std::isnan(p.lag) ? 0.0 : graded(circularDistance(p.lag, p.want), kLagTolerance, 0.25);
+    lags += part / static_cast<double>(pattern.size());
+    worst = std::min(worst, part);
+  }
+  double duty_min = 1.0, duty_max = 0.0;
+  for (const FootGait& foot : g.feet) {
+    const double count =
+        graded(std::abs(foot.touchdowns_per_cycle - 1.0), kPatternCountTolerance, 1.0);
+    counts += count / static_cast<double>(g.feet.size());
+    worst = std::min(worst, count);
+    duty_min = std::min(duty_min, foot.duty);
+    duty_max = std::max(duty_max, foot.duty);
+  }
+  const double duty = graded(duty_max - duty_min, kDutySpread, 0.3);
+  worst = std::min(worst, duty);
+  if (grading == TouchdownGrading::Worst) return worst;
+  return ((pattern.empty() ? 1.0 : lags) + counts + duty) / 3;
 }
 
 std::string touchdownTrotProblems(const GaitReport& g) {

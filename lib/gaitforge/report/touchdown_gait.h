@@ -108,6 +108,15 @@ TouchdownLag touchdownLag(const GaitReport& report, std::size_t a, std::size_t b
 std::string patternProblems(const GaitReport& report, const std::vector<double>& offsets,
                             const std::vector<std::string>& names);
 
+// patternProblems() graded for a search, in [0, 1], as touchdownTrotScore() grades the trot
+// rule: each part 1 where it holds, falling linearly beyond (a lag to 0 at 3/8 of a cycle
+// off, a foot's touchdowns per cycle to 0 at one off beyond the 0.25 it may be, the duty
+// spread to 0 at 0.4). Mean: the mean of the lags', the feet's counts' and the duty's
+// grades, each kind averaged first; Worst: the lowest part.
+enum class TouchdownGrading { Mean, Worst };  // see touchdownTrotScore() below
+double patternTouchdownScore(const GaitReport& report, const std::vector<double>& offsets,
+                             TouchdownGrading grading);
+
 // The trot rule on touchdowns (issue 24): each diagonal pair's partners land within 1/8 cycle
 // of each other (circular mean of fl_hr and fr_hl within 1/8 of 0), the two pairs 0.5 +- 1/8
 // apart (front: fr after fl), one touchdown per foot per cycle (each foot's count rounds to one per
@@ -121,7 +130,6 @@ std::string touchdownTrotProblems(const GaitReport& report);
 // Mean: the mean of four parts (the two partner lags averaged, the four feet averaged), so a
 // foot that lands twice a cycle costs 0.9 / 16 of the term. Worst: the lowest of the eight
 // parts, as the rule itself is: every part must hold, and only the worst-kept one counts.
-enum class TouchdownGrading { Mean, Worst };
 double touchdownTrotScore(const GaitReport& report,
                           TouchdownGrading grading = TouchdownGrading::Mean);
 // How firmly the feet stand, in [0, 1]: the mean over the four feet of 1 - slip_mean_m /

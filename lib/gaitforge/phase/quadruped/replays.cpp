@@ -36,7 +36,7 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
   // Hip height for the Froude number: the girdles' mean height where the run starts.
   const double leg = 0.5 * (model.frontHeight(rig.start()) + model.hindHeight(rig.start()));
   const GaitReport g = analyseGait(r, 1.0 / settings.frequency_hz, 0.0, leg);
-  const std::string problems = touchdownTrotProblems(g);
+  const bool quadruped = model.legs.size() == 4;  // the named lags and the trot rule
   std::vector<std::string> names;
   for (const Forelimb& leg : model.legs) names.push_back(leg.name);
   for (std::size_t f = 0; f < names.size(); ++f) {
@@ -47,17 +47,24 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
                             {"td_slip_max_m_" + foot, g.feet[f].slip_max_m},
                             {"td_slip_forward_mean_m_" + foot, g.feet[f].slip_forward_mean_m}});
   }
+  if (quadruped) {
+    outcome.metrics.insert(outcome.metrics.end(),
+                           {{"td_lag_front_left_hind_right", g.fl_hr.mean},
+                            {"td_lag_front_left_hind_right_min", g.fl_hr.mean + g.fl_hr.min},
+                            {"td_lag_front_left_hind_right_max", g.fl_hr.mean + g.fl_hr.max},
+                            {"td_lag_front_right_hind_left", g.fr_hl.mean},
+                            {"td_lag_front_right_hind_left_min", g.fr_hl.mean + g.fr_hl.min},
+                            {"td_lag_front_right_hind_left_max", g.fr_hl.mean + g.fr_hl.max},
+                            {"td_lag_front_left_right", g.front.mean},
+                            {"td_lag_hind_left_right", g.hind.mean}});
+  } else {  // each foot's touchdowns after the first leg's
+    for (std::size_t f = 1; f < names.size(); ++f)
+      outcome.metrics.push_back({"td_lag_" + names.front() + "_" + names[f],
+                                 touchdownLag(g, 0, f).mean});
+  }
   outcome.metrics.insert(
       outcome.metrics.end(),
-      {{"td_lag_front_left_hind_right", g.fl_hr.mean},
-       {"td_lag_front_left_hind_right_min", g.fl_hr.mean + g.fl_hr.min},
-       {"td_lag_front_left_hind_right_max", g.fl_hr.mean + g.fl_hr.max},
-       {"td_lag_front_right_hind_left", g.fr_hl.mean},
-       {"td_lag_front_right_hind_left_min", g.fr_hl.mean + g.fr_hl.min},
-       {"td_lag_front_right_hind_left_max", g.fr_hl.mean + g.fr_hl.max},
-       {"td_lag_front_left_right", g.front.mean},
-       {"td_lag_hind_left_right", g.hind.mean},
-       {"td_stride_period_s", g.stride_period_s},
+      {{"td_stride_period_s", g.stride_period_s},
        {"td_stride_frequency_hz", g.stride_frequency_hz},
        {"td_stride_length_m", g.stride_length_m},
        {"td_speed_m_s", g.speed_m_s},
@@ -66,16 +73,17 @@ void addTouchdownGait(QuadrupedRig& rig, const Recorder& validation,
        {"td_heading_drift_deg", g.heading_drift_deg},
        {"td_yaw_amplitude_deg", g.yaw_amplitude_deg},
        {"td_pitch_amplitude_deg", g.pitch_amplitude_deg},
-       {"td_roll_amplitude_deg", g.roll_amplitude_deg},
-       {"td_trot", problems.empty() ? 1.0 : 0.0}});
-  if (!problems.empty()) addNote(outcome, "not a trot by touchdowns: " + problems);
+       {"td_roll_amplitude_deg", g.roll_amplitude_deg}});
+  if (quadruped) {
+    const std::string problems = touchdownTrotProblems(g);
+    outcome.metrics.push_back({"td_trot", problems.empty() ? 1.0 : 0.0});
+    if (!problems.empty()) addNote(outcome, "not a trot by touchdowns: " + problems);
+  }
   // The gait pattern's rule for any number of feet (report/touchdown_gait.h patternProblems).
   const std::string off_pattern = patternProblems(g, settings.model.patternOffsets(), names);
   outcome.metrics.push_back({"td_pattern", off_pattern.empty() ? 1.0 : 0.0});
   // (On four legs the alternating pattern is the trot, whose note is above.)
-  const bool trot = model.legs.size() == 4 &&
-                    (settings.model.pattern == "alternating" || settings.model.pattern == "trot");
-  if (!off_pattern.empty() && !trot)
+  if (!off_pattern.empty() && !isQuadrupedTrot(settings))
     addNote(outcome, "off the " + settings.model.pattern + " pattern by touchdowns: " + off_pattern);
 }
 
@@ -105,20 +113,26 @@ void addValidation(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
   auto contact = [&](const Forelimb& limb) {
     return validation.footContact(static_cast<std::size_t>(limb.foot_index));
   };
-  const QuadrupedContacts contacts{contact(model.frontLeft()), contact(model.frontRight()),
-                                   contact(model.hindLeft()), contact(model.hindRight())};
-  const QuadrupedGaitMetrics gait = quadrupedGaitMetrics(
-      validation.channel("time_s"), contacts, 1.0 / settings.frequency_hz);
-  outcome.metrics.insert(outcome.metrics.end(),
-                         {{"duty_front_left", gait.duty_front_left},
-                          {"duty_front_right", gait.duty_front_right},
-                          {"duty_hind_left", gait.duty_hind_left},
-                          {"duty_hind_right", gait.duty_hind_right},
-                          {"lag_front_left_hind_right", gait.fl_hr.lag},
-                          {"lag_front_right_hind_left", gait.fr_hl.lag},
-                          {"lag_front_left_right", gait.front.lag},
-                          {"lag_hind_left_right", gait.hind.lag},
-                          {"lag_diagonal_pairs", gait.diagonals.lag}});
+  const std::vector<double> times = validation.channel("time_s");
+  const double period = 1.0 / settings.frequency_hz;
+  if (model.legs.size() != 4) {  // the stance-centre lags below are a quadruped's
+    for (const Forelimb& leg : model.legs)
+      outcome.metrics.push_back({"duty_" + leg.name, dutyFactor(times, contact(leg), period)});
+  } else {
+    const QuadrupedContacts contacts{contact(model.frontLeft()), contact(model.frontRight()),
+                                     contact(model.hindLeft()), contact(model.hindRight())};
+    const QuadrupedGaitMetrics gait = quadrupedGaitMetrics(times, contacts, period);
+    outcome.metrics.insert(outcome.metrics.end(),
+                           {{"duty_front_left", gait.duty_front_left},
+                            {"duty_front_right", gait.duty_front_right},
+                            {"duty_hind_left", gait.duty_hind_left},
+                            {"duty_hind_right", gait.duty_hind_right},
+                            {"lag_front_left_hind_right", gait.fl_hr.lag},
+                            {"lag_front_right_hind_left", gait.fr_hl.lag},
+                            {"lag_front_left_right", gait.front.lag},
+                            {"lag_hind_left_right", gait.hind.lag},
+                            {"lag_diagonal_pairs", gait.diagonals.lag}});
+  }
   addTouchdownGait(rig, validation, settings, outcome);
 }
 

@@ -33,10 +33,9 @@ double backwardTerm(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
 
 TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
                         const SimTK::State& scored) {
-  const auto limbs = model.limbs();
-  const StandingTerms terms =
-      standingTerms(scored, std::vector<const Forelimb*>(limbs.begin(), limbs.end()), limb,
-                    model.massCenter(scored));
+  std::vector<const Forelimb*> legs;
+  for (const Forelimb& leg : model.legs) legs.push_back(&leg);
+  const StandingTerms terms = standingTerms(scored, legs, limb, model.massCenter(scored));
   const double level =
       targetScore(model.frontHeight(scored) - model.hindHeight(scored), 0.0, kLevelHeightScale);
   TermScore score;
@@ -57,11 +56,32 @@ GaitReport touchdownGaitOf(const FootContactTrace& feet, double period) {
   GaitRecording r;
   r.time = feet.times;
   const std::vector<double> zeros(feet.times.size(), 0.0);
-  const std::vector<double>* contacts[] = {&feet.contacts.front_left, &feet.contacts.front_right,
-                                           &feet.contacts.hind_left, &feet.contacts.hind_right};
-  for (std::size_t f = 0; f < 4; ++f) r.feet.push_back({*contacts[f], feet.x[f], feet.z[f]});
+  for (std::size_t f = 0; f < feet.contact.size(); ++f)
+    r.feet.push_back({feet.contact[f], feet.x[f], feet.z[f]});
   r.yaw = r.pitch = r.roll = r.com_x = r.com_z = zeros;
   return analyseGait(r, period, period, 1.0);
+}
+
+// How much of the gait pattern the feet's contacts hold (report/gait_metrics.h): the trot's
+// own measure on a quadruped's trot, the pattern's for any other.
+double contactPatternScore(const FootContactTrace& feet, const QuadrupedPhaseSettings& settings,
+                           double period, double start) {
+  if (isQuadrupedTrot(settings))
+    return trotPatternScore(feet.times, feet.quadrupedContacts(), period, start);
+  return patternScore(feet.times, feet.contact, settings.model.patternOffsets(), period, start);
+}
+
+// The gait's rule by touchdowns, kept (1) or not (0), and graded: the trot rule on a
+// quadruped's trot, the pattern's rule (report/touchdown_gait.h) on any other.
+bool keepsItsRule(const GaitReport& gait, const QuadrupedPhaseSettings& settings) {
+  if (isQuadrupedTrot(settings)) return touchdownTrotProblems(gait).empty();
+  std::vector<std::string> names(gait.feet.size());
+  return patternProblems(gait, settings.model.patternOffsets(), names).empty();
+}
+double gradedRule(const GaitReport& gait, const QuadrupedPhaseSettings& settings,
+                  TouchdownGrading grading) {
+  if (isQuadrupedTrot(settings)) return touchdownTrotScore(gait, grading);
+  return patternTouchdownScore(gait, settings.model.patternOffsets(), grading);
 }
 
 }  // namespace
@@ -70,8 +90,10 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
                     const std::vector<double>& genes, const SimTK::State& scored, double speed,
                     bool fell, const TrotWatch& watch) {
   double height_term = 0.0;
-  for (const Forelimb* limb : rig.model().limbs())
-    height_term += standingHeightScore(limb->jointA(scored)[1], settings.standing_height) / 4;
+  const std::vector<Forelimb>& legs = rig.model().legs;
+  for (const Forelimb& leg : legs)
+    height_term += standingHeightScore(leg.jointA(scored)[1], settings.standing_height) /
+                   static_cast<double>(legs.size());
   const double speed_term = forwardSpeedScore(speed, settings.reference_speed);
   TermScore score;
   score.terms = {{"height_term", height_term}, {"speed_term", speed_term}};
@@ -86,8 +108,8 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
     // Over the last whole period before the scored instant; none fits in a run that fell
     // within its first period, which scores 0.
     const double pattern = scored.getTime() > period + 1e-6
-                               ? trotPatternScore(feet->times, feet->contacts, period,
-                                                  scored.getTime() - period - 1e-9)
+                               ? contactPatternScore(*feet, settings, period,
+                                                     scored.getTime() - period - 1e-9)
                                : 0.0;
     score.terms.push_back({"pattern_term", pattern});
     sum += settings.pattern_weight * gate * pattern;
@@ -101,11 +123,10 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
       (settings.touchdown_weight > 0 || settings.slip_weight > 0 || settings.energyObjectives()))
     by_touchdowns = touchdownGaitOf(*feet, period);
   if (feet != nullptr && settings.energyObjectives())  // a run too short to tell is no trot
-    score.trot_by_touchdowns =
-        by_touchdowns && touchdownTrotProblems(*by_touchdowns).empty() ? 1.0 : 0.0;
+    score.trot_by_touchdowns = by_touchdowns && keepsItsRule(*by_touchdowns, settings) ? 1.0 : 0.0;
   if (settings.touchdown_weight > 0) {
     const double touchdown =
-        whole_cycles ? touchdownTrotScore(*by_touchdowns, settings.touchdown_grading) : 0.0;
+        whole_cycles ? gradedRule(*by_touchdowns, settings, settings.touchdown_grading) : 0.0;
     score.terms.push_back({"touchdown_term", touchdown});
     sum += settings.touchdown_weight * gate * touchdown;
     weights += settings.touchdown_weight;
@@ -151,7 +172,7 @@ TermScore trotScore(QuadrupedRig& rig, const QuadrupedPhaseSettings& settings,
       // The rule by its worst part: 1 exactly when every part holds. A run with parts at the
       // rule's edge that the exact rule still refuses keeps a violation, however small.
       const double graded =
-          by_touchdowns ? touchdownTrotScore(*by_touchdowns, TouchdownGrading::Worst) : 0.0;
+          by_touchdowns ? gradedRule(*by_touchdowns, settings, TouchdownGrading::Worst) : 0.0;
       score.constraint_violation = 1.0 - graded;
       if (score.trot_by_touchdowns < 1.0 && score.constraint_violation <= 0.0)
         score.constraint_violation = 1e-9;

@@ -142,6 +142,14 @@ struct QuadrupedPhaseSettings {
   Motion backward_reading = Motion::TimeReversed;  // the backward term's replay
 };
 
+// A four-legged body in the trot (the alternating pattern on four legs): the thesis's gait,
+// scored by the trot's own rule and pattern measure; any other body or pattern by its
+// pattern's (report/touchdown_gait.h patternProblems, report/gait_metrics.h patternScore).
+inline bool isQuadrupedTrot(const QuadrupedPhaseSettings& settings) {
+  return settings.model.body.legs.size() == 4 &&
+         (settings.model.pattern == "alternating" || settings.model.pattern == "trot");
+}
+
 // `settings` with its model's feet given foot_mass and foot_dissipation where those are set.
 inline QuadrupedPhaseSettings withFootOverrides(QuadrupedPhaseSettings settings) {
   for (LegSpec& leg : settings.model.body.legs) {

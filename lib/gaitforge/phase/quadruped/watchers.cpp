@@ -7,13 +7,6 @@
 
 namespace gaitforge {
 
-namespace {
-// The four series of QuadrupedContacts in Quadruped::limbs() order.
-std::array<std::vector<double>*, 4> seriesOf(QuadrupedContacts& c) {
-  return {&c.front_left, &c.front_right, &c.hind_left, &c.hind_right};
-}
-}  // namespace
-
 std::pair<double, double> torsoAttitude(const SimTK::MobilizedBody& torso, const SimTK::State& s) {
   const SimTK::Rotation& R = torso.getBodyRotation(s);
   return {std::asin(std::clamp(R.x()[1], -1.0, 1.0)) * kDegreesPerRadian,
@@ -87,18 +80,19 @@ std::string fallNote(const ScoredAt& at, const GroundTouchMonitor& touch, const 
   return "";
 }
 
-FootContactTrace::FootContactTrace(const Quadruped& model) {
-  const auto limbs = model.limbs();
-  for (std::size_t k = 0; k < limbs.size(); ++k)
-    feet_[k] = &model.mechanism->feet.at(static_cast<std::size_t>(limbs[k]->foot_index));
+FootContactTrace::FootContactTrace(const LeggedBody& model) {
+  for (const Forelimb& leg : model.legs)
+    feet_.push_back(&model.mechanism->feet.at(static_cast<std::size_t>(leg.foot_index)));
+  contact.resize(feet_.size());
+  x.resize(feet_.size());
+  z.resize(feet_.size());
 }
 
 void FootContactTrace::onStep(const SimTK::State& s) {
   if (!times.empty() && s.getTime() <= times.back()) return;  // t = 0 comes twice
   times.push_back(s.getTime());
-  const auto series = seriesOf(contacts);
   for (std::size_t k = 0; k < feet_.size(); ++k) {
-    series[k]->push_back(feet_[k]->touchesGround(s) ? 1.0 : 0.0);
+    contact[k].push_back(feet_[k]->touchesGround(s) ? 1.0 : 0.0);
     const SimTK::Vec3 centre = feet_[k]->body.findStationLocationInGround(s, feet_[k]->p_BC);
     x[k].push_back(centre[0]);
     z[k].push_back(centre[2]);
@@ -109,11 +103,16 @@ void FootContactTrace::truncateAfter(double t) {
   const auto n = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) -
                                           times.begin());
   times.resize(n);
-  for (std::vector<double>* v : seriesOf(contacts)) v->resize(n);
-  for (std::size_t k = 0; k < x.size(); ++k) {
+  for (std::size_t k = 0; k < feet_.size(); ++k) {
+    contact[k].resize(n);
     x[k].resize(n);
     z[k].resize(n);
   }
+}
+
+QuadrupedContacts FootContactTrace::quadrupedContacts() const {
+  GF_CHECK(contact.size() == 4, "a quadruped's contacts need four feet, not " << contact.size());
+  return {contact[0], contact[1], contact[2], contact[3]};
 }
 
 }  // namespace gaitforge

@@ -107,16 +107,18 @@ std::string fallNote(const ScoredAt& at, const GroundTouchMonitor& touch, const 
 // and its sphere centre's horizontal position (for the slip per stance).
 class FootContactTrace : public SimulationObserver {
  public:
-  explicit FootContactTrace(const Quadruped& model);
+  explicit FootContactTrace(const LeggedBody& model);
   void onStep(const SimTK::State& s) override;
   // Drops the samples after time t.
   void truncateAfter(double t);
+  // A quadruped's four series by name (the body's first four legs, in its order).
+  QuadrupedContacts quadrupedContacts() const;
   std::vector<double> times;
-  QuadrupedContacts contacts;
-  std::array<std::vector<double>, 4> x, z;  // forward, lateral; feet in contacts' order
+  // Per leg in the body's order: contact (0/1), and the foot's centre forward and lateral.
+  std::vector<std::vector<double>> contact, x, z;
 
  private:
-  std::array<const Foot*, 4> feet_{};  // front left, front right, hind left, hind right
+  std::vector<const Foot*> feet_;
 };
 
 }  // namespace gaitforge
