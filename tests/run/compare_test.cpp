@@ -175,6 +175,18 @@ TEST(Compare, SummaryStatisticsFromKnownRuns) {
   EXPECT_EQ(summary.find("trots by touchdowns"), std::string::npos)
       << "runs without the trot rule get no trot column";
 
+  // Bodies other than the quadruped's trot are judged by their pattern's rule (td_pattern).
+  runs[0].best.metrics = {{"td_pattern", 1.0}};
+  runs[1].best.metrics = {{"td_pattern", 0.0}};
+  runs[3].best.metrics = {{"td_pattern", 0.0}};
+  runs[4].best.metrics = {{"td_pattern", 1.0}};
+  const std::string patterned = summaryMarkdown(spec, "quick", runs);
+  EXPECT_NE(patterned.find("| mean wall s | keep their pattern by touchdowns |"),
+            std::string::npos) << patterned;
+  EXPECT_NE(patterned.find("| 1.0 | 1 of 3 |"), std::string::npos) << patterned;  // ga
+  EXPECT_NE(patterned.find("| 1.0 | 1 of 3 |", patterned.find("cmaes")), std::string::npos)
+      << patterned;
+
   // Runs judged by the touchdown trot rule: a column counts the trots among each optimizer's.
   runs[0].best.metrics = {{"td_trot", 1.0}};
   runs[1].best.metrics = {{"td_trot", 0.0}};

@@ -300,10 +300,15 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
     const std::vector<double> reference_finals =
         perRun(reference, [](const BestRun& r) { return std::optional<double>(r.fitness); });
     // Gaits judged by the touchdown trot rule (report/touchdown_gait.h) get a column: how many
-    // of an optimizer's best runs are trots by it; gaits that travel, their bests' median cost
-    // of transport (positive work; phase/phase.h).
+    // of an optimizer's best runs are trots by it; gaits of other bodies or patterns, by their
+    // pattern's rule (td_pattern); gaits that travel, their bests' median cost of transport
+    // (positive work; phase/phase.h).
+    bool by_trot = false;
+    for (const auto& run : runs)
+      if (run.best.phase == phase.name && metric(run.best, "td_trot")) by_trot = true;
+    const char* rule_metric = by_trot ? "td_trot" : "td_pattern";
     auto trotRule = [&](const BestRun& r) -> std::optional<bool> {
-      const std::optional<double> v = metric(r, "td_trot");
+      const std::optional<double> v = metric(r, rule_metric);
       return v ? std::optional<bool>(*v == 1.0) : std::nullopt;
     };
     // Runs with a front (run/front.h): its hypervolume's median and IQR, and the rank-sum p
@@ -326,7 +331,9 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
     out << "\n## Phase `" << phase.name << "` (" << phase.model << ", " << phase.cost
         << ")\n\n"
         << "| optimizer | runs | median | IQR | best | worst | success | aRT | to target | p vs "
-        << reference << " | failed evals | mean wall s |" << (judged ? " trots by touchdowns |" : "")
+        << reference << " | failed evals | mean wall s |"
+        << (judged ? (by_trot ? " trots by touchdowns |" : " keep their pattern by touchdowns |")
+                   : "")
         << (travels ? " median CoT |" : "")
         << (fronts ? " front hypervolume (median, IQR) | hypervolume p vs " + reference + " |"
                    : "")
