@@ -26,7 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kThesisBody = fs::path(GAITFORGE_SOURCE_DIR) / "studies/bodies/thesis_quadruped.toml";
+const fs::path kThesisBody =
+    fs::path(GAITFORGE_SOURCE_DIR) / "studies/bodies/thesis_quadruped.toml";
 
 const study::ModelInfo& quadrupedInfo() {
   for (const auto& info : catalog().models)
@@ -61,7 +62,8 @@ void expectRefusedAt(const std::string& text, int line, const std::string& needl
 }
 
 TEST(BodyFile, TheThesisQuadrupedsFileIsTheBodyTheCodeBuilds) {
-  const LeggedBodySpec file = bodySpecOf(study::readBodyFile(kThesisBody.string(), quadrupedInfo()));
+  const LeggedBodySpec file =
+      bodySpecOf(study::readBodyFile(kThesisBody.string(), quadrupedInfo()));
   const LeggedBodySpec code = thesisQuadrupedBody();
   EXPECT_TRUE(sameBody(file, code));
   ASSERT_EQ(file.legs.size(), 4u);
@@ -198,6 +200,110 @@ TEST(BodyFile, AStudyNamesItAndAHandOverKeepsIt) {
   plain.body.reset();
   EXPECT_EQ(phaseFactory(plain, {})()->run(genes, nullptr).evaluation.fitness,
             outcome.evaluation.fitness);
+  fs::remove_all(dir);
+}
+
+// Design genes (doc/bodies.md): a number given as a range is a gene of the torso, of every leg
+// ([limb]) or of a group's legs ([group.NAME]); its value in the description is the middle.
+TEST(BodyFile, ARangeIsADesignGeneOfItsTable) {
+  std::string text = thesisBodyWith("mass = 0.2", "mass = { min = 0.2, max = 1.2 }");
+  text += "\n[group.hind]\nforearm_length = { min = 0.08, max = 0.12 }\n";
+  const study::BodyDescription body = study::parseBodyText(text, "body.toml", quadrupedInfo());
+  ASSERT_EQ(body.design.size(), 2u);
+  EXPECT_EQ(body.design[0].name, "body_torso_mass");
+  EXPECT_EQ(body.design[0].scope, "torso");
+  EXPECT_EQ(body.design[0].min, 0.2);
+  EXPECT_EQ(body.design[0].max, 1.2);
+  EXPECT_EQ(body.design[0].unit, "kg");
+  EXPECT_EQ(body.design[1].name, "body_hind_forearm_length");
+  EXPECT_DOUBLE_EQ(body.torso.numbers.at("mass"), 0.7);
+  EXPECT_DOUBLE_EQ(body.legs[2].settings.numbers.at("forearm_length"), 0.1);
+  // withDesign sets each gene in its scope only: the hind legs' forearms, not the front's.
+  const LeggedBodySpec built = bodySpecOf(withDesign(body, {0.3, 0.09}));
+  EXPECT_EQ(built.torso_mass, 0.3);
+  EXPECT_EQ(built.legs[0].limb.forearm_length, 0.1);
+  EXPECT_EQ(built.legs[3].limb.forearm_length, 0.09);
+}
+
+TEST(BodyFile, RefusesARangeItCannotMakeAGene) {
+  std::string text = thesisBodyWith("mass = 0.2", "mass = { min = 1.2, max = 0.2 }");
+  expectRefusedAt(text, lineOf(text, "mass = {"), "min must be below its max");
+  text = thesisBodyWith("length = 0.3", "length = { min = 0.3, max = 9.0 }");
+  expectRefusedAt(text, lineOf(text, "length = {"), "max");
+  text = thesisBodyWith("position = -1.0       # the torso's back end",
+                        "position = { min = -1.0, max = 0.0 }");
+  expectRefusedAt(text, lineOf(text, "position = {"), "a number");
+  // A [limb] gene a leg also writes would not reach that leg.
+  text = thesisBodyWith("scapula_joint = \"roll_pitch_yaw\"",
+                        "scapula_joint = \"roll_pitch_yaw\"\n"
+                        "humerus_length = { min = 0.08, max = 0.12 }");
+  text = text.replace(text.find("theta_a_deg = 20.0    # eq. 6.1"), 0, "humerus_length = 0.1\n");
+  expectRefusedAt(text, lineOf(text, "humerus_length = 0.1"),
+                  "design gene body_limb_humerus_length");
+}
+
+// A phase whose body has design genes optimizes them with its own: each evaluation builds the
+// design its genes give, masses follow the lengths under mass_rule = "density", and a design
+// that cannot stand fails its evaluation with the reason.
+TEST(BodyFile, APhaseBuildsEachDesignItsGenesGive) {
+  const fs::path dir = fs::temp_directory_path() / "gaitforge_design_genes_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bodies");
+  std::string body = thesisBodyWith(
+      "hip_height = 0.0", "hip_height = { min = 0.1, max = 0.4 }\nmass_rule = \"density\"");
+  body = body.replace(body.find("scapula_joint"), 0,
+                      "humerus_length = { min = 0.08, max = 0.12 }\n");
+  writeFileAtomically((dir / "bodies/designed.toml").string(), body);
+  std::string study = readTextFile(
+      (fs::path(GAITFORGE_SOURCE_DIR) / "studies/thesis/ch6_quadruped_stand.toml").string());
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"duration = 2.0", "duration = 0.2"},
+        {"body = \"../bodies/thesis_quadruped.toml\"", "body = \"bodies/designed.toml\""}}) {
+    ASSERT_NE(study.find(from), std::string::npos) << from;
+    study.replace(study.find(from), from.size(), to);
+  }
+  writeFileAtomically((dir / "designed.toml").string(), study);
+  const study::StudySpec spec = study::parseStudyFile((dir / "designed.toml").string(), catalog());
+  const study::PhaseSpec& phase = spec.phases[0];
+  ASSERT_EQ(phase.genes.size(), 11u);  // the 9 hind pulses, then the body's two
+  EXPECT_EQ(phase.genes[9].name, "body_torso_hip_height");
+  EXPECT_EQ(phase.genes[10].name, "body_limb_humerus_length");
+
+  std::vector<double> genes;
+  for (const Gene& gene : phase.genes) genes.push_back((gene.min + gene.max) / 2);
+  std::unique_ptr<Phase> run = phaseFactory(phase, {})();
+  auto massAt = [&](double hip, double humerus) {
+    genes[9] = hip;
+    genes[10] = humerus;
+    const Mechanism& m = run->prepare(genes);
+    return m.matter.calcSystemMass(m.initialState());
+  };
+  // The forelimbs' rest height, so that the hind legs reach the ground.
+  const double hip = ForelimbSpec{}.restHeight();
+  // Density: each humerus weighs 0.25 kg at 0.10 m, the range's middle, 0.30 kg at 0.12 m.
+  EXPECT_NEAR(massAt(hip, 0.10), 4.0, 1e-12);
+  EXPECT_NEAR(massAt(hip, 0.12), 4.0 + 4 * 0.05, 1e-12);
+  genes[9] = hip;
+  genes[10] = 0.12;
+  EXPECT_FALSE(run->run(genes, nullptr).evaluation.countsAsFailed());
+  // From 0.38 m the hind legs cannot reach the ground (from 0.33 m on, measured): a failed
+  // evaluation, saying why. The file's own middle, 0.25 m, stands.
+  genes[9] = 0.38;
+  const PhaseOutcome unbuildable = run->run(genes, nullptr);
+  EXPECT_TRUE(unbuildable.evaluation.countsAsFailed());
+  EXPECT_NE(unbuildable.status.failure.find("hind"), std::string::npos)
+      << unbuildable.status.failure;
+
+  // Its hand-over keeps the design genes and the design the genes chose.
+  genes[9] = hip;
+  Recorder recorder(run->prepare(genes));
+  const PhaseOutcome outcome = run->run(genes, &recorder);
+  ASSERT_TRUE(outcome.final_state.has_value());
+  const Handover back = handoverFromJson(
+      handoverJson(handoverAfter({}, phase, genes, *outcome.final_state)).dump(), "handover.json");
+  ASSERT_TRUE(back.steps[0].spec.body.has_value());
+  EXPECT_EQ(back.steps[0].spec.body->design.size(), 2u);
+  EXPECT_EQ(back.steps[0].spec.genes.size(), 11u);
   fs::remove_all(dir);
 }
 

@@ -47,6 +47,10 @@ struct LeggedBodySpec {
   // m, every A's height above the ground at rest; 0 = the rest height of the first leg in
   // the fore posture (the hind posture is then solved to reach the ground from there).
   double hip_height = 0.0;
+  // How a design gene on a length moves the masses (phase/body_description.h withDesign):
+  // false, every mass stays as written; true, constant density, a link's (or the torso's)
+  // mass in proportion to its length, as written at the middle of the length's range.
+  bool masses_follow_lengths = false;
   std::vector<LegSpec> legs;
 
   // Throws gaitforge::Error naming the first invalid field, or the leg whose rest posture

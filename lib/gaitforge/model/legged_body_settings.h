@@ -23,7 +23,11 @@ inline const SettingsTable<LeggedBodySpec>& bodyTorsoTable() {
           .number("mass", &S::torso_mass, Range::closed(0.001, 1000), "kg", "the torso's mass")
           .number("hip_height", &S::hip_height, Range::closed(0, 5), "m",
                   "every scapula-body joint's height above the ground at rest; 0 = the rest "
-                  "height of the first leg in the fore posture");
+                  "height of the first leg in the fore posture")
+          .choice("mass_rule", &S::masses_follow_lengths, {{"fixed", false}, {"density", true}},
+                  "with design genes on lengths: every mass as written (fixed), or each link's "
+                  "and the torso's in proportion to its length, as written at the middle of "
+                  "the length's range (density)");
   return table;
 }
 
@@ -56,7 +60,8 @@ inline const SettingsTable<LegSpec>& legTable() {
         .number("theta_b_deg", [](S& s) -> double& { return s.hind.theta_b_deg; },
                 Range::closed(-80, 80), "degrees",
                 "hind posture: the elbow-foot link from the vertical, foot forward (eq. 6.2)")
-        .choice<ScapulaJoint>("scapula_joint", [](S& s) -> ScapulaJoint& { return s.limb.scapula_joint; },
+        .choice<ScapulaJoint>(
+            "scapula_joint", [](S& s) -> ScapulaJoint& { return s.limb.scapula_joint; },
                 {{"pitch", ScapulaJoint::Pitch}, {"roll_pitch_yaw", ScapulaJoint::RollPitchYaw}},
                 "the scapula-body joint: a pitch pin, or roll, yaw and pitch (the quadruped's)")
         .number("scapula_length", limb(&ForelimbSpec::scapula_length), Range::closed(0.01, 2),

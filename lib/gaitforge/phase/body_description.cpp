@@ -1,5 +1,7 @@
 #include "gaitforge/phase/body_description.h"
 
+#include <map>
+
 #include "gaitforge/core/error.h"
 #include "gaitforge/model/legged_body_settings.h"
 
@@ -13,6 +15,39 @@ LeggedBodySpec bodySpecOf(const study::BodyDescription& body) {
     spec.legs.push_back(std::move(leg));
   }
   return spec;
+}
+
+study::BodyDescription withDesign(const study::BodyDescription& body,
+                                  const std::vector<double>& values) {
+  GF_CHECK(values.size() == body.design.size(),
+           "body: " << values.size() << " values for " << body.design.size() << " design genes");
+  study::BodyDescription out = body;
+  out.design.clear();
+  const bool density = body.torso.choices.count("mass_rule") &&
+                       body.torso.choices.at("mass_rule") == "density";
+  // The mass that follows each length under constant density.
+  static const std::map<std::string, std::string> kLegMass = {
+      {"scapula_length", "scapula_mass"},
+      {"humerus_length", "humerus_mass"},
+      {"forearm_length", "forearm_mass"}};
+  for (std::size_t g = 0; g < values.size(); ++g) {
+    const study::DesignGene& gene = body.design[g];
+    const double value = values[g];
+    const double scale = value / ((gene.min + gene.max) / 2);
+    if (gene.scope == "torso") {
+      out.torso.numbers[gene.key] = value;
+      if (density && (gene.key == "length" || gene.key == "width" || gene.key == "height"))
+        out.torso.numbers["mass"] *= scale;
+      continue;
+    }
+    for (study::LegDescription& leg : out.legs) {
+      if (gene.scope != "limb" && leg.settings.choices.at("group") != gene.scope) continue;
+      leg.settings.numbers[gene.key] = value;
+      const auto mass = kLegMass.find(gene.key);
+      if (density && mass != kLegMass.end()) leg.settings.numbers[mass->second] *= scale;
+    }
+  }
+  return out;
 }
 
 LeggedBodySpec bodySpecOf(const study::PhaseSpec& phase, const LeggedBodySpec& fallback) {

@@ -12,6 +12,13 @@
 namespace gaitforge {
 
 LeggedBodySpec bodySpecOf(const study::BodyDescription& body);
+
+// The body with its design genes (body.design) at `values`, in that order: each gene's key set
+// on the torso, on every leg ([limb]) or on its group's legs; with mass_rule density, each
+// length's mass (a link's, the torso's for its length, width and height) scaled by the length
+// over its range's middle. The result has no design genes left.
+study::BodyDescription withDesign(const study::BodyDescription& body,
+                                  const std::vector<double>& values);
 // The body a phase names, or `fallback` (the model's own) when it names none.
 LeggedBodySpec bodySpecOf(const study::PhaseSpec& phase, const LeggedBodySpec& fallback);
 // Whether two bodies are the same in every value their files can give.

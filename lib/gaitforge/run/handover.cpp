@@ -51,6 +51,13 @@ json phaseJson(const study::PhaseSpec& p) {
     for (const auto& leg : p.body->legs)
       legs.push_back({{"name", leg.name}, {"settings", settingValuesJson(leg.settings)}});
     phase["body"] = {{"torso", settingValuesJson(p.body->torso)}, {"legs", legs}};
+    if (!p.body->design.empty()) {
+      json design = json::array();
+      for (const auto& g : p.body->design)
+        design.push_back({{"name", g.name}, {"scope", g.scope}, {"key", g.key}, {"min", g.min},
+                          {"max", g.max}, {"unit", g.unit}});
+      phase["body"]["design"] = design;
+    }
   }
   return phase;
 }
@@ -273,8 +280,15 @@ class HandoverReader {
     }
     p.options = settings(written, at, model->options);
 
-    p.genes = genes(member(j, at, "genes"), at.key("genes"), *model, *cost);
     if (j.contains("body")) p.body = body(j["body"], at.key("body"), *model);
+    std::vector<std::string> design;
+    if (p.body)
+      for (const study::DesignGene& gene : p.body->design) design.push_back(gene.name);
+    p.genes = genes(member(j, at, "genes"), at.key("genes"), *model, *cost, design);
+    for (const std::string& name : design)
+      if (std::none_of(p.genes.begin(), p.genes.end(),
+                       [&](const Gene& g) { return g.name == name; }))
+        fail(at.key("genes"), at.key("genes").name + " lacks the body's design gene " + name);
     return p;
   }
 
@@ -283,7 +297,7 @@ class HandoverReader {
   study::BodyDescription body(const json& j, const Place& at, const study::ModelInfo& model) const {
     if (!model.body) fail(at, at.name + ": model '" + model.name + "' takes no body");
     object(j, at, "a body");
-    checkKeys(j, at, "a body", {"torso", "legs"});
+    checkKeys(j, at, "a body", {"torso", "legs", "design"});
     study::BodyDescription b;
     b.file = "(recorded)";
     b.torso = filledSettings(member(j, at, "torso"), at.key("torso"), model.body_torso, "[torso]");
@@ -308,11 +322,57 @@ class HandoverReader {
                                     model.body_leg, "[[leg]]");
       b.legs.push_back(std::move(leg));
     }
+    if (j.contains("design")) b.design = design(j["design"], at.key("design"), model, b);
     if (model.body_problem)
       if (const auto problem = model.body_problem(b))
         fail(at, at.name + (problem->first.empty() ? "" : " (leg " + problem->first + ")") +
                      ": " + problem->second);
     return b;
+  }
+
+  // A body's design genes (study/study.h DesignGene), each on a number key of its scope's
+  // table, within that key's range, named as a body file names it.
+  std::vector<study::DesignGene> design(const json& j, const Place& at,
+                                        const study::ModelInfo& model,
+                                        const study::BodyDescription& body) const {
+    array(j, at, "the body's design genes");
+    std::vector<study::DesignGene> genes;
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const Place gene_at = at.item(i);
+      object(j[i], gene_at, "a design gene");
+      checkKeys(j[i], gene_at, "a design gene", {"name", "scope", "key", "min", "max", "unit"});
+      study::DesignGene g;
+      g.scope = string(member(j[i], gene_at, "scope"), gene_at.key("scope"));
+      g.key = string(member(j[i], gene_at, "key"), gene_at.key("key"));
+      g.name = string(member(j[i], gene_at, "name"), gene_at.key("name"));
+      bool scope_known = g.scope == "torso" || g.scope == "limb";
+      for (const auto& leg : body.legs)
+        scope_known = scope_known || leg.settings.choices.at("group") == g.scope;
+      if (!scope_known)
+        fail(gene_at.key("scope"), gene_at.key("scope").name + ": no scope " + quotedText(g.scope) +
+                                       " (torso, limb or a group of the body's legs)");
+      const SettingsSchema& schema = g.scope == "torso" ? model.body_torso : model.body_leg;
+      const SettingInfo* info = schema.find(g.key);
+      if (info == nullptr || info->kind != SettingKind::Number)
+        fail(gene_at.key("key"), gene_at.key("key").name + ": " + quotedText(g.key) +
+                                     " is no number key of the body's " + g.scope);
+      const std::string expected = "body_" + g.scope + "_" + g.key;
+      if (g.name != expected)
+        fail(gene_at.key("name"), gene_at.key("name").name + " must be " + expected);
+      g.min = number(member(j[i], gene_at, "min"), gene_at.key("min"));
+      g.max = number(member(j[i], gene_at, "max"), gene_at.key("max"));
+      for (const auto& [end, value] : {std::pair{"min", g.min}, {"max", g.max}}) {
+        const std::string problem = info->problemWith(value);
+        if (!problem.empty()) fail(gene_at.key(end), gene_at.key(end).name + " " + problem);
+      }
+      if (!(g.min < g.max)) fail(gene_at.key("max"), gene_at.key("max").name + " must exceed min");
+      if (j[i].contains("unit")) g.unit = string(j[i]["unit"], gene_at.key("unit"));
+      for (const auto& other : genes)
+        if (other.name == g.name)
+          fail(gene_at.key("name"), gene_at.name + ": " + g.name + " twice");
+      genes.push_back(std::move(g));
+    }
+    return genes;
   }
 
   // A settings object through `schema`, every key filled (defaults for those not written).
@@ -372,10 +432,13 @@ class HandoverReader {
   // The phase's genes as [[phase.gene]] declares them: each a gene of the cost, once, with
   // min < max and a resolution within the span; every gene the cost drives is there.
   std::vector<Gene> genes(const json& j, const Place& at, const study::ModelInfo& model,
-                          const study::CostInfo& cost) const {
+                          const study::CostInfo& cost,
+                          const std::vector<std::string>& design = {}) const {
     array(j, at, "[[phase.gene]]");
+    std::vector<std::string> known = cost.genes;
+    known.insert(known.end(), design.begin(), design.end());
     const std::string valid = "; valid genes for model '" + model.name + "' with cost '" +
-                              cost.name + "': " + joinNames(cost.genes);
+                              cost.name + "': " + joinNames(known);
     std::vector<Gene> genes;
     for (std::size_t i = 0; i < j.size(); ++i) {
       const Place gene_at = at.item(i);
@@ -384,7 +447,7 @@ class HandoverReader {
       checkKeys(g, gene_at, "a gene", {"name", "min", "max", "unit", "resolution"});
       Gene gene;
       gene.name = string(member(g, gene_at, "name"), gene_at.key("name"));
-      if (std::find(cost.genes.begin(), cost.genes.end(), gene.name) == cost.genes.end())
+      if (std::find(known.begin(), known.end(), gene.name) == known.end())
         fail(gene_at.key("name"),
              gene_at.key("name").name + ": unknown gene " + quotedText(gene.name) + valid);
       for (const Gene& other : genes)

@@ -1,5 +1,7 @@
 #include "gaitforge/study/body_file.h"
 
+#include <map>
+
 #include <toml++/toml.h>
 
 #include "gaitforge/core/error.h"
@@ -17,24 +19,50 @@ class BodyFileReader : private CheckedToml {
       : CheckedToml(file), settings_(file), model_(model) {}
 
   BodyDescription read(const toml::table& root) const {
-    checkKeys(root, "", "at the top level of a body file", {"torso", "limb", "leg"});
+    checkKeys(root, "", "at the top level of a body file", {"torso", "limb", "group", "leg"});
     BodyDescription body;
     const toml::node* torso = root.get("torso");
     const toml::table* torso_table = torso ? &asTable(*torso, "torso") : nullptr;
     if (torso_table) checkKeys(*torso_table, "torso", "in [torso]", model_.body_torso.keys());
-    body.torso = settings_.read(torso_table, root, "torso", model_.body_torso);
+    std::vector<WrittenRange> ranges;
+    body.torso = settings_.read(torso_table, root, "torso", model_.body_torso, &ranges);
+    addDesign(body, "torso", "body_torso_", ranges, model_.body_torso);
 
-    // [limb]: the values every leg starts from, read as a leg's; a leg's own keys win, so its
-    // table is read against the leg schema with [limb]'s values as the defaults.
+    // [limb]: the values every leg starts from, read as a leg's; [group.NAME] the values of
+    // that group's legs on top; a leg's own keys win. Each is read against the leg schema
+    // with the values below it as the defaults.
     std::vector<std::string> leg_keys = model_.body_leg.keys();
     const toml::node* limb = root.get("limb");
     const toml::table* limb_table = limb ? &asTable(*limb, "limb") : nullptr;
     if (limb_table) checkKeys(*limb_table, "limb", "in [limb]", leg_keys);
-    const SettingValues limb_values = settings_.read(limb_table, root, "limb", model_.body_leg);
-    SettingsSchema leg_schema = model_.body_leg;
-    for (SettingInfo& info : leg_schema.settings) {
-      if (info.kind == SettingKind::Choice) info.default_choice = limb_values.choices.at(info.key);
-      else info.default_number = limb_values.numbers.at(info.key);
+    ranges.clear();
+    const SettingValues limb_values =
+        settings_.read(limb_table, root, "limb", model_.body_leg, &ranges);
+    addDesign(body, "limb", "body_limb_", ranges, model_.body_leg);
+    const SettingsSchema limb_schema = withDefaults(model_.body_leg, limb_values);
+
+    std::map<std::string, SettingsSchema> group_schemas;
+    std::map<std::string, const toml::table*> group_tables;
+    const SettingInfo* group_setting = model_.body_leg.find("group");
+    if (const toml::node* groups = root.get("group")) {
+      const toml::table& table = asTable(*groups, "group");
+      checkKeys(table, "group", "in [group]",
+                group_setting ? group_setting->choices : std::vector<std::string>{});
+      for (const auto& [key, node] : table) {
+        const std::string name(key.str());
+        const std::string at = child("group", name);
+        const toml::table& group = asTable(node, at);
+        checkKeys(group, at, "in [group." + name + "]", leg_keys);
+        if (group.get("group") != nullptr)
+          fail(*group.get("group"), child(at, "group") + ": a group's table cannot move it");
+        ranges.clear();
+        const SettingValues values = settings_.read(&group, group, at, limb_schema, &ranges);
+        addDesign(body, name, "body_" + name + "_", ranges, model_.body_leg);
+        for (const auto& [written, value] : group)
+          refuseIfGene(body, "limb", std::string(written.str()), group, at);
+        group_schemas.emplace(name, withDefaults(model_.body_leg, values));
+        group_tables.emplace(name, &group);
+      }
     }
 
     const toml::node* legs = root.get("leg");
@@ -60,7 +88,17 @@ class BodyFileReader : private CheckedToml {
       for (const LegDescription& other : body.legs)
         if (other.name == leg.name)
           fail(name, child(at, "name") + ": leg '" + leg.name + "' is named twice");
-      leg.settings = settings_.read(&table, table, at, leg_schema);
+      // The leg's group first: its table's values are the leg's defaults.
+      const SettingValues as_limb = settings_.read(&table, table, at, limb_schema);
+      const std::string group = as_limb.choices.at("group");
+      const auto found = group_schemas.find(group);
+      const SettingsSchema& schema = found == group_schemas.end() ? limb_schema : found->second;
+      leg.settings = settings_.read(&table, table, at, schema);
+      for (const auto& [key, node] : table) {
+        const std::string k(key.str());
+        refuseIfGene(body, "limb", k, table, at);
+        refuseIfGene(body, group, k, table, at);
+      }
       body.legs.push_back(std::move(leg));
     }
     if (model_.body_problem) {
@@ -76,6 +114,31 @@ class BodyFileReader : private CheckedToml {
   }
 
  private:
+  static SettingsSchema withDefaults(SettingsSchema schema, const SettingValues& values) {
+    for (SettingInfo& info : schema.settings) {
+      if (info.kind == SettingKind::Choice) info.default_choice = values.choices.at(info.key);
+      else info.default_number = values.numbers.at(info.key);
+    }
+    return schema;
+  }
+  static void addDesign(BodyDescription& body, const std::string& scope, const std::string& prefix,
+                        const std::vector<WrittenRange>& ranges, const SettingsSchema& schema) {
+    for (const WrittenRange& r : ranges) {
+      const SettingInfo* info = schema.find(r.key);
+      body.design.push_back({prefix + r.key, scope, r.key, r.min, r.max, info ? info->unit : ""});
+    }
+  }
+  // A key a wider table made a gene (the torso's, [limb]'s for every leg, a group's for its
+  // legs) cannot also be written below it: the gene would not reach that leg.
+  void refuseIfGene(const BodyDescription& body, const std::string& scope, const std::string& key,
+                    const toml::table& table, const std::string& at) const {
+    for (const DesignGene& gene : body.design)
+      if (gene.scope == scope && gene.key == key)
+        fail(*table.get(key), child(at, key) + ": " + key + " is the design gene " + gene.name +
+                                  " of " + (scope == "limb" ? "[limb]" : "[group." + scope + "]") +
+                                  "; it cannot also be set here");
+  }
+
   SettingsReader settings_;
   const ModelInfo& model_;
 };

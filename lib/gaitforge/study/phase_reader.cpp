@@ -140,6 +140,10 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
       phase.genes.push_back(std::move(gene));
     }
   }
+  // The body file's design genes come after the study's own (doc/bodies.md "Design genes").
+  if (phase.body)
+    for (const DesignGene& design : phase.body->design)
+      phase.genes.push_back({design.name, design.min, design.max, 0.0, design.unit});
   // Every parameter the cost drives must come from the study: a silent default would be an
   // unrecorded choice in the results.
   std::vector<std::string> missing;

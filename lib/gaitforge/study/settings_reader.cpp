@@ -3,7 +3,8 @@
 namespace gaitforge::study {
 
 SettingValues SettingsReader::read(const toml::table* table, const toml::node& owner,
-                                   const std::string& path, const SettingsSchema& schema) const {
+                                   const std::string& path, const SettingsSchema& schema,
+                                   std::vector<WrittenRange>* ranges) const {
   SettingValues values = schema.defaults();
   for (const SettingInfo& setting : schema.settings) {
     const toml::node* node = table == nullptr ? nullptr : table->get(setting.key);
@@ -16,6 +17,23 @@ SettingValues SettingsReader::read(const toml::table* table, const toml::node& o
       const std::string problem = setting.problemWith(choice);
       if (!problem.empty()) fail(*node, described + ": " + problem);
       values.choices[setting.key] = choice;
+      continue;
+    }
+    if (ranges != nullptr && setting.kind == SettingKind::Number && node->is_table()) {
+      const toml::table& range = *node->as_table();
+      checkKeys(range, key, "in a range", {"min", "max"});
+      WrittenRange written{setting.key, 0.0, 0.0};
+      for (auto [end, value] : {std::pair{"min", &written.min}, {"max", &written.max}}) {
+        const toml::node& bound = required(range, key, end, "in a range");
+        *value = asNumber(bound, child(key, end));
+        const std::string problem = setting.problemWith(*value);
+        if (!problem.empty()) fail(bound, described + ": " + end + " " + problem);
+      }
+      if (!(written.min < written.max))
+        fail(*node, key + ": a range's min must be below its max, got " +
+                        formatNumber(written.min) + " and " + formatNumber(written.max));
+      values.numbers[setting.key] = (written.min + written.max) / 2;
+      ranges->push_back(written);
       continue;
     }
     const double number = setting.kind == SettingKind::Integer

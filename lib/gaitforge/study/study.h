@@ -26,10 +26,21 @@ struct LegDescription {
   std::string name;
   SettingValues settings;
 };
+// A number of a body file given as a range instead of a value: a gene of every phase that
+// names the body (doc/bodies.md "Design genes"). The description's own value for it is the
+// range's middle.
+struct DesignGene {
+  std::string name;         // body_torso_<key>, body_limb_<key> or body_<group>_<key>
+  std::string scope;        // "torso", "limb" (every leg) or a group's name (its legs)
+  std::string key;          // the body file's key
+  double min = 0.0, max = 0.0;
+  std::string unit;
+};
 struct BodyDescription {
   std::string file;         // as the study names it, resolved from the study's folder
   SettingValues torso;
   std::vector<LegDescription> legs;
+  std::vector<DesignGene> design;
 };
 
 struct PhaseSpec {

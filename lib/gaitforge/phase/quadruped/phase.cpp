@@ -50,12 +50,74 @@ std::vector<std::pair<std::string, double>> endMetrics(const Quadruped& model,
 
 }  // namespace
 
+namespace {
+
+// Positions of `order`'s design genes (the designed body's), then of the rest.
+std::pair<std::vector<std::size_t>, std::vector<std::size_t>> splitGenes(
+    const QuadrupedPhaseSettings& settings, const std::vector<std::string>& order) {
+  std::vector<std::size_t> task, design;
+  std::vector<std::string> design_names;
+  if (settings.designed_body)
+    for (const auto& gene : settings.designed_body->design) design_names.push_back(gene.name);
+  for (const std::string& name : design_names) {
+    const auto at = std::find(order.begin(), order.end(), name);
+    GF_CHECK(at != order.end(), "quadruped: no gene for the body's design gene " << name);
+    design.push_back(static_cast<std::size_t>(at - order.begin()));
+  }
+  for (std::size_t i = 0; i < order.size(); ++i)
+    if (std::find(design.begin(), design.end(), i) == design.end()) task.push_back(i);
+  return {task, design};
+}
+
+std::vector<std::string> pick(const std::vector<std::string>& names,
+                              const std::vector<std::size_t>& at) {
+  std::vector<std::string> out;
+  for (std::size_t i : at) out.push_back(names[i]);
+  return out;
+}
+
+}  // namespace
+
 QuadrupedPhase::QuadrupedPhase(QuadrupedPhaseSettings settings,
                                const std::vector<std::string>& gene_order,
                                const std::vector<QuadrupedPrelude>& prelude)
     : settings_(withFootOverrides(std::move(settings))),
+      prelude_(prelude),
       rig_(settings_.model, prelude),
-      slots_(quadrupedGeneNames(settings_.task), gene_order, "quadruped") {}
+      task_positions_(splitGenes(settings_, gene_order).first),
+      design_positions_(splitGenes(settings_, gene_order).second),
+      slots_(quadrupedGeneNames(settings_.task), pick(gene_order, task_positions_),
+             "quadruped") {
+  if (settings_.designed_body)
+    for (const auto& gene : settings_.designed_body->design)
+      design_.push_back((gene.min + gene.max) / 2);  // the body as its file describes it
+}
+
+std::vector<double> QuadrupedPhase::taskGenes(const std::vector<double>& genes) {
+  GF_CHECK(genes.size() == task_positions_.size() + design_positions_.size(),
+           "quadruped: " << genes.size() << " genes for "
+                         << task_positions_.size() + design_positions_.size());
+  if (!design_positions_.empty()) {
+    std::vector<double> design;
+    for (std::size_t i : design_positions_) design.push_back(genes[i]);
+    if (design != design_) {
+      QuadrupedPhaseSettings settings = settings_;
+      settings.model.body = bodySpecOf(withDesign(*settings_.designed_body, design));
+      settings = withFootOverrides(settings);
+      rig_ = QuadrupedRig(settings.model, prelude_);  // throws for a design it cannot build
+      settings_.model = settings.model;
+      design_ = design;
+    }
+  }
+  std::vector<double> task;
+  for (std::size_t i : task_positions_) task.push_back(genes[i]);
+  return slots_.canonical(task);
+}
+
+const Mechanism& QuadrupedPhase::prepare(const std::vector<double>& genes) {
+  taskGenes(genes);
+  return mechanism();
+}
 
 namespace {
 
@@ -70,7 +132,7 @@ double metricOr(const PhaseOutcome& outcome, const std::string& name, double oth
 PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* recorder) {
   std::vector<double> p;
   try {
-    p = slots_.canonical(genes);
+    p = taskGenes(genes);
   } catch (const std::exception& e) {
     return failedOutcome(failureFitness(), e.what());
   }
@@ -257,9 +319,30 @@ QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   settings.duration = spec.duration;
   settings.integrator = integratorOf(spec);
   settings.model.body = bodySpecOf(spec, thesisQuadrupedBody());
+  if (spec.body && !spec.body->design.empty()) settings.designed_body = *spec.body;
   settings.model.limb_clocks = settings.task == QuadrupedTask::TrotClosedLoop;
   settings.trials = spec.trials;
   return settings;
+}
+
+// The hand-over's steps with each designed body built as its genes chose (withDesign), and
+// those genes taken out, so that each step replays on the body it ran.
+std::vector<HandoverStep> withDesignsBuilt(std::vector<HandoverStep> steps) {
+  for (HandoverStep& step : steps) {
+    if (!step.spec.body || step.spec.body->design.empty()) continue;
+    std::vector<double> design;
+    for (const auto& gene : step.spec.body->design) {
+      std::size_t i = 0;
+      while (i < step.spec.genes.size() && step.spec.genes[i].name != gene.name) ++i;
+      GF_CHECK(i < step.spec.genes.size(), "hand-over step '" << step.spec.name
+                                                << "' lacks its design gene " << gene.name);
+      design.push_back(step.genes[i]);
+      step.spec.genes.erase(step.spec.genes.begin() + static_cast<std::ptrdiff_t>(i));
+      step.genes.erase(step.genes.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+    step.spec.body = withDesign(*step.spec.body, design);
+  }
+  return steps;
 }
 
 }  // namespace
@@ -300,11 +383,11 @@ PhaseDescriptor quadrupedDescriptor() {
                                                 const std::vector<HandoverStep>& handover) {
     const QuadrupedPhaseSettings settings = settingsOf(spec);
     const std::vector<QuadrupedPrelude> prelude = preludeSteps<QuadrupedPhaseSettings>(
-        spec, handover, starts_from, settingsOf,
+        spec, withDesignsBuilt(handover), starts_from, settingsOf,
         [](const QuadrupedPhaseSettings& s) { return quadrupedGeneNames(s.task); });
     // The chain is re-simulated on this phase's body (phase/quadruped/rig.h), so it must be
-    // the body the chain ran on.
-    for (std::size_t i = 0; i < prelude.size(); ++i)
+    // the body the chain ran on; a phase with design genes re-simulates it on each design.
+    for (std::size_t i = 0; i < prelude.size() && !settings.designed_body; ++i)
       GF_CHECK(sameBody(prelude[i].settings.model.body, settings.model.body),
                "phase '" << spec.name << "' starts from a hand-over whose step " << i + 1
                          << " ('" << handover[i].spec.name

@@ -20,11 +20,14 @@ namespace gaitforge {
 
 class QuadrupedPhase : public Phase {
  public:
-  // `gene_order`: the study's order of the task's genes (quadrupedGeneNames).
+  // `gene_order`: the study's order of the task's genes (quadrupedGeneNames) and, with a body
+  // of design genes (settings.designed_body), theirs among them.
   QuadrupedPhase(QuadrupedPhaseSettings settings, const std::vector<std::string>& gene_order,
                  const std::vector<QuadrupedPrelude>& prelude);
 
   PhaseOutcome run(const std::vector<double>& genes, Recorder* recorder) override;
+  // Builds the design `genes` give, when it is not the one built (doc/bodies.md).
+  const Mechanism& prepare(const std::vector<double>& genes) override;
   // phase/quadruped/trials.cpp.
   std::vector<TrialOutcome> runTrials(const std::vector<double>& genes,
                                       const std::vector<TrialSpec>& trials) override;
@@ -39,8 +42,16 @@ class QuadrupedPhase : public Phase {
   PhaseOutcome runScored(const std::vector<double>& canonical_genes, Recorder* recorder,
                          const TrialSpec* trial);
 
+  // The task's genes of `genes` in canonical order, the rig rebuilt first for the design they
+  // give (throws gaitforge::Error when that design cannot be built).
+  std::vector<double> taskGenes(const std::vector<double>& genes);
+
   QuadrupedPhaseSettings settings_;
+  std::vector<QuadrupedPrelude> prelude_;
   QuadrupedRig rig_;
+  // The study's genes split: the task's (in slots_) and the design's, at these positions.
+  std::vector<std::size_t> task_positions_, design_positions_;
+  std::vector<double> design_;  // the design the rig is built with (empty: none)
   GeneSlots slots_;
 };
 

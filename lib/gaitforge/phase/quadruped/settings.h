@@ -2,6 +2,7 @@
 // What a quadruped phase runs with: its task, duration and integrator (from the phase's own
 // keys), the model, and the options a study sets in [phase.options], each bound to its key in
 // quadrupedSettingsTable() below. A new option is a member here and a row there.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "gaitforge/report/touchdown_gait.h"
 #include "gaitforge/settings/settings_table.h"
 #include "gaitforge/sim/integrator_settings.h"
+#include "gaitforge/study/study.h"
 #include "gaitforge/study/trial_spec.h"
 
 namespace gaitforge {
@@ -20,6 +22,9 @@ struct QuadrupedPhaseSettings {
   double duration = 2.0;                 // s
   IntegratorSettings integrator;
   QuadrupedSpec model;
+  // A body file with design genes (doc/bodies.md): the body each evaluation's design genes
+  // make (QuadrupedPhase rebuilds the model); `model` holds the one it describes.
+  std::optional<study::BodyDescription> designed_body;
   // The forelimbs' standing pulses (section 6.2.1). The default holds them still; a study
   // states the forelimb study's solution (studies/thesis/ch6_quadruped_stand.toml).
   // Every foot's mass and pad dissipation in place of the body's (phases written before

@@ -53,7 +53,7 @@ class YawTrace : public SimulationObserver {
 
 std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& genes,
                                                     const std::vector<TrialSpec>& trials) {
-  const std::vector<double> p = slots_.canonical(genes);
+  const std::vector<double> p = taskGenes(genes);
   rig_.setJointFunctions(settings_, p);
   const Quadruped& model = rig_.model();
   Mechanism& m = rig_.mechanism();
