@@ -61,6 +61,21 @@ void expectRefusedAt(const std::string& text, int line, const std::string& needl
   }
 }
 
+// The shipped standing study shortened to 0.2 s and naming `body` (relative to `path`),
+// written to `path` and read.
+study::StudySpec shortStandingStudy(const fs::path& path, const std::string& body) {
+  std::string study = readTextFile(
+      (fs::path(GAITFORGE_SOURCE_DIR) / "studies/thesis/ch6_quadruped_stand.toml").string());
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"duration = 2.0", "duration = 0.2"},
+        {"body = \"../bodies/thesis_quadruped.toml\"", "body = \"" + body + "\""}}) {
+    if (study.find(from) == std::string::npos) throw Error("no '" + from + "' in the study");
+    study.replace(study.find(from), from.size(), to);
+  }
+  writeFileAtomically(path.string(), study);
+  return study::parseStudyFile(path.string(), catalog());
+}
+
 TEST(BodyFile, TheThesisQuadrupedsFileIsTheBodyTheCodeBuilds) {
   const LeggedBodySpec file =
       bodySpecOf(study::readBodyFile(kThesisBody.string(), quadrupedInfo()));
@@ -168,18 +183,7 @@ TEST(BodyFile, AStudyNamesItAndAHandOverKeepsIt) {
   fs::remove_all(dir);
   fs::create_directories(dir / "bodies");
   fs::copy_file(kThesisBody, dir / "bodies/thesis.toml");
-  // The shipped standing study, shortened, naming a copy of the thesis body.
-  std::string study = readTextFile(
-      (fs::path(GAITFORGE_SOURCE_DIR) / "studies/thesis/ch6_quadruped_stand.toml").string());
-  for (const auto& [from, to] :
-       {std::pair<std::string, std::string>{"duration = 2.0", "duration = 0.2"},
-        {"body = \"../bodies/thesis_quadruped.toml\"", "body = \"bodies/thesis.toml\""}}) {
-    ASSERT_NE(study.find(from), std::string::npos) << from;
-    study.replace(study.find(from), from.size(), to);
-  }
-  const fs::path study_path = dir / "stand.toml";
-  writeFileAtomically(study_path.string(), study);
-  const study::StudySpec spec = study::parseStudyFile(study_path.string(), catalog());
+  const study::StudySpec spec = shortStandingStudy(dir / "stand.toml", "bodies/thesis.toml");
   ASSERT_TRUE(spec.phases[0].body.has_value());
   EXPECT_TRUE(sameBody(bodySpecOf(*spec.phases[0].body), thesisQuadrupedBody()));
 
@@ -254,16 +258,8 @@ TEST(BodyFile, APhaseBuildsEachDesignItsGenesGive) {
   body = body.replace(body.find("scapula_joint"), 0,
                       "humerus_length = { min = 0.08, max = 0.12 }\n");
   writeFileAtomically((dir / "bodies/designed.toml").string(), body);
-  std::string study = readTextFile(
-      (fs::path(GAITFORGE_SOURCE_DIR) / "studies/thesis/ch6_quadruped_stand.toml").string());
-  for (const auto& [from, to] :
-       {std::pair<std::string, std::string>{"duration = 2.0", "duration = 0.2"},
-        {"body = \"../bodies/thesis_quadruped.toml\"", "body = \"bodies/designed.toml\""}}) {
-    ASSERT_NE(study.find(from), std::string::npos) << from;
-    study.replace(study.find(from), from.size(), to);
-  }
-  writeFileAtomically((dir / "designed.toml").string(), study);
-  const study::StudySpec spec = study::parseStudyFile((dir / "designed.toml").string(), catalog());
+  const study::StudySpec spec =
+      shortStandingStudy(dir / "designed.toml", "bodies/designed.toml");
   const study::PhaseSpec& phase = spec.phases[0];
   ASSERT_EQ(phase.genes.size(), 11u);  // the 9 hind pulses, then the body's two
   EXPECT_EQ(phase.genes[9].name, "body_torso_hip_height");
