@@ -15,6 +15,7 @@
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/results_root.h"
+#include "gaitforge/report/contrast.h"
 #include "gaitforge/report/plots.h"
 #include "gaitforge/report/time_series_export.h"
 #include "gaitforge/report/animation.h"
@@ -188,6 +189,14 @@ int main(int argc, char** argv) {
                          "simulated seconds per real second (default 1: real time)")
       ->check(CLI::PositiveNumber);
 
+  std::string contrast_a, contrast_b, contrast_phase;
+  CLI::App* contrast_cmd = app.add_subcommand(
+      "contrast", "the same phase's runs of two results folders side by side: median fitness, "
+                  "cost of transport, the gait rule kept, and rank-sum p");
+  contrast_cmd->add_option("first", contrast_a, "results folder")->required();
+  contrast_cmd->add_option("second", contrast_b, "results folder")->required();
+  contrast_cmd->add_option("--phase", contrast_phase, "which phase (default: the one there is)");
+
   CLI::App* catalog_cmd = app.add_subcommand(
       "catalog", "print every model, cost, gene, option and optimizer setting a study can name");
 
@@ -225,6 +234,12 @@ int main(int argc, char** argv) {
           app.get_subcommands().front()->get_name() + "' without mpirun");
     if (*catalog_cmd) {
       std::cout << gaitforge::study::catalogMarkdown(gaitforge::catalog());
+      return 0;
+    }
+    if (*contrast_cmd) {
+      std::cout << gaitforge::contrastMarkdown(
+          {contrast_a, gaitforge::runsOfPhase(contrast_a, contrast_phase)},
+          {contrast_b, gaitforge::runsOfPhase(contrast_b, contrast_phase)});
       return 0;
     }
     if (*replay_cmd) {
