@@ -264,6 +264,40 @@ TEST_F(CliTest, UnknownOptimizerIsRefused) {
   expectRefused(text, lineOf(text, "name = \"pso\""), {"optimizer", "pso"}, {"ga"});
 }
 
+// A body file's mistakes (doc/bodies.md) stop the run as a study's do: exit 2 at the body
+// file's line, nothing written. A wrong key, a length out of range, a posture a leg cannot
+// reach (from a hip height of 0.4 m the hind legs' chain cannot close on the ground).
+TEST_F(CliTest, ABodyFilesMistakeIsRefusedAtItsLine) {
+  const std::string body = readFile(kSource / "studies/bodies/thesis_quadruped.toml");
+  const std::string study = replaceOnce(
+      readFile(kSource / "studies/thesis/ch6_quadruped_stand.toml"),
+      "body = \"../bodies/thesis_quadruped.toml\"", "body = \"body.toml\"");
+  const fs::path study_path = dir_ / "stand.toml";
+  writeFile(study_path, study);
+  const struct {
+    std::string from, to, at;
+    std::vector<std::string> words;
+  } cases[] = {
+      {"length = 0.3", "lenght = 0.3", "lenght", {"lenght", "valid keys: length"}},
+      {"length = 0.3", "length = 30.0", "length = 30", {"length", "between 0.02 and 5"}},
+      {"hip_height = 0.0", "hip_height = 0.4", "name = \"hind_left\"", {"hind_left", "hind"}},
+  };
+  for (const auto& c : cases) {
+    const std::string text = replaceOnce(body, c.from, c.to);
+    writeFile(dir_ / "body.toml", text);
+    // A leg's posture is refused at its [[leg]] table, the line above its name.
+    const int line = lineOf(text, c.at) - (c.at.rfind("name", 0) == 0 ? 1 : 0);
+    const Output result =
+        run({"run", study_path.string(), "--out", out().string(), "--seed", "1"});
+    EXPECT_EQ(result.status, 2) << result.err;
+    const std::string where = (dir_ / "body.toml").string() + ":" + std::to_string(line) + ":";
+    EXPECT_NE(result.err.find(where), std::string::npos) << where << " in " << result.err;
+    for (const auto& word : c.words)
+      EXPECT_NE(result.err.find(word), std::string::npos) << word << " in " << result.err;
+    EXPECT_FALSE(fs::exists(out())) << "bad input must not create the results folder";
+  }
+}
+
 TEST_F(CliTest, MissingStudyFileIsRefused) {
   const fs::path missing = dir_ / "no-such-study.toml";
   const Output result = run({"run", missing.string(), "--out", out().string()});
