@@ -108,10 +108,11 @@ TEST(TrotCpg, LoadFeedbackMovesOnlyALoadedFootsClock) {
   m.system.realize(settled, Stage::Velocity);
   const double quarter = rig.model.mechanism->gravity.getDefaultMagnitude() *
                          QuadrupedSpec{}.totalMass() / 4;
-  const auto limbs = rig.model.limbs();
+  const std::vector<Forelimb>& limbs = rig.model.legs;
   const double offsets[] = {Pi, 0.0, 0.0, Pi};
   for (int i = 0; i < 4; ++i) {
-    const double load = m.ground.normalForce(settled, std::size_t(limbs[i]->foot_index)) / quarter;
+    const auto foot = std::size_t(limbs[std::size_t(i)].foot_index);
+    const double load = m.ground.normalForce(settled, foot) / quarter;
     ASSERT_GT(load, 0.3);  // standing on it
     const double expected = 1.0 + std::tanh(gain * load * std::cos(offsets[i]) / omega);
     EXPECT_NEAR(rig.model.clocks->rate(settled, i), expected, 1e-12);

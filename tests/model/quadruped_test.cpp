@@ -78,8 +78,8 @@ TEST(Quadruped, RestGeometryMassAndJoints) {
   expectNear(q.hindRight().jointB(s), Vec3(-0.15 + 0.0258878, 0.0756834, 0.11), 1e-6);
   expectNear(q.hindRight().jointC(s), Vec3(-0.15 - 0.0559321, 0.1331769, 0.11), 1e-6);
   expectNear(q.hindRight().footCentre(s), Vec3(-0.15 - 0.0350943, 0.015, 0.11), 1e-6);
-  for (const Forelimb* limb : q.limbs())
-    EXPECT_NEAR(limb->footCentre(s)[1], spec.limb().foot_radius, 1e-6) << limb->name;
+  for (const Forelimb& limb : q.legs)
+    EXPECT_NEAR(limb.footCentre(s)[1], spec.limb().foot_radius, 1e-6) << limb.name;
   EXPECT_NEAR(q.frontHeight(s) - q.hindHeight(s), 0.0, 1e-9);  // level
 }
 
@@ -117,9 +117,9 @@ TEST(Quadruped, RestsOnFourFeetWithoutSliding) {
   ASSERT_FALSE(status.failed()) << status.failure;
   m.system.realize(end, SimTK::Stage::Velocity);
   const SimTK::State& s0 = m.initialState();
-  for (const Forelimb* limb : q.limbs()) {
-    const Vec3 slide = limb->footCentre(end) - limb->footCentre(s0);
-    EXPECT_LT(std::hypot(slide[0], slide[2]), 1e-3) << limb->name;
+  for (const Forelimb& limb : q.legs) {
+    const Vec3 slide = limb.footCentre(end) - limb.footCentre(s0);
+    EXPECT_LT(std::hypot(slide[0], slide[2]), 1e-3) << limb.name;
   }
   EXPECT_LT(q.torso.getBodyOriginVelocity(end).norm(), 1e-3);
   // Level within a degree: front and hind sink alike.
@@ -140,13 +140,13 @@ TEST(Quadruped, StandingFeetSinkLessThanAMillimetreAndDoNotCreep) {
   m.system.realize(settled, SimTK::Stage::Velocity);
   m.system.realize(later, SimTK::Stage::Velocity);
   double weight_carried = 0.0;
-  for (const Forelimb* limb : q.limbs()) {
-    const Foot& foot = m.feet[static_cast<std::size_t>(limb->foot_index)];
-    EXPECT_LT(-foot.heightAboveGround(later), 1e-3) << limb->name;  // sunk < 1 mm
-    EXPECT_GT(-foot.heightAboveGround(later), 0.0) << limb->name;   // and standing on it
-    const Vec3 creep = limb->footCentre(later) - limb->footCentre(settled);
-    EXPECT_LT(std::hypot(creep[0], creep[2]) / 2.0, 1e-3) << limb->name;  // m per s
-    weight_carried += m.ground.normalForce(later, static_cast<std::size_t>(limb->foot_index));
+  for (const Forelimb& limb : q.legs) {
+    const Foot& foot = m.feet[static_cast<std::size_t>(limb.foot_index)];
+    EXPECT_LT(-foot.heightAboveGround(later), 1e-3) << limb.name;  // sunk < 1 mm
+    EXPECT_GT(-foot.heightAboveGround(later), 0.0) << limb.name;   // and standing on it
+    const Vec3 creep = limb.footCentre(later) - limb.footCentre(settled);
+    EXPECT_LT(std::hypot(creep[0], creep[2]) / 2.0, 1e-3) << limb.name;  // m per s
+    weight_carried += m.ground.normalForce(later, static_cast<std::size_t>(limb.foot_index));
   }
   // The feet carry the whole weight.
   EXPECT_NEAR(weight_carried, QuadrupedSpec{}.totalMass() * 9.81, 1e-3);

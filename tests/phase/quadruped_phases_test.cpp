@@ -710,9 +710,9 @@ TEST(QuadrupedTrotPhase, StartsWhereStandingEndedAndReportsItsReplays) {
   ASSERT_EQ(metric(outcome, "touched_ground"), 0.0);
   trot.mechanism().system.realize(*outcome.final_state, SimTK::Stage::Position);
   double height_term = 0.0;
-  for (const Forelimb* limb : trot.model().limbs())
+  for (const Forelimb& limb : trot.model().legs)
     height_term +=
-        std::max(0.0, 1 - std::abs(limb->jointA(*outcome.final_state)[1] - 0.24) / 0.24) / 4;
+        std::max(0.0, 1 - std::abs(limb.jointA(*outcome.final_state)[1] - 0.24) / 0.24) / 4;
   EXPECT_NEAR(metric(outcome, "height_term"), height_term, 1e-12);
   // The recorded run is the optimized one, unchanged by the replays after it.
   const PhaseOutcome again = trot.run(kTrotGenes, nullptr);

@@ -123,17 +123,11 @@ LeggedBodySpec thesisQuadrupedBody() {
   return spec;
 }
 
-const Forelimb& LeggedBody::leg(const std::string& name) const {
-  for (const Forelimb& l : legs)
-    if (l.name == name) return l;
-  throw Error("body: no leg '" + name + "'");
-}
-
 double LeggedBody::groupHeight(const State& s, const std::string& group) const {
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < legs.size(); ++i)
-    if (leg_groups[i] == group) {
+    if (spec.legs[i].group == group) {
       sum += legs[i].jointA(s)[1];
       ++n;
     }
@@ -169,7 +163,6 @@ LeggedBody buildLeggedBody(const LeggedBodySpec& spec,
     const LimbRestPosture posture = spec.restPosture(leg);
     body.legs.push_back(
         addLimb(m, body.torso, mountPoint(spec, leg), leg.side, leg.name, leg.limb, posture));
-    body.leg_groups.push_back(leg.group);
     auto& [sum, count] = heights[mountPoint(spec, leg)[0]];
     sum += leg.limb.restHeight(posture);
     ++count;

@@ -77,11 +77,8 @@ struct LeggedBody {
   std::unique_ptr<Mechanism> mechanism;
   SimTK::MobilizedBody torso;       // free body; origin at the torso's centre
   std::vector<Forelimb> legs;       // in the spec's order
-  std::vector<std::string> leg_groups;  // each leg's group
   std::optional<BodyPushes> pushes;     // on the torso; none unless a trial sets them
 
-  // The leg called `name`; throws gaitforge::Error if there is none.
-  const Forelimb& leg(const std::string& name) const;
   // The mean height of the A joints of `group`'s legs (Stage::Position).
   double groupHeight(const SimTK::State& s, const std::string& group) const;
   SimTK::Vec3 massCenter(const SimTK::State& s) const;

@@ -11,12 +11,16 @@ using namespace SimTK;
 
 void QuadrupedSpec::validate() const {
   body.validate();
+  if (const auto why = problem()) throw Error(why->second);
+}
+
+std::optional<std::pair<std::string, std::string>> QuadrupedSpec::problem() const {
   // The standing and level terms compare the front legs' height with the hind legs'.
   const std::vector<std::string> groups = body.groups();
   for (const char* group : {"front", "hind"})
-    GF_CHECK(std::find(groups.begin(), groups.end(), group) != groups.end(),
-             "legged body: no leg in group '" << group
-                                              << "' (the standing terms compare front and hind)");
+    if (std::find(groups.begin(), groups.end(), group) == groups.end())
+      return std::pair{std::string(), "legged body: no leg in group '" + std::string(group) +
+                                          "' (the standing terms compare front and hind)"};
   // On four legs the quadruped's named metrics and lags read them in this order.
   if (body.legs.size() == 4) {
     const struct {
@@ -27,13 +31,18 @@ void QuadrupedSpec::validate() const {
                     {"hind left", "hind", -1}, {"hind right", "hind", +1}};
     for (std::size_t i = 0; i < 4; ++i) {
       const LegSpec& leg = body.legs[i];
-      GF_CHECK(leg.group == expected[i].group && leg.side == expected[i].side,
-               "quadruped: leg " << i + 1 << " ('" << leg.name << "') must be the "
-                                 << expected[i].what
-                                 << " one (front left, front right, hind left, hind right)");
+      if (leg.group != expected[i].group || leg.side != expected[i].side)
+        return std::pair{leg.name, "quadruped: leg " + std::to_string(i + 1) + " ('" + leg.name +
+                                       "') must be the " + expected[i].what +
+                                       " one (front left, front right, hind left, hind right)"};
     }
   }
-  patternOffsets();  // throws naming the patterns these legs take
+  try {
+    patternOffsets();  // throws naming the patterns these legs take
+  } catch (const Error& e) {
+    return std::pair{std::string(), std::string(e.what())};
+  }
+  return std::nullopt;
 }
 
 std::vector<double> QuadrupedSpec::patternOffsets() const {

@@ -11,9 +11,9 @@
 // The thesis gives no torso: ours is a box joining the four scapula-body joints, as long as
 // the distance between the front and hind joints, as wide as the cart's girdle, weighing as
 // much as the cart model's torso and girdle did for each pair of limbs (doc/models.md).
-#include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gaitforge/control/trot_cpg.h"
@@ -32,6 +32,9 @@ struct QuadrupedSpec {
   // Throws gaitforge::Error naming the first invalid field, or what the quadruped's phases
   // need of the body and it lacks (see the top).
   void validate() const;
+  // What validate() refuses beyond the body's own checks: the leg it concerns ("" = the body
+  // as a whole) and why; nothing when the phases can run the body.
+  std::optional<std::pair<std::string, std::string>> problem() const;
   double totalMass() const { return body.totalMass(); }
   // The limb design of every leg (the quadruped's legs share one; validate() checks it).
   const ForelimbSpec& limb() const { return body.legs.front().limb; }
@@ -47,10 +50,6 @@ struct Quadruped : LeggedBody {
   const Forelimb& frontRight() const { return legs[1]; }
   const Forelimb& hindLeft() const { return legs[2]; }
   const Forelimb& hindRight() const { return legs[3]; }
-  // Front left, front right, hind left, hind right.
-  std::array<const Forelimb*, 4> limbs() const {
-    return {&legs[0], &legs[1], &legs[2], &legs[3]};
-  }
   // Height of the torso above the ground: the mean of the front and hind pairs' mean A
   // heights. Stage::Position, as the rest below.
   double standingHeight(const SimTK::State& s) const;

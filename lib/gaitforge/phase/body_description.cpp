@@ -23,8 +23,7 @@ study::BodyDescription withDesign(const study::BodyDescription& body,
            "body: " << values.size() << " values for " << body.design.size() << " design genes");
   study::BodyDescription out = body;
   out.design.clear();
-  const bool density = body.torso.choices.count("mass_rule") &&
-                       body.torso.choices.at("mass_rule") == "density";
+  const bool density = bodyTorsoTable().read(body.torso).masses_follow_lengths;
   // The mass that follows each length under constant density.
   static const std::map<std::string, std::string> kLegMass = {
       {"scapula_length", "scapula_mass"},

@@ -29,6 +29,12 @@ std::vector<std::pair<std::string, double>> pairsFromJson(const nlohmann::json& 
 
 }  // namespace
 
+std::optional<double> BestRun::metric(const std::string& name) const {
+  for (const auto& [key, value] : metrics)
+    if (key == name) return value;
+  return std::nullopt;
+}
+
 double BestRun::gene(const std::string& name, const std::string& file) const {
   for (const auto& [have, value] : genes)
     if (have == name && !std::isnan(value)) return value;

@@ -40,6 +40,8 @@ struct BestRun {
   };
   std::optional<Simulation> simulation;
 
+  // The value of metric `name`, if the run reported one.
+  std::optional<double> metric(const std::string& name) const;
   // The value of gene `name`; throws InputError naming `file` when best.json has none.
   double gene(const std::string& name, const std::string& file) const;
 };

@@ -16,12 +16,6 @@ namespace gaitforge {
 
 namespace {
 
-std::optional<double> metricOf(const BestRun& run, const std::string& name) {
-  for (const auto& [key, value] : run.metrics)
-    if (key == name) return value;
-  return std::nullopt;
-}
-
 std::string number(double x) { return fmt::format("{:.4g}", x); }
 
 }  // namespace
@@ -64,10 +58,10 @@ std::string contrastMarkdown(const ContrastSide& a, const ContrastSide& b) {
     Column c;
     for (const BestRun& run : side.runs) {
       c.fitness.push_back(run.fitness);
-      if (const auto cot = metricOf(run, "cot_positive"); cot && std::isfinite(*cot))
+      if (const auto cot = run.metric("cot_positive"); cot && std::isfinite(*cot))
         c.cot.push_back(*cot);
-      std::optional<double> rule = metricOf(run, "td_trot");
-      if (!rule) rule = metricOf(run, "td_pattern");
+      std::optional<double> rule = run.metric("td_trot");
+      if (!rule) rule = run.metric("td_pattern");
       if (rule) {
         ++c.judged;
         if (*rule == 1.0) ++c.kept;

@@ -32,6 +32,12 @@ void checkSize(const std::vector<double>& series, std::size_t n, const char* nam
 
 bool inside(double t, const GaitWindow& w) { return t >= w.w0 && t < w.w1; }
 
+// A rule's part graded for a search: 1 while the error is within `tolerance`, then down to 0
+// at `tolerance + fall`; an error not measured (NaN) scores 0.
+double graded(double error, double tolerance, double fall) {
+  return std::isnan(error) ? 0.0 : std::clamp(1.0 - (error - tolerance) / fall, 0.0, 1.0);
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return kNaN;
   std::sort(v.begin(), v.end());
@@ -306,9 +312,6 @@ std::string patternProblems(const GaitReport& g, const std::vector<double>& offs
 
 double patternTouchdownScore(const GaitReport& g, const std::vector<double>& offsets,
                              TouchdownGrading grading) {
-  auto graded = [](double error, double tolerance, double fall) {
-    return std::isnan(error) ? 0.0 : std::clamp(1.0 - (error - tolerance) / fall, 0.0, 1.0);
-  };
   double worst = 1.0, lags = 0.0, counts = 0.0;
   const std::vector<PatternLag> pattern = patternLags(g, offsets);
   for (const PatternLag& p : pattern) {
@@ -367,10 +370,6 @@ std::string touchdownTrotProblems(const GaitReport& g) {
 }
 
 double touchdownTrotScore(const GaitReport& g, TouchdownGrading grading) {
-  // 1 within `tolerance`, then down to 0 at `tolerance + fall`.
-  auto graded = [](double error, double tolerance, double fall) {
-    return std::isnan(error) ? 0.0 : std::clamp(1.0 - (error - tolerance) / fall, 0.0, 1.0);
-  };
   auto lag = [&](double lag, double target) {
     return std::isnan(lag) ? 0.0 : graded(circularDistance(lag, target), kLagTolerance, 0.25);
   };

@@ -281,11 +281,6 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
       for (const auto& o : spec.optimizers)
         if (reference.empty() && study::runsPhase(phase, o.name)) reference = o.name;
     }
-    auto metric = [](const BestRun& r, const char* name) -> std::optional<double> {
-      for (const auto& [key, value] : r.metrics)
-        if (key == name) return value;
-      return std::nullopt;
-    };
     // A value of each finished run of `optimizer` on this phase, where `of` gives one.
     auto perRun = [&](const std::string& optimizer,
                       const std::function<std::optional<double>(const BestRun&)>& of) {
@@ -305,10 +300,10 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
     // (positive work; phase/phase.h).
     bool by_trot = false;
     for (const auto& run : runs)
-      if (run.best.phase == phase.name && metric(run.best, "td_trot")) by_trot = true;
+      if (run.best.phase == phase.name && run.best.metric("td_trot")) by_trot = true;
     const char* rule_metric = by_trot ? "td_trot" : "td_pattern";
     auto trotRule = [&](const BestRun& r) -> std::optional<bool> {
-      const std::optional<double> v = metric(r, rule_metric);
+      const std::optional<double> v = r.metric(rule_metric);
       return v ? std::optional<bool>(*v == 1.0) : std::nullopt;
     };
     // Runs with a front (run/front.h): its hypervolume's median and IQR, and the rank-sum p
@@ -317,14 +312,14 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
     for (const auto& run : runs) {
       if (run.best.phase != phase.name) continue;
       if (trotRule(run.best)) judged = true;
-      if (metric(run.best, "cot_positive")) travels = true;
-      if (metric(run.best, "front_hypervolume")) fronts = true;
+      if (run.best.metric("cot_positive")) travels = true;
+      if (run.best.metric("front_hypervolume")) fronts = true;
     }
     // In a phase whose runs have fronts, a run without one (no feasible evaluation, under a
     // constraint) dominates nothing: 0, not left out, which would flatter its optimizer.
     auto hypervolumes = [&](const std::string& optimizer) {
       return perRun(optimizer, [&](const BestRun& r) {
-        return std::optional<double>(metric(r, "front_hypervolume").value_or(0.0));
+        return std::optional<double>(r.metric("front_hypervolume").value_or(0.0));
       });
     };
     const std::vector<double> reference_hypervolumes = hypervolumes(reference);
@@ -354,7 +349,7 @@ std::string summaryMarkdown(const study::StudySpec& spec, const std::string& bud
         if (r.phase != phase.name || r.optimizer != optimizer.name || r.stopped_early) continue;
         v.push_back(r.fitness);
         if (trotRule(r).value_or(false)) ++trots;
-        if (const std::optional<double> cot = metric(r, "cot_positive")) cots.push_back(*cot);
+        if (const std::optional<double> cot = r.metric("cot_positive")) cots.push_back(*cot);
         const bool ok = r.evaluations_to_target.has_value();
         success.push_back(ok);
         used.push_back(ok ? *r.evaluations_to_target : r.evaluations);

@@ -52,9 +52,18 @@ std::vector<std::pair<std::string, double>> endMetrics(const Quadruped& model,
 
 namespace {
 
+std::vector<std::string> pick(const std::vector<std::string>& names,
+                              const std::vector<std::size_t>& at) {
+  std::vector<std::string> out;
+  for (std::size_t i : at) out.push_back(names[i]);
+  return out;
+}
+
+}  // namespace
+
 // Positions of `order`'s design genes (the designed body's), then of the rest.
-std::pair<std::vector<std::size_t>, std::vector<std::size_t>> splitGenes(
-    const QuadrupedPhaseSettings& settings, const std::vector<std::string>& order) {
+QuadrupedPhase::GeneSplit QuadrupedPhase::splitGenes(const QuadrupedPhaseSettings& settings,
+                                                     const std::vector<std::string>& order) {
   std::vector<std::size_t> task, design;
   std::vector<std::string> design_names;
   if (settings.designed_body)
@@ -69,37 +78,26 @@ std::pair<std::vector<std::size_t>, std::vector<std::size_t>> splitGenes(
   return {task, design};
 }
 
-std::vector<std::string> pick(const std::vector<std::string>& names,
-                              const std::vector<std::size_t>& at) {
-  std::vector<std::string> out;
-  for (std::size_t i : at) out.push_back(names[i]);
-  return out;
-}
-
-}  // namespace
-
 QuadrupedPhase::QuadrupedPhase(QuadrupedPhaseSettings settings,
                                const std::vector<std::string>& gene_order,
                                const std::vector<QuadrupedPrelude>& prelude)
     : settings_(withFootOverrides(std::move(settings))),
       prelude_(prelude),
       rig_(settings_.model, prelude),
-      task_positions_(splitGenes(settings_, gene_order).first),
-      design_positions_(splitGenes(settings_, gene_order).second),
-      slots_(quadrupedGeneNames(settings_.task), pick(gene_order, task_positions_),
-             "quadruped") {
+      split_(splitGenes(settings_, gene_order)),
+      slots_(quadrupedGeneNames(settings_.task), pick(gene_order, split_.task), "quadruped") {
   if (settings_.designed_body)
     for (const auto& gene : settings_.designed_body->design)
       design_.push_back((gene.min + gene.max) / 2);  // the body as its file describes it
 }
 
 std::vector<double> QuadrupedPhase::taskGenes(const std::vector<double>& genes) {
-  GF_CHECK(genes.size() == task_positions_.size() + design_positions_.size(),
+  GF_CHECK(genes.size() == split_.task.size() + split_.design.size(),
            "quadruped: " << genes.size() << " genes for "
-                         << task_positions_.size() + design_positions_.size());
-  if (!design_positions_.empty()) {
+                         << split_.task.size() + split_.design.size());
+  if (!split_.design.empty()) {
     std::vector<double> design;
-    for (std::size_t i : design_positions_) design.push_back(genes[i]);
+    for (std::size_t i : split_.design) design.push_back(genes[i]);
     if (design != design_) {
       QuadrupedPhaseSettings settings = settings_;
       settings.model.body = bodySpecOf(withDesign(*settings_.designed_body, design));
@@ -110,7 +108,7 @@ std::vector<double> QuadrupedPhase::taskGenes(const std::vector<double>& genes) 
     }
   }
   std::vector<double> task;
-  for (std::size_t i : task_positions_) task.push_back(genes[i]);
+  for (std::size_t i : split_.task) task.push_back(genes[i]);
   return slots_.canonical(task);
 }
 
@@ -363,20 +361,8 @@ PhaseDescriptor quadrupedDescriptor() {
   d.info.body_problem = [](const study::BodyDescription& description) {
     QuadrupedSpec spec;
     spec.body = bodySpecOf(description);
-    auto problem = bodyProblem(spec.body);
-    if (!problem) {
-      try {
-        spec.validate();  // the four legs the quadruped's phases take
-      } catch (const Error& e) {
-        // At the first leg out of place, if one is.
-        std::string leg;
-        for (std::size_t i = 0; i < spec.body.legs.size() && leg.empty(); ++i)
-          if (std::string(e.what()).find("'" + spec.body.legs[i].name + "'") != std::string::npos)
-            leg = spec.body.legs[i].name;
-        problem = std::pair{leg, std::string(e.what())};
-      }
-    }
-    return problem;
+    const auto problem = bodyProblem(spec.body);
+    return problem ? problem : spec.problem();  // then what the quadruped's phases need
   };
   d.info.starts_from = {"quadruped"};
   d.phases = [starts_from = d.info.starts_from](const study::PhaseSpec& spec,

@@ -50,7 +50,12 @@ class QuadrupedPhase : public Phase {
   std::vector<QuadrupedPrelude> prelude_;
   QuadrupedRig rig_;
   // The study's genes split: the task's (in slots_) and the design's, at these positions.
-  std::vector<std::size_t> task_positions_, design_positions_;
+  struct GeneSplit {
+    std::vector<std::size_t> task, design;
+  };
+  static GeneSplit splitGenes(const QuadrupedPhaseSettings& settings,
+                              const std::vector<std::string>& order);
+  GeneSplit split_;
   std::vector<double> design_;  // the design the rig is built with (empty: none)
   GeneSlots slots_;
 };
