@@ -14,6 +14,7 @@
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/model/legged_body_settings.h"
 #include "gaitforge/phase/body_description.h"
+#include "gaitforge/phase/quadruped/genes.h"
 #include "gaitforge/phase/quadruped/phase.h"
 #include "gaitforge/run/handover.h"
 #include "gaitforge/run/registry.h"
@@ -300,6 +301,97 @@ TEST(BodyFile, APhaseBuildsEachDesignItsGenesGive) {
   ASSERT_TRUE(back.steps[0].spec.body.has_value());
   EXPECT_EQ(back.steps[0].spec.body->design.size(), 2u);
   EXPECT_EQ(back.steps[0].spec.genes.size(), 11u);
+  fs::remove_all(dir);
+}
+
+const fs::path kHexapodBody = fs::path(GAITFORGE_SOURCE_DIR) / "studies/bodies/hexapod.toml";
+
+// A short open-loop trot of `body` (the tripod on six legs), with the middle legs' own
+// amplitudes when `middle` gives them (genes.h middleGeneNames), written beside its body and
+// read.
+study::StudySpec shortTrot(const fs::path& dir, const fs::path& body, const std::string& middle) {
+  fs::create_directories(dir / "bodies");
+  fs::copy_file(body, dir / "bodies/body.toml", fs::copy_options::overwrite_existing);
+  std::string text =
+      "[study]\nname = \"hexapod_middle\"\nseeds = [1]\n[budget]\nquick = 10\nfull = 10\n"
+      "[[phase]]\nname = \"trot\"\nmodel = \"quadruped\"\ncost = \"trot\"\n"
+      "body = \"bodies/body.toml\"\nduration = 0.4\n"
+      "[phase.options]\nvalidation_duration = 0.4\n";
+  for (const std::string& name : quadrupedGeneNames(QuadrupedTask::Trot))
+    text += "[[phase.gene]]\nname = \"" + name + "\"\nmin = -4.0\nmax = 4.0\n";
+  text += middle + "[[optimizer]]\nname = \"ga\"\npopulation = 10\n";
+  writeFileAtomically((dir / "trot.toml").string(), text);
+  return study::parseStudyFile((dir / "trot.toml").string(), catalog());
+}
+
+std::string geneEntries(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names)
+    text += "[[phase.gene]]\nname = \"" + name + "\"\nmin = -4.0\nmax = 4.0\n";
+  return text;
+}
+
+// A trot study may give the middle legs their own amplitudes: with them equal to the front
+// genes the run is the run without them, to the bit; at zero the middle legs hold still
+// while the others swing.
+TEST(BodyFile, MiddleLegsRunTheirOwnGenesWhenAStudyNamesThem) {
+  const fs::path dir = fs::temp_directory_path() / "gaitforge_middle_genes_test";
+  fs::remove_all(dir);
+  const study::StudySpec plain = shortTrot(dir, kHexapodBody, "");
+  const study::StudySpec own = shortTrot(dir, kHexapodBody, geneEntries(middleGeneNames()));
+  ASSERT_EQ(own.phases[0].genes.size(), 15u);
+  const std::vector<double> front = {1.0, -0.5, 2.0, 0.3, 0.2};
+  std::vector<double> genes = front;
+  genes.insert(genes.end(), {0.8, 0.4, 1.5, 0.2, 0.1});  // the hind legs'
+  std::vector<double> same = genes;
+  same.insert(same.end(), front.begin(), front.end());
+  EXPECT_EQ(phaseFactory(own.phases[0], {})()->run(same, nullptr).evaluation.fitness,
+            phaseFactory(plain.phases[0], {})()->run(genes, nullptr).evaluation.fitness);
+
+  std::vector<double> held = genes;
+  held.insert(held.end(), 5, 0.0);
+  std::unique_ptr<Phase> phase = phaseFactory(own.phases[0], {})();
+  Recorder recorder(phase->prepare(held));
+  const PhaseOutcome outcome = phase->run(held, &recorder);
+  // A hand-over of it keeps the middle genes and reads back.
+  ASSERT_TRUE(outcome.final_state.has_value());
+  const Handover back = handoverFromJson(
+      handoverJson(handoverAfter({}, own.phases[0], held, *outcome.final_state)).dump(),
+      "handover.json");
+  EXPECT_EQ(back.steps[0].spec.genes.back().name, middleGeneNames().back());
+  EXPECT_EQ(back.steps[0].genes, held);
+  auto swing = [&](const std::string& leg) {
+    const std::vector<double> angle = recorder.channel(leg + "_scapula_pitch_angle_rad");
+    const auto [low, high] = std::minmax_element(angle.begin(), angle.end());
+    return *high - *low;
+  };
+  EXPECT_GT(swing("front_left"), 0.05);
+  EXPECT_GT(swing("hind_right"), 0.05);
+  EXPECT_LT(swing("middle_left"), 1e-9);
+  EXPECT_LT(swing("middle_right"), 1e-9);
+  fs::remove_all(dir);
+}
+
+// All five middle genes or none, and only on a body with middle legs: refused at the study's
+// genes before anything runs.
+TEST(BodyFile, RefusesMiddleGenesItCannotRun) {
+  const fs::path dir = fs::temp_directory_path() / "gaitforge_middle_genes_refused_test";
+  fs::remove_all(dir);
+  auto refused = [&](const fs::path& body, const std::vector<std::string>& middle,
+                     const std::string& needle) {
+    try {
+      shortTrot(dir, body, geneEntries(middle));
+      ADD_FAILURE() << "accepted " << middle.size() << " middle genes on " << body;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), (dir / "trot.toml").string());
+      const std::string text = readTextFile((dir / "trot.toml").string());
+      EXPECT_EQ(e.line(), lineOf(text, "[[phase.gene]]")) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused(kHexapodBody, {middleGeneNames().begin(), middleGeneNames().begin() + 2},
+          "names 2 of the middle legs' 5 genes");
+  refused(kThesisBody, middleGeneNames(), "its body has no leg in the group \"middle\"");
   fs::remove_all(dir);
 }
 

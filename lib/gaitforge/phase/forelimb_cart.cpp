@@ -256,7 +256,7 @@ std::vector<PhaseDescriptor> forelimbCartDescriptors() {
     PhaseDescriptor d;
     d.info.name = scapula == ScapulaJoint::Pitch ? "forelimb_cart" : "forelimb_cart_rpy";
     for (const auto& [cost, task] : cartCosts())
-      d.info.costs.push_back({cost, ForelimbCartPhase::geneNames(task, scapula)});
+      d.info.costs.push_back({cost, ForelimbCartPhase::geneNames(task, scapula), {}});
     d.info.options = cartSettingsTable().schema();
     d.info.handover = true;
     d.info.starts_from = cartModels();

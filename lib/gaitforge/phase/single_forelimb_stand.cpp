@@ -99,7 +99,7 @@ PhaseOutcome SingleForelimbStandPhase::run(const std::vector<double>& genes, Rec
 PhaseDescriptor singleForelimbStandDescriptor() {
   PhaseDescriptor d;
   d.info.name = "single_forelimb";
-  d.info.costs = {{"stand_up", SingleForelimbStandPhase::geneNames()}};
+  d.info.costs = {{"stand_up", SingleForelimbStandPhase::geneNames(), {}}};
   d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>&) {
     const IntegratorSettings integrator = integratorOf(spec);
     const std::vector<std::string> genes = geneNamesOf(spec);

@@ -61,7 +61,7 @@ PhaseOutcome TwoLinkSpringPhase::run(const std::vector<double>& genes, Recorder*
 PhaseDescriptor twoLinkSpringDescriptor() {
   PhaseDescriptor d;
   d.info.name = "two_link";
-  d.info.costs = {{"min_spring_length", TwoLinkSpringPhase::geneNames()}};
+  d.info.costs = {{"min_spring_length", TwoLinkSpringPhase::geneNames(), {}}};
   d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>&) {
     const IntegratorSettings integrator = integratorOf(spec);
     const std::vector<std::string> genes = geneNamesOf(spec);

@@ -289,6 +289,9 @@ class HandoverReader {
       if (std::none_of(p.genes.begin(), p.genes.end(),
                        [&](const Gene& g) { return g.name == name; }))
         fail(at.key("genes"), at.key("genes").name + " lacks the body's design gene " + name);
+    if (model->genes_problem)
+      if (const auto problem = model->genes_problem(p))
+        fail(at.key("genes"), at.key("genes").name + ": " + *problem);
     return p;
   }
 
@@ -436,6 +439,7 @@ class HandoverReader {
                           const std::vector<std::string>& design = {}) const {
     array(j, at, "[[phase.gene]]");
     std::vector<std::string> known = cost.genes;
+    known.insert(known.end(), cost.optional_genes.begin(), cost.optional_genes.end());
     known.insert(known.end(), design.begin(), design.end());
     const std::string valid = "; valid genes for model '" + model.name + "' with cost '" +
                               cost.name + "': " + joinNames(known);

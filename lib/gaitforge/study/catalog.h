@@ -19,6 +19,8 @@ struct CostInfo {
   // Every parameter a study must give a gene for, with this cost: a cost may drive parameters
   // that another cost of the same model leaves alone.
   std::vector<std::string> genes;
+  // Parameters a study may add to these (the model checks which combinations it takes).
+  std::vector<std::string> optional_genes;
 };
 
 struct ModelInfo {
@@ -43,6 +45,9 @@ struct ModelInfo {
   SettingsSchema body_torso, body_leg;
   std::function<std::optional<std::pair<std::string, std::string>>(const BodyDescription&)>
       body_problem;
+  // What a phase's genes, options and body together cannot run (the middle legs' own genes on
+  // a body without middle legs, say), or nothing; refused at the phase's genes.
+  std::function<std::optional<std::string>(const PhaseSpec&)> genes_problem;
 };
 
 struct OptimizerInfo {

@@ -67,7 +67,9 @@ std::string catalogMarkdown(const Catalog& catalog) {
     out << ".\n\n| cost | genes |\n|---|---|\n";
     for (const CostInfo& cost : model.costs)
       out << "| " << code(cost.name) << " | "
-          << (cost.genes.empty() ? "by dimension" : codes(cost.genes)) << " |\n";
+          << (cost.genes.empty() ? "by dimension" : codes(cost.genes))
+          << (cost.optional_genes.empty() ? "" : "; optionally " + codes(cost.optional_genes))
+          << " |\n";
     out << "\nOptions (`[phase.options]`):\n\n";
     settingsTable(out, model.options);
     if (model.body) {

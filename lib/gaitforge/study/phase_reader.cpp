@@ -156,6 +156,12 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
     fail(table, genes_path + ": phase '" + phase.name + "' lacks genes for model '" +
                     model->name + "' with cost '" + cost->name + "': " + joinNames(missing));
   }
+  if (model->genes_problem)
+    if (const auto problem = model->genes_problem(phase)) {
+      const toml::node* genes = table.get("gene");
+      fail(genes != nullptr ? *genes : static_cast<const toml::node&>(table),
+           genes_path + ": " + *problem);
+    }
   return phase;
 }
 
@@ -272,11 +278,15 @@ Gene PhaseReader::readGene(const toml::table& table, const std::string& path,
 
   const std::string name_path = child(path, "name");
   const std::string genes = "; valid genes for model '" + model.name + "' with cost '" +
-                            cost.name + "': " + joinNames(cost.genes);
+                            cost.name + "': " + joinNames(cost.genes) +
+                            (cost.optional_genes.empty()
+                                 ? ""
+                                 : "; and, optionally, " + joinNames(cost.optional_genes));
   const toml::node& name = required(table, path, "name", where, genes);
   gene.name = asString(name, name_path);
   bool known = false;
   for (const auto& have : cost.genes) known = known || have == gene.name;
+  for (const auto& have : cost.optional_genes) known = known || have == gene.name;
   if (!known) fail(name, name_path + ": unknown gene '" + gene.name + "'" + genes);
 
   gene.min = asNumber(required(table, path, "min", where), child(path, "min"));

@@ -2,6 +2,8 @@
 
 #include "gaitforge/core/error.h"
 
+#include <algorithm>
+
 namespace gaitforge {
 
 namespace {
@@ -23,7 +25,14 @@ const std::vector<std::string>& frontPulseNames() {
   return names;
 }
 
-const std::vector<std::string>& quadrupedGeneNames(QuadrupedTask task) {
+const std::vector<std::string>& middleGeneNames() {
+  static const std::vector<std::string> names = {
+      "middle_scapula_amplitude", "middle_shoulder_amplitude", "middle_elbow_amplitude",
+      "middle_roll_amplitude", "middle_yaw_amplitude"};
+  return names;
+}
+
+std::vector<std::string> quadrupedGeneNames(QuadrupedTask task, bool middle) {
   static const std::vector<std::string> stand = prefixedPulseNames("hind_");
   static const std::vector<std::string> trot = {
       "front_scapula_amplitude", "front_shoulder_amplitude", "front_elbow_amplitude",
@@ -37,12 +46,12 @@ const std::vector<std::string>& quadrupedGeneNames(QuadrupedTask task) {
       names.push_back(gain);
     return names;
   }();
-  switch (task) {
-    case QuadrupedTask::Stand: return stand;
-    case QuadrupedTask::Trot: return trot;
-    case QuadrupedTask::TrotClosedLoop: return closed_loop;
-  }
-  return trot;
+  GF_CHECK(!middle || isTrot(task), "quadruped: the middle legs' own genes are the trot's");
+  std::vector<std::string> names = task == QuadrupedTask::Stand  ? stand
+                                   : task == QuadrupedTask::Trot ? trot
+                                                                 : closed_loop;
+  if (middle) names.insert(names.end(), middleGeneNames().begin(), middleGeneNames().end());
+  return names;
 }
 
 LimbPulses hindPulses(const std::vector<double>& genes) {
@@ -50,16 +59,22 @@ LimbPulses hindPulses(const std::vector<double>& genes) {
   return limbPulses(genes.data());
 }
 
-TrotGenes trotGenes(const std::vector<double>& genes) {
-  GF_CHECK(genes.size() == 10 || genes.size() == 15,
-           "quadruped: the trot takes 10 genes (15 closed loop), got " << genes.size());
+TrotGenes trotGenes(const std::vector<double>& genes, bool middle) {
+  const std::size_t own = middle ? 5 : 0;
+  const std::size_t task = genes.size() - std::min(own, genes.size());
+  GF_CHECK(task == 10 || task == 15, "quadruped: the trot takes 10 genes (15 closed loop)"
+                                         << (middle ? ", and 5 for the middle legs" : "")
+                                         << ", got " << genes.size());
   TrotGenes t;
   for (int j = 0; j < 5; ++j) {
     t.front.*kTrotJoints[j] = genes[j];
     t.hind.*kTrotJoints[j] = genes[5 + j];
   }
-  if (genes.size() == 15)
-    t.gains = {genes[10], genes[11], genes[12], genes[13], genes[14]};
+  if (task == 15) t.gains = {genes[10], genes[11], genes[12], genes[13], genes[14]};
+  if (middle) {
+    t.middle.emplace();
+    for (int j = 0; j < 5; ++j) (*t.middle).*kTrotJoints[j] = genes[task + j];
+  }
   return t;
 }
 

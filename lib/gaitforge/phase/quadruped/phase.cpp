@@ -85,7 +85,8 @@ QuadrupedPhase::QuadrupedPhase(QuadrupedPhaseSettings settings,
       prelude_(prelude),
       rig_(settings_.model, prelude),
       split_(splitGenes(settings_, gene_order)),
-      slots_(quadrupedGeneNames(settings_.task), pick(gene_order, split_.task), "quadruped") {
+      slots_(quadrupedGeneNames(settings_.task, settings_.middle_genes),
+             pick(gene_order, split_.task), "quadruped") {
   if (settings_.designed_body)
     for (const auto& gene : settings_.designed_body->design)
       design_.push_back((gene.min + gene.max) / 2);  // the body as its file describes it
@@ -311,6 +312,30 @@ const std::vector<std::pair<std::string, QuadrupedTask>>& quadrupedCosts() {
   return costs;
 }
 
+// Whether `spec` names the middle legs' own genes (genes.h), and what it cannot run: they go
+// all five or none, on a body with a middle group.
+struct MiddleGenes {
+  bool named = false;
+  std::optional<std::string> problem;
+};
+MiddleGenes middleGenesOf(const study::PhaseSpec& spec) {
+  std::size_t named = 0;
+  for (const std::string& name : middleGeneNames())
+    for (const auto& gene : spec.genes) named += gene.name == name ? 1 : 0;
+  if (named == 0) return {};
+  if (named != middleGeneNames().size())
+    return {true, fmt::format("phase '{}' names {} of the middle legs' {} genes: name all of {} "
+                              "... {}, or none",
+                              spec.name, named, middleGeneNames().size(),
+                              middleGeneNames().front(), middleGeneNames().back())};
+  const std::vector<std::string> groups = bodySpecOf(spec, thesisQuadrupedBody()).groups();
+  if (std::find(groups.begin(), groups.end(), "middle") == groups.end())
+    return {true, fmt::format("phase '{}' names the middle legs' genes, but its body has no leg "
+                              "in the group \"middle\"",
+                              spec.name)};
+  return {true, std::nullopt};
+}
+
 QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   QuadrupedPhaseSettings settings = quadrupedSettingsTable().read(spec.options);
   settings.task = taskOfCost(quadrupedCosts(), spec);
@@ -318,6 +343,9 @@ QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   settings.integrator = integratorOf(spec);
   settings.model.body = bodySpecOf(spec, thesisQuadrupedBody());
   if (spec.body && !spec.body->design.empty()) settings.designed_body = *spec.body;
+  const MiddleGenes middle = middleGenesOf(spec);
+  GF_CHECK(!middle.problem, *middle.problem);
+  settings.middle_genes = middle.named;
   settings.model.limb_clocks = settings.task == QuadrupedTask::TrotClosedLoop;
   settings.trials = spec.trials;
   return settings;
@@ -349,7 +377,8 @@ PhaseDescriptor quadrupedDescriptor() {
   PhaseDescriptor d;
   d.info.name = "quadruped";
   for (const auto& [cost, task] : quadrupedCosts())
-    d.info.costs.push_back({cost, quadrupedGeneNames(task)});
+    d.info.costs.push_back(
+        {cost, quadrupedGeneNames(task), isTrot(task) ? middleGeneNames() : std::vector<std::string>{}});
   // The forelimbs' standing pulses have no default but the forelimb study's result, which a
   // study file states (studies/thesis/ch6_quadruped_stand.toml); 0 holds a joint.
   d.info.options = quadrupedSettingsTable().schema();
@@ -364,13 +393,14 @@ PhaseDescriptor quadrupedDescriptor() {
     const auto problem = bodyProblem(spec.body);
     return problem ? problem : spec.problem();  // then what the quadruped's phases need
   };
+  d.info.genes_problem = [](const study::PhaseSpec& spec) { return middleGenesOf(spec).problem; };
   d.info.starts_from = {"quadruped"};
   d.phases = [starts_from = d.info.starts_from](const study::PhaseSpec& spec,
                                                 const std::vector<HandoverStep>& handover) {
     const QuadrupedPhaseSettings settings = settingsOf(spec);
     const std::vector<QuadrupedPrelude> prelude = preludeSteps<QuadrupedPhaseSettings>(
         spec, withDesignsBuilt(handover), starts_from, settingsOf,
-        [](const QuadrupedPhaseSettings& s) { return quadrupedGeneNames(s.task); });
+        [](const QuadrupedPhaseSettings& s) { return quadrupedGeneNames(s.task, s.middle_genes); });
     // The chain is re-simulated on this phase's body (phase/quadruped/rig.h), so it must be
     // the body the chain ran on; a phase with design genes re-simulates it on each design.
     for (std::size_t i = 0; i < prelude.size() && !settings.designed_body; ++i)

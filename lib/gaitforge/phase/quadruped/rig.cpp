@@ -43,7 +43,8 @@ QuadrupedRig::QuadrupedRig(const QuadrupedSpec& spec, const std::vector<Quadrupe
   start_ = model_.mechanism->initialState();
   for (std::size_t i = 0; i < prelude.size(); ++i) {
     const QuadrupedPrelude& step = prelude[i];
-    const std::size_t needed = quadrupedGeneNames(step.settings.task).size();
+    const std::size_t needed =
+        quadrupedGeneNames(step.settings.task, step.settings.middle_genes).size();
     GF_CHECK(step.genes.size() == needed, "quadruped: hand-over step "
                                               << i + 1 << " has " << step.genes.size()
                                               << " genes, its task needs " << needed);
@@ -122,7 +123,7 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
     return;
   }
 
-  const TrotGenes trot = trotGenes(genes);
+  const TrotGenes trot = trotGenes(genes, settings.middle_genes);
   const double omega = kTwoPi * settings.frequency_hz;
   using Motion = QuadrupedPhaseSettings::Motion;
   const double direction = settings.motion == Motion::Negated ? -1.0 : 1.0;
@@ -149,9 +150,11 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
   const std::vector<double> offsets = settings.model.patternOffsets();
   for (std::size_t i = 0; i < model_.legs.size(); ++i) {
     const Forelimb* limb = &model_.legs[i];
-    // The fore-posture legs run the front genes, the hind-posture ones the hind genes.
+    // The fore-posture legs run the front genes, the hind-posture ones the hind genes, and
+    // middle legs their own when the study names them; the posture sets signs and phases.
     const bool front = foreLeg(i);
-    const TrotLimbGenes& a = front ? trot.front : trot.hind;
+    const bool own_middle = trot.middle && model_.spec.legs[i].group == "middle";
+    const TrotLimbGenes& a = own_middle ? *trot.middle : front ? trot.front : trot.hind;
     const double phase = 2 * SimTK::Pi * offsets[i] +
                          (front ? 0.0 : settings.hind_phase_deg / kDegreesPerRadian);
     const double elbow_sign = front ? -1.0 : 1.0;  // support: front pitches back, hind forward

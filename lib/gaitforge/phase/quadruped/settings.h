@@ -25,12 +25,14 @@ struct QuadrupedPhaseSettings {
   // A body file with design genes (doc/bodies.md): the body each evaluation's design genes
   // make (QuadrupedPhase rebuilds the model); `model` holds the one it describes.
   std::optional<study::BodyDescription> designed_body;
-  // The forelimbs' standing pulses (section 6.2.1). The default holds them still; a study
-  // states the forelimb study's solution (studies/thesis/ch6_quadruped_stand.toml).
+  // The study names the middle legs' own trot amplitudes (genes.h middleGeneNames).
+  bool middle_genes = false;
   // Every foot's mass and pad dissipation in place of the body's (phases written before
   // bodies were files set them here); 0 and -1 leave the body's (withFootOverrides).
   double foot_mass = 0.0;                // kg
   double foot_dissipation = -1.0;        // s/m
+  // The forelimbs' standing pulses (section 6.2.1). The default holds them still; a study
+  // states the forelimb study's solution (studies/thesis/ch6_quadruped_stand.toml).
   LimbPulses front_pulses;
   double standing_height = 0.24;         // m
   double frequency_hz = 0.8;
