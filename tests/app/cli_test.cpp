@@ -146,12 +146,12 @@ TEST_F(CliTest, EvaluateSimulatesGivenGenesOnceAndWritesTheFolderOnRequest) {
 // slip figures (sampled at the output rate, not every step) come from the same run.
 TEST_F(CliTest, TheSlipTermScoresEachFootsSlipAgainstTheStride) {
   std::string text =
-      readFile(kSource / "studies" / "thesis" / "ch6_quadruped_trot_closed_loop.toml");
+      readFile(kSource / "studies" / "closed_loop" / "ch6_quadruped_trot_closed_loop.toml");
   text = replaceOnce(text, "validation_duration = 20.0", "validation_duration = 8.0");
   text = replaceOnce(text, "joint_start = \"mid_range\"",
                      "joint_start = \"centred\"\nelbow_phase_deg = -90.0\nslip_weight = 1.0");
   text = replaceOnce(
-      text, "\"handover/ch6_standing.json\"",
+      text, "\"../thesis/handover/ch6_standing.json\"",
       "\"" + (kSource / "studies/thesis/handover/ch6_standing.json").string() + "\"");
   text = replaceOnce(text, "\"../bodies/thesis_quadruped.toml\"",
                      "\"" + (kSource / "studies/bodies/thesis_quadruped.toml").string() + "\"");
@@ -188,7 +188,8 @@ TEST_F(CliTest, TheSlipTermScoresEachFootsSlipAgainstTheStride) {
 // --- evaluate --trials: a gait under pushes, slopes, bumps, friction -------------------------
 
 TEST_F(CliTest, EvaluateTrialsReportsEachTrialAndRefusesABadFileBeforeRunning) {
-  const fs::path study = kSource / "studies" / "thesis" / "ch6_quadruped_trot_closed_loop.toml";
+  const fs::path study =
+      kSource / "studies" / "closed_loop" / "ch6_quadruped_trot_closed_loop.toml";
   const std::string genes =
       "0.058,1.914,1.455,0.431,2.0,0.089,0.163,2.934,1.869,0.876,0,0,0,2,2";
   const fs::path trials = dir_ / "trials.toml";
@@ -409,8 +410,9 @@ class ThesisStudyTest : public CliTest {
  protected:
   // Runs `study` (under studies/thesis/) at the quick budget with seed 1 and checks that every
   // phase's folder is complete, its fitness in [0, 1], its replay agreeing with it.
+  // `study` relative to studies/.
   std::vector<json> runQuick(const std::string& study, const std::vector<std::string>& phases) {
-    const fs::path path = kSource / "studies" / "thesis" / study;
+    const fs::path path = kSource / "studies" / study;
     const Output result = run({"run", path.string(), "--out", out().string(), "--seed", "1",
                                "--budget", "quick", "--threads", "2"});
     EXPECT_EQ(result.status, 0) << result.err;
@@ -432,7 +434,7 @@ class ThesisStudyTest : public CliTest {
 };
 
 TEST_F(ThesisStudyTest, SingleForelimbQuickRun) {
-  const auto bests = runQuick("ch3_single_forelimb.toml", {"standing"});
+  const auto bests = runQuick("thesis/ch3_single_forelimb.toml", {"standing"});
   ASSERT_EQ(bests.size(), 1u);
   const json& metrics = bests[0].at("metrics");
   for (const char* key : {"scapula_stretch_term", "humerus_stretch_term", "stillness_term",
@@ -443,7 +445,7 @@ TEST_F(ThesisStudyTest, SingleForelimbQuickRun) {
 }
 
 TEST_F(ThesisStudyTest, ForelimbStandingAndIntermediateQuickRunHandsOver) {
-  const auto bests = runQuick("ch4_forelimbs_stand.toml", {"standing", "intermediate"});
+  const auto bests = runQuick("thesis/ch4_forelimbs_stand.toml", {"standing", "intermediate"});
   ASSERT_EQ(bests.size(), 2u);
   // The study's other optimizers ran both phases too.
   EXPECT_TRUE(fs::exists(out() / "intermediate" / "nlopt_LN_SBPLX" / "seed-1" / "handover.json"));
@@ -474,13 +476,13 @@ void expectWalkingQuickRun(const std::vector<json>& bests) {
 }
 
 TEST_F(ThesisStudyTest, WalkingCase1QuickRun) {
-  expectWalkingQuickRun(runQuick("ch5_forelimbs_walk_case1.toml", {"walking"}));
+  expectWalkingQuickRun(runQuick("thesis/ch5_forelimbs_walk_case1.toml", {"walking"}));
 }
 TEST_F(ThesisStudyTest, WalkingCase2QuickRun) {
-  expectWalkingQuickRun(runQuick("ch5_forelimbs_walk_case2.toml", {"walking"}));
+  expectWalkingQuickRun(runQuick("thesis/ch5_forelimbs_walk_case2.toml", {"walking"}));
 }
 TEST_F(ThesisStudyTest, WalkingCase3QuickRunHasRollAndYaw) {
-  const auto bests = runQuick("ch5_forelimbs_walk_case3.toml", {"walking"});
+  const auto bests = runQuick("thesis/ch5_forelimbs_walk_case3.toml", {"walking"});
   expectWalkingQuickRun(bests);
   if (!bests.empty()) {
     EXPECT_EQ(bests[0].at("genes").size(), 7u);
@@ -488,14 +490,14 @@ TEST_F(ThesisStudyTest, WalkingCase3QuickRunHasRollAndYaw) {
   }
 }
 TEST_F(ThesisStudyTest, WalkingCase4QuickRunHasRollAndYaw) {
-  const auto bests = runQuick("ch5_forelimbs_walk_case4.toml", {"walking"});
+  const auto bests = runQuick("thesis/ch5_forelimbs_walk_case4.toml", {"walking"});
   expectWalkingQuickRun(bests);
   if (!bests.empty()) EXPECT_EQ(bests[0].at("genes").size(), 7u);
 }
 
 // The quadruped: standing, then the trot from the stored chapter 6 standing hand-over.
 TEST_F(ThesisStudyTest, QuadrupedStandingQuickRun) {
-  const auto bests = runQuick("ch6_quadruped_stand.toml", {"standing"});
+  const auto bests = runQuick("thesis/ch6_quadruped_stand.toml", {"standing"});
   ASSERT_EQ(bests.size(), 1u);
   EXPECT_EQ(bests[0].at("genes").size(), 9u);
   for (const char* key : {"level_term", "front_height_m", "hind_height_m", "torso_pitch_deg",
@@ -505,7 +507,7 @@ TEST_F(ThesisStudyTest, QuadrupedStandingQuickRun) {
 }
 
 TEST_F(ThesisStudyTest, QuadrupedTrotQuickRunReportsGaitAndReplays) {
-  const auto bests = runQuick("ch6_quadruped_trot.toml", {"trot"});
+  const auto bests = runQuick("thesis/ch6_quadruped_trot.toml", {"trot"});
   ASSERT_EQ(bests.size(), 1u);
   EXPECT_EQ(bests[0].at("genes").size(), 10u);
   const json& metrics = bests[0].at("metrics");
@@ -521,7 +523,7 @@ TEST_F(ThesisStudyTest, QuadrupedTrotQuickRunReportsGaitAndReplays) {
 }
 
 TEST_F(ThesisStudyTest, QuadrupedClosedLoopTrotQuickRunScoresItsTerms) {
-  const auto bests = runQuick("ch6_quadruped_trot_closed_loop.toml", {"trot"});
+  const auto bests = runQuick("closed_loop/ch6_quadruped_trot_closed_loop.toml", {"trot"});
   ASSERT_EQ(bests.size(), 1u);
   EXPECT_EQ(bests[0].at("genes").size(), 15u);
   const json& metrics = bests[0].at("metrics");

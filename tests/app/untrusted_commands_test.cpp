@@ -80,9 +80,11 @@ TEST_F(UntrustedCommandsTest, SigtermEndsEvaluateTrialsWithinTwoSeconds) {
   for (const char* name : {"flat", "again", "once more"})
     text += std::string("[[trial]]\nname = \"") + name + "\"\nduration = 600.0\n\n";
   writeFile(trials, text);
-  start({"evaluate", (kThesis / "ch6_quadruped_trot_closed_loop.toml").string(), "--phase",
-         "trot", "--genes", "0.058,1.914,1.455,0.431,2.0,0.089,0.163,2.934,1.869,0.876,0,0,0,2,2",
-         "--trials", trials.string(), "--out", out().string()});
+  const fs::path study =
+      kSource / "studies" / "closed_loop" / "ch6_quadruped_trot_closed_loop.toml";
+  start({"evaluate", study.string(), "--phase", "trot", "--genes",
+         "0.058,1.914,1.455,0.431,2.0,0.089,0.163,2.934,1.869,0.876,0,0,0,2,2", "--trials",
+         trials.string(), "--out", out().string()});
   expectStoppedBy(SIGTERM, std::chrono::milliseconds(1500));
   expectNothingWritten(out());
 }

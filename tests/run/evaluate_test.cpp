@@ -162,7 +162,8 @@ TEST(EvaluateGenes, AStopRequestEndsTheReplayOfALongHandOverChain) {
 
 TEST(EvaluateTrials, AStopRequestEndsTheTrialsWithoutAResult) {
   const auto spec = study::parseStudyFile(
-      (kStudies / "ch6_quadruped_trot_closed_loop.toml").string(), catalog());
+      (kStudies.parent_path() / "closed_loop" / "ch6_quadruped_trot_closed_loop.toml").string(),
+      catalog());
   TrialSpec flat;
   flat.name = "ten minutes on the flat";
   flat.duration = 600.0;
