@@ -395,5 +395,57 @@ TEST(BodyFile, RefusesMiddleGenesItCannotRun) {
   fs::remove_all(dir);
 }
 
+// A quadruped hand-over is re-simulated on the continuing phase's body, so a phase naming
+// another body than its hand-over ran on is refused when the study is read: at start_from
+// for an earlier phase, at start_file for a file.
+TEST(BodyFile, RefusesAHandOverFromAnotherBodyAtItsLine) {
+  const fs::path dir = fs::temp_directory_path() / "gaitforge_handover_body_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bodies");
+  fs::copy_file(kThesisBody, dir / "bodies/thesis.toml");
+  fs::copy_file(kHexapodBody, dir / "bodies/hexapod.toml");
+  const std::string stand = readTextFile(
+      (fs::path(GAITFORGE_SOURCE_DIR) / "studies/thesis/ch6_quadruped_stand.toml").string());
+  const std::size_t phase_at = stand.find("[[phase]]");
+  const std::size_t optimizer_at = stand.find("[[optimizer]]");
+  std::string first = stand.substr(phase_at, optimizer_at - phase_at);
+  first.replace(first.find("../bodies/thesis_quadruped.toml"),
+                std::string("../bodies/thesis_quadruped.toml").size(), "bodies/thesis.toml");
+  std::string second = first;
+  second.replace(second.find("name = \"standing\""), 17, "name = \"again\"");
+  second.replace(second.find("bodies/thesis.toml"), 18, "bodies/hexapod.toml");
+  second.replace(second.find("duration = 2.0"), 14, "duration = 2.0\nstart_from = \"standing\"");
+  const std::string text =
+      stand.substr(0, phase_at) + first + second + stand.substr(optimizer_at);
+  auto refusedAt = [&](const std::string& study, const std::string& key,
+                       const std::string& needle) {
+    writeFileAtomically((dir / "study.toml").string(), study);
+    try {
+      study::parseStudyFile((dir / "study.toml").string(), catalog());
+      ADD_FAILURE() << "accepted a hand-over from another body";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), lineOf(study, key)) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refusedAt(text, "start_from", "phase 'standing' ran on another body than this phase's");
+  // The same body in both phases is a chain the study runs.
+  std::string same = text;
+  same.replace(same.find("bodies/hexapod.toml"), 19, "bodies/thesis.toml");
+  writeFileAtomically((dir / "study.toml").string(), same);
+  EXPECT_EQ(study::parseStudyFile((dir / "study.toml").string(), catalog()).phases.size(), 2u);
+  // The stored thesis standing hand-over, continued on the hexapod.
+  std::string from_file = first;
+  from_file.replace(from_file.find("bodies/thesis.toml"), 18, "bodies/hexapod.toml");
+  from_file.replace(from_file.find("duration = 2.0"), 14,
+                    "duration = 2.0\nstart_file = \"" +
+                        (fs::path(GAITFORGE_SOURCE_DIR) / "studies/thesis/handover/ch6_standing.json")
+                            .string() +
+                        "\"");
+  refusedAt(stand.substr(0, phase_at) + from_file + stand.substr(optimizer_at), "start_file",
+            "step 1 of hand-over file");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gaitforge

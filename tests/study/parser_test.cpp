@@ -986,9 +986,11 @@ TEST(StudyParserHopper, ReadsAStartFileWholeAndChecksItsModels) {
   std::ofstream(path) << "{}";
   Catalog catalog = testCatalog();
   std::vector<std::string> models = {"hopper"};
-  catalog.handover_file_models = [&](const std::string& file) {
+  catalog.handover_file_phases = [&](const std::string& file) {
     if (models.empty()) throw InputError(file, 0, 0, "not valid JSON: cut short");
-    return models;
+    std::vector<PhaseSpec> phases(models.size());
+    for (std::size_t i = 0; i < models.size(); ++i) phases[i].model = models[i];
+    return phases;
   };
   const std::string text = replaced(relayStudy(), "start_from = \"stand\"",
                                     "start_file = \"" + path + "\"");

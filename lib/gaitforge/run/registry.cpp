@@ -83,10 +83,10 @@ const study::Catalog& catalog() {
     for (const auto& d : phaseDescriptors()) c.models.push_back(d.info);
     for (const auto& d : optimizerDescriptors()) c.optimizers.push_back(d.info);
     c.simulation = integratorSettingsTable().schema();
-    c.handover_file_models = [](const std::string& path) {
-      std::vector<std::string> models;
-      for (const auto& step : readHandoverFile(path).steps) models.push_back(step.spec.model);
-      return models;
+    c.handover_file_phases = [](const std::string& path) {
+      std::vector<study::PhaseSpec> phases;
+      for (const auto& step : readHandoverFile(path).steps) phases.push_back(step.spec);
+      return phases;
     };
     return c;
   }();

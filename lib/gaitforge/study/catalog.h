@@ -48,6 +48,11 @@ struct ModelInfo {
   // What a phase's genes, options and body together cannot run (the middle legs' own genes on
   // a body without middle legs, say), or nothing; refused at the phase's genes.
   std::function<std::optional<std::string>(const PhaseSpec&)> genes_problem;
+  // What keeps `phase` from continuing from `earlier`'s final state once their models may
+  // hand over (the quadruped's: a hand-over continues on the body it ran), or nothing;
+  // refused at start_from or start_file.
+  std::function<std::optional<std::string>(const PhaseSpec& phase, const PhaseSpec& earlier)>
+      continues_problem;
 };
 
 struct OptimizerInfo {
@@ -63,11 +68,11 @@ struct Catalog {
   std::vector<ModelInfo> models;
   std::vector<OptimizerInfo> optimizers;
   SettingsSchema simulation;        // [phase.simulation] of every simulated phase
-  // The model of each step of the hand-over file at `path`, oldest first, once the file has
+  // The phase of each step of the hand-over file at `path`, oldest first, once the file has
   // been read and checked whole (its genes within their recorded ranges, its state sizes);
   // throws InputError naming the file and what is wrong. Empty: hand-over files are not read
   // when parsing (a catalog without the run layer).
-  std::function<std::vector<std::string>(const std::string& path)> handover_file_models;
+  std::function<std::vector<PhaseSpec>(const std::string& path)> handover_file_phases;
 };
 
 // The names of catalog entries (models, costs, optimizers), in order, for messages.

@@ -205,23 +205,30 @@ void PhaseReader::readHandover(const toml::table& table, const std::string& path
       }
     }
     checkStartsFrom(*from, key, model, source->model, "phase '" + source->name + "'");
+    if (model.continues_problem)
+      if (const auto problem = model.continues_problem(phase, *source))
+        fail(*from, key + ": " + *problem);
     return;
   }
 
   phase.start_file = existingFile(*file, key, "hand-over file");
   // The file is read whole now, so that a damaged or foreign hand-over is reported here and
   // not after the run has started.
-  if (!catalog_.handover_file_models) return;
-  std::vector<std::string> models;
+  if (!catalog_.handover_file_phases) return;
+  std::vector<PhaseSpec> steps;
   try {
-    models = catalog_.handover_file_models(phase.start_file);
+    steps = catalog_.handover_file_phases(phase.start_file);
   } catch (const InputError& e) {
     fail(*file, key + ": " + e.what());
   }
-  for (std::size_t i = 0; i < models.size(); ++i)
-    checkStartsFrom(*file, key, model, models[i],
-                    "step " + std::to_string(i + 1) + " of hand-over file '" +
-                        phase.start_file + "'");
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string step =
+        "step " + std::to_string(i + 1) + " of hand-over file '" + phase.start_file + "'";
+    checkStartsFrom(*file, key, model, steps[i].model, step);
+    if (model.continues_problem)
+      if (const auto problem = model.continues_problem(phase, steps[i]))
+        fail(*file, key + ": " + step + ": " + *problem);
+  }
 }
 
 std::string PhaseReader::existingFile(const toml::node& node, const std::string& key,

@@ -394,6 +394,19 @@ PhaseDescriptor quadrupedDescriptor() {
     return problem ? problem : spec.problem();  // then what the quadruped's phases need
   };
   d.info.genes_problem = [](const study::PhaseSpec& spec) { return middleGenesOf(spec).problem; };
+  // The chain is re-simulated on the continuing phase's body (phase/quadruped/rig.h). A body
+  // with design genes is built per evaluation, so only the run can tell (d.phases below).
+  d.info.continues_problem = [](const study::PhaseSpec& spec,
+                                const study::PhaseSpec& earlier) -> std::optional<std::string> {
+    auto designed = [](const study::PhaseSpec& p) { return p.body && !p.body->design.empty(); };
+    if (earlier.model != "quadruped" || designed(spec) || designed(earlier)) return std::nullopt;
+    if (sameBody(bodySpecOf(spec, thesisQuadrupedBody()),
+                 bodySpecOf(earlier, thesisQuadrupedBody())))
+      return std::nullopt;
+    return fmt::format("phase '{}' ran on another body than this phase's: a hand-over continues "
+                       "on its own body",
+                       earlier.name);
+  };
   d.info.starts_from = {"quadruped"};
   d.phases = [starts_from = d.info.starts_from](const study::PhaseSpec& spec,
                                                 const std::vector<HandoverStep>& handover) {
@@ -403,6 +416,8 @@ PhaseDescriptor quadrupedDescriptor() {
         [](const QuadrupedPhaseSettings& s) { return quadrupedGeneNames(s.task, s.middle_genes); });
     // The chain is re-simulated on this phase's body (phase/quadruped/rig.h), so it must be
     // the body the chain ran on; a phase with design genes re-simulates it on each design.
+    // A study's hand-over was checked when it was read (continues_problem); this holds for
+    // one given on the command line (evaluate --start, replay).
     for (std::size_t i = 0; i < prelude.size() && !settings.designed_body; ++i)
       GF_CHECK(sameBody(prelude[i].settings.model.body, settings.model.body),
                "phase '" << spec.name << "' starts from a hand-over whose step " << i + 1
