@@ -170,7 +170,11 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            // (ARKODE_RK4 since issue 39; -0.044 before,
                                            // short of the -0.05 asked: doc/results.md)
                                            Stored{"ch6_trot_backward", 0.75, 0.083, false, NAN,
-                                                  -0.05}),
+                                                  -0.05},
+                                           // the hexapod's closed-loop walk from its body
+                                           // file, 20 s at 0.145 m/s, not yet a tripod by
+                                           // the rule (doc/results.md, issue 40)
+                                           Stored{"hexapod_walk", 0.5, 0.14}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
