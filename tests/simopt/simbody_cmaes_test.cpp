@@ -293,6 +293,32 @@ TEST(SimbodyCmaes, AnErrorRestoresTheWorkingDirectoryAndRemovesTheScratch) {
   EXPECT_TRUE(scratchDirectories().empty());
 }
 
+// A run killed outright (SIGKILL) cannot remove its scratch directory; the next run removes
+// it, since its process is gone, and keeps one whose process lives.
+TEST(SimbodyCmaes, ARunRemovesTheScratchOfKilledRunsOnly) {
+  // Process 999999999 cannot exist (pid_max is at most 2^22).
+  const fs::path gone = fs::temp_directory_path() / "gaitforge-simbody-cmaes-999999999-Killed";
+  // The test runner's parent lives while the test runs.
+  const fs::path alive = fs::temp_directory_path() /
+                         ("gaitforge-simbody-cmaes-" + std::to_string(::getppid()) + "-AtWork");
+  const fs::path unlike = fs::temp_directory_path() / "gaitforge-simbody-cmaes-notapid-X";
+  for (const fs::path& folder : {gone, alive, unlike}) {
+    fs::create_directories(folder);
+    std::FILE* file = std::fopen((folder / "actparcmaes.par").c_str(), "w");
+    ASSERT_NE(file, nullptr);
+    std::fclose(file);
+  }
+  AnalyticProblem sphere("sphere", 3, -5.0, 5.0);
+  RunOptions options;
+  options.budget = 20;
+  SimbodyCmaes().run(sphere, options);
+  EXPECT_FALSE(fs::exists(gone));
+  EXPECT_TRUE(fs::exists(alive / "actparcmaes.par"));
+  EXPECT_TRUE(fs::exists(unlike / "actparcmaes.par"));
+  fs::remove_all(alive);
+  fs::remove_all(unlike);
+}
+
 TEST(SimbodyCmaes, NeverEvaluatesOutsideTheBox) {
   // f = sum x^2 on [1, 3]: the optimum is the corner at the lower bounds, so the search
   // presses against them; a wide sigma0 makes c-cmaes redraw often.

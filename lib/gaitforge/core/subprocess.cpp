@@ -164,4 +164,6 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const ProgramOpti
   return result;
 }
 
+bool processAlive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
+
 }  // namespace gaitforge

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/types.h>
+
 namespace gaitforge {
 
 struct ProgramOptions {
@@ -35,5 +37,9 @@ struct ProgramResult {
 // not a folder or the pipe cannot be made; a program that cannot be started is a result
 // (started = false), not an exception, so that its caller can say what to install.
 ProgramResult runProgram(const std::vector<std::string>& argv, const ProgramOptions& options = {});
+
+// Whether process `pid` exists (ours or another user's): what tells a leftover a killed run
+// left, named by its process id, from a file or folder of a run still at work.
+bool processAlive(pid_t pid);
 
 }  // namespace gaitforge

@@ -16,6 +16,7 @@
 #include "gaitforge/core/atomic_file.h"
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/file_descriptor.h"
+#include "gaitforge/core/subprocess.h"
 
 namespace gaitforge {
 
@@ -36,8 +37,6 @@ std::string readAll(int fd) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   return text;
 }
-
-bool processAlive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
 
 // Removes the temporaries killed runs left in the folder `folder` and below it; returns how
 // many. Which files are ours: the name is the record. A temporary is written only under the

@@ -1,6 +1,7 @@
 #include "gaitforge/simopt/simbody_cmaes.h"
 
 #include <SimTKmath.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/rng.h"
+#include "gaitforge/core/subprocess.h"
 #include "gaitforge/core/text_format.h"
 
 namespace gaitforge {
@@ -44,15 +46,43 @@ std::mutex& runMutex() {
   return mutex;
 }
 
+constexpr const char* kScratchPrefix = "gaitforge-simbody-cmaes-";
+
+// Removes the scratch directories of runs killed before they could remove their own (SIGKILL,
+// an out-of-memory kill): ours by name, gaitforge-simbody-cmaes-<pid>-XXXXXX, owned by this
+// user, and their process gone. A directory whose process lives is a run at work and stays;
+// links are never followed.
+void removeScratchOfGoneRuns() {
+  std::error_code error;
+  for (fs::directory_iterator it(fs::temp_directory_path(error), error), end; !error && it != end;
+       it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(kScratchPrefix, 0) != 0) continue;
+    const std::string rest = name.substr(std::string(kScratchPrefix).size());
+    const std::size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || dash > 9 ||
+        rest.find_first_not_of("0123456789") != dash)
+      continue;
+    struct stat st {};
+    if (::lstat(it->path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid())
+      continue;
+    if (processAlive(static_cast<pid_t>(std::stol(rest.substr(0, dash))))) continue;
+    std::error_code ignored;
+    fs::remove_all(it->path(), ignored);
+  }
+}
+
 // A fresh directory for c-cmaes's files. enter() makes it the working directory, leave()
 // restores the original one; the destructor leaves and removes it with everything inside.
+// A killed run's is removed by the next run's (removeScratchOfGoneRuns).
 class ScratchDirectory {
  public:
   ScratchDirectory() : original_(fs::current_path()) {
+    removeScratchOfGoneRuns();
     // mkdtemp rather than a name of our own: atomic and unique even across processes; the pid
     // tells which process a leftover (after a crash) belonged to.
-    std::string pattern = (fs::temp_directory_path() / ("gaitforge-simbody-cmaes-" +
-                                                        std::to_string(::getpid()) + "-XXXXXX"))
+    std::string pattern = (fs::temp_directory_path() /
+                           (kScratchPrefix + std::to_string(::getpid()) + "-XXXXXX"))
                               .string();
     std::vector<char> buffer(pattern.begin(), pattern.end());
     buffer.push_back('\0');
