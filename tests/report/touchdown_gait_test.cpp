@@ -31,7 +31,11 @@ struct Synthetic {
   double speed = 0.2;
   double slip = 0.0;
   double yaw_amplitude = 0.0, heading = 0.0, drift = 0.0;
-  int extra_touchdown_foot = -1;  // this foot lifts briefly mid-stance
+  // This foot lifts for `extra_lift` of a cycle from 0.3 into its stance, which lasts that
+  // much longer so that its duty stays `duty`: a second step when the lift is an eighth of a
+  // cycle or more, a bounce (report/touchdown_gait.h) when shorter.
+  int extra_touchdown_foot = -1;
+  double extra_lift = 0.15;
 
   GaitRecording make() const {
     GaitRecording r;
@@ -42,8 +46,9 @@ struct Synthetic {
       for (std::size_t f = 0; f < phase.size(); ++f) {
         double u = now / kPeriod - phase[f] - 0.1;
         u -= std::floor(u);  // position in this foot's cycle, 0 = touchdown
-        bool down = u < duty;
-        if (static_cast<int>(f) == extra_touchdown_foot && u > 0.3 && u < 0.35) down = false;
+        const bool extra = static_cast<int>(f) == extra_touchdown_foot;
+        bool down = u < duty + (extra ? extra_lift : 0.0);
+        if (extra && u > 0.3 && u < 0.3 + extra_lift) down = false;
         r.feet[f].contact.push_back(down ? 1.0 : 0.0);
         r.feet[f].x.push_back(down ? slip * u / duty : 0.0);
         r.feet[f].z.push_back(0.0);
@@ -140,6 +145,38 @@ TEST(TouchdownGait, TouchdownTrotScoreIsTheMeanOfTheRulesPartsOrTheWorstOne) {
   EXPECT_NEAR(touchdownTrotScore(g, TouchdownGrading::Mean),
               ((fl_hr + fr_hl) / 2 + pairs + (3.0 + count_part) / 4 + 1.0) / 4, 1e-12);
   EXPECT_NEAR(touchdownTrotScore(g, TouchdownGrading::Worst), count_part, 1e-12);
+}
+
+// A lift shorter than an eighth of a cycle is a bounce: the foot keeps one touchdown a cycle,
+// its stance whole (its duty counts the bounce as contact) and the trot rule holds. At an
+// eighth or more it is a second step.
+TEST(TouchdownGait, ABounceShorterThanAnEighthOfACycleIsNotAStep) {
+  Synthetic bouncing;
+  bouncing.extra_touchdown_foot = 0;
+  bouncing.extra_lift = 0.1;
+  const GaitReport g = analyseGait(bouncing.make(), kPeriod, 0.0, 0.12);
+  EXPECT_DOUBLE_EQ(g.feet[0].touchdowns_per_cycle, 1.0);
+  EXPECT_NEAR(g.feet[0].duty, 0.7, kSample);  // 0.6 + 0.1 of stance, the bounce filled in
+  EXPECT_NEAR(g.fl_hr.mean, 0.0, kSample);
+  EXPECT_EQ(touchdownTrotProblems(g).find("touches down"), std::string::npos)
+      << touchdownTrotProblems(g);
+
+  Synthetic stepping = bouncing;
+  stepping.extra_lift = 0.13;
+  EXPECT_DOUBLE_EQ(analyseGait(stepping.make(), kPeriod, 0.0, 0.12).feet[0].touchdowns_per_cycle,
+                   2.0);
+}
+
+TEST(TouchdownGait, WithoutBouncesFillsOnlyShortLiftsBetweenContacts) {
+  const std::vector<double> time = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
+  // Off before the first contact; a 0.1 s lift; a 0.3 s lift; off after the last contact.
+  const std::vector<double> contact = {0, 1, 0, 1, 1, 0, 0, 0, 1, 0};
+  EXPECT_EQ(withoutBounces(time, contact, 0.25),
+            (std::vector<double>{0, 1, 1, 1, 1, 0, 0, 0, 1, 0}));
+  EXPECT_EQ(withoutBounces(time, contact, 0.35),
+            (std::vector<double>{0, 1, 1, 1, 1, 1, 1, 1, 1, 0}));
+  EXPECT_EQ(withoutBounces(time, contact, 0.0), contact);
+  EXPECT_THROW(withoutBounces(time, {0, 1}, 0.1), Error);
 }
 
 TEST(TouchdownGait, DutyFactorsApartAreNotATrot) {

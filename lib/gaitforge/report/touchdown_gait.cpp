@@ -131,6 +131,29 @@ FootEvents footEvents(const std::vector<double>& time, const std::vector<double>
   return out;
 }
 
+std::vector<double> withoutBounces(const std::vector<double>& time,
+                                   const std::vector<double>& contact, double min_swing_s) {
+  GF_CHECK(contact.size() == time.size(), "withoutBounces: " << contact.size()
+                                                             << " contact values for "
+                                                             << time.size() << " times");
+  std::vector<double> out(contact.size());
+  for (std::size_t i = 0; i < contact.size(); ++i) out[i] = contact[i] >= 0.5 ? 1.0 : 0.0;
+  std::size_t i = 1;
+  while (i < out.size()) {
+    if (!(out[i - 1] == 1.0 && out[i] == 0.0)) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;  // the lift: samples i .. j-1 off, j down again
+    while (j < out.size() && out[j] == 0.0) ++j;
+    if (j < out.size() && time[j] - time[i] < min_swing_s)
+      std::fill(out.begin() + static_cast<std::ptrdiff_t>(i),
+                out.begin() + static_cast<std::ptrdiff_t>(j), 1.0);
+    i = j;
+  }
+  return out;
+}
+
 GaitReport analyseGait(const GaitRecording& r, double period, double start_s,
                        double leg_length_m) {
   const std::size_t n = r.time.size();
@@ -160,9 +183,11 @@ GaitReport analyseGait(const GaitRecording& r, double period, double start_s,
   std::vector<double> intervals;
   for (std::size_t f = 0; f < feet; ++f) {
     const FootTrack& foot = r.feet[f];
-    events[f] = footEvents(r.time, foot.contact);
+    const std::vector<double> contact = withoutBounces(r.time, foot.contact,
+                                                       kMinSwingCycles * period);
+    events[f] = footEvents(r.time, contact);
     FootGait& g = out.feet[f];
-    g.duty = dutyFactor(r.time, foot.contact, period, start_s);
+    g.duty = dutyFactor(r.time, contact, period, start_s);
     int count = 0;
     std::vector<double> slips, forward_slips;
     const auto& td = events[f].touchdowns;

@@ -9,6 +9,13 @@
 // The analysis window is gait_metrics.h's: whole periods T of the drive from start_s. A foot
 // touches down where its contact goes from 0 to 1 between two samples (the later sample's
 // time), and lifts off where it goes from 1 to 0; contact values are thresholded at 0.5.
+//
+// A lift shorter than an eighth of a cycle (kMinSwingCycles) is a bounce, not a step: the
+// foot rebounds off the compliant ground just after it lands (on the hexapod 10-60 ms and
+// 0-4 mm high, where its steps swing 160-420 ms and 17-120 mm), and analyseGait() counts it
+// as stance, so it neither adds a touchdown nor splits a stance. An eighth is the rule's own
+// lag tolerance, and a swing lasts 1 - duty of a cycle. doc/results.md, "What a footfall is",
+// has the measurement.
 #include <string>
 #include <vector>
 
@@ -38,6 +45,15 @@ struct FootEvents {
   std::vector<double> liftoffs;
 };
 FootEvents footEvents(const std::vector<double>& time, const std::vector<double>& contact);
+
+// The shortest lift that counts as a swing, as a fraction of the cycle (see the top).
+constexpr double kMinSwingCycles = 0.125;
+// `contact` (0/1, thresholded at 0.5) with every lift shorter than min_swing_s between two
+// contacts filled in as contact; a lift before the first contact or after the last is kept.
+// The lift's length is from the sample where the foot is first off to the one where it is
+// down again, as footEvents() times them.
+std::vector<double> withoutBounces(const std::vector<double>& time,
+                                   const std::vector<double>& contact, double min_swing_s);
 
 struct FootGait {
   double duty = 0.0;                  // fraction of the window in contact
