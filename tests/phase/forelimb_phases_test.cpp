@@ -44,9 +44,7 @@ const std::vector<double> kStandGenes = {-0.2, 0.5, 1.0, -0.6, 0.5, 1.0, 1.1, 0.
 TEST(SingleForelimbStandPhase, HandPickedPulsesStandTheLimbUp) {
   SingleForelimbStandPhase phase(ForelimbSpec{}, 2.0, IntegratorSettings{},
                                  SingleForelimbStandPhase::geneNames());
-  std::vector<double> genes = kStandGenes;
-  genes.push_back(0.115);
-  genes.push_back(54.7);
+  const std::vector<double> genes = kStandGenes;  // on the thesis's limb
   const PhaseOutcome outcome = phase.run(genes, nullptr);
   ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
   double height = 0, touched = 1;
@@ -58,7 +56,7 @@ TEST(SingleForelimbStandPhase, HandPickedPulsesStandTheLimbUp) {
   EXPECT_GT(height, 0.23);
   EXPECT_EQ(touched, 0.0);
   EXPECT_GT(outcome.evaluation.fitness, 0.7);
-  // The same genes give the same fitness again (the model is rebuilt only for new geometry).
+  // The same genes give the same fitness again.
   EXPECT_EQ(phase.run(genes, nullptr).evaluation.fitness, outcome.evaluation.fitness);
 }
 
@@ -66,7 +64,7 @@ TEST(SingleForelimbStandPhase, ACollapseIsAFallScoredBelowHalf) {
   SingleForelimbStandPhase phase(ForelimbSpec{}, 2.0, IntegratorSettings{},
                                  SingleForelimbStandPhase::geneNames());
   // Shoulder and elbow folded further down, fast: the links reach the ground.
-  const std::vector<double> genes = {0, 0.1, 1, -0.0, 0.1, 1, -5.0, 0.1, 1.0, 0.115, 54.7};
+  const std::vector<double> genes = {0, 0.1, 1, -0.0, 0.1, 1, -5.0, 0.1, 1.0};
   const PhaseOutcome outcome = phase.run(genes, nullptr);
   ASSERT_FALSE(outcome.evaluation.failed) << outcome.status.failure;
   double touched = 0, when = 0;

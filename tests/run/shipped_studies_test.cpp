@@ -1,10 +1,11 @@
 // Every study file shipped under studies/ parses against the real catalog, every trials file
-// under studies/trials/ as a trials file and every body file under studies/bodies/ as one: a
-// wrong key, type, range, gene or start_file in one of them is caught here instead of by a
-// user's first run.
+// under studies/trials/ as a trials file, and every body file under studies/bodies/ through
+// the studies that name it (each must be named by one): a wrong key, type, range, gene or
+// start_file in one of them is caught here instead of by a user's first run.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,13 +26,11 @@ TEST(ShippedStudies, EveryStudyFileParses) {
   for (const auto& entry : fs::recursive_directory_iterator(root))
     if (entry.is_regular_file() && entry.path().extension() == ".toml")
       files.push_back(entry.path());
-  const study::ModelInfo* model = nullptr;
-  for (const auto& info : catalog().models)
-    if (info.name == "quadruped") model = &info;
-  ASSERT_NE(model, nullptr);
-  const study::ModelInfo& quadruped = *model;
   // The thesis's nine studies and the comparisons at least.
   EXPECT_GE(files.size(), 12u);
+  // A body file is read against the model of the study that names it, so each is read
+  // through the studies, and each must be named by one.
+  std::set<fs::path> bodies, named_bodies;
   for (const fs::path& file : files) {
     try {
       if (file.parent_path().filename() == "trials") {
@@ -39,17 +38,24 @@ TEST(ShippedStudies, EveryStudyFileParses) {
         continue;
       }
       if (file.parent_path().filename() == "bodies") {
-        EXPECT_FALSE(study::readBodyFile(file.string(), quadruped).legs.empty()) << file;
+        bodies.insert(fs::canonical(file));
         continue;
       }
       const study::StudySpec spec = study::parseStudyFile(file.string(), catalog());
       EXPECT_FALSE(spec.phases.empty()) << file;
       EXPECT_FALSE(spec.optimizers.empty()) << file;
       EXPECT_FALSE(spec.seeds.empty()) << file;
+      for (const study::PhaseSpec& phase : spec.phases)
+        if (phase.body) {
+          EXPECT_FALSE(phase.body->legs.empty()) << phase.body->file;
+          named_bodies.insert(fs::canonical(phase.body->file));
+        }
     } catch (const InputError& error) {
       ADD_FAILURE() << error.what();
     }
   }
+  for (const fs::path& body : bodies)
+    EXPECT_TRUE(named_bodies.count(body)) << body << " is named by no study";
 }
 
 }  // namespace

@@ -4,10 +4,19 @@
 // everywhere else (settings/settings_table.h), so that the catalog, the file's checks, the
 // hand-over record and the built body all read the same table. The feet meet the ground on
 // the friction-spring contact, the model every study runs on (doc/models.md).
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "gaitforge/model/legged_body.h"
 #include "gaitforge/settings/settings_table.h"
 
 namespace gaitforge {
+
+inline constexpr const char* kMassRuleMeaning =
+    "with design genes on lengths: every mass as written (fixed), or each link's and the "
+    "torso's in proportion to its length, as written at the middle of the length's range "
+    "(density)";
 
 inline const SettingsTable<LeggedBodySpec>& bodyTorsoTable() {
   using S = LeggedBodySpec;
@@ -25,9 +34,17 @@ inline const SettingsTable<LeggedBodySpec>& bodyTorsoTable() {
                   "every scapula-body joint's height above the ground at rest; 0 = the rest "
                   "height of the first leg in the fore posture")
           .choice("mass_rule", &S::masses_follow_lengths, {{"fixed", false}, {"density", true}},
-                  "with design genes on lengths: every mass as written (fixed), or each link's "
-                  "and the torso's in proportion to its length, as written at the middle of "
-                  "the length's range (density)");
+                  kMassRuleMeaning);
+  return table;
+}
+
+// The [torso] of a body whose one limb hangs from a support instead (the single forelimb of
+// thesis section 3.3): the support takes the torso's place, so only the mass rule applies.
+inline const SettingsTable<LeggedBodySpec>& supportTorsoTable() {
+  using S = LeggedBodySpec;
+  static const SettingsTable<S> table = SettingsTable<S>("torso").choice(
+      "mass_rule", &S::masses_follow_lengths, {{"fixed", false}, {"density", true}},
+      kMassRuleMeaning);
   return table;
 }
 
@@ -124,6 +141,24 @@ inline const SettingsTable<LegSpec>& legTable() {
     return t;
   }();
   return table;
+}
+
+// The leg keys that say where a leg hangs on a torso and how it rests there, as against its
+// limb's own design (every other key of legTable()).
+inline bool isLegPlacementKey(const std::string& key) {
+  return key == "group" || key == "side" || key == "position" || key == "posture" ||
+         key == "theta_a_deg" || key == "theta_b_deg";
+}
+
+// legTable()'s schema with the limb's design keys only: a limb on a support
+// (supportTorsoTable()) is placed by the support, and rests in the forelimb's posture.
+inline SettingsSchema limbDesignSchema() {
+  SettingsSchema schema = legTable().schema();
+  auto& rows = schema.settings;
+  rows.erase(std::remove_if(rows.begin(), rows.end(),
+                            [](const SettingInfo& info) { return isLegPlacementKey(info.key); }),
+             rows.end());
+  return schema;
 }
 
 }  // namespace gaitforge

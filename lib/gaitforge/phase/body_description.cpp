@@ -17,6 +17,11 @@ LeggedBodySpec bodySpecOf(const study::BodyDescription& body) {
   return spec;
 }
 
+ForelimbSpec supportedLimbOf(const study::BodyDescription& body) {
+  GF_CHECK(!body.legs.empty(), "body: no leg to hang from the support");
+  return legTable().read(body.legs.front().settings).limb;
+}
+
 study::BodyDescription withDesign(const study::BodyDescription& body,
                                   const std::vector<double>& values) {
   GF_CHECK(values.size() == body.design.size(),

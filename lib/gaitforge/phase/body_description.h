@@ -13,6 +13,10 @@ namespace gaitforge {
 
 LeggedBodySpec bodySpecOf(const study::BodyDescription& body);
 
+// The limb of a body file's first leg, for a model that hangs one limb from a support (the
+// single forelimb): the leg's placement keys are not read.
+ForelimbSpec supportedLimbOf(const study::BodyDescription& body);
+
 // The body with its design genes (body.design) at `values`, in that order: each gene's key set
 // on the torso, on every leg ([limb]) or on its group's legs; with mass_rule density, each
 // length's mass (a link's, the torso's for its length, width and height) scaled by the length

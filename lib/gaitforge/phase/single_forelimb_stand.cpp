@@ -2,43 +2,59 @@
 
 #include <exception>
 
+#include <fmt/format.h>
+
 #include "gaitforge/core/error.h"
 #include "gaitforge/cost/standing.h"
+#include "gaitforge/model/legged_body_settings.h"
+#include "gaitforge/phase/body_description.h"
 #include "gaitforge/sim/ground_touch.h"
 
 namespace gaitforge {
 
 namespace {
-constexpr int kScapulaLength = 9, kSlantAngle = 10;  // canonical slots of the geometry genes
-}
 
-const std::vector<std::string>& SingleForelimbStandPhase::geneNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = standingPulseGeneNames();
-    n.push_back("scapula_length");
-    n.push_back("slant_angle");
-    return n;
-  }();
+// The pulses, then the designed body's genes: the phase's canonical order.
+std::vector<std::string> canonicalGenes(const std::optional<study::BodyDescription>& designed) {
+  std::vector<std::string> names = standingPulseGeneNames();
+  if (designed)
+    for (const study::DesignGene& gene : designed->design) names.push_back(gene.name);
   return names;
 }
 
-SingleForelimbStandPhase::SingleForelimbStandPhase(const ForelimbSpec& spec, double duration,
-                                                   IntegratorSettings settings,
-                                                   const std::vector<std::string>& gene_order)
-    : spec_(spec),
+constexpr std::size_t kPulseGenes = 9;
+
+}  // namespace
+
+const std::vector<std::string>& SingleForelimbStandPhase::geneNames() {
+  return standingPulseGeneNames();
+}
+
+SingleForelimbStandPhase::SingleForelimbStandPhase(
+    const ForelimbSpec& limb, double duration, IntegratorSettings settings,
+    const std::vector<std::string>& gene_order, std::optional<study::BodyDescription> designed)
+    : spec_(limb),
       duration_(duration),
       settings_(std::move(settings)),
-      slots_(geneNames(), gene_order, "single_forelimb"),
-      model_(buildSingleForelimb(spec)) {}
+      designed_(std::move(designed)),
+      slots_(canonicalGenes(designed_), gene_order, "single_forelimb") {
+  if (designed_) {
+    for (const study::DesignGene& gene : designed_->design)
+      design_.push_back((gene.min + gene.max) / 2);  // the body as its file describes it
+    spec_ = supportedLimbOf(withDesign(*designed_, design_));
+  }
+  model_ = buildSingleForelimb(spec_);
+}
 
 const Mechanism& SingleForelimbStandPhase::prepare(const std::vector<double>& genes) {
+  if (!designed_) return *model_.mechanism;
   const std::vector<double> p = slots_.canonical(genes);
-  if (p[kScapulaLength] != spec_.scapula_length || p[kSlantAngle] != spec_.slant_deg) {
-    ForelimbSpec spec = spec_;
-    spec.scapula_length = p[kScapulaLength];
-    spec.slant_deg = p[kSlantAngle];
-    model_ = buildSingleForelimb(spec);  // validates: a bad gene range is an error here
+  const std::vector<double> design(p.begin() + kPulseGenes, p.end());
+  if (design != design_) {
+    const ForelimbSpec spec = supportedLimbOf(withDesign(*designed_, design));
+    model_ = buildSingleForelimb(spec);  // validates: a design it cannot build is an error here
     spec_ = spec;
+    design_ = design;
   }
   return *model_.mechanism;
 }
@@ -100,13 +116,34 @@ PhaseDescriptor singleForelimbStandDescriptor() {
   PhaseDescriptor d;
   d.info.name = "single_forelimb";
   d.info.costs = {{"stand_up", SingleForelimbStandPhase::geneNames(), {}}};
+  // A body file of one leg: the support takes the torso's place and the leg's, so only the
+  // mass rule and the limb's design apply (doc/bodies.md "One limb on a support").
+  d.info.body = true;
+  d.info.body_torso = supportTorsoTable().schema();
+  d.info.body_leg = limbDesignSchema();
+  d.info.body_problem = [](const study::BodyDescription& body)
+      -> std::optional<std::pair<std::string, std::string>> {
+    if (body.legs.size() != 1)
+      return std::pair{std::string(), fmt::format("the single forelimb's body has one leg, "
+                                                  "this file has {}",
+                                                  body.legs.size())};
+    try {
+      buildSingleForelimb(supportedLimbOf(body));
+    } catch (const Error& e) {
+      return std::pair{body.legs.front().name, std::string(e.what())};
+    }
+    return std::nullopt;
+  };
   d.phases = [](const study::PhaseSpec& spec, const std::vector<HandoverStep>&) {
     const IntegratorSettings integrator = integratorOf(spec);
     const std::vector<std::string> genes = geneNamesOf(spec);
     const double duration = spec.duration;
+    const ForelimbSpec limb = spec.body ? supportedLimbOf(*spec.body) : ForelimbSpec{};
+    std::optional<study::BodyDescription> designed;
+    if (spec.body && !spec.body->design.empty()) designed = spec.body;
     return PhaseFactory([=]() -> std::unique_ptr<Phase> {
-      return std::make_unique<SingleForelimbStandPhase>(ForelimbSpec{}, duration, integrator,
-                                                        genes);
+      return std::make_unique<SingleForelimbStandPhase>(limb, duration, integrator, genes,
+                                                        designed);
     });
   };
   return d;

@@ -90,7 +90,8 @@ class BodyFileReader : private CheckedToml {
           fail(name, child(at, "name") + ": leg '" + leg.name + "' is named twice");
       // The leg's group first: its table's values are the leg's defaults.
       const SettingValues as_limb = settings_.read(&table, table, at, limb_schema);
-      const std::string group = as_limb.choices.at("group");
+      const auto grouped = as_limb.choices.find("group");  // a model may have no groups
+      const std::string group = grouped == as_limb.choices.end() ? "" : grouped->second;
       const auto found = group_schemas.find(group);
       const SettingsSchema& schema = found == group_schemas.end() ? limb_schema : found->second;
       leg.settings = settings_.read(&table, table, at, schema);
