@@ -60,6 +60,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+# URDF robots (model/urdf_robot.h): urdfdom and the TinyXML it reads with, through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml console_bridge)
 # MPI is optional (doc/distributed.md): with it, `mpirun -np N gaitforge run|compare` spreads
 # the work over N processes; without it the program builds and behaves the same on one.
 # -DGAITFORGE_MPI=OFF builds without it even where it is installed.

@@ -13,6 +13,7 @@ packages=(
   libcli11-dev            # command line
   libfmt-dev              # formatting
   nlohmann-json3-dev      # best.json
+  liburdfdom-dev          # URDF robots (model/urdf_body.h)
   libgtest-dev googletest # tests
   gnuplot-nox fonts-dejavu-core libpng-dev  # gaitforge plot; the plot tests decode its PNGs
   xvfb libgl1-mesa-dri    # the replay test runs Simbody's visualizer on a virtual display

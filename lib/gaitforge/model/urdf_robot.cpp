@@ -1,0 +1,344 @@
+#include "gaitforge/model/urdf_robot.h"
+
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
+
+namespace gaitforge {
+
+const UrdfLink* UrdfRobot::link(const std::string& wanted) const {
+  for (const UrdfLink& l : links)
+    if (l.name == wanted) return &l;
+  return nullptr;
+}
+
+const UrdfJoint* UrdfRobot::joint(const std::string& wanted) const {
+  for (const UrdfJoint& j : joints)
+    if (j.name == wanted) return &j;
+  return nullptr;
+}
+
+const UrdfJoint* UrdfRobot::parentJoint(const std::string& child) const {
+  for (const UrdfJoint& j : joints)
+    if (j.child == child) return &j;
+  return nullptr;
+}
+
+std::vector<const UrdfJoint*> UrdfRobot::movingJoints() const {
+  std::vector<const UrdfJoint*> out;
+  for (const UrdfJoint& j : joints)
+    if (j.kind != UrdfJoint::Kind::Fixed) out.push_back(&j);
+  return out;
+}
+
+namespace {
+
+// What urdfdom says while it reads (it reports through console_bridge, not its return value),
+// kept for the error message instead of printed. console_bridge's handler is global, so one
+// parse at a time installs it.
+class CapturedLog : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      if (!text_.empty()) text_ += "; ";
+      text_ += text;
+    }
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+std::mutex& parseMutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::string attribute(const TiXmlElement& e, const char* name) {
+  const char* value = e.Attribute(name);
+  return value ? value : "";
+}
+
+// The file's structure from its XML, with the line of each element: what urdfdom would refuse
+// without saying where, or would accept but this program cannot build, refused here by name
+// and line.
+struct Outline {
+  std::string robot;
+  std::vector<std::pair<std::string, int>> links;  // name, line, in the file's order
+  std::map<std::string, int> link_lines, joint_lines;
+  std::vector<std::string> joint_order;
+};
+
+Outline outlineOf(const std::string& text, const std::string& file) {
+  TiXmlDocument doc;
+  doc.Parse(text.c_str());
+  if (doc.Error())
+    throw InputError(file, doc.ErrorRow(), doc.ErrorCol(),
+                     std::string("not a URDF file: the XML does not parse (") + doc.ErrorDesc() +
+                         ")");
+  const TiXmlElement* robot = doc.RootElement();
+  if (robot == nullptr || std::string(robot->Value()) != "robot")
+    throw InputError(file, robot ? robot->Row() : 0, 0,
+                     "not a URDF file: its root element must be <robot>");
+  Outline out;
+  out.robot = attribute(*robot, "name");
+  for (const TiXmlElement* e = robot->FirstChildElement("link"); e;
+       e = e->NextSiblingElement("link")) {
+    const std::string name = attribute(*e, "name");
+    if (name.empty()) throw InputError(file, e->Row(), 0, "a <link> without a name");
+    if (out.link_lines.count(name))
+      throw InputError(file, e->Row(), 0, "link '" + name + "' is defined twice (first at line " +
+                                              std::to_string(out.link_lines[name]) + ")");
+    out.link_lines[name] = e->Row();
+    out.links.emplace_back(name, e->Row());
+  }
+  if (out.links.empty()) throw InputError(file, robot->Row(), 0, "the robot has no <link>");
+  std::map<std::string, std::string> parent_joint;  // child link -> its joint
+  static const std::set<std::string> kTypes = {"revolute", "continuous", "prismatic", "fixed"};
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+       e = e->NextSiblingElement("joint")) {
+    const std::string name = attribute(*e, "name");
+    if (name.empty()) throw InputError(file, e->Row(), 0, "a <joint> without a name");
+    if (out.joint_lines.count(name))
+      throw InputError(file, e->Row(), 0, "joint '" + name + "' is defined twice (first at line " +
+                                              std::to_string(out.joint_lines[name]) + ")");
+    out.joint_lines[name] = e->Row();
+    out.joint_order.push_back(name);
+    const std::string type = attribute(*e, "type");
+    if (!kTypes.count(type))
+      throw InputError(file, e->Row(), 0,
+                       "joint '" + name + "' is of type '" + type +
+                           "'; valid: revolute, continuous, prismatic, fixed");
+    for (const char* end : {"parent", "child"}) {
+      const TiXmlElement* link = e->FirstChildElement(end);
+      const std::string linked = link ? attribute(*link, "link") : "";
+      const int line = link ? link->Row() : e->Row();
+      if (linked.empty())
+        throw InputError(file, line, 0, "joint '" + name + "' names no " + end + " link");
+      if (!out.link_lines.count(linked))
+        throw InputError(file, line, 0,
+                         "joint '" + name + "' names the " + end + " link '" + linked +
+                             "', which the file does not define");
+    }
+    const std::string child = attribute(*e->FirstChildElement("child"), "link");
+    if (parent_joint.count(child))
+      throw InputError(file, e->Row(), 0,
+                       "link '" + child + "' has two parents: joints '" + parent_joint[child] +
+                           "' and '" + name + "'");
+    parent_joint[child] = name;
+    if (child == attribute(*e->FirstChildElement("parent"), "link"))
+      throw InputError(file, e->Row(), 0, "joint '" + name + "' joins link '" + child +
+                                              "' to itself");
+  }
+  int roots = 0;
+  for (const auto& [name, line] : out.links) roots += parent_joint.count(name) ? 0 : 1;
+  if (roots != 1)
+    throw InputError(file, robot->Row(), 0,
+                     roots == 0 ? std::string("the links form a loop: no link is the root")
+                                : "the robot has " + std::to_string(roots) +
+                                      " links without a parent; one root is needed");
+  return out;
+}
+
+UrdfPose poseOf(const urdf::Pose& p) {
+  UrdfPose out;
+  out.xyz[0] = p.position.x;
+  out.xyz[1] = p.position.y;
+  out.xyz[2] = p.position.z;
+  out.quaternion[0] = p.rotation.w;
+  out.quaternion[1] = p.rotation.x;
+  out.quaternion[2] = p.rotation.y;
+  out.quaternion[3] = p.rotation.z;
+  return out;
+}
+
+// Whether the symmetric inertia matrix is one a rigid body can have: positive definite, its
+// principal moments meeting the triangle inequality (each at most the sum of the other two).
+bool physicalInertia(const UrdfLink& l) {
+  const double a = l.ixx, b = l.iyy, c = l.izz, d = l.ixy, e = l.ixz, f = l.iyz;
+  const double m2 = a * b - d * d;
+  const double det = a * (b * c - f * f) - d * (d * c - f * e) + e * (d * f - b * e);
+  if (!(a > 0 && m2 > 0 && det > 0)) return false;
+  // The principal moments from the characteristic polynomial (a real symmetric matrix).
+  const double q = (a + b + c) / 3;
+  const double p1 = d * d + e * e + f * f;
+  const double p2 = (a - q) * (a - q) + (b - q) * (b - q) + (c - q) * (c - q) + 2 * p1;
+  const double p = std::sqrt(p2 / 6);
+  double moments[3] = {a, b, c};
+  if (p > 0) {
+    const double bxx = (a - q) / p, byy = (b - q) / p, bzz = (c - q) / p;
+    const double bxy = d / p, bxz = e / p, byz = f / p;
+    const double r =
+        (bxx * (byy * bzz - byz * byz) - bxy * (bxy * bzz - byz * bxz) +
+         bxz * (bxy * byz - byy * bxz)) / 2;
+    const double phi = std::acos(std::max(-1.0, std::min(1.0, r))) / 3;
+    const double kPi = 3.14159265358979323846;
+    moments[0] = q + 2 * p * std::cos(phi);
+    moments[2] = q + 2 * p * std::cos(phi + 2 * kPi / 3);
+    moments[1] = 3 * q - moments[0] - moments[2];
+  }
+  const double tolerance = 1e-9 * (moments[0] + moments[1] + moments[2]);
+  for (int i = 0; i < 3; ++i)
+    if (moments[i] > moments[(i + 1) % 3] + moments[(i + 2) % 3] + tolerance) return false;
+  return true;
+}
+
+}  // namespace
+
+UrdfRobot parseUrdfText(const std::string& text, const std::string& file) {
+  const Outline outline = outlineOf(text, file);
+  urdf::ModelInterfaceSharedPtr model;
+  CapturedLog log;
+  {
+    std::lock_guard<std::mutex> lock(parseMutex());
+    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+    console_bridge::useOutputHandler(&log);
+    try {
+      model = urdf::parseURDF(text);
+    } catch (const std::exception& e) {
+      console_bridge::useOutputHandler(previous);
+      throw InputError(file, 0, 0, std::string("not a URDF robot: ") + e.what());
+    }
+    console_bridge::useOutputHandler(previous);
+  }
+  if (!model)
+    throw InputError(file, 0, 0,
+                     "not a URDF robot urdfdom can read" +
+                         (log.text().empty() ? std::string() : ": " + log.text()));
+
+  UrdfRobot robot;
+  robot.file = file;
+  robot.name = model->getName();
+  robot.root = model->getRoot()->name;
+  for (const auto& [name, line] : outline.links) {
+    const urdf::LinkConstSharedPtr source = model->getLink(name);
+    UrdfLink l;
+    l.name = name;
+    l.line = line;
+    auto where = [&](const std::string& what) {
+      return InputError(file, line, 0, "link '" + name + "': " + what);
+    };
+    if (source->inertial) {
+      const urdf::Inertial& in = *source->inertial;
+      l.has_inertial = true;
+      l.mass = in.mass;
+      l.inertial_origin = poseOf(in.origin);
+      l.ixx = in.ixx, l.ixy = in.ixy, l.ixz = in.ixz;
+      l.iyy = in.iyy, l.iyz = in.iyz, l.izz = in.izz;
+      if (!(l.mass > 0) || !std::isfinite(l.mass))
+        throw where("its mass must be positive, got " + std::to_string(l.mass) + " kg");
+      if (!physicalInertia(l))
+        throw where("its inertia (ixx " + std::to_string(l.ixx) + ", iyy " +
+                    std::to_string(l.iyy) + ", izz " + std::to_string(l.izz) +
+                    ") is not a rigid body's: it must be positive definite, each principal "
+                    "moment at most the sum of the other two");
+    }
+    for (const urdf::CollisionSharedPtr& c : source->collision_array) {
+      if (!c || !c->geometry) continue;
+      UrdfCollision out;
+      out.origin = poseOf(c->origin);
+      switch (c->geometry->type) {
+        case urdf::Geometry::SPHERE:
+          out.kind = UrdfCollision::Kind::Sphere;
+          out.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
+          break;
+        case urdf::Geometry::BOX: {
+          const auto& box = static_cast<const urdf::Box&>(*c->geometry);
+          out.kind = UrdfCollision::Kind::Box;
+          out.size[0] = box.dim.x, out.size[1] = box.dim.y, out.size[2] = box.dim.z;
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& cylinder = static_cast<const urdf::Cylinder&>(*c->geometry);
+          out.kind = UrdfCollision::Kind::Cylinder;
+          out.radius = cylinder.radius;
+          out.length = cylinder.length;
+          break;
+        }
+        default:
+          continue;  // a mesh: visual detail, ignored (doc/urdf.md)
+      }
+      l.collisions.push_back(out);
+    }
+    robot.links.push_back(std::move(l));
+  }
+  for (const std::string& name : outline.joint_order) {
+    const urdf::JointConstSharedPtr source = model->getJoint(name);
+    const int line = outline.joint_lines.at(name);
+    UrdfJoint j;
+    j.name = name;
+    j.line = line;
+    j.parent = source->parent_link_name;
+    j.child = source->child_link_name;
+    j.origin = poseOf(source->parent_to_joint_origin_transform);
+    switch (source->type) {
+      case urdf::Joint::REVOLUTE: j.kind = UrdfJoint::Kind::Revolute; break;
+      case urdf::Joint::CONTINUOUS: j.kind = UrdfJoint::Kind::Continuous; break;
+      case urdf::Joint::PRISMATIC: j.kind = UrdfJoint::Kind::Prismatic; break;
+      default: j.kind = UrdfJoint::Kind::Fixed; break;  // outlineOf() let only these through
+    }
+    if (j.kind != UrdfJoint::Kind::Fixed) {
+      const double n = std::sqrt(source->axis.x * source->axis.x +
+                                 source->axis.y * source->axis.y +
+                                 source->axis.z * source->axis.z);
+      if (!(n > 0))
+        throw InputError(file, line, 0, "joint '" + name + "': its axis has no direction");
+      j.axis[0] = source->axis.x / n, j.axis[1] = source->axis.y / n;
+      j.axis[2] = source->axis.z / n;
+    }
+    if (source->limits) {
+      j.effort = source->limits->effort;
+      j.velocity = source->limits->velocity;
+      if (j.kind == UrdfJoint::Kind::Revolute || j.kind == UrdfJoint::Kind::Prismatic) {
+        j.has_position_limits = true;
+        j.lower = source->limits->lower;
+        j.upper = source->limits->upper;
+        if (!(j.lower <= j.upper))
+          throw InputError(file, line, 0,
+                           "joint '" + name + "': its lower limit " + std::to_string(j.lower) +
+                               " exceeds its upper limit " + std::to_string(j.upper));
+      }
+      if (j.effort < 0 || j.velocity < 0)
+        throw InputError(file, line, 0,
+                         "joint '" + name + "': its effort and velocity limits must not be "
+                                            "negative");
+    }
+    robot.joints.push_back(std::move(j));
+  }
+
+  // A link that moves must carry mass: its own or a fixed child's. The root moves too (it
+  // floats) unless a study fixes it; model/urdf_body.h checks that case.
+  for (const UrdfJoint* j : robot.movingJoints()) {
+    double mass = 0.0;
+    std::vector<std::string> todo = {j->child};
+    while (!todo.empty()) {
+      const std::string link = todo.back();
+      todo.pop_back();
+      mass += robot.link(link)->mass;
+      for (const UrdfJoint& k : robot.joints)
+        if (k.parent == link && k.kind == UrdfJoint::Kind::Fixed) todo.push_back(k.child);
+    }
+    if (!(mass > 0)) {
+      const UrdfLink& child = *robot.link(j->child);
+      throw InputError(file, child.line, 0,
+                       "link '" + child.name + "' moves (joint '" + j->name +
+                           "') but has no <inertial>, nor has any link fixed to it");
+    }
+  }
+  return robot;
+}
+
+UrdfRobot readUrdfFile(const std::string& path) {
+  return parseUrdfText(readTextFile(path, "URDF file", std::size_t(16) << 20), path);
+}
+
+}  // namespace gaitforge
