@@ -19,6 +19,7 @@
 #include "gaitforge/report/plots.h"
 #include "gaitforge/report/time_series_export.h"
 #include "gaitforge/report/animation.h"
+#include "gaitforge/run/body_export.h"
 #include "gaitforge/distributed/cluster.h"
 #include "gaitforge/run/compare.h"
 #include "gaitforge/run/distributed_compare.h"
@@ -197,6 +198,13 @@ int main(int argc, char** argv) {
   contrast_cmd->add_option("second", contrast_b, "results folder")->required();
   contrast_cmd->add_option("--phase", contrast_phase, "which phase (default: the one there is)");
 
+  std::string urdf_body, urdf_out;
+  CLI::App* export_urdf_cmd = app.add_subcommand(
+      "export-urdf", "write a body file (studies/bodies/) as URDF, for any URDF viewer or "
+                     "simulator (doc/urdf.md)");
+  export_urdf_cmd->add_option("body", urdf_body, "body file")->required()->check(CLI::ExistingFile);
+  export_urdf_cmd->add_option("--out", urdf_out, "the URDF file to write")->required();
+
   CLI::App* catalog_cmd = app.add_subcommand(
       "catalog", "print every model, cost, gene, option and optimizer setting a study can name");
 
@@ -234,6 +242,12 @@ int main(int argc, char** argv) {
           app.get_subcommands().front()->get_name() + "' without mpirun");
     if (*catalog_cmd) {
       std::cout << gaitforge::study::catalogMarkdown(gaitforge::catalog());
+      return 0;
+    }
+    if (*export_urdf_cmd) {
+      const std::string urdf = gaitforge::bodyFileAsUrdf(urdf_body);  // refused before writing
+      gaitforge::writeFileAtomically(absolutePath(urdf_out), urdf);
+      std::cout << absolutePath(urdf_out) << "\n";
       return 0;
     }
     if (*contrast_cmd) {
