@@ -738,3 +738,29 @@ TEST_F(CliTest, AnimateDrawsARealTimeGifOfTheRecordedRun) {
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("10, 20, 25 or 50"), std::string::npos) << refused.err;
 }
+
+// --- export-urdf: a body file as URDF ----------------------------------------------------------
+
+TEST_F(CliTest, ExportUrdfWritesTheBodyAndRefusesABrokenOneWritingNothing) {
+  const fs::path bodies = fs::path(GAITFORGE_SOURCE_DIR) / "studies" / "bodies";
+  const fs::path urdf = dir_ / "hexapod.urdf";
+  const Output written =
+      run({"export-urdf", (bodies / "hexapod.toml").string(), "--out", urdf.string()});
+  ASSERT_EQ(written.status, 0) << written.err;
+  EXPECT_NE(written.out.find(urdf.string()), std::string::npos) << written.out;
+  const std::string text = readFile(urdf);
+  EXPECT_NE(text.find("<robot name=\"hexapod\">"), std::string::npos);
+  for (const char* leg : {"front_left", "middle_right", "hind_left"})
+    EXPECT_NE(text.find(std::string("<link name=\"") + leg + "_foot\">"), std::string::npos)
+        << leg;
+
+  const fs::path broken = dir_ / "broken.toml";
+  writeFile(broken.string(),
+            replaceOnce(readFile(bodies / "hexapod.toml"), "length = 0.5", "length = -0.5"));
+  const fs::path refused_out = dir_ / "broken.urdf";
+  const Output refused = run({"export-urdf", broken.string(), "--out", refused_out.string()});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find(broken.string() + ":"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(refused_out));
+}
+
