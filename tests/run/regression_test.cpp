@@ -172,9 +172,14 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            Stored{"ch6_trot_backward", 0.75, 0.083, false, NAN,
                                                   -0.05},
                                            // the hexapod's closed-loop walk from its body
-                                           // file, 20 s at 0.145 m/s, not yet a tripod by
-                                           // the rule (doc/results.md, issue 40)
-                                           Stored{"hexapod_walk", 0.5, 0.14}),
+                                           // file, 20 s at 0.145 m/s, 0.569 on footfalls
+                                           // without bounces: 0.001 of a cycle short of the
+                                           // tripod rule (doc/results.md, issue 40)
+                                           Stored{"hexapod_walk", 0.55, 0.14},
+                                           // the octopod's closed-loop walk, 20 s at 0.178
+                                           // m/s keeping the alternating tetrapod's rule
+                                           // (doc/results.md, issue 40)
+                                           Stored{"octopod_walk", 0.8, 0.17}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
