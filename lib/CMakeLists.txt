@@ -53,7 +53,7 @@ target_include_directories(gaitforge_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gaitforge_sim SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_compile_options(gaitforge_sim PRIVATE -Wall -Wextra)
 target_link_libraries(gaitforge_sim PUBLIC gaitforge_base ${Simbody_LIBRARIES}
-  nlohmann_json::nlohmann_json PRIVATE PkgConfig::URDFDOM)
+  nlohmann_json::nlohmann_json PRIVATE PkgConfig::URDFDOM Eigen3::Eigen)
 
 # The cluster transport (distributed/cluster.cpp) speaks MPI only when the build found it.
 if(MPI_CXX_FOUND)

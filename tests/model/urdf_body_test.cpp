@@ -117,7 +117,6 @@ TEST(UrdfBody, APassiveDoublePendulumKeepsItsEnergy) {
     stepper.stepTo(t);
     m.system.realize(stepper.getState(), Stage::Dynamics);
     worst = std::max(worst, std::abs(m.system.calcEnergy(stepper.getState()) - e0));
-    ASSERT_GT(m.system.calcKineticEnergy(stepper.getState()) + 1e-12, 0.0);
   }
   // Against the energy the swing trades: (m1 c1 + m2 l1 + m2 c2) g of height a radian.
   EXPECT_LT(worst, 1e-6 * (kM1 * kL1 / 2 + kM2 * kL1 + kM2 * kL2 / 2) *

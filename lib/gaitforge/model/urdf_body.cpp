@@ -29,46 +29,22 @@ Transform transformOf(const UrdfPose& p) {
   return Transform(Rotation(q), Vec3(p.xyz[0], p.xyz[1], p.xyz[2]));
 }
 
-// A link's mass, centre of mass and central inertia, all in some body frame B.
-struct MassInB {
-  double mass = 0.0;
-  Vec3 com = Vec3(0, 0, 0);
-  Mat33 central = Mat33(0, 0, 0, 0, 0, 0, 0, 0, 0);  // about the centre of mass, B's axes
-};
-
-MassInB linkMassIn(const UrdfLink& link, const Transform& X_BL) {
-  MassInB out;
-  if (!link.has_inertial) return out;
+// A link's mass properties in the frame B of the body it belongs to (its frame there X_BL):
+// the inertia about B's origin, so that the links merged into one body add up.
+MassProperties linkMassIn(const UrdfLink& link, const Transform& X_BL) {
+  if (!link.has_inertial) return MassProperties(0, Vec3(0), Inertia(0));
   const Transform X_BI = X_BL * transformOf(link.inertial_origin);
-  const Mat33 in_I(link.ixx, link.ixy, link.ixz, link.ixy, link.iyy, link.iyz, link.ixz, link.iyz,
-               link.izz);
-  const Mat33 R = X_BI.R().asMat33();
-  out.mass = link.mass;
-  out.com = X_BI.p();
-  out.central = R * in_I * ~R;
-  return out;
+  const Inertia central_I(link.ixx, link.iyy, link.izz, link.ixy, link.ixz, link.iyz);
+  const Inertia central_B = central_I.reexpress(~X_BI.R());
+  return MassProperties(link.mass, X_BI.p(), central_B.shiftFromMassCenter(-X_BI.p(), link.mass));
 }
 
-// Two bodies' mass properties as one (the parallel-axis theorem about their joint centre).
-MassInB combined(const MassInB& a, const MassInB& b) {
-  const double m = a.mass + b.mass;
+// Two parts of one body as one: the masses and the inertias about the origin add.
+MassProperties combined(const MassProperties& a, const MassProperties& b) {
+  const double m = a.getMass() + b.getMass();
   if (m == 0.0) return a;
-  MassInB out;
-  out.mass = m;
-  out.com = (a.mass * a.com + b.mass * b.com) / m;
-  auto shifted = [&](const MassInB& part) {
-    const Vec3 d = part.com - out.com;
-    const Mat33 identity(1, 0, 0, 0, 1, 0, 0, 0, 1);
-    return part.central + part.mass * (dot(d, d) * identity - d * ~d);
-  };
-  out.central = shifted(a) + shifted(b);
-  return out;
-}
-
-MassProperties massPropertiesOf(const MassInB& m) {
-  const Inertia central(SymMat33(m.central[0][0], m.central[1][0], m.central[1][1],
-                                 m.central[2][0], m.central[2][1], m.central[2][2]));
-  return MassProperties(m.mass, m.com, central.shiftFromMassCenter(-m.com, m.mass));
+  return MassProperties(m, (a.getMass() * a.getMassCenter() + b.getMass() * b.getMassCenter()) / m,
+                        a.getInertia() + b.getInertia());
 }
 
 // A frame whose `axis` lies along the given direction (the pin's z, the slider's x).
@@ -106,13 +82,14 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
         X_BL[j.child] = Transform();
       }
     }
-  std::map<std::string, MassInB> mass;
+  std::map<std::string, MassProperties> mass;
   for (const std::string& name : order) {
-    MassInB& m = mass[body_link[name]];
+    MassProperties& m = mass.emplace(body_link[name], MassProperties(0, Vec3(0), Inertia(0)))
+                            .first->second;
     m = combined(m, linkMassIn(*robot.link(name), X_BL[name]));
     out.total_mass += robot.link(name)->mass;
   }
-  if (!options.fixed_root && !(mass[robot.root].mass > 0))
+  if (!options.fixed_root && !(mass.at(robot.root).getMass() > 0))
     throw InputError(robot.file, robot.link(robot.root)->line, 0,
                      "link '" + robot.root + "' is the root and floats, but neither it nor a "
                      "link fixed to it has an <inertial>");
@@ -123,7 +100,7 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
   // The root's outboard frame M is the program's axes in the root (R_BM = ~R_GB at rest), so
   // that a free root's coordinates are the program's: its translation y is its height.
   const Transform X_BM(~urdfToProgram(), Vec3(0));
-  const Body::Rigid root_body(massPropertiesOf(mass[robot.root]));
+  const Body::Rigid root_body(mass.at(robot.root));
   if (options.fixed_root)
     bodies[robot.root] = MobilizedBody::Weld(m.matter.Ground(), Transform(), root_body, X_BM);
   else
@@ -134,7 +111,7 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
     if (j == nullptr || j->kind == UrdfJoint::Kind::Fixed) continue;
     const std::string& parent_body = body_link[j->parent];
     const Transform X_PJ = X_BL[j->parent] * transformOf(j->origin);
-    const Body::Rigid body(massPropertiesOf(mass[name]));
+    const Body::Rigid body(mass.at(name));
     MobilizedBody mobod;
     if (j->kind == UrdfJoint::Kind::Prismatic) {
       const Rotation R = alongAxis(j->axis, XAxis);

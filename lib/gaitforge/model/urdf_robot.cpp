@@ -5,6 +5,7 @@
 #include <mutex>
 #include <set>
 
+#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -72,11 +73,22 @@ std::string attribute(const TiXmlElement& e, const char* name) {
 // without saying where, or would accept but this program cannot build, refused here by name
 // and line.
 struct Outline {
-  std::string robot;
-  std::vector<std::pair<std::string, int>> links;  // name, line, in the file's order
-  std::map<std::string, int> link_lines, joint_lines;
-  std::vector<std::string> joint_order;
+  // name, line, in the file's order
+  std::vector<std::pair<std::string, int>> links, joints;
 };
+
+// The name of `e`, a <kind>, refused when it has none or an earlier <kind> had it (`seen`: the
+// names so far and their lines).
+std::string nameOnce(const TiXmlElement& e, const std::string& kind,
+                     std::map<std::string, int>& seen, const std::string& file) {
+  const std::string name = attribute(e, "name");
+  if (name.empty()) throw InputError(file, e.Row(), 0, "a <" + kind + "> without a name");
+  const auto [first, added] = seen.emplace(name, e.Row());
+  if (!added)
+    throw InputError(file, e.Row(), 0, kind + " '" + name + "' is defined twice (first at line " +
+                                           std::to_string(first->second) + ")");
+  return name;
+}
 
 Outline outlineOf(const std::string& text, const std::string& file) {
   TiXmlDocument doc;
@@ -90,29 +102,17 @@ Outline outlineOf(const std::string& text, const std::string& file) {
     throw InputError(file, robot ? robot->Row() : 0, 0,
                      "not a URDF file: its root element must be <robot>");
   Outline out;
-  out.robot = attribute(*robot, "name");
+  std::map<std::string, int> link_lines, joint_lines;
   for (const TiXmlElement* e = robot->FirstChildElement("link"); e;
-       e = e->NextSiblingElement("link")) {
-    const std::string name = attribute(*e, "name");
-    if (name.empty()) throw InputError(file, e->Row(), 0, "a <link> without a name");
-    if (out.link_lines.count(name))
-      throw InputError(file, e->Row(), 0, "link '" + name + "' is defined twice (first at line " +
-                                              std::to_string(out.link_lines[name]) + ")");
-    out.link_lines[name] = e->Row();
-    out.links.emplace_back(name, e->Row());
-  }
+       e = e->NextSiblingElement("link"))
+    out.links.emplace_back(nameOnce(*e, "link", link_lines, file), e->Row());
   if (out.links.empty()) throw InputError(file, robot->Row(), 0, "the robot has no <link>");
   std::map<std::string, std::string> parent_joint;  // child link -> its joint
   static const std::set<std::string> kTypes = {"revolute", "continuous", "prismatic", "fixed"};
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
        e = e->NextSiblingElement("joint")) {
-    const std::string name = attribute(*e, "name");
-    if (name.empty()) throw InputError(file, e->Row(), 0, "a <joint> without a name");
-    if (out.joint_lines.count(name))
-      throw InputError(file, e->Row(), 0, "joint '" + name + "' is defined twice (first at line " +
-                                              std::to_string(out.joint_lines[name]) + ")");
-    out.joint_lines[name] = e->Row();
-    out.joint_order.push_back(name);
+    const std::string name = nameOnce(*e, "joint", joint_lines, file);
+    out.joints.emplace_back(name, e->Row());
     const std::string type = attribute(*e, "type");
     if (!kTypes.count(type))
       throw InputError(file, e->Row(), 0,
@@ -124,7 +124,7 @@ Outline outlineOf(const std::string& text, const std::string& file) {
       const int line = link ? link->Row() : e->Row();
       if (linked.empty())
         throw InputError(file, line, 0, "joint '" + name + "' names no " + end + " link");
-      if (!out.link_lines.count(linked))
+      if (!link_lines.count(linked))
         throw InputError(file, line, 0,
                          "joint '" + name + "' names the " + end + " link '" + linked +
                              "', which the file does not define");
@@ -164,32 +164,12 @@ UrdfPose poseOf(const urdf::Pose& p) {
 // Whether the symmetric inertia matrix is one a rigid body can have: positive definite, its
 // principal moments meeting the triangle inequality (each at most the sum of the other two).
 bool physicalInertia(const UrdfLink& l) {
-  const double a = l.ixx, b = l.iyy, c = l.izz, d = l.ixy, e = l.ixz, f = l.iyz;
-  const double m2 = a * b - d * d;
-  const double det = a * (b * c - f * f) - d * (d * c - f * e) + e * (d * f - b * e);
-  if (!(a > 0 && m2 > 0 && det > 0)) return false;
-  // The principal moments from the characteristic polynomial (a real symmetric matrix).
-  const double q = (a + b + c) / 3;
-  const double p1 = d * d + e * e + f * f;
-  const double p2 = (a - q) * (a - q) + (b - q) * (b - q) + (c - q) * (c - q) + 2 * p1;
-  const double p = std::sqrt(p2 / 6);
-  double moments[3] = {a, b, c};
-  if (p > 0) {
-    const double bxx = (a - q) / p, byy = (b - q) / p, bzz = (c - q) / p;
-    const double bxy = d / p, bxz = e / p, byz = f / p;
-    const double r =
-        (bxx * (byy * bzz - byz * byz) - bxy * (bxy * bzz - byz * bxz) +
-         bxz * (bxy * byz - byy * bxz)) / 2;
-    const double phi = std::acos(std::max(-1.0, std::min(1.0, r))) / 3;
-    const double kPi = 3.14159265358979323846;
-    moments[0] = q + 2 * p * std::cos(phi);
-    moments[2] = q + 2 * p * std::cos(phi + 2 * kPi / 3);
-    moments[1] = 3 * q - moments[0] - moments[2];
-  }
-  const double tolerance = 1e-9 * (moments[0] + moments[1] + moments[2]);
-  for (int i = 0; i < 3; ++i)
-    if (moments[i] > moments[(i + 1) % 3] + moments[(i + 2) % 3] + tolerance) return false;
-  return true;
+  Eigen::Matrix3d m;
+  m << l.ixx, l.ixy, l.ixz, l.ixy, l.iyy, l.iyz, l.ixz, l.iyz, l.izz;
+  if (!m.allFinite()) return false;
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+  const double sum = moments.sum();
+  return moments.minCoeff() > 0 && moments.maxCoeff() <= sum - moments.maxCoeff() + 1e-9 * sum;
 }
 
 }  // namespace
@@ -271,9 +251,8 @@ UrdfRobot parseUrdfText(const std::string& text, const std::string& file) {
     }
     robot.links.push_back(std::move(l));
   }
-  for (const std::string& name : outline.joint_order) {
+  for (const auto& [name, line] : outline.joints) {
     const urdf::JointConstSharedPtr source = model->getJoint(name);
-    const int line = outline.joint_lines.at(name);
     UrdfJoint j;
     j.name = name;
     j.line = line;

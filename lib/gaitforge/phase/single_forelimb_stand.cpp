@@ -22,8 +22,6 @@ std::vector<std::string> canonicalGenes(const std::optional<study::BodyDescripti
   return names;
 }
 
-constexpr std::size_t kPulseGenes = 9;
-
 }  // namespace
 
 const std::vector<std::string>& SingleForelimbStandPhase::geneNames() {
@@ -39,9 +37,10 @@ SingleForelimbStandPhase::SingleForelimbStandPhase(
       designed_(std::move(designed)),
       slots_(canonicalGenes(designed_), gene_order, "single_forelimb") {
   if (designed_) {
+    // The body as its file describes it: each design value at its range's middle.
+    spec_ = supportedLimbOf(*designed_);
     for (const study::DesignGene& gene : designed_->design)
-      design_.push_back((gene.min + gene.max) / 2);  // the body as its file describes it
-    spec_ = supportedLimbOf(withDesign(*designed_, design_));
+      design_.push_back((gene.min + gene.max) / 2);
   }
   model_ = buildSingleForelimb(spec_);
 }
@@ -49,7 +48,8 @@ SingleForelimbStandPhase::SingleForelimbStandPhase(
 const Mechanism& SingleForelimbStandPhase::prepare(const std::vector<double>& genes) {
   if (!designed_) return *model_.mechanism;
   const std::vector<double> p = slots_.canonical(genes);
-  const std::vector<double> design(p.begin() + kPulseGenes, p.end());
+  const std::vector<double> design(
+      p.begin() + static_cast<std::ptrdiff_t>(standingPulseGeneNames().size()), p.end());
   if (design != design_) {
     const ForelimbSpec spec = supportedLimbOf(withDesign(*designed_, design));
     model_ = buildSingleForelimb(spec);  // validates: a design it cannot build is an error here

@@ -31,12 +31,8 @@ std::string robotName(const std::string& path) {
 }  // namespace
 
 std::string bodyFileAsUrdf(const std::string& body_path) {
-  study::BodyDescription body = study::readBodyFile(body_path, leggedBodyModel());
-  if (!body.design.empty()) {
-    std::vector<double> middles;
-    for (const study::DesignGene& gene : body.design) middles.push_back((gene.min + gene.max) / 2);
-    body = withDesign(body, middles);
-  }
+  // A design gene's value in the description is its range's middle (study/study.h).
+  const study::BodyDescription body = study::readBodyFile(body_path, leggedBodyModel());
   const LeggedBody built = buildLeggedBody(bodySpecOf(body));
   return urdfOf(*built.mechanism, robotName(body_path));
 }
