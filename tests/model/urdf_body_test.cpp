@@ -181,7 +181,9 @@ TEST(UrdfBody, AFixedJointMergesItsChildsMassAndCentreOfMass) {
   // The payload's centre: its frame 0.2 along y and 0.1 along z, turned 0.3 about z.
   const Vec3 payload = Vec3(0, 0.2, 0.1) + Vec3(0.05 * std::cos(0.3), 0.05 * std::sin(0.3), 0);
   const Vec3 com = (2.0 * Vec3(0.1, 0, 0) + 0.5 * payload) / 2.5;
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(mp.getMassCenter()[i], com[i], 1e-15) << i;
+  // The root body has the program's axes: the URDF frame's com turned by urdfToProgram().
+  const Vec3 com_in_body = urdfToProgram() * com;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(mp.getMassCenter()[i], com_in_body[i], 1e-15) << i;
   EXPECT_NEAR(body.mechanism->matter.calcSystemMassCenterLocationInGround(s)[1],
               1.0 + com[2], 1e-15);  // URDF z is up
 }

@@ -38,8 +38,8 @@ TEST(UrdfExport, TheThesisQuadrupedComesBackAsTheSameRobot) {
   EXPECT_NEAR(back.total_mass, thesisQuadrupedBody().totalMass() + 2 * gimbals * kLightLinkMass,
               1e-12);
 
-  // At q = 0 in both, each foot's centre in the torso's frame: the URDF root link's frame is
-  // the torso's turned by urdfToProgram().
+  // At q = 0 in both, each foot's centre in the torso's frame: the URDF root body has the
+  // program's axes, as the torso has.
   State s = m.initialState();
   for (MobilizedBodyIndex i(2); i < m.matter.getNumBodies(); ++i)
     m.matter.getMobilizedBody(i).setQToFitTransform(s, Transform());
@@ -52,15 +52,14 @@ TEST(UrdfExport, TheThesisQuadrupedComesBackAsTheSameRobot) {
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.radius, b.radius);
     const Vec3 p_a = a.body.findStationLocationInAnotherBody(s, a.p_BC, original.torso);
-    const Vec3 p_b =
-        urdfToProgram() * b.body.findStationLocationInAnotherBody(t, b.p_BC, back.root);
+    const Vec3 p_b = b.body.findStationLocationInAnotherBody(t, b.p_BC, back.root);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(p_a[k], p_b[k], 1e-12) << a.name << " " << k;
   }
   // The whole body's centre of mass in the torso's frame, the light links aside.
   const Vec3 com_a =
       ~original.torso.getBodyTransform(s) * m.matter.calcSystemMassCenterLocationInGround(s);
-  const Vec3 com_b = urdfToProgram() * (~back.root.getBodyTransform(t) *
-                                        back.mechanism->matter.calcSystemMassCenterLocationInGround(t));
+  const Vec3 com_b = ~back.root.getBodyTransform(t) *
+                     back.mechanism->matter.calcSystemMassCenterLocationInGround(t);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(com_a[k], com_b[k], 1e-6) << k;
 }
 

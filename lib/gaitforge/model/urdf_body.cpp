@@ -69,7 +69,9 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
   std::map<std::string, Transform> X_BL;
   std::vector<std::string> order = {robot.root};  // parents before children
   body_link[robot.root] = robot.root;
-  X_BL[robot.root] = Transform();
+  // The root's body frame has the program's axes (see the top): the root link's URDF frame
+  // sits in it turned by urdfToProgram(), and everything below follows from there.
+  X_BL[robot.root] = Transform(urdfToProgram(), Vec3(0));
   for (std::size_t i = 0; i < order.size(); ++i)
     for (const UrdfJoint& j : robot.joints) {
       if (j.parent != order[i]) continue;
@@ -97,15 +99,16 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
   out.mechanism = std::make_unique<Mechanism>(options.contact);
   Mechanism& m = *out.mechanism;
   std::map<std::string, MobilizedBody> bodies;
-  // The root's outboard frame M is the program's axes in the root (R_BM = ~R_GB at rest), so
-  // that a free root's coordinates are the program's: its translation y is its height.
-  const Transform X_BM(~urdfToProgram(), Vec3(0));
+  // The root body's frame has the program's axes, so a free root's coordinates are the
+  // program's (its translation y is its height) and its attitude reads as a torso's.
+  const Transform X_BM;
   const Body::Rigid root_body(mass.at(robot.root));
   if (options.fixed_root)
     bodies[robot.root] = MobilizedBody::Weld(m.matter.Ground(), Transform(), root_body, X_BM);
   else
     bodies[robot.root] = MobilizedBody::Free(m.matter.Ground(), Transform(), root_body, X_BM);
   out.root = bodies[robot.root];
+  if (!options.fixed_root) m.attitudes.push_back({robot.root, out.root});
   for (const std::string& name : order) {
     const UrdfJoint* j = robot.parentJoint(name);
     if (j == nullptr || j->kind == UrdfJoint::Kind::Fixed) continue;
@@ -130,9 +133,8 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
     if (std::find(options.driven.begin(), options.driven.end(), j.urdf.name) ==
         options.driven.end())
       continue;
-    const bool slider = j.urdf.kind == UrdfJoint::Kind::Prismatic;
-    m.joints.push_back({j.urdf.name, j.mobod, addPrescribedSpeed(j.mobod, 1),
-                        {slider ? "position" : "angle"}});
+    // One coordinate, unnamed: its channels are the joint's name ("knee_angle_rad").
+    m.joints.push_back({j.urdf.name, j.mobod, addPrescribedSpeed(j.mobod, 1), {""}});
   }
 
   // Feet on their spheres; every other collision shape watched for touching the ground.

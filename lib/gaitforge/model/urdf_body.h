@@ -7,8 +7,11 @@
 // - the root link floats (a free mobilizer) unless fixed_root welds it to the ground.
 //
 // Frames: URDF is z-up (x forward, y left); the program is y-up (x forward, z right). The one
-// conversion is at the root's inboard frame, a rotation of -90 degrees about x (URDF z -> y,
-// URDF y -> -z); every link frame, origin and axis below it stays as the file gives it.
+// conversion is the root link's frame in the root body's, a rotation of -90 degrees about x
+// (URDF z -> y, URDF y -> -z): the root body has the program's axes (x forward, y up, as a
+// torso's attitude reads), and every link frame, origin and axis below it stays as the file
+// gives it. A floating root is also the mechanism's attitude body (its yaw, pitch and roll
+// recorded under the root link's name).
 //
 // The feet are the links `feet` names, each on its sphere collision, touching the ground with
 // `material`. Every other collision shape (box, cylinder, sphere) is a Shape the ground-touch

@@ -20,7 +20,8 @@ struct DrivenJoint {
   std::string name;                      // e.g. "top"; channel names derive from it
   SimTK::MobilizedBody mobod;
   PrescribedSpeed* motion = nullptr;     // owned by the System
-  std::vector<std::string> axes;         // one name per mobility, e.g. {"pitch"}
+  // One name per mobility, e.g. {"pitch"}; a one-mobility joint may give {""} (no axis name).
+  std::vector<std::string> axes;
 };
 
 // A passive prismatic suspension: spring length = rest_length + q of `slider`.

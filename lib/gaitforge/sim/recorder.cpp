@@ -15,7 +15,8 @@ Recorder::Recorder(const Mechanism& mechanism) : mechanism_(mechanism) {
     for (const auto& joint : *list) driven_.push_back(&joint);
   for (const DrivenJoint* joint : driven_) {
     for (const auto& axis : joint->axes) {
-      const std::string base = joint->name + "_" + axis;
+      // A one-axis joint may leave its axis unnamed (a URDF joint: "knee_angle_rad").
+      const std::string base = axis.empty() ? joint->name : joint->name + "_" + axis;
       energies_.push_back({base});
       for (const char* suffix : {"_angle_rad", "_speed_rad_s", "_torque_Nm", "_power_W"})
         header_.push_back(base + suffix);
