@@ -12,6 +12,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/core/text_file.h"
+#include "gaitforge/study/study.h"
 
 namespace gaitforge {
 
@@ -317,7 +318,7 @@ UrdfRobot parseUrdfText(const std::string& text, const std::string& file) {
 }
 
 UrdfRobot readUrdfFile(const std::string& path) {
-  return parseUrdfText(readTextFile(path, "URDF file", std::size_t(16) << 20), path);
+  return parseUrdfText(readTextFile(path, "URDF file", study::kMaxUrdfBytes), path);
 }
 
 }  // namespace gaitforge

@@ -59,6 +59,15 @@ json phaseJson(const study::PhaseSpec& p) {
       phase["body"]["design"] = design;
     }
   }
+  // The robot's text with its use: a hand-over replays without the URDF file.
+  if (p.robot) {
+    json groups = json::array();
+    for (const auto& group : p.robot->groups) groups.push_back(group);
+    phase["robot"] = {{"file", p.robot->file},       {"text", p.robot->text},
+                      {"feet", p.robot->feet},       {"driven", p.robot->driven},
+                      {"posture", p.robot->posture}, {"groups", groups},
+                      {"fixed_root", p.robot->fixed_root}};
+  }
   return phase;
 }
 
@@ -214,7 +223,7 @@ class HandoverReader {
     object(j, at, "a phase as its study gave it");
     checkKeys(j, at, "a recorded phase",
               {"name", "model", "cost", "duration", "simulation", "choices", "values", "genes",
-               "body"});
+               "body", "robot"});
     const study::Catalog& known = catalog();
     study::PhaseSpec p;
 
@@ -281,6 +290,21 @@ class HandoverReader {
     p.options = settings(written, at, model->options);
 
     if (j.contains("body")) p.body = body(j["body"], at.key("body"), *model);
+    // A URDF robot's genes are its joints' (study/catalog.h robot_genes).
+    study::CostInfo robot_cost;
+    if (j.contains("robot") != static_cast<bool>(model->robot_genes))
+      fail(at, at.name + (model->robot_genes ? " lacks the robot of model '"
+                                             : " records a robot, which model '") +
+                   model->name + (model->robot_genes ? "'" : "' takes none"));
+    if (j.contains("robot")) {
+      p.robot = robot(j["robot"], at.key("robot"));
+      try {
+        robot_cost = model->robot_genes(p);
+      } catch (const InputError& e) {
+        fail(at.key("robot"), at.key("robot").name + ": " + e.what());
+      }
+      cost = &robot_cost;
+    }
     std::vector<std::string> design;
     if (p.body)
       for (const study::DesignGene& gene : p.body->design) design.push_back(gene.name);
@@ -293,6 +317,40 @@ class HandoverReader {
       if (const auto problem = model->genes_problem(p))
         fail(at.key("genes"), at.key("genes").name + ": " + *problem);
     return p;
+  }
+
+  // A recorded robot (phaseJson): the URDF's text and how the phase used it.
+  study::RobotUse robot(const json& j, const Place& at) const {
+    object(j, at, "a URDF robot");
+    checkKeys(j, at, "a URDF robot",
+              {"file", "text", "feet", "driven", "posture", "groups", "fixed_root"});
+    study::RobotUse r;
+    r.file = string(member(j, at, "file"), at.key("file"));
+    r.text = string(member(j, at, "text"), at.key("text"));
+    r.feet = strings(member(j, at, "feet"), at.key("feet"));
+    r.driven = strings(member(j, at, "driven"), at.key("driven"));
+    const Place posture_at = at.key("posture");
+    const json& posture = member(j, at, "posture");
+    object(posture, posture_at, "joint -> coordinate");
+    for (const auto& [joint, q] : posture.items())
+      r.posture[joint] = number(q, posture_at.key(joint));
+    const Place groups_at = at.key("groups");
+    const json& groups = member(j, at, "groups");
+    array(groups, groups_at, "groups of feet");
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      r.groups.push_back(strings(groups[i], groups_at.item(i)));
+    const json& fixed = member(j, at, "fixed_root");
+    if (!fixed.is_boolean())
+      fail(at.key("fixed_root"), at.key("fixed_root").name + " must be true or false");
+    r.fixed_root = fixed.get<bool>();
+    return r;
+  }
+
+  std::vector<std::string> strings(const json& j, const Place& at) const {
+    array(j, at, "names");
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < j.size(); ++i) names.push_back(string(j[i], at.item(i)));
+    return names;
   }
 
   // A recorded body (phaseJson): its torso and legs through the model's body tables, and what

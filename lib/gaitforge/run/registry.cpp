@@ -14,6 +14,7 @@
 #include "gaitforge/phase/quadruped/phase.h"
 #include "gaitforge/phase/single_forelimb_stand.h"
 #include "gaitforge/phase/two_link_spring.h"
+#include "gaitforge/phase/urdf/phase.h"
 #include "gaitforge/run/phase_problem.h"
 #include "gaitforge/simopt/simbody_cmaes.h"
 
@@ -66,6 +67,7 @@ const std::vector<PhaseDescriptor>& phaseDescriptors() {
                                       singleForelimbStandDescriptor()};
     for (auto& cart : forelimbCartDescriptors()) d.push_back(std::move(cart));
     d.push_back(quadrupedDescriptor());
+    d.push_back(urdfDescriptor());
     return d;
   }();
   return all;

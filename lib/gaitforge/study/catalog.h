@@ -45,6 +45,10 @@ struct ModelInfo {
   SettingsSchema body_torso, body_leg;
   std::function<std::optional<std::pair<std::string, std::string>>(const BodyDescription&)>
       body_problem;
+  // Its phases name a URDF robot ([phase.robot]): robot_genes gives the genes `phase`'s cost
+  // takes on that robot (they depend on its joints), its options read; it throws InputError
+  // naming the URDF file and element for a robot it cannot build or a name the robot lacks.
+  std::function<CostInfo(const PhaseSpec& phase)> robot_genes;
   // What a phase's genes, options and body together cannot run (the middle legs' own genes on
   // a body without middle legs, say), or nothing; refused at the phase's genes.
   std::function<std::optional<std::string>(const PhaseSpec&)> genes_problem;

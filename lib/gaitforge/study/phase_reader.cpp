@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "gaitforge/core/error.h"
+#include "gaitforge/core/text_file.h"
 #include "gaitforge/study/body_file.h"
 
 namespace gaitforge::study {
@@ -14,7 +15,7 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
   checkKeys(table, path, where,
             {"name", "model", "cost", "duration", "simulation", "gene", "options", "start_from",
              "start_file", "start_optimizer", "optimizers", "dimension", "min", "max", "trial",
-             "body"});
+             "body", "robot"});
   PhaseSpec phase;
   phase.where = locate(table);
 
@@ -89,7 +90,26 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
                       "' takes no body file (the quadruped's phases do)");
     phase.body = readBodyFile(existingFile(*body, key, "body file"), *model);
   }
+  if (const toml::node* robot = table.get("robot")) {
+    if (!model->robot_genes)
+      fail(*robot, child(path, "robot") + ": model '" + model->name +
+                       "' takes no URDF robot (model 'urdf' does)");
+    phase.robot = readRobot(*robot, child(path, "robot"));
+  } else if (model->robot_genes) {
+    fail(table, path + ": model '" + model->name + "' needs a [phase.robot] table naming its "
+                "URDF file and feet (doc/urdf.md)");
+  }
   readOptions(table, child(path, "options"), *model, phase);
+  // On a URDF robot the cost's genes follow the robot's joints.
+  CostInfo robot_cost;
+  if (phase.robot) {
+    try {
+      robot_cost = model->robot_genes(phase);
+    } catch (const InputError& e) {
+      fail(*table.get("robot"), child(path, "robot") + ": " + e.what());
+    }
+    cost = &robot_cost;
+  }
   readHandover(table, path, *model, earlier, phase);
   if (const toml::node* trials = table.get("trial")) {
     if (!model->trials)
@@ -163,6 +183,73 @@ PhaseSpec PhaseReader::read(const toml::table& table, const std::string& path,
            genes_path + ": " + *problem);
     }
   return phase;
+}
+
+RobotUse PhaseReader::readRobot(const toml::node& node, const std::string& path) const {
+  const toml::table& table = asTable(node, path);
+  const std::string where = "in [phase.robot]";
+  checkKeys(table, path, where, {"file", "feet", "driven", "posture", "groups", "fixed_root"});
+  RobotUse robot;
+  robot.where = locate(table);
+  robot.file = existingFile(required(table, path, "file", where, " (the URDF file)"),
+                            child(path, "file"), "URDF file");
+  try {
+    robot.text = readTextFile(robot.file, "URDF file", kMaxUrdfBytes);
+  } catch (const Error& e) {
+    fail(*table.get("file"), child(path, "file") + ": " + e.what());
+  }
+  robot.feet = readNames(required(table, path, "feet", where, " (the foot links)"),
+                         child(path, "feet"));
+  if (robot.feet.empty()) fail(*table.get("feet"), child(path, "feet") + " must name a foot");
+  if (const toml::node* driven = table.get("driven"))
+    robot.driven = readNames(*driven, child(path, "driven"));
+  if (const toml::node* posture = table.get("posture")) {
+    const std::string key = child(path, "posture");
+    for (const auto& [joint, value] : asTable(*posture, key))
+      robot.posture[std::string(joint.str())] =
+          asNumber(value, child(key, std::string(joint.str())));
+  }
+  if (const toml::node* groups = table.get("groups")) {
+    const std::string key = child(path, "groups");
+    const toml::array& list = asArray(*groups, key);
+    std::vector<std::string> seen;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      robot.groups.push_back(readNames(*list.get(i), item(key, i)));
+      for (const std::string& foot : robot.groups.back()) {
+        if (std::find(robot.feet.begin(), robot.feet.end(), foot) == robot.feet.end())
+          fail(*list.get(i), item(key, i) + ": '" + foot + "' is not one of the feet: " +
+                                 joinNames(robot.feet));
+        if (std::find(seen.begin(), seen.end(), foot) != seen.end())
+          fail(*list.get(i), item(key, i) + ": foot '" + foot + "' is in two groups");
+        seen.push_back(foot);
+      }
+    }
+    if (seen.size() != robot.feet.size())
+      fail(*groups, key + ": every foot must be in one group; " +
+                        std::to_string(robot.feet.size() - seen.size()) + " are in none");
+  }
+  if (const toml::node* fixed = table.get("fixed_root")) {
+    const auto value = fixed->value<bool>();
+    if (!fixed->is_boolean() || !value)
+      fail(*fixed, child(path, "fixed_root") + " must be true or false, got " +
+                       typeName(*fixed));
+    robot.fixed_root = *value;
+  }
+  return robot;
+}
+
+std::vector<std::string> PhaseReader::readNames(const toml::node& node,
+                                                const std::string& path) const {
+  const toml::array& list = asArray(node, path);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string name = asString(*list.get(i), item(path, i));
+    if (name.empty()) fail(*list.get(i), item(path, i) + " must not be empty");
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      fail(*list.get(i), item(path, i) + ": '" + name + "' is named twice");
+    names.push_back(name);
+  }
+  return names;
 }
 
 // start_from / start_file: the phase starts from a final state handed over by an earlier

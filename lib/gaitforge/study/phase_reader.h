@@ -40,6 +40,10 @@ class PhaseReader : private CheckedToml {
  private:
   void readOptions(const toml::table& phase_table, const std::string& path,
                    const ModelInfo& model, PhaseSpec& phase) const;
+  // [phase.robot] (study.h RobotUse): its keys and types, the file resolved and present.
+  RobotUse readRobot(const toml::node& node, const std::string& path) const;
+  // The names in an array of strings, each non-empty and unique.
+  std::vector<std::string> readNames(const toml::node& node, const std::string& path) const;
   void readHandover(const toml::table& table, const std::string& path, const ModelInfo& model,
                     const std::vector<PhaseSpec>& earlier, PhaseSpec& phase) const;
   // The file `node` names (key path `key`), resolved from the study's folder; fails unless it

@@ -43,6 +43,25 @@ struct BodyDescription {
   std::vector<DesignGene> design;
 };
 
+// A phase's URDF robot, [phase.robot] (doc/urdf.md, issue 41): the file and what the study
+// makes of it. The parser checks the keys and their types; the names against the robot are
+// the model's to check (ModelInfo::robot_genes).
+constexpr std::size_t kMaxUrdfBytes = std::size_t(16) << 20;  // a URDF file read, at most
+struct RobotUse {
+  std::string file;                     // resolved from the study's folder
+  // The file's text, read with the study: a results folder's hand-over records it, so that a
+  // run replays without the file (results travel; run/handover.h).
+  std::string text;
+  std::vector<std::string> feet;        // links, each with a sphere collision
+  std::vector<std::string> driven;      // the joints the phase drives; empty = every moving one
+  std::map<std::string, double> posture;  // joint -> its coordinate at the start, rad or m
+  // Feet that land together, the groups evenly spaced over the cycle in this order; empty =
+  // the gait pattern's groups, from where the feet stand (doc/urdf.md).
+  std::vector<std::vector<std::string>> groups;
+  bool fixed_root = false;              // weld the root link to the ground
+  SourceLocation where;                 // the [phase.robot] table
+};
+
 struct PhaseSpec {
   std::string name;         // results go under DIR/<name>/
   std::string model;        // one of Catalog::models
@@ -64,6 +83,8 @@ struct PhaseSpec {
   // `body`: the body file the phase's model is built from (ModelInfo::body); none = the
   // model's own body.
   std::optional<BodyDescription> body;
+  // [phase.robot]: the URDF robot the phase's model is built from (ModelInfo::robot).
+  std::optional<RobotUse> robot;
   SourceLocation where;
 };
 

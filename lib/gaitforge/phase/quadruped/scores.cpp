@@ -50,18 +50,6 @@ TermScore standingScore(const Quadruped& model, const ForelimbSpec& limb,
 
 namespace {
 
-// The run's gait by touchdowns from its foot contacts and positions (the heading and torso
-// figures, which need the attitude, are not read), over whole cycles after the first.
-GaitReport touchdownGaitOf(const FootContactTrace& feet, double period) {
-  GaitRecording r;
-  r.time = feet.times;
-  const std::vector<double> zeros(feet.times.size(), 0.0);
-  for (std::size_t f = 0; f < feet.contact.size(); ++f)
-    r.feet.push_back({feet.contact[f], feet.x[f], feet.z[f]});
-  r.yaw = r.pitch = r.roll = r.com_x = r.com_z = zeros;
-  return analyseGait(r, period, period, 1.0);
-}
-
 // How much of the gait pattern the feet's contacts hold (report/gait_metrics.h): the trot's
 // own measure on a quadruped's trot, the pattern's for any other.
 double contactPatternScore(const FootContactTrace& feet, const QuadrupedPhaseSettings& settings,

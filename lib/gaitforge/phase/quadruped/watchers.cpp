@@ -88,6 +88,23 @@ FootContactTrace::FootContactTrace(const LeggedBody& model) {
   z.resize(feet_.size());
 }
 
+FootContactTrace::FootContactTrace(const Mechanism& mechanism) {
+  for (const Foot& foot : mechanism.feet) feet_.push_back(&foot);
+  contact.resize(feet_.size());
+  x.resize(feet_.size());
+  z.resize(feet_.size());
+}
+
+GaitReport touchdownGaitOf(const FootContactTrace& feet, double period) {
+  GaitRecording r;
+  r.time = feet.times;
+  const std::vector<double> zeros(feet.times.size(), 0.0);
+  for (std::size_t f = 0; f < feet.contact.size(); ++f)
+    r.feet.push_back({feet.contact[f], feet.x[f], feet.z[f]});
+  r.yaw = r.pitch = r.roll = r.com_x = r.com_z = zeros;
+  return analyseGait(r, period, period, 1.0);
+}
+
 void FootContactTrace::onStep(const SimTK::State& s) {
   if (!times.empty() && s.getTime() <= times.back()) return;  // t = 0 comes twice
   times.push_back(s.getTime());

@@ -11,6 +11,7 @@
 
 #include "gaitforge/model/quadruped.h"
 #include "gaitforge/report/gait_metrics.h"
+#include "gaitforge/report/touchdown_gait.h"
 #include "gaitforge/sim/ground_touch.h"
 #include "gaitforge/sim/running_record.h"
 #include "gaitforge/sim/simulation.h"
@@ -108,6 +109,8 @@ std::string fallNote(const ScoredAt& at, const GroundTouchMonitor& touch, const 
 class FootContactTrace : public SimulationObserver {
  public:
   explicit FootContactTrace(const LeggedBody& model);
+  // Every foot of `mechanism`, in its order (a URDF robot's, phase/urdf/).
+  explicit FootContactTrace(const Mechanism& mechanism);
   void onStep(const SimTK::State& s) override;
   // Drops the samples after time t.
   void truncateAfter(double t);
@@ -120,5 +123,10 @@ class FootContactTrace : public SimulationObserver {
  private:
   std::vector<const Foot*> feet_;
 };
+
+// The run's gait by touchdowns from `feet`'s contacts and positions (the heading and torso
+// figures, which need the attitude, are not read), over whole cycles of `period` after the
+// first.
+GaitReport touchdownGaitOf(const FootContactTrace& feet, double period);
 
 }  // namespace gaitforge

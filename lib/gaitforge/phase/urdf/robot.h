@@ -1,0 +1,41 @@
+#pragma once
+// A study's URDF robot built for its phases (doc/urdf.md): the body (model/urdf_body.h) from
+// [phase.robot], each driven joint's foot, and each foot's place in the gait's cycle.
+//
+// A joint belongs to the foot below it: the one foot whose chain to the root passes through
+// it. A joint above several feet (a spine) or none (a tail) belongs to none and runs at
+// offset 0.
+//
+// The offsets: with [phase.robot] groups, group k of G starts its support half at k / G of the
+// cycle. Without, the gait pattern's (control/gait_pattern.h) over the feet's rows and sides
+// where they stand at the start: the feet sorted front to back (program x) taken two by two,
+// each pair one left (z < 0) and one right; feet that are not such pairs need groups.
+#include <string>
+#include <vector>
+
+#include "gaitforge/model/urdf_body.h"
+#include "gaitforge/model/urdf_robot.h"
+#include "gaitforge/study/study.h"
+
+namespace gaitforge {
+
+struct UrdfRobotModel {
+  UrdfRobot robot;
+  UrdfBody body;
+  // Per driven joint (mechanism joints' order), the index of its foot, or -1.
+  std::vector<int> joint_foot;
+  // Per foot (the study's order), its offset in [0, 1) of the cycle.
+  std::vector<double> foot_offsets;
+  // Per moving joint (body.joints' order): whether the study drives it.
+  std::vector<bool> driven;
+};
+
+// Builds `use`'s robot; `pattern` gives the offsets without groups ("" = no gait, every
+// offset 0). Throws InputError naming
+// the URDF file and the element, or `use`'s missing names and feet that need groups.
+UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string& pattern);
+
+// The joints `use` drives: its list, or every moving joint in the file's order.
+std::vector<std::string> drivenJointNames(const UrdfRobot& robot, const study::RobotUse& use);
+
+}  // namespace gaitforge

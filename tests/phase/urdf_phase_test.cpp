@@ -1,0 +1,244 @@
+// A URDF robot's phases (phase/urdf/, doc/urdf.md), read from study text as a user writes
+// them: a held arm's motor carries m g l, the URDF's effort and position limits end a run as
+// the study says, the gait pattern places the feet of the 12-joint quadruped, and what the
+// robot lacks is refused at the study's line naming the URDF.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "gaitforge/core/error.h"
+#include "gaitforge/phase/urdf/phase.h"
+#include "gaitforge/run/registry.h"
+#include "gaitforge/study/parser.h"
+
+namespace gaitforge {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kG = 9.81;  // every model's gravity (sim/mechanism.cpp)
+
+// An arm of mass m, its centre of mass l out along x from a pin about y, 1 m above the ground
+// on a welded base; a sphere at its tip is the foot the URDF phases need.
+std::string armUrdf(double m, double l, double effort, double upper) {
+  return "<robot name=\"arm\">"
+         "<link name=\"base\"><inertial><mass value=\"1\"/>"
+         "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+         "</inertial></link>"
+         "<link name=\"arm\"><inertial><origin xyz=\"" + std::to_string(l) + " 0 0\"/>"
+         "<mass value=\"" + std::to_string(m) + "\"/>"
+         "<inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+         "</inertial><collision><origin xyz=\"0.5 0 0\"/><geometry><sphere radius=\"0.02\"/>"
+         "</geometry></collision></link>"
+         "<joint name=\"shoulder\" type=\"revolute\"><parent link=\"base\"/><child link=\"arm\"/>"
+         "<origin xyz=\"0 0 1\"/><axis xyz=\"0 1 0\"/>"
+         "<limit lower=\"-1\" upper=\"" + std::to_string(upper) + "\" effort=\"" +
+         std::to_string(effort) + "\" velocity=\"10\"/></joint></robot>";
+}
+
+// A study of one stand phase on `urdf` (written beside it), with `options` and the robot's
+// extra keys.
+study::StudySpec armStudy(const std::string& urdf, const std::string& options,
+                          const std::string& robot_keys = "") {
+  const fs::path dir = fs::temp_directory_path() / ("gaitforge-urdf-phase-" +
+                                                    std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream((dir / "arm.urdf").string()) << urdf;
+  const std::string text =
+      "[study]\nname = \"arm\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
+      "[[phase]]\nname = \"hold\"\nmodel = \"urdf\"\ncost = \"stand\"\nduration = 0.5\n"
+      "[phase.robot]\nfile = \"" + (dir / "arm.urdf").string() + "\"\nfeet = [\"arm\"]\n"
+      "fixed_root = true\n" + robot_keys +
+      "[phase.options]\n" + options +
+      "[[phase.gene]]\nname = \"shoulder_a\"\nmin = -2.0\nmax = 2.0\n"
+      "[[phase.gene]]\nname = \"shoulder_t1\"\nmin = 0.05\nmax = 1.0\n"
+      "[[phase.gene]]\nname = \"shoulder_t2\"\nmin = 0.05\nmax = 1.0\n"
+      "[[optimizer]]\nname = \"ga\"\n";
+  return study::parseStudyText(text, "arm.toml", catalog());
+}
+
+PhaseOutcome runOnce(const study::PhaseSpec& spec, const std::vector<double>& genes) {
+  const std::unique_ptr<Phase> phase = phaseDescriptor("urdf").phases(spec, {})();
+  return phase->run(genes, nullptr);
+}
+
+double metric(const PhaseOutcome& outcome, const std::string& name) {
+  for (const auto& [key, value] : outcome.metrics)
+    if (key == name) return value;
+  ADD_FAILURE() << "no metric " << name;
+  return 0.0;
+}
+
+TEST(UrdfPhase, AHeldArmsMotorCarriesItsWeightTimesItsLever) {
+  const double m = 2.0, l = 0.3, effort = 10.0;
+  const study::StudySpec study = armStudy(armUrdf(m, l, effort, 1.0), "");
+  const PhaseOutcome held = runOnce(study.phases[0], {0.0, 0.2, 0.2});  // no pulse: held
+  ASSERT_FALSE(held.evaluation.failed) << held.note;
+  EXPECT_NEAR(metric(held, "peak_effort_fraction") * effort, m * kG * l, 1e-9 * m * kG * l);
+  EXPECT_EQ(metric(held, "past_a_limit"), 0.0);
+}
+
+TEST(UrdfPhase, AMotorPastItsEffortEndsTheRunOrFailsItAsTheStudySays) {
+  const double m = 2.0, l = 0.3, effort = 5.0;  // m g l = 5.88 N·m: over from the start
+  const std::string urdf = armUrdf(m, l, effort, 1.0);
+  const PhaseOutcome fall = runOnce(armStudy(urdf, "").phases[0], {0.0, 0.2, 0.2});
+  EXPECT_FALSE(fall.evaluation.failed);
+  EXPECT_EQ(metric(fall, "past_a_limit"), 1.0);
+  EXPECT_NE(fall.note.find("joint 'shoulder' needed 5.886 past its effort 5"), std::string::npos)
+      << fall.note;
+  // Scored as a fall where it happened: halved and scaled by the time it lasted.
+  EXPECT_LT(fall.evaluation.fitness, 0.5 * 0.01);
+
+  const PhaseOutcome failed = runOnce(armStudy(urdf, "effort_limits = \"failed\"\n").phases[0],
+                                      {0.0, 0.2, 0.2});
+  EXPECT_TRUE(failed.evaluation.failed);
+
+  const PhaseOutcome ignored = runOnce(armStudy(urdf, "effort_limits = \"ignored\"\n").phases[0],
+                                       {0.0, 0.2, 0.2});
+  EXPECT_FALSE(ignored.evaluation.failed);
+  EXPECT_EQ(metric(ignored, "past_a_limit"), 0.0);
+  EXPECT_NEAR(metric(ignored, "peak_effort_fraction"), m * kG * l / effort, 1e-9);
+  EXPECT_GT(ignored.evaluation.fitness, fall.evaluation.fitness);
+}
+
+TEST(UrdfPhase, AJointDrivenPastItsPositionLimitIsAFallThere) {
+  // A pulse of 1 rad/s (a t2 = 0.3 s: functions/smooth_pulse.h) turns the arm 0.3 rad, past
+  // its upper limit of 0.2 rad.
+  const study::StudySpec study = armStudy(armUrdf(1.0, 0.3, 100.0, 0.2), "");
+  const PhaseOutcome up = runOnce(study.phases[0], {1.0, 0.1, 0.3});
+  EXPECT_EQ(metric(up, "past_a_limit"), 1.0) << up.note;
+  EXPECT_NE(up.note.find("joint 'shoulder' passed its upper limit 0.2"), std::string::npos)
+      << up.note;
+  // 0.5 rad/s for t2 = 0.2 s turns it 0.1 rad, within the limit.
+  const PhaseOutcome within = runOnce(study.phases[0], {0.5, 0.1, 0.2});
+  EXPECT_EQ(metric(within, "past_a_limit"), 0.0) << within.note;
+}
+
+std::string quadruped12() {
+  return std::string(GAITFORGE_SOURCE_DIR) + "/studies/robots/quadruped12.urdf";
+}
+
+study::RobotUse quadruped12Use() {
+  study::RobotUse use;
+  use.file = quadruped12();
+  std::ifstream in(use.file);
+  use.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  use.feet = {"FL_foot", "FR_foot", "HL_foot", "HR_foot"};
+  for (const char* leg : {"FL", "FR", "HL", "HR"}) {
+    use.posture[std::string(leg) + "_hip_pitch"] = 0.7;
+    use.posture[std::string(leg) + "_knee"] = -1.4;
+  }
+  return use;
+}
+
+TEST(UrdfPhase, TheTrotPlacesTheDiagonalPairsHalfACycleApartFromWhereTheFeetStand) {
+  const UrdfRobotModel model = buildUrdfRobotModel(quadruped12Use(), "trot");
+  // Front right with hind left first (control/gait_pattern.h), the other pair half a cycle on.
+  EXPECT_EQ(model.foot_offsets, (std::vector<double>{0.5, 0.0, 0.0, 0.5}));
+  ASSERT_EQ(model.joint_foot.size(), 12u);
+  const std::vector<DrivenJoint>& joints = model.body.mechanism->joints;
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    EXPECT_EQ(model.body.mechanism->feet[static_cast<std::size_t>(model.joint_foot[j])].name.substr(0, 2),
+              joints[j].name.substr(0, 2))
+        << joints[j].name;
+  EXPECT_NEAR(model.body.total_mass, 12.0, 1e-12);
+
+  study::RobotUse grouped = quadruped12Use();
+  grouped.groups = {{"FL_foot", "HR_foot"}, {"FR_foot", "HL_foot"}};
+  EXPECT_EQ(buildUrdfRobotModel(grouped, "trot").foot_offsets,
+            (std::vector<double>{0.0, 0.5, 0.5, 0.0}));
+  // A pattern four feet cannot take is refused naming the ones they can.
+  try {
+    buildUrdfRobotModel(quadruped12Use(), "tripod");
+    FAIL() << "a tripod on four feet";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("quadruped12.urdf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("trot"), std::string::npos) << e.what();
+  }
+}
+
+TEST(UrdfPhase, TheEnergyTermIsTheSecondObjectiveAndWeighsInTheFitnessByItsWeight) {
+  std::string genes;
+  for (const char* leg : {"FL", "FR", "HL", "HR"})
+    for (const char* joint : {"_hip_roll", "_hip_pitch", "_knee"})
+      for (const char* part : {"_amplitude", "_phase"})
+        genes += std::string("[[phase.gene]]\nname = \"") + leg + joint + part +
+                 "\"\nmin = -3.0\nmax = 3.0\n";
+  const std::string text =
+      "[study]\nname = \"q\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
+      "[[phase]]\nname = \"walk\"\nmodel = \"urdf\"\ncost = \"periodic_gait\"\n"
+      "duration = 1.6\n[phase.robot]\nfile = \"" + quadruped12() + "\"\n"
+      "feet = [\"FL_foot\", \"FR_foot\", \"HL_foot\", \"HR_foot\"]\n"
+      "[phase.robot.posture]\nFL_hip_pitch = 0.7\nFR_hip_pitch = 0.7\nHL_hip_pitch = 0.7\n"
+      "HR_hip_pitch = 0.7\nFL_knee = -1.4\nFR_knee = -1.4\nHL_knee = -1.4\nHR_knee = -1.4\n"
+      "[phase.options]\nfrequency = 2.0\ncot_weight = 1.0\nobjectives = \"gait_and_energy\"\n" +
+      genes + "[[optimizer]]\nname = \"nsga2\"\npopulation = 100\n";
+  const study::StudySpec study = study::parseStudyText(text, "q.toml", catalog());
+  // Hip pitches swinging 0.08 rad with the knees after them: a shuffle that goes somewhere.
+  std::vector<double> g;
+  for (int leg = 0; leg < 4; ++leg)
+    for (double value : {0.0, 0.0, 1.0, 0.0, 1.0, 1.5}) g.push_back(value);
+  const PhaseOutcome out = runOnce(study.phases[0], g);
+  ASSERT_FALSE(out.evaluation.failed) << out.note;
+  ASSERT_EQ(out.evaluation.objectives.size(), 2u);
+  // The energy objective is the cot term, scaled as the fitness is by a fall.
+  const double lasted = metric(out, "simulated_s") < 1.6 - 1e-9 ? 0.5 * metric(out, "simulated_s") / 1.6 : 1.0;
+  EXPECT_NEAR(out.evaluation.objectives[1], metric(out, "cot_term") * lasted, 1e-12);
+  // The fitness is the weighted mean of the gait's terms (weights 1 + 1 + 2 + 1) and the
+  // energy term (weight 1); a fall scales both objectives as it scales the fitness.
+  EXPECT_NEAR(out.evaluation.fitness,
+              (5 * out.evaluation.objectives[0] + out.evaluation.objectives[1]) / 6, 1e-12);
+}
+
+void expectStudyRefused(const std::string& robot_keys, const std::string& needle) {
+  try {
+    armStudy(armUrdf(1.0, 0.3, 10.0, 1.0), "", robot_keys);
+    FAIL() << "accepted: " << robot_keys;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("arm.toml:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(UrdfPhase, WhatTheRobotLacksIsRefusedAtTheStudysLineNamingTheUrdf) {
+  expectStudyRefused("driven = [\"elbow\"]\n", "no moving joint 'elbow' in the robot to drive");
+  expectStudyRefused("[phase.robot.posture]\nwrist = 0.1\n",
+                     "no moving joint 'wrist' in the robot to pose");
+  expectStudyRefused("[phase.robot.posture]\nshoulder = 1.5\n", "outside its limits");
+  expectStudyRefused("feet_of = 1\n", "valid keys: file, feet, driven, posture, groups");
+  expectStudyRefused("groups = [[\"hand\"]]\n", "'hand' is not one of the feet");
+}
+
+TEST(UrdfPhase, AFootWithoutASphereIsRefusedAtItsUrdfLine) {
+  try {
+    const fs::path dir = fs::temp_directory_path();
+    std::ofstream((dir / "gaitforge-no-sphere.urdf").string())
+        << "<robot name=\"r\">\n<link name=\"base\">\n<inertial><mass value=\"1\"/>"
+           "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+           "</inertial>\n</link>\n</robot>\n";
+    const std::string text =
+        "[study]\nname = \"r\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
+        "[[phase]]\nname = \"hold\"\nmodel = \"urdf\"\ncost = \"stand\"\nduration = 0.5\n"
+        "[phase.robot]\nfile = \"" + (dir / "gaitforge-no-sphere.urdf").string() +
+        "\"\nfeet = [\"base\"]\n[[optimizer]]\nname = \"ga\"\n";
+    study::parseStudyText(text, "r.toml", catalog());
+    FAIL() << "a foot without a sphere";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.toml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gaitforge-no-sphere.urdf:2"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("link 'base' is named as a foot but has no <collision> "
+                                         "sphere"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gaitforge
