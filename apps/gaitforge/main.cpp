@@ -20,6 +20,7 @@
 #include "gaitforge/report/time_series_export.h"
 #include "gaitforge/report/animation.h"
 #include "gaitforge/run/body_export.h"
+#include "gaitforge/run/new_study.h"
 #include "gaitforge/distributed/cluster.h"
 #include "gaitforge/run/compare.h"
 #include "gaitforge/run/distributed_compare.h"
@@ -205,6 +206,25 @@ int main(int argc, char** argv) {
   export_urdf_cmd->add_option("body", urdf_body, "body file")->required()->check(CLI::ExistingFile);
   export_urdf_cmd->add_option("--out", urdf_out, "the URDF file to write")->required();
 
+  std::string new_urdf, new_feet, new_pattern, new_posture, new_out;
+  CLI::App* new_study_cmd = app.add_subcommand(
+      "new-study", "write a starter study for a URDF robot: it stands, then walks an open-loop "
+                   "gait pattern (doc/urdf.md)");
+  new_study_cmd->add_option("--urdf", new_urdf, "the robot's URDF file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  new_study_cmd->add_option("--feet", new_feet, "its foot links, each with a sphere collision: "
+                                                "LINK,LINK,...")
+      ->required();
+  new_study_cmd->add_option("--pattern", new_pattern,
+                            "the gait pattern (trot, pace, bound, walk, tripod, ripple, wave, "
+                            "tetrapod, alternating); default trot for 4 feet, tripod for 6");
+  new_study_cmd->add_option("--posture", new_posture,
+                            "the start posture, JOINT=RAD,...; default the URDF's zero pose "
+                            "clamped into the joints' limits");
+  new_study_cmd->add_option("--out", new_out, "the study file to write (not an existing one)")
+      ->required();
+
   CLI::App* catalog_cmd = app.add_subcommand(
       "catalog", "print every model, cost, gene, option and optimizer setting a study can name");
 
@@ -242,6 +262,16 @@ int main(int argc, char** argv) {
           app.get_subcommands().front()->get_name() + "' without mpirun");
     if (*catalog_cmd) {
       std::cout << gaitforge::study::catalogMarkdown(gaitforge::catalog());
+      return 0;
+    }
+    if (*new_study_cmd) {
+      gaitforge::NewStudyRequest r;
+      r.urdf = new_urdf;
+      r.feet = gaitforge::parseNameList(new_feet, "--feet");
+      r.pattern = new_pattern;
+      if (!new_posture.empty()) r.posture = gaitforge::parsePostureList(new_posture);
+      r.out = new_out;
+      std::cout << gaitforge::writeStarterStudy(r) << "\n";
       return 0;
     }
     if (*export_urdf_cmd) {

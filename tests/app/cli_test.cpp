@@ -764,3 +764,47 @@ TEST_F(CliTest, ExportUrdfWritesTheBodyAndRefusesABrokenOneWritingNothing) {
   EXPECT_FALSE(fs::exists(refused_out));
 }
 
+
+// --- new-study: a starter study for a URDF robot ----------------------------------------------
+
+TEST_F(CliTest, NewStudyWritesAStarterThatRunsAndRefusesWhatTheRobotLacksWritingNothing) {
+  const fs::path urdf = fs::path(GAITFORGE_SOURCE_DIR) / "studies" / "robots" / "quadruped12.urdf";
+  const fs::path study = dir_ / "starter.toml";
+  const Output written =
+      run({"new-study", "--urdf", urdf.string(), "--feet", "FL_foot,FR_foot,HL_foot,HR_foot",
+           "--posture", "FL_hip_pitch=0.7,FR_hip_pitch=0.7,HL_hip_pitch=0.7,HR_hip_pitch=0.7,"
+           "FL_knee=-1.4,FR_knee=-1.4,HL_knee=-1.4,HR_knee=-1.4", "--out", study.string()});
+  ASSERT_EQ(written.status, 0) << written.err;
+  const std::string text = readFile(study);
+  EXPECT_NE(text.find("gait_pattern = \"trot\""), std::string::npos);  // four feet: a trot
+  EXPECT_NE(text.find("name = \"FR_knee_amplitude\""), std::string::npos);
+  EXPECT_NE(text.find("\"HL_knee\" = -1.4"), std::string::npos);
+  // The knee's range is [-2.6, -0.5]: its angle swings at most 2.1 / 8 rad at 2 Hz.
+  EXPECT_NE(text.find("name = \"FR_knee_amplitude\"\nmin = -3.299\nmax = 3.299"),
+            std::string::npos);
+  // Runs as written: both phases, the walk starting where the stand ended.
+  const Output ran = run({"run", study.string(), "--out", (dir_ / "out").string(), "--seed", "1",
+                          "--budget", "quick", "--threads", "2"});
+  ASSERT_EQ(ran.status, 0) << ran.err;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "walk" / "cmaes" / "seed-1" / "best.json"));
+  // An existing file is kept.
+  const Output again = run({"new-study", "--urdf", urdf.string(), "--feet",
+                            "FL_foot,FR_foot,HL_foot,HR_foot", "--out", study.string()});
+  EXPECT_EQ(again.status, 2);
+  EXPECT_EQ(readFile(study), text);
+
+  // A foot link without a sphere, a posture naming no joint: exit 2 naming the URDF, no file.
+  const fs::path refused_out = dir_ / "refused.toml";
+  const Output no_sphere = run({"new-study", "--urdf", urdf.string(), "--feet",
+                                "FL_thigh,FR_foot,HL_foot,HR_foot", "--out", refused_out.string()});
+  EXPECT_EQ(no_sphere.status, 2);
+  EXPECT_NE(no_sphere.err.find("quadruped12.urdf:"), std::string::npos) << no_sphere.err;
+  EXPECT_NE(no_sphere.err.find("link 'FL_thigh' is named as a foot"), std::string::npos)
+      << no_sphere.err;
+  const Output no_joint = run({"new-study", "--urdf", urdf.string(), "--feet",
+                               "FL_foot,FR_foot,HL_foot,HR_foot", "--posture", "FL_ankle=0.1",
+                               "--out", refused_out.string()});
+  EXPECT_EQ(no_joint.status, 2);
+  EXPECT_NE(no_joint.err.find("'FL_ankle'"), std::string::npos) << no_joint.err;
+  EXPECT_FALSE(fs::exists(refused_out));
+}
