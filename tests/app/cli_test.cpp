@@ -777,10 +777,10 @@ TEST_F(CliTest, NewStudyWritesAStarterThatRunsAndRefusesWhatTheRobotLacksWriting
   ASSERT_EQ(written.status, 0) << written.err;
   const std::string text = readFile(study);
   EXPECT_NE(text.find("gait_pattern = \"trot\""), std::string::npos);  // four feet: a trot
-  EXPECT_NE(text.find("name = \"FR_knee_amplitude\""), std::string::npos);
+  EXPECT_NE(text.find("name = \"FL_knee_amplitude\""), std::string::npos);
   EXPECT_NE(text.find("\"HL_knee\" = -1.4"), std::string::npos);
   // The knee's range is [-2.6, -0.5]: its angle swings at most 2.1 / 8 rad at 2 Hz.
-  EXPECT_NE(text.find("name = \"FR_knee_amplitude\"\nmin = -3.299\nmax = 3.299"),
+  EXPECT_NE(text.find("name = \"FL_knee_amplitude\"\nmin = -3.299\nmax = 3.299"),
             std::string::npos);
   // Runs as written: both phases, the walk starting where the stand ended.
   const Output ran = run({"run", study.string(), "--out", (dir_ / "out").string(), "--seed", "1",

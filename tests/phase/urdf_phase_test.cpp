@@ -15,6 +15,8 @@
 #include "gaitforge/core/error.h"
 #include "gaitforge/phase/urdf/phase.h"
 #include "gaitforge/run/registry.h"
+#include "gaitforge/sim/recorder.h"
+#include "gaitforge/study/trial_spec.h"
 #include "gaitforge/study/parser.h"
 
 namespace gaitforge {
@@ -194,6 +196,89 @@ TEST(UrdfPhase, TheEnergyTermIsTheSecondObjectiveAndWeighsInTheFitnessByItsWeigh
   // energy term (weight 1); a fall scales both objectives as it scales the fitness.
   EXPECT_NEAR(out.evaluation.fitness,
               (5 * out.evaluation.objectives[0] + out.evaluation.objectives[1]) / 6, 1e-12);
+}
+
+TEST(UrdfPhase, MirroredRightLegsRunTheLeftsGenesHalfACycleLaterAsTheirMirrorImage) {
+  std::string genes;
+  for (const char* leg : {"FL", "HL"})
+    for (const char* joint : {"_hip_roll", "_hip_pitch", "_knee"})
+      for (const char* part : {"_amplitude", "_phase"})
+        genes += std::string("[[phase.gene]]\nname = \"") + leg + joint + part +
+                 "\"\nmin = -3.0\nmax = 3.0\n";
+  const std::string text =
+      "[study]\nname = \"q\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
+      "[[phase]]\nname = \"walk\"\nmodel = \"urdf\"\ncost = \"periodic_gait\"\n"
+      "duration = 1.5\n[phase.robot]\nfile = \"" + quadruped12() + "\"\n"
+      "feet = [\"FL_foot\", \"FR_foot\", \"HL_foot\", \"HR_foot\"]\nfixed_root = true\n"
+      "[phase.options]\nfrequency = 2.0\nsymmetry = \"mirrored\"\n" + genes +
+      "[[optimizer]]\nname = \"ga\"\n";
+  const study::StudySpec study = study::parseStudyText(text, "q.toml", catalog());
+  ASSERT_EQ(study.phases[0].genes.size(), 12u);  // the left legs' only
+  const std::unique_ptr<Phase> phase = phaseDescriptor("urdf").phases(study.phases[0], {})();
+  Recorder recorder(phase->mechanism());
+  // Every joint swinging (the root welded: the legs move in the air, nothing falls).
+  const std::vector<double> g = {1.0, 0.3, 2.0, -0.5, 1.5, 1.0, 0.8, 0.2, -1.0, 0.7, 2.5, -2.0};
+  phase->run(g, &recorder);
+  const std::vector<double> t = recorder.channel("time_s");
+  // At 2 Hz the trot's pairs are a quarter second apart: the right leg of a row at t is its
+  // left partner at t - 0.25, the roll mirrored (-1), the pitches as they are (+1).
+  auto at = [&](const std::vector<double>& q, double time) {
+    std::size_t k = 0;
+    while (k + 1 < t.size() && t[k + 1] <= time + 1e-9) ++k;
+    return q[k];
+  };
+  for (const auto& [joint, sign] : std::vector<std::pair<std::string, double>>{
+           {"hip_roll", -1.0}, {"hip_pitch", 1.0}, {"knee", 1.0}}) {
+    for (const char* row : {"F", "H"}) {
+      const std::vector<double> left = recorder.channel(std::string(row) + "L_" + joint + "_angle_rad");
+      const std::vector<double> right = recorder.channel(std::string(row) + "R_" + joint + "_angle_rad");
+      const double q0l = left.front(), q0r = right.front();
+      for (double time : {1.0, 1.1, 1.23, 1.37})  // after the ramp and the centring
+        EXPECT_NEAR(at(right, time) - q0r, sign * (at(left, time - 0.25) - q0l), 2e-5)
+            << row << " " << joint << " at " << time;  // within the integrator's accuracy
+    }
+  }
+}
+
+TEST(UrdfPhase, TrialsPushTheStandingRobotAndAShoveItCannotTakeIsAFall) {
+  std::string genes;
+  for (const char* leg : {"FL", "FR", "HL", "HR"})
+    for (const char* joint : {"_hip_roll", "_hip_pitch", "_knee"})
+      for (const char* part : {"_a", "_t1", "_t2"})
+        genes += std::string("[[phase.gene]]\nname = \"") + leg + joint + part +
+                 "\"\nmin = 0.0\nmax = 1.0\n";
+  const std::string text =
+      "[study]\nname = \"q\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
+      "[[phase]]\nname = \"stand\"\nmodel = \"urdf\"\ncost = \"stand\"\n"
+      "duration = 1.0\n[phase.robot]\nfile = \"" + quadruped12() + "\"\n"
+      "feet = [\"FL_foot\", \"FR_foot\", \"HL_foot\", \"HR_foot\"]\n"
+      "[phase.robot.posture]\nFL_hip_pitch = 0.7\nFR_hip_pitch = 0.7\nHL_hip_pitch = 0.7\n"
+      "HR_hip_pitch = 0.7\nFL_knee = -1.4\nFR_knee = -1.4\nHL_knee = -1.4\nHR_knee = -1.4\n" +
+      genes + "[[optimizer]]\nname = \"ga\"\n";
+  const study::StudySpec study = study::parseStudyText(text, "q.toml", catalog());
+  const std::unique_ptr<Phase> phase = phaseDescriptor("urdf").phases(study.phases[0], {})();
+  std::vector<double> still(36, 0.5);
+  for (std::size_t k = 0; k < still.size(); k += 3) still[k] = 0.0;  // a = 0: every joint held
+  TrialSpec nudge, shove, slope;
+  nudge.name = "nudge";
+  nudge.duration = shove.duration = slope.duration = 2.0;
+  nudge.push_time = shove.push_time = 0.5;
+  nudge.push_sideways = 1.0;     // N s: 0.08 m/s on 12 kg
+  shove.name = "shove";
+  shove.push_sideways = 30.0;    // 2.5 m/s sideways: over it goes
+  slope.name = "slope";
+  slope.slope_deg = 5.0;         // within the feet's friction (tan 5 deg = 0.09 < 0.6)
+  const std::vector<TrialOutcome> out = phase->runTrials(still, {nudge, shove, slope});
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_TRUE(out[0].survived) << out[0].note;
+  EXPECT_NEAR(out[0].end_time, 2.0, 1e-9);
+  EXPECT_FALSE(out[1].survived);
+  EXPECT_GT(out[1].end_time, 0.5);  // standing until the shove
+  EXPECT_LT(out[1].end_time, 2.0);
+  EXPECT_FALSE(out[1].note.empty());
+  EXPECT_TRUE(out[2].survived) << out[2].note;
+  // Held on the slope, the feet stick: it does not slide down (backward, -x) by a centimetre.
+  EXPECT_GT(out[2].forward_speed * out[2].end_time, -0.01);
 }
 
 void expectStudyRefused(const std::string& robot_keys, const std::string& needle) {

@@ -97,6 +97,7 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
                      "link fixed to it has an <inertial>");
 
   out.mechanism = std::make_unique<Mechanism>(options.contact);
+  out.contact = options.contact;
   Mechanism& m = *out.mechanism;
   std::map<std::string, MobilizedBody> bodies;
   // The root body's frame has the program's axes, so a free root's coordinates are the
@@ -172,6 +173,7 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
     }
   }
 
+  if (!options.fixed_root) out.pushes.emplace(m, out.root);
   const MobilizedBody root = out.root;
   const std::vector<UrdfBody::Joint> joints = out.joints;
   const bool floating = !options.fixed_root;

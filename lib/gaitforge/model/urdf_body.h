@@ -18,12 +18,14 @@
 // monitor watches: its touching the ground is a fall, as a torso's is.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Simbody.h>
 
 #include "gaitforge/model/urdf_robot.h"
+#include "gaitforge/sim/body_pushes.h"
 #include "gaitforge/sim/contact_spec.h"
 #include "gaitforge/sim/mechanism.h"
 
@@ -62,6 +64,8 @@ struct UrdfBody {
   };
   std::vector<Joint> joints;
   double total_mass = 0.0;            // kg
+  std::optional<BodyPushes> pushes;   // on a floating root, for a trial's pushes (none set)
+  ContactSpec contact;                // the feet's, as built
 
   const Joint& joint(const std::string& name) const;
 };

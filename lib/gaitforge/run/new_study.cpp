@@ -129,6 +129,20 @@ std::string starterStudyText(const NewStudyRequest& request) {
   const std::string pattern =
       request.pattern.empty() ? defaultPattern(request.feet.size()) : request.pattern;
   const UrdfRobotModel model = buildUrdfRobotModel(use, pattern);  // refuses what cannot run
+  // The right legs mirror the left where the legs pair up joint for joint (phase/urdf/robot.h):
+  // half the genes, and a gait that cannot turn by its legs' differing.
+  std::optional<UrdfRobotModel> mirrored;
+  try {
+    mirrored = buildUrdfRobotModel(use, pattern, true);
+  } catch (const InputError&) {
+  }
+  const std::vector<std::string> gene_joints =
+      mirrored ? mirrored->geneJointNames() : model.geneJointNames();
+  const std::string symmetry =
+      std::string("symmetry = ") + (mirrored ? "\"mirrored\"" : "\"none\"") +
+      (mirrored ? "   # each right leg the mirror image of its left partner: the genes are the "
+                  "left legs'\n"
+                : "       # the legs do not pair up joint for joint\n");
   const Mechanism& m = *model.body.mechanism;
   m.system.realize(m.initialState(), SimTK::Stage::Position);
   const double height = model.body.root.getBodyOriginLocation(m.initialState())[1];
@@ -158,9 +172,10 @@ std::string starterStudyText(const NewStudyRequest& request) {
 
   // Phase 1: stand.
   s << "\n[[phase]]\nname = \"standing\"\nmodel = \"urdf\"\ncost = \"stand\"\nduration = 2.0\n"
-    << robot_table << "\n[phase.simulation]\nintegrator = \"RungeKuttaMerson\"\naccuracy = 1e-3\n"
+    << robot_table << "\n[phase.options]\n" << symmetry
+    << "\n[phase.simulation]\nintegrator = \"RungeKuttaMerson\"\naccuracy = 1e-3\n"
     << "output_rate = 100.0\n";
-  for (const std::string& joint : drivenJointNames(robot, use)) {
+  for (const std::string& joint : gene_joints) {
     s << "\n[[phase.gene]]\nname = " << tomlString(joint + "_a")
       << "\nmin = -1.0\nmax = 1.0\nunit = \"rad/s\"\n"
       << "\n[[phase.gene]]\nname = " << tomlString(joint + "_t1")
@@ -175,10 +190,10 @@ std::string starterStudyText(const NewStudyRequest& request) {
     << robot_table << "\n[phase.options]\nfrequency = " << formatNumber(kFrequencyHz)
     << "\nreference_speed = " << fmt::format("{:.3f}", speed)
     << "\ngait_pattern = " << tomlString(pattern)
-    << "\nmax_tilt_deg = 30.0\ntouchdown_weight = 2.0\nheading_weight = 1.0\n"
+    << "\nmax_tilt_deg = 30.0\ntouchdown_weight = 2.0\nheading_weight = 1.0\n" << symmetry
     << "\n[phase.simulation]\nintegrator = \"RungeKuttaMerson\"\naccuracy = 1e-3\n"
     << "output_rate = 100.0\n";
-  for (const std::string& joint : drivenJointNames(robot, use)) {
+  for (const std::string& joint : gene_joints) {
     const UrdfJoint& j = *robot.joint(joint);
     const bool slider = j.kind == UrdfJoint::Kind::Prismatic;
     const double swing =

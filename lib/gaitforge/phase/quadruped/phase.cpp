@@ -199,8 +199,11 @@ PhaseOutcome QuadrupedPhase::runScored(const std::vector<double>& p, Recorder* r
     std::optional<TrialConditions> conditions;
     std::optional<SimTK::State> trial_start;
     if (trial) {
-      conditions.emplace(rig_.updModel(), settings_.model, *trial, torso0[0], settings_.duration);
-      trial_start = trialStart(model, s0, *trial);
+      Quadruped& pushed = rig_.updModel();
+      conditions.emplace(*pushed.mechanism, *pushed.pushes,
+                         settings_.model.limb().contact.material.friction_dynamic, *trial,
+                         torso0[0], settings_.duration);
+      trial_start = trialStart(*model.mechanism, s0, *trial);
     }
 
     GroundTouchMonitor touch(m, recorder == nullptr);

@@ -18,34 +18,35 @@ SimTK::UnitVec3 downOnSlope(double slope_deg, double cross_deg) {
 
 }  // namespace
 
-SimTK::State trialStart(const Quadruped& model, const SimTK::State& start, const TrialSpec& trial) {
+SimTK::State trialStart(const Mechanism& mechanism, const SimTK::State& start,
+                        const TrialSpec& trial) {
   SimTK::State s = start;
-  model.mechanism->gravity.setDownDirection(s, downOnSlope(trial.slope_deg, trial.cross_slope_deg));
+  mechanism.gravity.setDownDirection(s, downOnSlope(trial.slope_deg, trial.cross_slope_deg));
   return s;
 }
 
-TrialConditions::TrialConditions(Quadruped& model, const QuadrupedSpec& spec,
-                                 const TrialSpec& trial, double start_x, double reach_m)
-    : model_(model) {
+TrialConditions::TrialConditions(Mechanism& mechanism, BodyPushes& pushes,
+                                 double friction_dynamic, const TrialSpec& trial, double start_x,
+                                 double reach_m)
+    : mechanism_(mechanism), pushes_(pushes) {
   if (trial.push_forward != 0.0 || trial.push_sideways != 0.0)
-    model_.pushes->setPushes({{trial.push_time, trial.push_duration,
+    pushes_.setPushes({{trial.push_time, trial.push_duration,
                                SimTK::Vec3(trial.push_forward, 0.0, trial.push_sideways)}});
   if (trial.friction > 0.0)
-    model_.mechanism->ground.setFrictionScale(trial.friction /
-                                              spec.limb().contact.material.friction_dynamic);
+    mechanism_.ground.setFrictionScale(trial.friction / friction_dynamic);
   if (trial.bump_height > 0.0) {
     std::vector<GroundRidge> ridges;
     for (double x = start_x + trial.bump_start; x < start_x + reach_m && ridges.size() < 10000;
          x += trial.bump_spacing)
       ridges.push_back({x, trial.bump_width, trial.bump_height});
-    model_.mechanism->ground.setRidges(ridges);
+    mechanism_.ground.setRidges(ridges);
   }
 }
 
 TrialConditions::~TrialConditions() {
-  model_.pushes->setPushes({});
-  model_.mechanism->ground.setFrictionScale(1.0);
-  model_.mechanism->ground.setRidges({});
+  pushes_.setPushes({});
+  mechanism_.ground.setFrictionScale(1.0);
+  mechanism_.ground.setRidges({});
 }
 
 }  // namespace gaitforge

@@ -13,44 +13,6 @@
 
 namespace gaitforge {
 
-namespace {
-
-// The torso's yaw after every step, unwrapped, for its mean over the last whole cycle and its
-// largest magnitude.
-class YawTrace : public SimulationObserver {
- public:
-  explicit YawTrace(const SimTK::MobilizedBody& torso) : torso_(torso) {}
-  void onStep(const SimTK::State& s) override {
-    double yaw = torsoYaw(torso_, s);
-    if (!yaw_.empty()) yaw = yaw_.back() + std::remainder(yaw - yaw_.back(), 2 * SimTK::Pi);
-    time_.push_back(s.getTime());
-    yaw_.push_back(yaw);
-  }
-  double largestDeg() const {
-    double largest = 0.0;
-    for (double y : yaw_) largest = std::max(largest, std::abs(y));
-    return largest * kDegreesPerRadian;
-  }
-  // The time-weighted mean over [end - period, end] (all of it when shorter).
-  double meanOverLastDeg(double period) const {
-    if (time_.size() < 2) return yaw_.empty() ? 0.0 : yaw_.back() * kDegreesPerRadian;
-    const double from = std::max(time_.front(), time_.back() - period);
-    double area = 0.0;
-    for (std::size_t i = 1; i < time_.size(); ++i) {
-      if (time_[i] <= from) continue;
-      const double t0 = std::max(time_[i - 1], from);
-      area += 0.5 * (yaw_[i] + yaw_[i - 1]) * (time_[i] - t0);
-    }
-    return area / std::max(time_.back() - from, 1e-12) * kDegreesPerRadian;
-  }
-
- private:
-  SimTK::MobilizedBody torso_;
-  std::vector<double> time_, yaw_;
-};
-
-}  // namespace
-
 std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& genes,
                                                     const std::vector<TrialSpec>& trials) {
   const std::vector<double> p = taskGenes(genes);
@@ -65,9 +27,11 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
     out.name = trial.name;
     try {
       // Bumps as far as the gait could go at 1 m/s (five times the reference speed).
-      TrialConditions conditions(rig_.updModel(), settings_.model, trial, torso0[0],
-                                 1.0 * trial.duration);
-      const SimTK::State start = trialStart(model, rig_.start(), trial);
+      Quadruped& pushed = rig_.updModel();
+      TrialConditions conditions(*pushed.mechanism, *pushed.pushes,
+                                 settings_.model.limb().contact.material.friction_dynamic, trial,
+                                 torso0[0], 1.0 * trial.duration);
+      const SimTK::State start = trialStart(*model.mechanism, rig_.start(), trial);
       GroundTouchMonitor touch(m, true);
       TiltMonitor tilt(model.torso, settings_.max_tilt_deg, true);
       // A penalty-mode limit does not end a trial (settings.h torque_limit_penalty).

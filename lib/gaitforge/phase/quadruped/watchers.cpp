@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gaitforge/control/trot_cpg.h"
+
 #include <fmt/format.h>
 
 namespace gaitforge {
@@ -86,6 +88,31 @@ FootContactTrace::FootContactTrace(const LeggedBody& model) {
   contact.resize(feet_.size());
   x.resize(feet_.size());
   z.resize(feet_.size());
+}
+
+void YawTrace::onStep(const SimTK::State& s) {
+  double yaw = torsoYaw(torso_, s);
+  if (!yaw_.empty()) yaw = yaw_.back() + std::remainder(yaw - yaw_.back(), 2 * SimTK::Pi);
+  time_.push_back(s.getTime());
+  yaw_.push_back(yaw);
+}
+
+double YawTrace::largestDeg() const {
+  double largest = 0.0;
+  for (double y : yaw_) largest = std::max(largest, std::abs(y));
+  return largest * kDegreesPerRadian;
+}
+
+double YawTrace::meanOverLastDeg(double period) const {
+  if (time_.size() < 2) return yaw_.empty() ? 0.0 : yaw_.back() * kDegreesPerRadian;
+  const double from = std::max(time_.front(), time_.back() - period);
+  double area = 0.0;
+  for (std::size_t i = 1; i < time_.size(); ++i) {
+    if (time_[i] <= from) continue;
+    const double t0 = std::max(time_[i - 1], from);
+    area += 0.5 * (yaw_[i] + yaw_[i - 1]) * (time_[i] - t0);
+  }
+  return area / std::max(time_.back() - from, 1e-12) * kDegreesPerRadian;
 }
 
 FootContactTrace::FootContactTrace(const Mechanism& mechanism) {

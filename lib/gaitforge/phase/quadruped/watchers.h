@@ -38,6 +38,21 @@ class AttitudeRange : public SimulationObserver {
   RunningRecord yaw_records_;  // (time, new largest |yaw|)
 };
 
+// The torso's yaw after every step, unwrapped, for a trial's mean over the last whole cycle
+// and its largest magnitude.
+class YawTrace : public SimulationObserver {
+ public:
+  explicit YawTrace(const SimTK::MobilizedBody& torso) : torso_(torso) {}
+  void onStep(const SimTK::State& s) override;
+  double largestDeg() const;
+  // The time-weighted mean over [end - period, end] (all of it when shorter).
+  double meanOverLastDeg(double period) const;
+
+ private:
+  SimTK::MobilizedBody torso_;
+  std::vector<double> time_, yaw_;
+};
+
 // The first instant the torso's pitch or roll exceeds a limit (0 = no limit): a fall for a
 // trot, though no body touched the ground yet.
 class TiltMonitor : public SimulationObserver {

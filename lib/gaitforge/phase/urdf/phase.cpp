@@ -12,6 +12,7 @@
 #include "gaitforge/functions/centred_start.h"
 #include "gaitforge/functions/ramped_sine.h"
 #include "gaitforge/functions/smooth_pulse.h"
+#include "gaitforge/phase/quadruped/trial_conditions.h"
 #include "gaitforge/phase/quadruped/watchers.h"
 #include "gaitforge/phase/urdf/joint_limits.h"
 #include "gaitforge/report/touchdown_gait.h"
@@ -39,20 +40,25 @@ void setJointFunctions(UrdfRobotModel& model, const UrdfPhaseSettings& settings,
   const std::vector<DrivenJoint>& joints = model.body.mechanism->joints;
   const double omega = kTwoPi * settings.frequency_hz;
   const double period = 1.0 / settings.frequency_hz;
+  const std::vector<int> slots = model.geneSlots();
   for (std::size_t j = 0; j < joints.size(); ++j) {
+    // Its genes' owner's (itself, or its left mirror partner's), with the mirror's sign.
+    const std::size_t g = static_cast<std::size_t>(slots[j]);
+    const double sign = model.gene_sign[j];
     std::unique_ptr<JointFunction> speed;
     if (settings.task == UrdfPhaseSettings::Task::Stand) {
-      const double t1 = p[3 * j + 1], t2 = p[3 * j + 2];
-      speed = std::make_unique<SmoothPulse>(p[3 * j], t1, t2);
+      const double t1 = p[3 * g + 1], t2 = p[3 * g + 2];
+      speed = std::make_unique<SmoothPulse>(sign * p[3 * g], t1, t2);
     } else {
       const int foot = model.joint_foot[j];
       const double offset =
           foot < 0 ? 0.0 : model.foot_offsets[static_cast<std::size_t>(foot)];
       // Grown from rest over the first cycle (functions/ramped_sine.h), then centred on the
       // start angle from the second on.
-      speed = centredOnStart(std::make_unique<RampedSine>(p[2 * j], omega,
-                                                          p[2 * j + 1] - kTwoPi * offset, period),
-                             period);
+      speed = centredOnStart(
+          std::make_unique<RampedSine>(sign * p[2 * g], omega, p[2 * g + 1] - kTwoPi * offset,
+                                       period),
+          period);
     }
     joints[j].motion->setFunction(0, std::move(speed));
   }
@@ -85,9 +91,8 @@ std::vector<std::string> urdfGeneNames(UrdfPhaseSettings::Task task,
 UrdfPhase::UrdfPhase(UrdfPhaseSettings settings, const std::vector<std::string>& gene_order,
                      const std::vector<UrdfPrelude>& prelude)
     : settings_(std::move(settings)),
-      model_(buildUrdfRobotModel(settings_.robot, patternOf(settings_))),
-      slots_(urdfGeneNames(settings_.task, drivenJointNames(model_.robot, settings_.robot)),
-             gene_order, "urdf") {
+      model_(buildUrdfRobotModel(settings_.robot, patternOf(settings_), settings_.mirrored)),
+      slots_(urdfGeneNames(settings_.task, model_.geneJointNames()), gene_order, "urdf") {
   Mechanism& m = *model_.body.mechanism;
   // The chain before this phase, once: its end is every evaluation's start.
   for (std::size_t i = 0; i < prelude.size(); ++i) {
@@ -267,6 +272,71 @@ PhaseOutcome UrdfPhase::run(const std::vector<double>& genes, Recorder* recorder
   return outcome;
 }
 
+std::vector<TrialOutcome> UrdfPhase::runTrials(const std::vector<double>& genes,
+                                               const std::vector<TrialSpec>& trials) {
+  GF_CHECK(model_.body.pushes, "urdf: a robot with a fixed root has no trials");
+  setJointFunctions(model_, settings_, slots_.canonical(genes));
+  Mechanism& m = *model_.body.mechanism;
+  const SimTK::MobilizedBody& root = model_.body.root;
+  const SimTK::State s0 = m.initialState();  // a copy: each trial starts from it turned
+  m.system.realize(s0, SimTK::Stage::Position);
+  const SimTK::Vec3 root0 = root.getBodyOriginLocation(s0);
+  using Limit = UrdfPhaseSettings::Limit;
+  std::vector<TrialOutcome> outcomes;
+  for (const TrialSpec& trial : trials) {
+    TrialOutcome out;
+    out.name = trial.name;
+    try {
+      // Bumps as far as the gait could go at 1 m/s.
+      TrialConditions conditions(m, *model_.body.pushes,
+                                 model_.body.contact.material.friction_dynamic, trial, root0[0],
+                                 1.0 * trial.duration);
+      GroundTouchMonitor touch(m, true);
+      TiltMonitor tilt(root, settings_.max_tilt_deg, true);
+      JointLimitMonitor limits(model_.body, settings_.joint_limits == Limit::Fall,
+                               settings_.effort_limits == Limit::Fall, true);
+      YawTrace yaw(root);
+      m.setInitialState(trialStart(m, s0, trial));
+      SimTK::State end;
+      const SimulationStatus status =
+          simulate(m, trial.duration, settings_.integrator, {&touch, &tilt, &limits, &yaw}, &end);
+      m.setInitialState(s0);
+      if (status.failed()) {
+        out.note = "the simulation failed: " + status.failure;
+        out.end_time = status.end_time;
+      } else {
+        // The earliest fall, or the end.
+        const SimTK::State* last = &end;
+        for (const SimTK::State* fall :
+             {touch.touched() ? &touch.touchState() : nullptr,
+              tilt.tilted() ? &tilt.tiltState() : nullptr,
+              limits.exceeded() ? &limits.exceededState() : nullptr})
+          if (fall != nullptr && (last == &end || fall->getTime() < last->getTime())) last = fall;
+        m.system.realize(*last, SimTK::Stage::Position);
+        out.end_time = last->getTime();
+        out.survived = last == &end;
+        const SimTK::Vec3 at = root.getBodyOriginLocation(*last);
+        out.forward_speed = (at[0] - root0[0]) / std::max(out.end_time, 1e-9);
+        out.lateral_drift_m = at[2] - root0[2];
+        out.heading_deg = yaw.meanOverLastDeg(1.0 / settings_.frequency_hz);
+        out.max_yaw_deg = yaw.largestDeg();
+        out.kept_course = out.survived && out.forward_speed > 0 &&
+                          std::abs(out.heading_deg) <= kCourseLimitDeg;
+        if (touch.touched() && last == &touch.touchState()) out.note = touchNote(touch);
+        if (tilt.tilted() && last == &tilt.tiltState())
+          out.note = fmt::format("the root tilted beyond {} degrees at {:.3f} s",
+                                 settings_.max_tilt_deg, tilt.tiltTime());
+        if (limits.exceeded() && last == &limits.exceededState()) out.note = limits.what();
+      }
+    } catch (const std::exception& e) {
+      m.setInitialState(s0);
+      out.note = std::string("the trial failed: ") + e.what();
+    }
+    outcomes.push_back(out);
+  }
+  return outcomes;
+}
+
 namespace {
 
 UrdfPhaseSettings settingsOf(const study::PhaseSpec& spec) {
@@ -277,6 +347,14 @@ UrdfPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   GF_CHECK(spec.robot, "phase '" << spec.name << "' of model 'urdf' has no robot");
   settings.robot = *spec.robot;
   return settings;
+}
+
+// The phase's genes in canonical order: its gene-owning joints' (phase/urdf/robot.h), the
+// robot built to find them.
+std::vector<std::string> canonicalGenes(const UrdfPhaseSettings& settings) {
+  const UrdfRobotModel model =
+      buildUrdfRobotModel(settings.robot, patternOf(settings), settings.mirrored);
+  return urdfGeneNames(settings.task, model.geneJointNames());
 }
 
 // The robots of two phases are one: the same file's text used the same way.
@@ -298,10 +376,7 @@ PhaseDescriptor urdfDescriptor() {
   // cannot build is refused before anything runs.
   d.info.robot_genes = [](const study::PhaseSpec& spec) {
     const UrdfPhaseSettings settings = settingsOf(spec);
-    const UrdfRobotModel model = buildUrdfRobotModel(settings.robot, patternOf(settings));
-    return study::CostInfo{spec.cost,
-                           urdfGeneNames(settings.task, drivenJointNames(model.robot, settings.robot)),
-                           {}};
+    return study::CostInfo{spec.cost, canonicalGenes(settings), {}};
   };
   d.info.continues_problem = [](const study::PhaseSpec& spec,
                                 const study::PhaseSpec& earlier) -> std::optional<std::string> {
@@ -313,20 +388,23 @@ PhaseDescriptor urdfDescriptor() {
       return fmt::format("phase '{}' ran on another robot, or drove it otherwise ([phase.robot] "
                          "differs): a hand-over continues on its own robot",
                          earlier.name);
+    // The earlier phase is re-simulated on this phase's robot, its genes mapped as this one's.
+    if (settingsOf(spec).mirrored != settingsOf(earlier).mirrored)
+      return fmt::format("phase '{}' has another symmetry: a hand-over continues with its own",
+                         earlier.name);
     return std::nullopt;
   };
   d.phases = [starts_from = d.info.starts_from](const study::PhaseSpec& spec,
                                                 const std::vector<HandoverStep>& handover) {
     const UrdfPhaseSettings settings = settingsOf(spec);
     const std::vector<UrdfPrelude> prelude = preludeSteps<UrdfPhaseSettings>(
-        spec, handover, starts_from, settingsOf, [](const UrdfPhaseSettings& s) {
-          return urdfGeneNames(s.task,
-                               drivenJointNames(parseUrdfText(s.robot.text, s.robot.file), s.robot));
-        });
+        spec, handover, starts_from, settingsOf, canonicalGenes);
     for (std::size_t i = 0; i < prelude.size(); ++i)
-      GF_CHECK(sameRobot(prelude[i].settings.robot, settings.robot),
+      GF_CHECK(sameRobot(prelude[i].settings.robot, settings.robot) &&
+                   prelude[i].settings.mirrored == settings.mirrored,
                "phase '" << spec.name << "' starts from a hand-over whose step " << i + 1
-                         << " ran on another robot: a hand-over continues on its own robot");
+                         << " ran on another robot or symmetry: a hand-over continues on its "
+                            "own");
     const std::vector<std::string> genes = geneNamesOf(spec);
     return PhaseFactory([=]() -> std::unique_ptr<Phase> {
       return std::make_unique<UrdfPhase>(settings, genes, prelude);

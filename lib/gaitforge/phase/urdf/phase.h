@@ -31,6 +31,12 @@ class UrdfPhase : public Phase {
             const std::vector<UrdfPrelude>& prelude);
 
   PhaseOutcome run(const std::vector<double>& genes, Recorder* recorder) override;
+  // `genes` replayed under each trial's push, slope, bumps and friction (study/trial_spec.h)
+  // for the trial's duration, stopped at a fall (a touch, a tilt, a limit passed); a stand
+  // stands through it, a gait goes on. For `evaluate --trials`; a URDF phase's fitness is
+  // not taken over trials.
+  std::vector<TrialOutcome> runTrials(const std::vector<double>& genes,
+                                      const std::vector<TrialSpec>& trials) override;
   double failureFitness() const override { return 0.0; }
   const Mechanism& mechanism() const override { return *model_.body.mechanism; }
   const UrdfRobotModel& model() const { return model_; }

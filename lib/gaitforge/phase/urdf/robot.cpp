@@ -2,11 +2,30 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 #include "gaitforge/control/gait_pattern.h"
 #include "gaitforge/core/error.h"
 
 namespace gaitforge {
+
+std::vector<std::string> UrdfRobotModel::geneJointNames() const {
+  std::vector<std::string> names;
+  const std::vector<DrivenJoint>& joints = body.mechanism->joints;
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (gene_joint[j] == static_cast<int>(j)) names.push_back(joints[j].name);
+  return names;
+}
+
+std::vector<int> UrdfRobotModel::geneSlots() const {
+  std::vector<int> slot(gene_joint.size(), -1);
+  int next = 0;
+  for (std::size_t j = 0; j < gene_joint.size(); ++j)
+    if (gene_joint[j] == static_cast<int>(j)) slot[j] = next++;
+  for (std::size_t j = 0; j < gene_joint.size(); ++j)
+    slot[j] = slot[static_cast<std::size_t>(gene_joint[j])];
+  return slot;
+}
 
 std::vector<std::string> drivenJointNames(const UrdfRobot& robot, const study::RobotUse& use) {
   if (!use.driven.empty()) return use.driven;
@@ -17,9 +36,9 @@ std::vector<std::string> drivenJointNames(const UrdfRobot& robot, const study::R
 
 namespace {
 
-// The offsets from where the feet stand (see the top).
-std::vector<double> offsetsFromPlaces(const UrdfBody& body, const study::RobotUse& use,
-                                      const std::string& pattern) {
+// Each foot's row and side where it stands at the start, when the feet are left-right pairs
+// one pair behind another (see the top); nothing otherwise.
+std::optional<std::vector<LegPlace>> footPlaces(const UrdfBody& body) {
   const Mechanism& m = *body.mechanism;
   const SimTK::State& s = m.initialState();
   const std::size_t n = m.feet.size();
@@ -30,27 +49,92 @@ std::vector<double> offsetsFromPlaces(const UrdfBody& body, const study::RobotUs
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return at[a][0] > at[b][0]; });
   std::vector<LegPlace> places(n);
-  bool pairs = n % 2 == 0;
-  for (std::size_t k = 0; pairs && k < n; k += 2) {
+  if (n % 2 != 0) return std::nullopt;
+  for (std::size_t k = 0; k < n; k += 2) {
     const std::size_t a = order[k], b = order[k + 1];
-    pairs = (at[a][2] < 0) != (at[b][2] < 0);
+    if ((at[a][2] < 0) == (at[b][2] < 0)) return std::nullopt;
     places[a] = {static_cast<int>(k / 2), at[a][2] > 0};
     places[b] = {static_cast<int>(k / 2), at[b][2] > 0};
   }
-  if (!pairs)
-    throw InputError(use.file, 0, 0,
-                     "the feet do not stand as left-right pairs, one pair behind another, so "
-                     "no gait pattern places them: give [phase.robot] groups");
+  return places;
+}
+
+const char* const kNotPairs =
+    "the feet do not stand as left-right pairs, one pair behind another";
+
+// The offsets from where the feet stand (see the top).
+std::vector<double> offsetsFromPlaces(const UrdfBody& body, const study::RobotUse& use,
+                                      const std::string& pattern) {
+  const auto places = footPlaces(body);
+  if (!places)
+    throw InputError(use.file, 0, 0, std::string(kNotPairs) +
+                                         ", so no gait pattern places them: give [phase.robot] "
+                                         "groups");
   try {
-    return patternOffsets(pattern, places);
+    return patternOffsets(pattern, *places);
   } catch (const Error& e) {
     throw InputError(use.file, 0, 0, e.what());
   }
 }
 
+// The driven joints (mechanism joints' indices) on `foot`'s chain, from the root down.
+std::vector<int> drivenChain(const UrdfRobotModel& model, const std::string& foot) {
+  std::vector<int> chain;
+  const std::vector<DrivenJoint>& joints = model.body.mechanism->joints;
+  for (const UrdfJoint* j = model.robot.parentJoint(foot); j != nullptr;
+       j = model.robot.parentJoint(j->parent))
+    for (std::size_t k = 0; k < joints.size(); ++k)
+      if (joints[k].name == j->name) chain.insert(chain.begin(), static_cast<int>(k));
+  return chain;
+}
+
+// A joint's axis in the ground frame at the start.
+SimTK::UnitVec3 axisInGround(const UrdfBody::Joint& joint, const SimTK::State& s) {
+  const SimTK::Transform X_GB = joint.mobod.getBodyTransform(s);
+  const SimTK::Transform X_BM = joint.mobod.getOutboardFrame(s);
+  const bool slider = joint.urdf.kind == UrdfJoint::Kind::Prismatic;
+  return SimTK::UnitVec3((X_GB.R() * X_BM.R()).col(slider ? 0 : 2));
+}
+
+// Mirrored genes (see robot.h): each right foot's chain runs its left partner's genes.
+void mirrorRightOnLeft(UrdfRobotModel& model, const study::RobotUse& use) {
+  const auto places = footPlaces(model.body);
+  if (!places)
+    throw InputError(use.file, 0, 0, std::string(kNotPairs) +
+                                         ", so the right legs cannot mirror the left "
+                                         "(symmetry = \"mirrored\")");
+  const Mechanism& m = *model.body.mechanism;
+  const SimTK::State& s = m.initialState();
+  for (std::size_t r = 0; r < places->size(); ++r) {
+    if (!(*places)[r].right) continue;
+    std::size_t l = 0;
+    while ((*places)[l].row != (*places)[r].row || (*places)[l].right) ++l;
+    const std::vector<int> left = drivenChain(model, use.feet[l]);
+    const std::vector<int> right = drivenChain(model, use.feet[r]);
+    if (left.size() != right.size())
+      throw InputError(use.file, 0, 0,
+                       "foot '" + use.feet[r] + "' has " + std::to_string(right.size()) +
+                           " driven joints above it and its left partner '" + use.feet[l] +
+                           "' " + std::to_string(left.size()) + ": they cannot mirror");
+    for (std::size_t k = 0; k < left.size(); ++k) {
+      const auto& jl = model.body.joint(m.joints[static_cast<std::size_t>(left[k])].name);
+      const auto& jr = model.body.joint(m.joints[static_cast<std::size_t>(right[k])].name);
+      // A rotation axis mirrored across the body's middle plane (z -> -z) flips x and y; a
+      // slider's direction flips z. Same direction: the same coordinate mirrors the motion.
+      const SimTK::Vec3 a = axisInGround(jl, s), b = axisInGround(jr, s);
+      const bool slider = jl.urdf.kind == UrdfJoint::Kind::Prismatic;
+      const SimTK::Vec3 mirrored = slider ? SimTK::Vec3(a[0], a[1], -a[2])
+                                          : SimTK::Vec3(-a[0], -a[1], a[2]);
+      model.gene_joint[static_cast<std::size_t>(right[k])] = left[k];
+      model.gene_sign[static_cast<std::size_t>(right[k])] = ~mirrored * b >= 0 ? 1.0 : -1.0;
+    }
+  }
+}
+
 }  // namespace
 
-UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string& pattern) {
+UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string& pattern,
+                                   bool mirrored) {
   UrdfRobotModel out;
   out.robot = parseUrdfText(use.text, use.file);
   UrdfBodyOptions options;
@@ -86,6 +170,11 @@ UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string
     }
     out.joint_foot.push_back(feet == 1 ? foot : -1);
   }
+
+  const std::size_t n = out.body.mechanism->joints.size();
+  out.gene_sign.assign(n, 1.0);
+  for (std::size_t j = 0; j < n; ++j) out.gene_joint.push_back(static_cast<int>(j));
+  if (mirrored) mirrorRightOnLeft(out, use);
 
   if (pattern.empty()) {
     out.foot_offsets.assign(use.feet.size(), 0.0);  // no gait: the feet need no places

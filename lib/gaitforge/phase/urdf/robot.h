@@ -10,6 +10,12 @@
 // cycle. Without, the gait pattern's (control/gait_pattern.h) over the feet's rows and sides
 // where they stand at the start: the feet sorted front to back (program x) taken two by two,
 // each pair one left (z < 0) and one right; feet that are not such pairs need groups.
+//
+// Mirrored genes (the option symmetry = "mirrored"): each right foot's driven joints, from the
+// root down, run the genes of its left partner's (same row), as the thesis quadruped's left
+// and right share their amplitudes. The sign makes the motion the mirror image: +1 where the
+// left joint's axis mirrored across the body's middle plane points along the right one's
+// (a pitch axis), -1 where against it (a roll axis both sides give as +x).
 #include <string>
 #include <vector>
 
@@ -28,12 +34,22 @@ struct UrdfRobotModel {
   std::vector<double> foot_offsets;
   // Per moving joint (body.joints' order): whether the study drives it.
   std::vector<bool> driven;
+  // Per driven joint: the driven joint whose genes it runs (itself, or its left mirror
+  // partner) and the sign it runs them with.
+  std::vector<int> gene_joint;
+  std::vector<double> gene_sign;
+
+  // The driven joints that own genes, in order: their names name the genes.
+  std::vector<std::string> geneJointNames() const;
+  // Per driven joint, the place of its genes' owner among geneJointNames().
+  std::vector<int> geneSlots() const;
 };
 
 // Builds `use`'s robot; `pattern` gives the offsets without groups ("" = no gait, every
-// offset 0). Throws InputError naming
+// offset 0); `mirrored`, the right legs on the left's genes. Throws InputError naming
 // the URDF file and the element, or `use`'s missing names and feet that need groups.
-UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string& pattern);
+UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string& pattern,
+                                   bool mirrored = false);
 
 // The joints `use` drives: its list, or every moving joint in the file's order.
 std::vector<std::string> drivenJointNames(const UrdfRobot& robot, const study::RobotUse& use);

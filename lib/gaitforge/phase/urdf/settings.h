@@ -43,6 +43,7 @@ struct UrdfPhaseSettings {
   double cot_weight = 0.0;         // 1 - cost of transport / cot_reference; 0 = not scored
   double cot_reference = 5.0;
   bool energy_objectives = false;  // NSGA-II: (the gait's terms, the energy term)
+  bool mirrored = false;           // the right legs on the left's genes (phase/urdf/robot.h)
   Limit joint_limits = Limit::Fall;   // position and velocity, every moving joint
   Limit effort_limits = Limit::Fall;  // the driven joints' motors
 };
@@ -87,6 +88,9 @@ inline const SettingsTable<UrdfPhaseSettings>& urdfSettingsTable() {
                 "periodic_gait: what a multi-objective optimizer maximizes: the fitness alone, "
                 "or the gait (the weighted mean of every term but the energy one) and the "
                 "energy term")
+        .choice("symmetry", &S::mirrored, {{"none", false}, {"mirrored", true}},
+                "every driven joint its own genes, or each right leg's joints the mirror image "
+                "of its left partner's (doc/urdf.md); the genes are then the left legs'")
         .choice("joint_limits", &S::joint_limits, limits,
                 "a joint past its URDF position or velocity limit: the run ends there as a fall "
                 "(halved and scaled by the time it lasted), the evaluation fails, or it is not "
