@@ -165,23 +165,39 @@ TEST(UrdfPhase, TheTrotPlacesTheDiagonalPairsHalfACycleApartFromWhereTheFeetStan
   }
 }
 
-TEST(UrdfPhase, TheEnergyTermIsTheSecondObjectiveAndWeighsInTheFitnessByItsWeight) {
+// A one-phase study of the 12-joint quadruped: `cost` for `duration` s, genes for `legs`'
+// joints with `parts` in [min, max], the standing posture unless the robot's keys say
+// otherwise, `options` and the optimizer's table.
+study::StudySpec quadruped12Study(const std::string& cost, double duration,
+                                  const std::vector<std::string>& legs,
+                                  const std::vector<std::string>& parts, double min, double max,
+                                  const std::string& robot_keys, const std::string& options,
+                                  const std::string& optimizer = "name = \"ga\"\n") {
   std::string genes;
-  for (const char* leg : {"FL", "FR", "HL", "HR"})
+  for (const std::string& leg : legs)
     for (const char* joint : {"_hip_roll", "_hip_pitch", "_knee"})
-      for (const char* part : {"_amplitude", "_phase"})
-        genes += std::string("[[phase.gene]]\nname = \"") + leg + joint + part +
-                 "\"\nmin = -3.0\nmax = 3.0\n";
+      for (const std::string& part : parts)
+        genes += "[[phase.gene]]\nname = \"" + leg + joint + part + "\"\nmin = " +
+                 std::to_string(min) + "\nmax = " + std::to_string(max) + "\n";
   const std::string text =
       "[study]\nname = \"q\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
-      "[[phase]]\nname = \"walk\"\nmodel = \"urdf\"\ncost = \"periodic_gait\"\n"
-      "duration = 1.6\n[phase.robot]\nfile = \"" + quadruped12() + "\"\n"
-      "feet = [\"FL_foot\", \"FR_foot\", \"HL_foot\", \"HR_foot\"]\n"
-      "[phase.robot.posture]\nFL_hip_pitch = 0.7\nFR_hip_pitch = 0.7\nHL_hip_pitch = 0.7\n"
-      "HR_hip_pitch = 0.7\nFL_knee = -1.4\nFR_knee = -1.4\nHL_knee = -1.4\nHR_knee = -1.4\n"
-      "[phase.options]\nfrequency = 2.0\ncot_weight = 1.0\nobjectives = \"gait_and_energy\"\n" +
-      genes + "[[optimizer]]\nname = \"nsga2\"\npopulation = 100\n";
-  const study::StudySpec study = study::parseStudyText(text, "q.toml", catalog());
+      "[[phase]]\nname = \"p\"\nmodel = \"urdf\"\ncost = \"" + cost + "\"\n"
+      "duration = " + std::to_string(duration) + "\n[phase.robot]\nfile = \"" + quadruped12() +
+      "\"\nfeet = [\"FL_foot\", \"FR_foot\", \"HL_foot\", \"HR_foot\"]\n" + robot_keys +
+      "[phase.options]\n" + options + genes + "[[optimizer]]\n" + optimizer;
+  return study::parseStudyText(text, "q.toml", catalog());
+}
+
+const std::string kStandingPosture =
+    "[phase.robot.posture]\nFL_hip_pitch = 0.7\nFR_hip_pitch = 0.7\nHL_hip_pitch = 0.7\n"
+    "HR_hip_pitch = 0.7\nFL_knee = -1.4\nFR_knee = -1.4\nHL_knee = -1.4\nHR_knee = -1.4\n";
+const std::vector<std::string> kAllLegs = {"FL", "FR", "HL", "HR"};
+
+TEST(UrdfPhase, TheEnergyTermIsTheSecondObjectiveAndWeighsInTheFitnessByItsWeight) {
+  const study::StudySpec study = quadruped12Study(
+      "periodic_gait", 1.6, kAllLegs, {"_amplitude", "_phase"}, -3.0, 3.0, kStandingPosture,
+      "frequency = 2.0\ncot_weight = 1.0\nobjectives = \"gait_and_energy\"\n",
+      "name = \"nsga2\"\npopulation = 100\n");
   // Hip pitches swinging 0.08 rad with the knees after them: a shuffle that goes somewhere.
   std::vector<double> g;
   for (int leg = 0; leg < 4; ++leg)
@@ -199,20 +215,9 @@ TEST(UrdfPhase, TheEnergyTermIsTheSecondObjectiveAndWeighsInTheFitnessByItsWeigh
 }
 
 TEST(UrdfPhase, MirroredRightLegsRunTheLeftsGenesHalfACycleLaterAsTheirMirrorImage) {
-  std::string genes;
-  for (const char* leg : {"FL", "HL"})
-    for (const char* joint : {"_hip_roll", "_hip_pitch", "_knee"})
-      for (const char* part : {"_amplitude", "_phase"})
-        genes += std::string("[[phase.gene]]\nname = \"") + leg + joint + part +
-                 "\"\nmin = -3.0\nmax = 3.0\n";
-  const std::string text =
-      "[study]\nname = \"q\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
-      "[[phase]]\nname = \"walk\"\nmodel = \"urdf\"\ncost = \"periodic_gait\"\n"
-      "duration = 1.5\n[phase.robot]\nfile = \"" + quadruped12() + "\"\n"
-      "feet = [\"FL_foot\", \"FR_foot\", \"HL_foot\", \"HR_foot\"]\nfixed_root = true\n"
-      "[phase.options]\nfrequency = 2.0\nsymmetry = \"mirrored\"\n" + genes +
-      "[[optimizer]]\nname = \"ga\"\n";
-  const study::StudySpec study = study::parseStudyText(text, "q.toml", catalog());
+  const study::StudySpec study =
+      quadruped12Study("periodic_gait", 1.5, {"FL", "HL"}, {"_amplitude", "_phase"}, -3.0, 3.0,
+                       "fixed_root = true\n", "frequency = 2.0\nsymmetry = \"mirrored\"\n");
   ASSERT_EQ(study.phases[0].genes.size(), 12u);  // the left legs' only
   const std::unique_ptr<Phase> phase = phaseDescriptor("urdf").phases(study.phases[0], {})();
   Recorder recorder(phase->mechanism());
@@ -241,21 +246,8 @@ TEST(UrdfPhase, MirroredRightLegsRunTheLeftsGenesHalfACycleLaterAsTheirMirrorIma
 }
 
 TEST(UrdfPhase, TrialsPushTheStandingRobotAndAShoveItCannotTakeIsAFall) {
-  std::string genes;
-  for (const char* leg : {"FL", "FR", "HL", "HR"})
-    for (const char* joint : {"_hip_roll", "_hip_pitch", "_knee"})
-      for (const char* part : {"_a", "_t1", "_t2"})
-        genes += std::string("[[phase.gene]]\nname = \"") + leg + joint + part +
-                 "\"\nmin = 0.0\nmax = 1.0\n";
-  const std::string text =
-      "[study]\nname = \"q\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
-      "[[phase]]\nname = \"stand\"\nmodel = \"urdf\"\ncost = \"stand\"\n"
-      "duration = 1.0\n[phase.robot]\nfile = \"" + quadruped12() + "\"\n"
-      "feet = [\"FL_foot\", \"FR_foot\", \"HL_foot\", \"HR_foot\"]\n"
-      "[phase.robot.posture]\nFL_hip_pitch = 0.7\nFR_hip_pitch = 0.7\nHL_hip_pitch = 0.7\n"
-      "HR_hip_pitch = 0.7\nFL_knee = -1.4\nFR_knee = -1.4\nHL_knee = -1.4\nHR_knee = -1.4\n" +
-      genes + "[[optimizer]]\nname = \"ga\"\n";
-  const study::StudySpec study = study::parseStudyText(text, "q.toml", catalog());
+  const study::StudySpec study = quadruped12Study("stand", 1.0, kAllLegs, {"_a", "_t1", "_t2"},
+                                                  0.0, 1.0, kStandingPosture, "");
   const std::unique_ptr<Phase> phase = phaseDescriptor("urdf").phases(study.phases[0], {})();
   std::vector<double> still(36, 0.5);
   for (std::size_t k = 0; k < still.size(); k += 3) still[k] = 0.0;  // a = 0: every joint held

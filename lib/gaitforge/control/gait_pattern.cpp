@@ -98,4 +98,15 @@ std::vector<std::vector<int>> patternGroups(const std::vector<double>& offsets) 
   return sorted;
 }
 
+const std::vector<std::pair<std::string, std::string>>& patternChoices() {
+  static const std::vector<std::pair<std::string, std::string>> choices = [] {
+    std::vector<std::pair<std::string, std::string>> c;
+    for (const char* name : {"alternating", "trot", "pace", "bound", "walk", "tripod", "ripple",
+                             "wave", "tetrapod"})
+      c.emplace_back(name, name);
+    return c;
+  }();
+  return choices;
+}
+
 }  // namespace gaitforge

@@ -23,6 +23,7 @@
 // for six; tetrapod and wave for eight; pace and wave for any other number of pairs; and
 // alternating for any, which is the trot, the tripod or the tetrapod (patternsFor()).
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gaitforge {
@@ -31,6 +32,10 @@ struct LegPlace {
   int row = 0;        // 0 = the front-most row
   bool right = false;
 };
+
+// Every pattern name a study may write, as a settings table's choices (name -> name), in the
+// order listed above.
+const std::vector<std::pair<std::string, std::string>>& patternChoices();
 
 // The pattern names a body of these legs takes, in the order listed above; empty when its
 // legs are not left-right pairs one per row.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitforge/control/gait_pattern.h"
 #include "gaitforge/model/quadruped.h"
 #include "gaitforge/phase/gait_targets.h"
 #include "gaitforge/phase/quadruped/genes.h"
@@ -274,9 +275,7 @@ inline const SettingsTable<QuadrupedPhaseSettings>& quadrupedSettingsTable() {
                 "moved onto the posture in the first cycle (centred)")
         .choice<std::string>(
             "gait_pattern", [](S& s) -> std::string& { return s.model.pattern; },
-            {{"alternating", "alternating"}, {"trot", "trot"}, {"pace", "pace"},
-             {"bound", "bound"}, {"walk", "walk"}, {"tripod", "tripod"}, {"ripple", "ripple"},
-             {"wave", "wave"}, {"tetrapod", "tetrapod"}},
+            patternChoices(),
             "when each leg starts its support half (control/gait_pattern.h): alternating (the "
             "trot, tripod or tetrapod by the body's legs), or a pattern its legs take")
         .number("foot_mass", &S::foot_mass, Range::closed(0, 1), "kg",

@@ -1,5 +1,6 @@
 #include "gaitforge/phase/quadruped/trial_conditions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -23,6 +24,21 @@ SimTK::State trialStart(const Mechanism& mechanism, const SimTK::State& start,
   SimTK::State s = start;
   mechanism.gravity.setDownDirection(s, downOnSlope(trial.slope_deg, trial.cross_slope_deg));
   return s;
+}
+
+void measureTrial(TrialOutcome& out, const Mechanism& mechanism, const SimTK::MobilizedBody& torso,
+                  const SimTK::Vec3& torso0, const SimTK::State& last, bool survived,
+                  const YawTrace& yaw, double period) {
+  mechanism.system.realize(last, SimTK::Stage::Position);
+  out.end_time = last.getTime();
+  out.survived = survived;
+  const SimTK::Vec3 at = torso.getBodyOriginLocation(last);
+  out.forward_speed = (at[0] - torso0[0]) / std::max(out.end_time, 1e-9);
+  out.lateral_drift_m = at[2] - torso0[2];
+  out.heading_deg = yaw.meanOverLastDeg(period);
+  out.max_yaw_deg = yaw.largestDeg();
+  out.kept_course =
+      out.survived && out.forward_speed > 0 && std::abs(out.heading_deg) <= kCourseLimitDeg;
 }
 
 TrialConditions::TrialConditions(Mechanism& mechanism, BodyPushes& pushes,

@@ -6,6 +6,8 @@
 // quadruped's phase.cpp scores them.
 #include <Simbody.h>
 
+#include "gaitforge/phase/phase.h"
+#include "gaitforge/phase/quadruped/watchers.h"
 #include "gaitforge/sim/body_pushes.h"
 #include "gaitforge/sim/mechanism.h"
 #include "gaitforge/study/trial_spec.h"
@@ -15,6 +17,13 @@ namespace gaitforge {
 // `start` with gravity turned for the trial's slopes: the ground frame stays level.
 SimTK::State trialStart(const Mechanism& mechanism, const SimTK::State& start,
                         const TrialSpec& trial);
+
+// A trial's figures from where it ended, `last` (its fall, or its end; realized here to
+// Position): the end time, forward speed, sideways drift, heading over the last cycle of
+// `period` and largest yaw from `yaw`, and whether it survived and held its course.
+void measureTrial(TrialOutcome& out, const Mechanism& mechanism, const SimTK::MobilizedBody& torso,
+                  const SimTK::Vec3& torso0, const SimTK::State& last, bool survived,
+                  const YawTrace& yaw, double period);
 
 class TrialConditions {
  public:

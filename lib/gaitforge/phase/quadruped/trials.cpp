@@ -46,17 +46,8 @@ std::vector<TrialOutcome> QuadrupedPhase::runTrials(const std::vector<double>& g
         out.end_time = status.end_time;
       } else {
         const ScoredAt at = scoredAt(touch, tilt, end, &torque);
-        const SimTK::State& last = *at.state;
-        m.system.realize(last, SimTK::Stage::Position);
-        out.end_time = last.getTime();
-        out.survived = !at.fell;
-        const SimTK::Vec3 torso = model.torso.getBodyOriginLocation(last);
-        out.forward_speed = (torso[0] - torso0[0]) / std::max(out.end_time, 1e-9);
-        out.lateral_drift_m = torso[2] - torso0[2];
-        out.heading_deg = yaw.meanOverLastDeg(1.0 / settings_.frequency_hz);
-        out.max_yaw_deg = yaw.largestDeg();
-        out.kept_course = out.survived && out.forward_speed > 0 &&
-                          std::abs(out.heading_deg) <= kCourseLimitDeg;
+        measureTrial(out, m, model.torso, torso0, *at.state, !at.fell, yaw,
+                     1.0 / settings_.frequency_hz);
         out.note = fallNote(at, touch, tilt, settings_.max_tilt_deg, &torque);
       }
     } catch (const std::exception& e) {

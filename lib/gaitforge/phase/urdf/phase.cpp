@@ -74,6 +74,27 @@ std::pair<double, double> rootAttitude(const UrdfRobotModel& model, const SimTK:
   return torsoAttitude(model.body.root, s);
 }
 
+// The earliest fall of a run, and why: a touch, a tilt, or (when `limit_falls`) a limit
+// passed; no state when there was none.
+struct Fall {
+  const SimTK::State* state = nullptr;
+  std::string note;
+};
+Fall earliestFall(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
+                  const JointLimitMonitor& limits, const UrdfPhaseSettings& settings,
+                  bool limit_falls) {
+  Fall fall;
+  auto consider = [&](const SimTK::State& s, const std::string& why) {
+    if (fall.state == nullptr || s.getTime() < fall.state->getTime()) fall = {&s, why};
+  };
+  if (touch.touched()) consider(touch.touchState(), touchNote(touch));
+  if (tilt.tilted())
+    consider(tilt.tiltState(), fmt::format("the root tilted beyond {} degrees at {:.3f} s",
+                                           settings.max_tilt_deg, tilt.tiltTime()));
+  if (limits.exceeded() && limit_falls) consider(limits.exceededState(), limits.what());
+  return fall;
+}
+
 }  // namespace
 
 std::vector<std::string> urdfGeneNames(UrdfPhaseSettings::Task task,
@@ -150,21 +171,10 @@ PhaseOutcome UrdfPhase::run(const std::vector<double>& genes, Recorder* recorder
       outcome.note = limits.what();
       return outcome;
     }
-    const SimTK::State* scored = &end;
-    std::string note;
-    auto consider = [&](const SimTK::State& s, const std::string& why) {
-      if (scored == &end || s.getTime() < scored->getTime()) {
-        scored = &s;
-        note = why;
-      }
-    };
-    if (touch.touched()) consider(touch.touchState(), touchNote(touch));
-    if (tilt.tilted())
-      consider(tilt.tiltState(), fmt::format("the root tilted beyond {} degrees at {:.3f} s",
-                                            settings_.max_tilt_deg, tilt.tiltTime()));
-    if (limits.exceeded() && limit_mode == Limit::Fall)
-      consider(limits.exceededState(), limits.what());
-    const bool fell = scored != &end;
+    const Fall fall = earliestFall(touch, tilt, limits, settings_, limit_mode == Limit::Fall);
+    const SimTK::State* scored = fall.state ? fall.state : &end;
+    const std::string& note = fall.note;
+    const bool fell = fall.state != nullptr;
     const double T = std::max(scored->getTime(), 1e-9);
     m.system.realize(*scored, SimTK::Stage::Velocity);
     const SimTK::Vec3 at = root.getBodyOriginLocation(*scored);
@@ -305,28 +315,10 @@ std::vector<TrialOutcome> UrdfPhase::runTrials(const std::vector<double>& genes,
         out.note = "the simulation failed: " + status.failure;
         out.end_time = status.end_time;
       } else {
-        // The earliest fall, or the end.
-        const SimTK::State* last = &end;
-        for (const SimTK::State* fall :
-             {touch.touched() ? &touch.touchState() : nullptr,
-              tilt.tilted() ? &tilt.tiltState() : nullptr,
-              limits.exceeded() ? &limits.exceededState() : nullptr})
-          if (fall != nullptr && (last == &end || fall->getTime() < last->getTime())) last = fall;
-        m.system.realize(*last, SimTK::Stage::Position);
-        out.end_time = last->getTime();
-        out.survived = last == &end;
-        const SimTK::Vec3 at = root.getBodyOriginLocation(*last);
-        out.forward_speed = (at[0] - root0[0]) / std::max(out.end_time, 1e-9);
-        out.lateral_drift_m = at[2] - root0[2];
-        out.heading_deg = yaw.meanOverLastDeg(1.0 / settings_.frequency_hz);
-        out.max_yaw_deg = yaw.largestDeg();
-        out.kept_course = out.survived && out.forward_speed > 0 &&
-                          std::abs(out.heading_deg) <= kCourseLimitDeg;
-        if (touch.touched() && last == &touch.touchState()) out.note = touchNote(touch);
-        if (tilt.tilted() && last == &tilt.tiltState())
-          out.note = fmt::format("the root tilted beyond {} degrees at {:.3f} s",
-                                 settings_.max_tilt_deg, tilt.tiltTime());
-        if (limits.exceeded() && last == &limits.exceededState()) out.note = limits.what();
+        const Fall fall = earliestFall(touch, tilt, limits, settings_, true);
+        measureTrial(out, m, root, root0, fall.state ? *fall.state : end, !fall.state, yaw,
+                     1.0 / settings_.frequency_hz);
+        out.note = fall.note;
       }
     } catch (const std::exception& e) {
       m.setInitialState(s0);

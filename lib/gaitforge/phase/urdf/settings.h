@@ -18,6 +18,7 @@
 // lasted, as a touch of the ground is), or fails the evaluation, or is ignored.
 #include <string>
 
+#include "gaitforge/control/gait_pattern.h"
 #include "gaitforge/settings/settings_table.h"
 #include "gaitforge/sim/simulation.h"
 #include "gaitforge/study/study.h"
@@ -65,9 +66,7 @@ inline const SettingsTable<UrdfPhaseSettings>& urdfSettingsTable() {
                 "root pitch or roll counted as a fall; 0 = none")
         .choice<std::string>(
             "gait_pattern", [](S& s) -> std::string& { return s.gait_pattern; },
-            {{"alternating", "alternating"}, {"trot", "trot"}, {"pace", "pace"},
-             {"bound", "bound"}, {"walk", "walk"}, {"tripod", "tripod"}, {"ripple", "ripple"},
-             {"wave", "wave"}, {"tetrapod", "tetrapod"}},
+            patternChoices(),
             "periodic_gait: when each foot starts its support half (control/gait_pattern.h), "
             "its feet's rows and sides from where they stand; [phase.robot] groups replace it")
         .number("touchdown_weight", &S::touchdown_weight, Range::closed(0, 10), "",
