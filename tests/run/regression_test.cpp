@@ -78,7 +78,8 @@ TEST_P(Regression, StoredBestGenesReplayToTheStoredResult) {
                           "negated_forward_speed_m_s", "mirrored_forward_speed_m_s",
                           "pattern_term", "backward_term", "lag_diagonal_pairs",
                           "lag_front_left_hind_right", "lag_front_right_hind_left",
-                          "lag_front_left_right", "lag_hind_left_right"}) {
+                          "lag_front_left_right", "lag_hind_left_right",
+                          "pattern_by_touchdowns", "peak_effort_fraction"}) {
     if (!best.at("metrics").contains(key) || best["metrics"][key].is_null()) continue;
     EXPECT_NEAR(metric(outcome.metrics, key), best["metrics"][key].get<double>(), 1e-6) << key;
   }
@@ -179,7 +180,13 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            // the octopod's closed-loop walk, 20 s at 0.178
                                            // m/s keeping the alternating tetrapod's rule
                                            // (doc/results.md, issue 40)
-                                           Stored{"octopod_walk", 0.8, 0.17}),
+                                           Stored{"octopod_walk", 0.8, 0.17},
+                                           // the 12-joint URDF quadruped's open-loop trot
+                                           // from its starter study (CMA-ES, seed 1): 10 s
+                                           // at 0.400 m/s keeping the trot rule on
+                                           // touchdowns within its efforts (doc/results.md,
+                                           // issue 41)
+                                           Stored{"quadruped12_trot", 0.99, 0.39}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
