@@ -808,3 +808,44 @@ TEST_F(CliTest, NewStudyWritesAStarterThatRunsAndRefusesWhatTheRobotLacksWriting
   EXPECT_NE(no_joint.err.find("'FL_ankle'"), std::string::npos) << no_joint.err;
   EXPECT_FALSE(fs::exists(refused_out));
 }
+
+TEST_F(CliTest, ARunOnAHostileUrdfExitsTwoNamingTheFileElementAndLineWritingNothing) {
+  const fs::path urdf = dir_ / "hostile.urdf";
+  // The shank has two parents, joints 'knee' (line 7) and 'again' (line 8).
+  writeFile(urdf.string(),
+            "<robot name=\"hostile\">\n"
+            "<link name=\"base\"><inertial><mass value=\"1\"/>"
+            "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+            "</inertial></link>\n"
+            "<link name=\"thigh\"><inertial><mass value=\"1\"/>"
+            "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+            "</inertial></link>\n"
+            "<link name=\"shank\"><inertial><mass value=\"1\"/>"
+            "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+            "</inertial><collision><geometry><sphere radius=\"0.02\"/></geometry></collision>"
+            "</link>\n"
+            "<joint name=\"hip\" type=\"continuous\"><parent link=\"base\"/>"
+            "<child link=\"thigh\"/></joint>\n"
+            "<joint name=\"knee\" type=\"continuous\"><parent link=\"thigh\"/>"
+            "<child link=\"shank\"/></joint>\n"
+            "<joint name=\"again\" type=\"continuous\"><parent link=\"base\"/>"
+            "<child link=\"shank\"/></joint>\n"
+            "</robot>\n");
+  const fs::path study = dir_ / "hostile.toml";
+  writeFile(study.string(),
+            "[study]\nname = \"hostile\"\nseeds = [1]\n[budget]\nquick = 100\nfull = 100\n"
+            "[[phase]]\nname = \"stand\"\nmodel = \"urdf\"\ncost = \"stand\"\nduration = 1.0\n"
+            "[phase.robot]\nfile = \"hostile.urdf\"\nfeet = [\"shank\"]\n"
+            "[[optimizer]]\nname = \"ga\"\n");
+  const fs::path out = dir_ / "hostile_out";
+  const Output refused =
+      run({"run", study.string(), "--out", out.string(), "--budget", "quick"});
+  EXPECT_EQ(refused.status, 2);
+  // At the study's [phase.robot] line, naming the URDF's line and element.
+  EXPECT_NE(refused.err.find(study.string() + ":12:"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("hostile.urdf:7: link 'shank' has two parents: joints 'knee' and "
+                             "'again'"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -273,6 +273,39 @@ TEST(UrdfPhase, TrialsPushTheStandingRobotAndAShoveItCannotTakeIsAFall) {
   EXPECT_GT(out[2].forward_speed * out[2].end_time, -0.01);
 }
 
+TEST(UrdfPhase, APhasesTrialsEnterItsFitnessAsTheMeanOrTheWorst) {
+  const std::string trials =
+      "[[phase.trial]]\nname = \"nudge\"\npush_time = 0.3\npush_sideways = 1.0\n"
+      "[[phase.trial]]\nname = \"shove\"\npush_time = 0.3\npush_sideways = 10.0\n";
+  const std::vector<double> still = [] {
+    std::vector<double> g(36, 0.5);
+    for (std::size_t k = 0; k < g.size(); k += 3) g[k] = 0.0;  // every joint held
+    return g;
+  }();
+  // [[phase.trial]] tables follow the posture table, inside the phase.
+  const PhaseOutcome mean = runOnce(
+      quadruped12Study("stand", 1.0, kAllLegs, {"_a", "_t1", "_t2"}, 0.0, 1.0,
+                       kStandingPosture + trials, "")
+          .phases[0],
+      still);
+  ASSERT_FALSE(mean.evaluation.failed) << mean.note;
+  EXPECT_EQ(metric(mean, "trials_survived"), 1.0);  // the nudge; the shove topples it
+  const double nominal = metric(mean, "unperturbed_fitness"), worst =
+                                                                  metric(mean, "trials_worst_fitness");
+  EXPECT_LT(worst, 0.5 * nominal);  // a fall: halved and scaled by the time it lasted
+  const double nudged = 3 * mean.evaluation.fitness - nominal - worst;
+  EXPECT_GT(nudged, worst);
+  EXPECT_LE(nudged, nominal + 1e-3);
+
+  const PhaseOutcome lowest = runOnce(
+      quadruped12Study("stand", 1.0, kAllLegs, {"_a", "_t1", "_t2"}, 0.0, 1.0,
+                       kStandingPosture + trials, "trials_fitness = \"worst\"\n")
+          .phases[0],
+      still);
+  EXPECT_EQ(lowest.evaluation.fitness, worst);
+  EXPECT_EQ(metric(lowest, "unperturbed_fitness"), nominal);
+}
+
 void expectStudyRefused(const std::string& robot_keys, const std::string& needle) {
   try {
     armStudy(armUrdf(1.0, 0.3, 10.0, 1.0), "", robot_keys);

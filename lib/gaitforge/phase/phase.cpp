@@ -63,4 +63,57 @@ std::vector<TrialOutcome> Phase::runTrials(const std::vector<double>&,
   throw Error("robustness trials need a quadruped phase: this model has none");
 }
 
+namespace {
+
+double metricOr(const PhaseOutcome& outcome, const std::string& name, double otherwise) {
+  for (const auto& [key, value] : outcome.metrics)
+    if (key == name) return value;
+  return otherwise;
+}
+
+}  // namespace
+
+void combineWithTrials(PhaseOutcome& outcome, const std::vector<PhaseOutcome>& trials, bool worst,
+                       bool violations, double failure_fitness,
+                       const std::vector<std::string>& fall_metrics) {
+  const double nominal = outcome.evaluation.fitness;
+  double sum = nominal, lowest = nominal;
+  // The objectives combine as the fitness does, each on its own.
+  std::vector<double> objective_sum = outcome.evaluation.objectives,
+                      objective_lowest = outcome.evaluation.objectives;
+  // And the constraint's violation, its mean or its largest (a failed trial: 2, a fall at 0 s).
+  double violation_sum = outcome.evaluation.constraint_violation,
+         violation_largest = outcome.evaluation.constraint_violation;
+  int survived = 0;
+  for (const PhaseOutcome& t : trials) {
+    const bool failed = t.evaluation.countsAsFailed();
+    const double f = failed ? failure_fitness : t.evaluation.fitness;
+    sum += f;
+    lowest = std::min(lowest, f);
+    for (std::size_t k = 0; k < objective_sum.size(); ++k) {
+      const double o = failed ? failure_fitness : t.evaluation.objectives[k];
+      objective_sum[k] += o;
+      objective_lowest[k] = std::min(objective_lowest[k], o);
+    }
+    const double v = failed ? 2.0 : t.evaluation.constraint_violation;
+    violation_sum += v;
+    violation_largest = std::max(violation_largest, v);
+    bool fell = failed;
+    for (const std::string& name : fall_metrics) fell = fell || metricOr(t, name, 1) > 0;
+    survived += fell ? 0 : 1;
+  }
+  const double runs = static_cast<double>(trials.size() + 1);
+  const double mean = sum / runs;
+  outcome.evaluation.fitness = worst ? lowest : mean;
+  for (std::size_t k = 0; k < objective_sum.size(); ++k)
+    outcome.evaluation.objectives[k] = worst ? objective_lowest[k] : objective_sum[k] / runs;
+  if (violations)
+    outcome.evaluation.constraint_violation = worst ? violation_largest : violation_sum / runs;
+  outcome.metrics.insert(outcome.metrics.end(),
+                         {{"unperturbed_fitness", nominal},
+                          {"trials_mean_fitness", mean},
+                          {"trials_worst_fitness", lowest},
+                          {"trials_survived", static_cast<double>(survived)}});
+}
+
 }  // namespace gaitforge

@@ -30,6 +30,15 @@ PhaseOutcome failedOutcome(double failure_fitness, const std::string& why);
 // and the cost of transport) into the metrics, and the final state kept for a later phase.
 void addRecordedResults(PhaseOutcome& outcome, const Recorder& recorder,
                         const SimTK::State& final_state);
+// The fitness over the unperturbed run (`outcome`) and its robustness trials' runs: their mean,
+// or with `worst` the lowest; each objective combined the same way on its own, and with
+// `violations` the constraint violation (a failed trial's 2). A failed trial counts as
+// `failure_fitness`. A trial survived unless it failed or any of `fall_metrics` is above 0 (a
+// metric it lacks counts as a fall). Adds unperturbed_fitness, trials_mean_fitness,
+// trials_worst_fitness and trials_survived to the metrics.
+void combineWithTrials(PhaseOutcome& outcome, const std::vector<PhaseOutcome>& trials, bool worst,
+                       bool violations, double failure_fitness,
+                       const std::vector<std::string>& fall_metrics);
 // The largest |torque| any driven mobility applied in a recorded run, N·m.
 double peakTorque(const Recorder& recorder);
 

@@ -118,15 +118,6 @@ const Mechanism& QuadrupedPhase::prepare(const std::vector<double>& genes) {
   return mechanism();
 }
 
-namespace {
-
-double metricOr(const PhaseOutcome& outcome, const std::string& name, double otherwise) {
-  for (const auto& [key, value] : outcome.metrics)
-    if (key == name) return value;
-  return otherwise;
-}
-
-}  // namespace
 
 PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* recorder) {
   std::vector<double> p;
@@ -137,51 +128,11 @@ PhaseOutcome QuadrupedPhase::run(const std::vector<double>& genes, Recorder* rec
   }
   PhaseOutcome outcome = runScored(p, recorder, nullptr);
   if (settings_.trials.empty() || outcome.evaluation.countsAsFailed()) return outcome;
-  // The fitness over the unperturbed run and every trial: their mean or the worst.
-  const double nominal = outcome.evaluation.fitness;
-  double sum = nominal, worst = nominal;
-  // The objectives combine as the fitness does, each on its own.
-  std::vector<double> objective_sum = outcome.evaluation.objectives,
-                      objective_worst = outcome.evaluation.objectives;
-  // And the constraint's violation, its mean or its largest (a failed trial: 2, a fall at 0 s).
-  double violation_sum = outcome.evaluation.constraint_violation,
-         violation_worst = outcome.evaluation.constraint_violation;
-  int survived = 0;
-  for (const TrialSpec& trial : settings_.trials) {
-    const PhaseOutcome t = runScored(p, nullptr, &trial);
-    const bool failed = t.evaluation.countsAsFailed();
-    const double f = failed ? failureFitness() : t.evaluation.fitness;
-    sum += f;
-    worst = std::min(worst, f);
-    for (std::size_t k = 0; k < objective_sum.size(); ++k) {
-      const double o = failed ? failureFitness() : t.evaluation.objectives[k];
-      objective_sum[k] += o;
-      objective_worst[k] = std::min(objective_worst[k], o);
-    }
-    const double v = failed ? 2.0 : t.evaluation.constraint_violation;
-    violation_sum += v;
-    violation_worst = std::max(violation_worst, v);
-    const bool fell = failed || metricOr(t, "touched_ground", 1) > 0 ||
-                      metricOr(t, "tilted", 1) > 0;
-    survived += fell ? 0 : 1;
-  }
-  const double mean = sum / static_cast<double>(settings_.trials.size() + 1);
-  outcome.evaluation.fitness = settings_.trials_worst ? worst : mean;
-  for (std::size_t k = 0; k < objective_sum.size(); ++k)
-    outcome.evaluation.objectives[k] =
-        settings_.trials_worst
-            ? objective_worst[k]
-            : objective_sum[k] / static_cast<double>(settings_.trials.size() + 1);
-  if (settings_.objectives == QuadrupedPhaseSettings::Objectives::SpeedAndPower)
-    outcome.evaluation.constraint_violation =
-        settings_.trials_worst
-            ? violation_worst
-            : violation_sum / static_cast<double>(settings_.trials.size() + 1);
-  outcome.metrics.insert(outcome.metrics.end(),
-                         {{"unperturbed_fitness", nominal},
-                          {"trials_mean_fitness", mean},
-                          {"trials_worst_fitness", worst},
-                          {"trials_survived", static_cast<double>(survived)}});
+  std::vector<PhaseOutcome> trials;
+  for (const TrialSpec& trial : settings_.trials) trials.push_back(runScored(p, nullptr, &trial));
+  combineWithTrials(outcome, trials, settings_.trials_worst,
+                    settings_.objectives == QuadrupedPhaseSettings::Objectives::SpeedAndPower,
+                    failureFitness(), {"touched_ground", "tilted"});
   return outcome;
 }
 

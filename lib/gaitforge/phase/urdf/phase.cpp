@@ -34,6 +34,21 @@ const std::vector<std::pair<std::string, UrdfPhaseSettings::Task>>& urdfCosts() 
   return costs;
 }
 
+// The mechanism's start turned for a trial's slopes (trialStart) while it lives, then put back.
+class TrialStartState {
+ public:
+  TrialStartState(Mechanism& m, const TrialSpec& trial) : m_(m), saved_(m.initialState()) {
+    m_.setInitialState(trialStart(m_, saved_, trial));
+  }
+  ~TrialStartState() { m_.setInitialState(saved_); }
+  TrialStartState(const TrialStartState&) = delete;
+  TrialStartState& operator=(const TrialStartState&) = delete;
+
+ private:
+  Mechanism& m_;
+  SimTK::State saved_;
+};
+
 // Gives every driven joint its speed for `settings`' task from `p` (canonical genes).
 void setJointFunctions(UrdfRobotModel& model, const UrdfPhaseSettings& settings,
                        const std::vector<double>& p) {
@@ -130,10 +145,23 @@ UrdfPhase::UrdfPhase(UrdfPhaseSettings settings, const std::vector<std::string>&
 }
 
 PhaseOutcome UrdfPhase::run(const std::vector<double>& genes, Recorder* recorder) {
+  try {
+    setJointFunctions(model_, settings_, slots_.canonical(genes));
+  } catch (const std::exception& e) {
+    return failedOutcome(failureFitness(), e.what());
+  }
+  PhaseOutcome outcome = runScored(recorder, nullptr);
+  if (settings_.trials.empty() || outcome.evaluation.countsAsFailed()) return outcome;
+  std::vector<PhaseOutcome> trials;
+  for (const TrialSpec& trial : settings_.trials) trials.push_back(runScored(nullptr, &trial));
+  combineWithTrials(outcome, trials, settings_.trials_worst, false, failureFitness(),
+                    {"touched_ground", "tilted", "past_a_limit"});
+  return outcome;
+}
+
+PhaseOutcome UrdfPhase::runScored(Recorder* recorder, const TrialSpec* trial) {
   PhaseOutcome outcome;
   try {
-    const std::vector<double> p = slots_.canonical(genes);
-    setJointFunctions(model_, settings_, p);
     Mechanism& m = *model_.body.mechanism;
     const SimTK::MobilizedBody& root = model_.body.root;
     const bool optimizing = recorder == nullptr;
@@ -152,9 +180,17 @@ PhaseOutcome UrdfPhase::run(const std::vector<double>& genes, Recorder* recorder
     if (gait) observers.push_back(&feet);
     if (metered) observers.push_back(&work);
     if (recorder) observers.push_back(recorder);
-    const SimTK::State& s0 = m.initialState();
-    m.system.realize(s0, SimTK::Stage::Position);
-    const SimTK::Vec3 root0 = root.getBodyOriginLocation(s0);
+    m.system.realize(m.initialState(), SimTK::Stage::Position);
+    const SimTK::Vec3 root0 = root.getBodyOriginLocation(m.initialState());
+    // A trial's conditions for this run only (its duration is the phase's).
+    std::optional<TrialConditions> conditions;
+    std::optional<TrialStartState> turned;
+    if (trial) {
+      GF_CHECK(model_.body.pushes, "urdf: a robot with a fixed root has no trials");
+      conditions.emplace(m, *model_.body.pushes, model_.body.contact.material.friction_dynamic,
+                         *trial, root0[0], settings_.duration);
+      turned.emplace(m, *trial);
+    }
     SimTK::State end;
     outcome.status = simulate(m, settings_.duration, settings_.integrator, observers, &end);
     if (outcome.status.failed()) {
@@ -288,9 +324,8 @@ std::vector<TrialOutcome> UrdfPhase::runTrials(const std::vector<double>& genes,
   setJointFunctions(model_, settings_, slots_.canonical(genes));
   Mechanism& m = *model_.body.mechanism;
   const SimTK::MobilizedBody& root = model_.body.root;
-  const SimTK::State s0 = m.initialState();  // a copy: each trial starts from it turned
-  m.system.realize(s0, SimTK::Stage::Position);
-  const SimTK::Vec3 root0 = root.getBodyOriginLocation(s0);
+  m.system.realize(m.initialState(), SimTK::Stage::Position);
+  const SimTK::Vec3 root0 = root.getBodyOriginLocation(m.initialState());
   using Limit = UrdfPhaseSettings::Limit;
   std::vector<TrialOutcome> outcomes;
   for (const TrialSpec& trial : trials) {
@@ -306,11 +341,10 @@ std::vector<TrialOutcome> UrdfPhase::runTrials(const std::vector<double>& genes,
       JointLimitMonitor limits(model_.body, settings_.joint_limits == Limit::Fall,
                                settings_.effort_limits == Limit::Fall, true);
       YawTrace yaw(root);
-      m.setInitialState(trialStart(m, s0, trial));
+      const TrialStartState turned(m, trial);
       SimTK::State end;
       const SimulationStatus status =
           simulate(m, trial.duration, settings_.integrator, {&touch, &tilt, &limits, &yaw}, &end);
-      m.setInitialState(s0);
       if (status.failed()) {
         out.note = "the simulation failed: " + status.failure;
         out.end_time = status.end_time;
@@ -321,7 +355,6 @@ std::vector<TrialOutcome> UrdfPhase::runTrials(const std::vector<double>& genes,
         out.note = fall.note;
       }
     } catch (const std::exception& e) {
-      m.setInitialState(s0);
       out.note = std::string("the trial failed: ") + e.what();
     }
     outcomes.push_back(out);
@@ -338,6 +371,7 @@ UrdfPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   settings.integrator = integratorOf(spec);
   GF_CHECK(spec.robot, "phase '" << spec.name << "' of model 'urdf' has no robot");
   settings.robot = *spec.robot;
+  settings.trials = spec.trials;
   return settings;
 }
 
@@ -363,7 +397,14 @@ PhaseDescriptor urdfDescriptor() {
   for (const auto& [cost, task] : urdfCosts()) d.info.costs.push_back({cost, {}, {}});
   d.info.options = urdfSettingsTable().schema();
   d.info.handover = true;
+  d.info.trials = true;
   d.info.starts_from = {"urdf"};
+  d.info.genes_problem = [](const study::PhaseSpec& spec) -> std::optional<std::string> {
+    if (!spec.trials.empty() && spec.robot && spec.robot->fixed_root)
+      return std::string("a robot with a fixed root takes no [[phase.trial]] (nothing to push "
+                         "or tilt)");
+    return std::nullopt;
+  };
   // The genes are the robot's joints'; the robot is built here, so that a file or a name it
   // cannot build is refused before anything runs.
   d.info.robot_genes = [](const study::PhaseSpec& spec) {

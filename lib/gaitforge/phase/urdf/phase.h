@@ -32,9 +32,8 @@ class UrdfPhase : public Phase {
 
   PhaseOutcome run(const std::vector<double>& genes, Recorder* recorder) override;
   // `genes` replayed under each trial's push, slope, bumps and friction (study/trial_spec.h)
-  // for the trial's duration, stopped at a fall (a touch, a tilt, a limit passed); a stand
-  // stands through it, a gait goes on. For `evaluate --trials`; a URDF phase's fitness is
-  // not taken over trials.
+  // for the trial's duration, stopped at a fall (a touch, a tilt, a limit passed): for
+  // `evaluate --trials`. A phase's own [[phase.trial]] tables enter its fitness (run()).
   std::vector<TrialOutcome> runTrials(const std::vector<double>& genes,
                                       const std::vector<TrialSpec>& trials) override;
   double failureFitness() const override { return 0.0; }
@@ -42,6 +41,10 @@ class UrdfPhase : public Phase {
   const UrdfRobotModel& model() const { return model_; }
 
  private:
+  // One run from the start with the joints' functions set, scored (under `trial`'s conditions
+  // when given).
+  PhaseOutcome runScored(Recorder* recorder, const TrialSpec* trial);
+
   UrdfPhaseSettings settings_;
   UrdfRobotModel model_;
   GeneSlots slots_;

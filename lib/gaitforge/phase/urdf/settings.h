@@ -17,11 +17,13 @@
 // past its effort, ends the run as a fall where it happens (halved and scaled by the time it
 // lasted, as a touch of the ground is), or fails the evaluation, or is ignored.
 #include <string>
+#include <vector>
 
 #include "gaitforge/control/gait_pattern.h"
 #include "gaitforge/settings/settings_table.h"
 #include "gaitforge/sim/simulation.h"
 #include "gaitforge/study/study.h"
+#include "gaitforge/study/trial_spec.h"
 
 namespace gaitforge {
 
@@ -45,6 +47,8 @@ struct UrdfPhaseSettings {
   double cot_reference = 5.0;
   bool energy_objectives = false;  // NSGA-II: (the gait's terms, the energy term)
   bool mirrored = false;           // the right legs on the left's genes (phase/urdf/robot.h)
+  std::vector<TrialSpec> trials;   // [[phase.trial]]: the fitness is also taken over these
+  bool trials_worst = false;       // their mean with the unperturbed run's, or the worst
   Limit joint_limits = Limit::Fall;   // position and velocity, every moving joint
   Limit effort_limits = Limit::Fall;  // the driven joints' motors
 };
@@ -90,6 +94,9 @@ inline const SettingsTable<UrdfPhaseSettings>& urdfSettingsTable() {
         .choice("symmetry", &S::mirrored, {{"none", false}, {"mirrored", true}},
                 "every driven joint its own genes, or each right leg's joints the mirror image "
                 "of its left partner's (doc/urdf.md); the genes are then the left legs'")
+        .choice("trials_fitness", &S::trials_worst, {{"mean", false}, {"worst", true}},
+                "with [[phase.trial]] tables: the fitness is the mean of the unperturbed run's "
+                "and the trials', or the worst of them")
         .choice("joint_limits", &S::joint_limits, limits,
                 "a joint past its URDF position or velocity limit: the run ends there as a fall "
                 "(halved and scaled by the time it lasted), the evaluation fails, or it is not "
