@@ -21,18 +21,14 @@ JointLimitMonitor::JointLimitMonitor(const UrdfBody& body, bool positions, bool 
     bool driven = false;
     for (const DrivenJoint& d : body.mechanism->joints) driven = driven || d.name == j.urdf.name;
     watched_.push_back({&j, driven});
+    any_effort_ = any_effort_ || (driven && j.urdf.effort > 0);
   }
 }
 
 void JointLimitMonitor::onStep(const SimTK::State& s) {
   std::string what;
   bool effort = false;
-  const bool any_effort = [&] {
-    for (const Watched& w : watched_)
-      if (w.driven && w.joint->urdf.effort > 0) return true;
-    return false;
-  }();
-  if (any_effort) body_.mechanism->system.realize(s, SimTK::Stage::Acceleration);
+  if (any_effort_) body_.mechanism->system.realize(s, SimTK::Stage::Acceleration);
   for (const Watched& w : watched_) {
     const UrdfJoint& u = w.joint->urdf;
     const double q = w.joint->mobod.getOneQ(s, 0), v = w.joint->mobod.getOneU(s, 0);

@@ -38,6 +38,7 @@ class JointLimitMonitor : public SimulationObserver {
   const UrdfBody& body_;
   std::vector<Watched> watched_;
   bool positions_, efforts_, stop_;
+  bool any_effort_ = false;  // a driven joint with an effort: the steps realize accelerations
   std::optional<SimTK::State> state_;
   bool effort_exceeded_ = false;
   std::string what_;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "gaitforge/cost/standing.h"
 #include "gaitforge/cost/target_score.h"
 #include "gaitforge/cost/walking.h"
 #include "gaitforge/functions/centred_start.h"
@@ -24,8 +25,6 @@ namespace gaitforge {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
-// A stand ends still: 1 at rest, 0 at this root speed (cost/standing.h's scale for a limb).
-constexpr double kStandStillSpeed = 0.1;  // m/s
 
 const std::vector<std::pair<std::string, UrdfPhaseSettings::Task>>& urdfCosts() {
   static const std::vector<std::pair<std::string, UrdfPhaseSettings::Task>> costs = {
@@ -84,10 +83,6 @@ std::string patternOf(const UrdfPhaseSettings& settings) {
   return settings.task == UrdfPhaseSettings::Task::Gait ? settings.gait_pattern : "";
 }
 
-// Root pitch (+ nose up) and roll, degrees. Stage::Position.
-std::pair<double, double> rootAttitude(const UrdfRobotModel& model, const SimTK::State& s) {
-  return torsoAttitude(model.body.root, s);
-}
 
 // The earliest fall of a run, and why: a touch, a tilt, or (when `limit_falls`) a limit
 // passed; no state when there was none.
@@ -217,7 +212,7 @@ PhaseOutcome UrdfPhase::runScored(Recorder* recorder, const TrialSpec* trial) {
     const double target_height = settings_.standing_height > 0 ? settings_.standing_height
                                                                : start_height_;
     const double height_term = standingHeightScore(at[1], target_height);
-    const auto [pitch, roll] = rootAttitude(model_, *scored);
+    const auto [pitch, roll] = torsoAttitude(root, *scored);
     double fitness = 0.0;
     std::vector<std::pair<std::string, double>> terms;
     double keeps_rule = -1.0;
@@ -227,7 +222,7 @@ PhaseOutcome UrdfPhase::runScored(Recorder* recorder, const TrialSpec* trial) {
       const double tilt_limit = settings_.max_tilt_deg > 0 ? settings_.max_tilt_deg : 90.0;
       const double level = targetScore(std::max(std::abs(pitch), std::abs(roll)), 0, tilt_limit);
       const double still = targetScore(root.getBodyOriginVelocity(*scored).norm(), 0,
-                                       kStandStillSpeed);
+                                       kStillSpeedScale);
       double down = 0.0;
       for (const Foot& foot : m.feet) down += foot.touchesGround(*scored) ? 1.0 : 0.0;
       down /= static_cast<double>(std::max<std::size_t>(1, m.feet.size()));

@@ -153,9 +153,6 @@ UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string
   }
   out.body = buildUrdfBody(out.robot, options);
 
-  for (const UrdfBody::Joint& j : out.body.joints)
-    out.driven.push_back(std::find(options.driven.begin(), options.driven.end(), j.urdf.name) !=
-                         options.driven.end());
   // Each driven joint's foot: the feet whose chain to the root passes through it.
   for (const DrivenJoint& joint : out.body.mechanism->joints) {
     int foot = -1, feet = 0;

@@ -32,8 +32,6 @@ struct UrdfRobotModel {
   std::vector<int> joint_foot;
   // Per foot (the study's order), its offset in [0, 1) of the cycle.
   std::vector<double> foot_offsets;
-  // Per moving joint (body.joints' order): whether the study drives it.
-  std::vector<bool> driven;
   // Per driven joint: the driven joint whose genes it runs (itself, or its left mirror
   // partner) and the sign it runs them with.
   std::vector<int> gene_joint;
