@@ -156,13 +156,20 @@ Forelimb addLimb(Mechanism& m, MobilizedBody& parent, const Vec3& p_PA, int side
   const std::vector<std::string> scapula_axes =
       scapula_mobilities == 1 ? std::vector<std::string>{"pitch"}
                               : std::vector<std::string>{"roll", "yaw", "pitch"};
-  limb.scapula_joint = static_cast<int>(m.joints.size());
+  const int scapula = static_cast<int>(m.joints.size());
   m.joints.push_back({name + "_scapula", limb.scapula,
                       addPrescribedSpeed(limb.scapula, scapula_mobilities), scapula_axes});
-  limb.shoulder_joint = static_cast<int>(m.joints.size());
+  if (scapula_mobilities == 1) {
+    limb.scapula_pitch = {scapula, 0};
+  } else {  // the Gimbal's body-fixed x, y, z: roll, yaw, pitch in the joint frame
+    limb.scapula_roll = {scapula, 0};
+    limb.scapula_yaw = {scapula, 1};
+    limb.scapula_pitch = {scapula, 2};
+  }
+  limb.shoulder = {static_cast<int>(m.joints.size()), 0};
   m.joints.push_back(
       {name + "_shoulder", limb.humerus, addPrescribedSpeed(limb.humerus, 1), {"pitch"}});
-  limb.elbow_joint = static_cast<int>(m.joints.size());
+  limb.elbow = {static_cast<int>(m.joints.size()), 0};
   m.joints.push_back(
       {name + "_elbow", limb.forearm, addPrescribedSpeed(limb.forearm, 1), {"pitch"}});
   m.shapes.push_back(linkShape(name + "_scapula", limb.scapula, limb.p_scapula_B, w, d));

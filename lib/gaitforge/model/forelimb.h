@@ -19,6 +19,7 @@
 //
 // Every dimension the thesis leaves open is a field of ForelimbSpec, with its reason in
 // doc/models.md; the defaults here are the one place the values live.
+#include <memory>
 #include <string>
 
 #include "gaitforge/sim/mechanism.h"
@@ -99,6 +100,18 @@ struct ForelimbSpec {
   double restHeight(const LimbRestPosture& posture) const;
 };
 
+// A driven mobility: its joint (an index into Mechanism::joints, -1 = none) and which of that
+// joint's mobilities it is.
+struct LimbAxis {
+  int joint = -1;
+  int mobility = 0;
+  bool exists() const { return joint >= 0; }
+  PrescribedSpeed& motion(Mechanism& m) const { return *m.joints.at(joint).motion; }
+  void setFunction(Mechanism& m, std::unique_ptr<JointFunction> function) const {
+    motion(m).setFunction(mobility, std::move(function));
+  }
+};
+
 // The bodies and the points the costs need, each in its body's frame.
 struct Forelimb {
   std::string name;                 // "left", "right" or "limb"
@@ -107,8 +120,10 @@ struct Forelimb {
   SimTK::Vec3 p_scapula_B;          // shoulder B on the scapula
   SimTK::Vec3 p_humerus_C;          // elbow C on the humerus
   SimTK::Vec3 p_forearm_E;          // forearm's end (suspension top) on the forearm
-  // Indices into Mechanism::joints of the scapula-body, shoulder and elbow joints.
-  int scapula_joint = -1, shoulder_joint = -1, elbow_joint = -1;
+  // Each driven mobility of the limb: the scapula-body joint's roll, yaw and pitch (joint -1
+  // for roll and yaw on a pitch-only scapula), the shoulder and the elbow. One Gimbal carries
+  // all three of the scapula's (mobilities 0, 1, 2); a body built from a URDF, three pins.
+  LimbAxis scapula_roll, scapula_yaw, scapula_pitch, shoulder, elbow;
   int foot_index = -1;              // into Mechanism::feet
 
   SimTK::Vec3 jointA(const SimTK::State& s) const;   // Ground positions, Stage::Position

@@ -16,9 +16,6 @@ namespace gaitforge {
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
 
-int pitchMobility(const ForelimbCartSpec& spec) {
-  return spec.limb.scapula_joint == ScapulaJoint::Pitch ? 0 : 2;  // Gimbal: roll, yaw, pitch
-}
 }  // namespace
 
 const std::vector<std::string>& ForelimbCartPhase::geneNames(CartTask task, ScapulaJoint scapula) {
@@ -76,17 +73,17 @@ void ForelimbCartPhase::setJointFunctions(CartTask task, const std::vector<doubl
   Mechanism& m = *model_.mechanism;
   for (auto& joint : m.joints)
     for (int i = 0; i < joint.motion->mobilities(); ++i) joint.motion->setFunction(i, nullptr);
-  const int pitch = pitchMobility(settings_.model);
   const double omega = kTwoPi * settings_.frequency_hz;
   for (const Forelimb* limb : {&model_.left, &model_.right}) {
-    PrescribedSpeed* scapula = m.joints[limb->scapula_joint].motion;
-    PrescribedSpeed* shoulder = m.joints[limb->shoulder_joint].motion;
-    PrescribedSpeed* elbow = m.joints[limb->elbow_joint].motion;
+    PrescribedSpeed* scapula = &limb->scapula_pitch.motion(m);
+    const int pitch = limb->scapula_pitch.mobility;
+    PrescribedSpeed* shoulder = &limb->shoulder.motion(m);
+    PrescribedSpeed* elbow = &limb->elbow.motion(m);
     const double sign = limb->side < 0 ? 1.0 : -1.0;  // left +, right - (sections 4.3, 5.2)
     const bool left = limb->side < 0;
     switch (task) {
       case CartTask::Stand:  // both limbs alike (section 4.2)
-        setLimbPulses(m, *limb, pitch, limbPulses(p.data()));
+        setLimbPulses(m, *limb, limbPulses(p.data()));
         break;
       case CartTask::Step:
         scapula->setFunction(pitch, std::make_unique<SineSpeed>(sign * p[0], omega, 0.0));

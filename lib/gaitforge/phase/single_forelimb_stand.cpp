@@ -66,7 +66,7 @@ PhaseOutcome SingleForelimbStandPhase::run(const std::vector<double>& genes, Rec
     const std::vector<double> p = slots_.canonical(genes);
     Mechanism& m = *model_.mechanism;
     const Forelimb& limb = model_.limb;
-    setLimbPulses(m, limb, 0, limbPulses(p.data()));
+    setLimbPulses(m, limb, limbPulses(p.data()));
 
     GroundTouchMonitor touch(m, recorder == nullptr);
     std::vector<SimulationObserver*> observers = {&touch};

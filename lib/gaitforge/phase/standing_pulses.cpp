@@ -26,12 +26,11 @@ LimbPulses limbPulses(const double* nine) {
   return pulses;
 }
 
-void setLimbPulses(Mechanism& m, const Forelimb& limb, int scapula_pitch,
-                   const LimbPulses& pulses) {
+void setLimbPulses(Mechanism& m, const Forelimb& limb, const LimbPulses& pulses) {
   auto pulse = [](const PulseGenes& g) { return std::make_unique<SmoothPulse>(g.a, g.t1, g.t2); };
-  m.joints[limb.scapula_joint].motion->setFunction(scapula_pitch, pulse(pulses.scapula));
-  m.joints[limb.shoulder_joint].motion->setFunction(0, pulse(pulses.shoulder));
-  m.joints[limb.elbow_joint].motion->setFunction(0, pulse(pulses.elbow));
+  limb.scapula_pitch.setFunction(m, pulse(pulses.scapula));
+  limb.shoulder.setFunction(m, pulse(pulses.shoulder));
+  limb.elbow.setFunction(m, pulse(pulses.elbow));
 }
 
 }  // namespace gaitforge

@@ -28,9 +28,7 @@ double& pulseGene(LimbPulses& pulses, std::size_t i);
 // Nine values in standingPulseGeneNames() order.
 LimbPulses limbPulses(const double* nine);
 
-// Gives the limb's scapula, shoulder and elbow pitch joints their pulses; `scapula_pitch` is
-// the pitch mobility of the scapula-body joint (0 for a pin, 2 for the roll-pitch-yaw Gimbal).
-void setLimbPulses(Mechanism& mechanism, const Forelimb& limb, int scapula_pitch,
-                   const LimbPulses& pulses);
+// Gives the limb's scapula, shoulder and elbow pitch joints their pulses.
+void setLimbPulses(Mechanism& mechanism, const Forelimb& limb, const LimbPulses& pulses);
 
 }  // namespace gaitforge

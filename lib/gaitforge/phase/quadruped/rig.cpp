@@ -15,8 +15,6 @@ namespace gaitforge {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-// Gimbal mobilities of the scapula-body joint (model/forelimb.h): roll, yaw, pitch.
-constexpr int kRoll = 0, kYaw = 1, kPitch = 2;
 constexpr double kElbowSkew = 0.5;  // FastReturn's default skew (functions/fast_return.h)
 
 // The hind elbow's swing lift (settings.h hind_elbow_lift) for a limb at `phase` (rad), its
@@ -119,7 +117,7 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
     const LimbPulses hind = hindPulses(genes);
     // Legs in the fore posture run the settings' front pulses, those in the hind one the genes.
     for (std::size_t i = 0; i < model_.legs.size(); ++i)
-      setLimbPulses(m, model_.legs[i], kPitch, foreLeg(i) ? settings.front_pulses : hind);
+      setLimbPulses(m, model_.legs[i], foreLeg(i) ? settings.front_pulses : hind);
     return;
   }
 
@@ -165,9 +163,8 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
       return started(std::make_unique<SineSpeed>(direction * amplitude, omega,
                                                  time_sign * (phase + sine_start)));
     };
-    PrescribedSpeed* scapula = m.joints[limb->scapula_joint].motion;
-    scapula->setFunction(kPitch, sine(-mirror * a.scapula));
-    m.joints[limb->shoulder_joint].motion->setFunction(0, sine(mirror * a.shoulder));
+    limb->scapula_pitch.setFunction(m, sine(-mirror * a.scapula));
+    limb->shoulder.setFunction(m, sine(mirror * a.shoulder));
     std::unique_ptr<JointFunction> elbow =
         started(std::make_unique<FastReturn>(mirror * direction * elbow_sign * a.elbow, omega,
                                              time_sign * (phase + elbow_start + elbow_lead),
@@ -177,9 +174,9 @@ void QuadrupedRig::setJointFunctions(const QuadrupedPhaseSettings& settings,
       elbow = std::make_unique<SpeedSum>(
           std::move(elbow), hindElbowLift(settings, phase, mirror * direction * elbow_sign,
                                           time_sign));
-    m.joints[limb->elbow_joint].motion->setFunction(0, std::move(elbow));
-    scapula->setFunction(kRoll, sine(a.roll));           // + : the foot swings inward
-    scapula->setFunction(kYaw, sine(-mirror * a.yaw));   // - : yaw back
+    limb->elbow.setFunction(m, std::move(elbow));
+    limb->scapula_roll.setFunction(m, sine(a.roll));           // + : the foot swings inward
+    limb->scapula_yaw.setFunction(m, sine(-mirror * a.yaw));   // - : yaw back
   }
   if (settings.task == QuadrupedTask::TrotClosedLoop) closeTheLoop(settings, trot.gains);
 }
@@ -196,17 +193,18 @@ void QuadrupedRig::closeTheLoop(const QuadrupedPhaseSettings& settings,
     // Right limbs sit at +z (model/quadruped.cpp); the sign makes a positive gain corrective
     // (measured: doc/models.md "Closed-loop trot").
     const double side = limb.side > 0 ? -1.0 : 1.0;
-    for (const int index : {limb.scapula_joint, limb.shoulder_joint, limb.elbow_joint}) {
-      PrescribedSpeed& motion = *m.joints[static_cast<std::size_t>(index)].motion;
-      for (int k = 0; k < motion.mobilities(); ++k) {
-        const bool scapula = index == limb.scapula_joint;
-        const CpgFeedback feedback = !scapula      ? CpgFeedback::None
-                                     : k == kYaw  ? CpgFeedback::Heading
-                                     : k == kRoll ? CpgFeedback::Roll
-                                                  : CpgFeedback::None;
-        motion.setStateSpeed(
-            k, cpgJointSpeed(clocks, i, motion.releaseFunction(k), feedback, side, model_.torso));
-      }
+    // In the order the one Gimbal's mobilities came (roll, yaw, pitch), then shoulder, elbow.
+    const std::pair<LimbAxis, CpgFeedback> axes[] = {{limb.scapula_roll, CpgFeedback::Roll},
+                                                     {limb.scapula_yaw, CpgFeedback::Heading},
+                                                     {limb.scapula_pitch, CpgFeedback::None},
+                                                     {limb.shoulder, CpgFeedback::None},
+                                                     {limb.elbow, CpgFeedback::None}};
+    for (const auto& [axis, feedback] : axes) {
+      if (!axis.exists()) continue;
+      PrescribedSpeed& motion = axis.motion(m);
+      motion.setStateSpeed(axis.mobility,
+                           cpgJointSpeed(clocks, i, motion.releaseFunction(axis.mobility),
+                                         feedback, side, model_.torso));
     }
   }
 }
