@@ -764,6 +764,38 @@ TEST_F(CliTest, ExportUrdfWritesTheBodyAndRefusesABrokenOneWritingNothing) {
   EXPECT_FALSE(fs::exists(refused_out));
 }
 
+// The thesis quadruped exported, then named by a body file's `urdf` (doc/bodies.md "From a
+// URDF"): its standing phase runs on the mechanism read back and scores the stored standing
+// genes as the body file does; a body whose URDF lacks a leg's joint is refused before
+// anything runs.
+TEST_F(CliTest, ABodyFileBuiltFromItsExportedUrdfStandsAsTheBodyFileDoes) {
+  const fs::path source = fs::path(GAITFORGE_SOURCE_DIR) / "studies";
+  const fs::path urdf = dir_ / "thesis.urdf";
+  ASSERT_EQ(run({"export-urdf", (source / "bodies" / "thesis_quadruped.toml").string(), "--out",
+                 urdf.string()}).status, 0);
+  writeFile((dir_ / "body.toml").string(),
+            "urdf = \"thesis.urdf\"\n" + readFile(source / "bodies" / "thesis_quadruped.toml"));
+  const fs::path study = dir_ / "stand.toml";
+  writeFile(study.string(), replaceOnce(readFile(source / "thesis" / "ch6_quadruped_stand.toml"),
+                                        "../bodies/thesis_quadruped.toml", "body.toml"));
+  // The stored standing best (tests/data/regression/ch6_standing.best.json), fitness 0.8611.
+  const std::string genes =
+      "-0.2102490349030166,0.5674367837065684,2.618765127147746,1.4072373714116821,"
+      "0.4974178844999795,1.4698084068952844,-1.0513175395261154,0.5978722579010008,"
+      "1.7676259907228102";
+  const Output stood = run({"evaluate", study.string(), "--phase", "standing", "--genes", genes});
+  ASSERT_EQ(stood.status, 0) << stood.err;
+  EXPECT_NEAR(json::parse(stood.out)["fitness"].get<double>(), 0.8611, 0.02) << stood.out;
+
+  writeFile(urdf.string(), replaceOnce(readFile(urdf), "name=\"hind_right_elbow\"",
+                                       "name=\"hind_right_knee\""));
+  const Output refused =
+      run({"evaluate", study.string(), "--phase", "standing", "--genes", genes});
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("hind_right_elbow"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("thesis.urdf"), std::string::npos) << refused.err;
+}
+
 
 // --- new-study: a starter study for a URDF robot ----------------------------------------------
 

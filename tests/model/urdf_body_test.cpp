@@ -4,8 +4,10 @@
 // by element and line.
 #include "gaitforge/model/urdf_body.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -188,6 +190,65 @@ TEST(UrdfBody, AFixedJointMergesItsChildsMassAndCentreOfMass) {
               1.0 + com[2], 1e-15);  // URDF z is up
 }
 
+// A 2 kg block on a sprung vertical slider (<gaitforge_spring>, model/urdf_robot.h), the root
+// welded: it bobs at the closed form's period 2 pi sqrt(m / k) about its sag m g / k below the
+// spring's reference, and its stops hold it at the limit when the spring is too soft to.
+std::string sprungBlock(double stiffness, double lower) {
+  return "<robot name=\"block\"><link name=\"world\"/><link name=\"block\"><inertial><mass "
+         "value=\"2\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" "
+         "iyz=\"0\"/></inertial></link><joint name=\"spring\" type=\"prismatic\"><parent "
+         "link=\"world\"/><child link=\"block\"/><origin xyz=\"0 0 1\"/><axis xyz=\"0 0 1\"/>"
+         "<limit lower=\"" + std::to_string(lower) + "\" upper=\"0.5\" effort=\"0\" "
+         "velocity=\"0\"/><gaitforge_spring stiffness=\"" + std::to_string(stiffness) +
+         "\" reference=\"0.1\" rest_length=\"0.3\" stop_stiffness=\"1e6\" "
+         "stop_dissipation=\"1\"/></joint></robot>";
+}
+
+TEST(UrdfBody, ASprungJointBobsAtItsSpringsPeriodAboutItsSag) {
+  constexpr double kMass = 2.0, kStiffness = 800.0;
+  UrdfBodyOptions options;
+  options.fixed_root = true;
+  UrdfBody body = buildUrdfBody(parseUrdfText(sprungBlock(kStiffness, -0.5), "block.urdf"),
+                                options);
+  Mechanism& m = *body.mechanism;
+  ASSERT_EQ(m.springs.size(), 1u);
+  EXPECT_TRUE(m.joints.empty());  // passive: nothing drives it
+  EXPECT_EQ(m.springs[0].rest_length, 0.3);
+  const double g = m.gravity.getDefaultMagnitude();
+  const double sag = 0.1 - kMass * g / kStiffness;  // q where the spring holds the weight
+  // Released from rest at the reference: it swings between 0.1 and 0.1 - 2 m g / k.
+  RungeKuttaMersonIntegrator integrator(m.system);
+  integrator.setAccuracy(1e-10);
+  TimeStepper stepper(m.system, integrator);
+  State s = m.initialState();
+  body.joint("spring").mobod.setOneQ(s, 0, 0.1);
+  stepper.initialize(s);
+  const double period = 2 * Pi * std::sqrt(kMass / kStiffness);
+  double lowest = 1, last_t = 0, last_q = 0.1;
+  std::vector<double> upward;  // the times it passes its sag going up
+  for (double t = 1e-4; t < 3.2 * period; t += 1e-4) {
+    stepper.stepTo(t);
+    const double q = body.joint("spring").mobod.getOneQ(stepper.getState(), 0);
+    lowest = std::min(lowest, q);
+    if (last_q < sag && q >= sag) upward.push_back(last_t + (t - last_t) * (sag - last_q) / (q - last_q));
+    last_t = t;
+    last_q = q;
+  }
+  ASSERT_GE(upward.size(), 3u);
+  EXPECT_NEAR((upward.back() - upward.front()) / (upward.size() - 1), period, 1e-5 * period);
+  EXPECT_NEAR(lowest, 0.1 - 2 * kMass * g / kStiffness, 1e-6);
+
+  // Too soft to hold it above its lower limit: the bump stop does.
+  UrdfBody soft = buildUrdfBody(parseUrdfText(sprungBlock(10.0, -0.05), "block.urdf"), options);
+  RungeKuttaMersonIntegrator settle(soft.mechanism->system);
+  TimeStepper settled(soft.mechanism->system, settle);
+  settled.initialize(soft.mechanism->initialState());
+  settled.stepTo(3.0);
+  const double q = soft.joint("spring").mobod.getOneQ(settled.getState(), 0);
+  EXPECT_LT(q, -0.05);
+  EXPECT_GT(q, -0.05 - 2 * 2.0 * g / 1e6);  // pressed in by about what its weight asks
+}
+
 void expectRefused(const std::string& urdf, int line, const std::string& needle,
                    const UrdfBodyOptions& options = {}) {
   try {
@@ -252,6 +313,19 @@ TEST(UrdfBody, HostileFilesAreRefusedByElementAndLine) {
   driven.fixed_root = true;
   driven.driven = {"knee"};
   expectRefused(arm_on_base, 0, "no moving joint 'knee'", driven);
+  // A spring on a joint that is not prismatic, one out of range, and one driven.
+  const std::string spring = "<gaitforge_spring stiffness=\"10\" reference=\"0\" "
+                             "rest_length=\"0\" stop_stiffness=\"1\" stop_dissipation=\"0\"/>";
+  expectRefused("<robot name=\"r\">\n<link name=\"base\"/>\n" + kArm +
+                    "<joint name=\"j\" type=\"continuous\"><parent link=\"base\"/>"
+                    "<child link=\"arm\"/>\n" + spring + "</joint>\n</robot>",
+                7, "a <gaitforge_spring> goes on a prismatic joint only");
+  expectRefused(sprungBlock(-8, -0.5), 1,
+                "<gaitforge_spring> stiffness must be a positive number, got '-8");
+  UrdfBodyOptions drive_spring;
+  drive_spring.fixed_root = true;
+  drive_spring.driven = {"spring"};
+  expectRefused(sprungBlock(800, -0.5), 1, "joint 'spring' has a spring", drive_spring);
 }
 
 }  // namespace

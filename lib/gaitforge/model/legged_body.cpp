@@ -7,6 +7,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/model/inertia.h"
+#include "gaitforge/model/legged_body_urdf.h"
 
 namespace gaitforge {
 
@@ -139,40 +140,16 @@ Vec3 LeggedBody::massCenter(const State& s) const {
   return mechanism->matter.calcSystemMassCenterLocationInGround(s);
 }
 
-LeggedBody buildLeggedBody(const LeggedBodySpec& spec,
-                           const std::function<void(LeggedBody&)>& before_finalize) {
-  spec.validate();
-  LeggedBody body;
-  body.spec = spec;
-  body.mechanism = std::make_unique<Mechanism>(spec.legs.front().limb.contact);
-  Mechanism& m = *body.mechanism;
-
-  const Vec3 torso_size(spec.torso_length, spec.torso_height, spec.torso_width);
-  body.torso = MobilizedBody::Free(
-      m.matter.Ground(), Transform(),
-      Body::Rigid(MassProperties(spec.torso_mass, Vec3(0),
-                                 cuboidInertia(spec.torso_mass, torso_size[0], torso_size[1],
-                                               torso_size[2]))),
-      Transform());
-  m.shapes.push_back({"torso", body.torso, Transform(), torso_size / 2, false});
-  m.attitudes.push_back({"torso", body.torso});
-
+TorsoRest torsoRest(const LeggedBodySpec& spec) {
   // Each A's rest height, averaged over the legs at one place along the torso.
   std::map<double, std::pair<double, int>> heights;  // x -> (sum, count)
   for (const LegSpec& leg : spec.legs) {
-    const LimbRestPosture posture = spec.restPosture(leg);
-    body.legs.push_back(
-        addLimb(m, body.torso, mountPoint(spec, leg), leg.side, leg.name, leg.limb, posture));
     auto& [sum, count] = heights[mountPoint(spec, leg)[0]];
-    sum += leg.limb.restHeight(posture);
+    sum += leg.limb.restHeight(spec.restPosture(leg));
     ++count;
   }
-  body.pushes.emplace(m, body.torso);
-  if (before_finalize) before_finalize(body);
-
-  // The torso's height and pitch: the least-squares line through the places' mean heights, h
-  // = h0 + x sin(pitch) (A sits at the torso's centre height, so the line is exact for a rigid
-  // torso through two places).
+  // h = h0 + x sin(pitch) (A sits at the torso's centre height, so the line is exact for a
+  // rigid torso through two places).
   double x_mean = 0.0, h_mean = 0.0;
   for (const auto& [x, sum_count] : heights) {
     x_mean += x;
@@ -187,11 +164,36 @@ LeggedBody buildLeggedBody(const LeggedBodySpec& spec,
   }
   const double slope = sxx > 0 ? sxh / sxx : 0.0;
   GF_CHECK(std::abs(slope) < 1, "body: the legs' rest heights pitch the torso beyond 90 degrees");
-  const double pitch = std::asin(slope);
-  const double height = h_mean - x_mean * slope;
+  return {h_mean - x_mean * slope, std::asin(slope)};
+}
+
+LeggedBody buildLeggedBody(const LeggedBodySpec& spec, const BeforeFinalize& before_finalize) {
+  spec.validate();
+  if (!spec.urdf_text.empty()) return buildLeggedBodyFromUrdf(spec, before_finalize);
+  LeggedBody body;
+  body.spec = spec;
+  body.mechanism = std::make_unique<Mechanism>(spec.legs.front().limb.contact);
+  Mechanism& m = *body.mechanism;
+
+  const Vec3 torso_size(spec.torso_length, spec.torso_height, spec.torso_width);
+  body.torso = MobilizedBody::Free(
+      m.matter.Ground(), Transform(),
+      Body::Rigid(MassProperties(spec.torso_mass, Vec3(0),
+                                 cuboidInertia(spec.torso_mass, torso_size[0], torso_size[1],
+                                               torso_size[2]))),
+      Transform());
+  m.shapes.push_back({"torso", body.torso, Transform(), torso_size / 2, false});
+  m.attitudes.push_back({"torso", body.torso});
+  for (const LegSpec& leg : spec.legs)
+    body.legs.push_back(addLimb(m, body.torso, mountPoint(spec, leg), leg.side, leg.name,
+                                leg.limb, spec.restPosture(leg)));
+  body.pushes.emplace(m, body.torso);
+  if (before_finalize) before_finalize(body, m);
+
+  const TorsoRest rest = torsoRest(spec);
   const MobilizedBody torso = body.torso;
   m.finalize([&](State& s) {
-    torso.setQToFitTransform(s, Transform(Rotation(pitch, ZAxis), Vec3(0, height, 0)));
+    torso.setQToFitTransform(s, Transform(Rotation(rest.pitch, ZAxis), Vec3(0, rest.height, 0)));
   });
   return body;
 }

@@ -52,6 +52,12 @@ struct LeggedBodySpec {
   // mass in proportion to its length, as written at the middle of the length's range.
   bool masses_follow_lengths = false;
   std::vector<LegSpec> legs;
+  // A URDF of this body (export-urdf's, or one edited from it; doc/bodies.md "From a URDF"):
+  // the mechanism is built from it instead of from the values above, each leg found by the
+  // names export-urdf gives its links and joints; the values above still give the legs'
+  // groups, sides and rest postures, the torso's start and what the costs read. Empty = none.
+  std::string urdf_file;            // for messages
+  std::string urdf_text;
 
   // Throws gaitforge::Error naming the first invalid field, or the leg whose rest posture
   // cannot reach the ground from the hip height.
@@ -66,6 +72,14 @@ struct LeggedBodySpec {
   // (control/gait_pattern.h).
   std::vector<LegPlace> legPlaces() const;
 };
+
+// Where the torso rests: the height of its centre and its pitch (nose up), from the least-
+// squares line through each A's rest height against its place along the torso (see the top).
+struct TorsoRest {
+  double height = 0.0;              // m
+  double pitch = 0.0;               // rad, about z
+};
+TorsoRest torsoRest(const LeggedBodySpec& spec);
 
 // The thesis's quadruped (chapter 6): four legs of the forelimb design with a roll-pitch-yaw
 // scapula joint, front left, front right, hind left, hind right, the front pair at the torso's
@@ -85,9 +99,11 @@ struct LeggedBody {
 };
 
 // Builds the body at rest, every leg in its rest posture with its foot's lowest point on the
-// ground and its spring at rest length (the torso as the top says). `before_finalize` may add
-// to the mechanism (the limb clocks) before its system is finalized.
-LeggedBody buildLeggedBody(const LeggedBodySpec& spec,
-                           const std::function<void(LeggedBody&)>& before_finalize = {});
+// ground and its spring at rest length (the torso as the top says), from the spec's values or
+// its URDF (model/legged_body_urdf.h). `before_finalize` may add to the mechanism (the limb
+// clocks) before its system is finalized; the body's handles are set by then, and the
+// mechanism is the one passed (body.mechanism may not own it yet).
+using BeforeFinalize = std::function<void(LeggedBody& body, Mechanism& mechanism)>;
+LeggedBody buildLeggedBody(const LeggedBodySpec& spec, const BeforeFinalize& before_finalize = {});
 
 }  // namespace gaitforge

@@ -56,9 +56,8 @@ double Quadruped::standingHeight(const State& s) const {
 Quadruped buildQuadruped(const QuadrupedSpec& spec) {
   spec.validate();
   Quadruped model;
-  LeggedBody body = buildLeggedBody(spec.body, [&](LeggedBody& b) {
+  LeggedBody body = buildLeggedBody(spec.body, [&](LeggedBody& b, Mechanism& m) {
     if (!spec.limb_clocks) return;
-    Mechanism& m = *b.mechanism;
     GF_CHECK(spec.limb().contact.model == ContactModel::FrictionSpring,
              "quadruped: the limb clocks read the feet's loads from the friction-spring contact");
     std::vector<std::size_t> spheres;

@@ -55,10 +55,15 @@ Rotation alongAxis(const double direction[3], CoordinateAxis axis) {
 }  // namespace
 
 UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
-  for (const std::string& name : options.driven)
+  for (const std::string& name : options.driven) {
     if (robot.joint(name) == nullptr || robot.joint(name)->kind == UrdfJoint::Kind::Fixed)
       throw InputError(robot.file, 0, 0,
                        "no moving joint '" + name + "' in the robot to drive");
+    if (robot.joint(name)->spring)
+      throw InputError(robot.file, robot.joint(name)->line, 0,
+                       "joint '" + name + "' has a spring (<gaitforge_spring>): it is passive "
+                       "and cannot be driven");
+  }
   for (const auto& [name, value] : options.posture)
     if (robot.joint(name) == nullptr || robot.joint(name)->kind == UrdfJoint::Kind::Fixed)
       throw InputError(robot.file, 0, 0, "no moving joint '" + name + "' in the robot to pose");
@@ -137,6 +142,22 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
     // One coordinate, unnamed: its channels are the joint's name ("knee_angle_rad").
     m.joints.push_back({j.urdf.name, j.mobod, addPrescribedSpeed(j.mobod, 1), {""}});
   }
+  // Passive joints: their damping, and a sprung one's spring and bump stops.
+  for (UrdfBody::Joint& j : out.joints) {
+    bool driven = false;
+    for (const DrivenJoint& d : m.joints) driven = driven || d.mobod.isSameMobilizedBody(j.mobod);
+    if (driven) continue;
+    if (j.urdf.damping > 0)
+      Force::MobilityLinearDamper(m.forces, j.mobod, MobilizerUIndex(0), j.urdf.damping);
+    if (!j.urdf.spring) continue;
+    const UrdfSpring& spring = *j.urdf.spring;
+    Force::MobilityLinearSpring force(m.forces, j.mobod, MobilizerQIndex(0), spring.stiffness,
+                                      spring.reference);
+    Force::MobilityLinearStop stop(m.forces, j.mobod, MobilizerQIndex(0), spring.stop_stiffness,
+                                   spring.stop_dissipation, j.urdf.lower, j.urdf.upper);
+    m.springs.push_back({j.urdf.name, j.mobod, spring.rest_length, j.urdf.damping, force, stop});
+    m.stops.push_back({j.mobod, MobilizerQIndex(0), stop});
+  }
 
   // Feet on their spheres; every other collision shape watched for touching the ground.
   const std::set<std::string> feet(options.feet.begin(), options.feet.end());
@@ -174,12 +195,14 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
   }
 
   if (!options.fixed_root) out.pushes.emplace(m, out.root);
+  if (options.before_finalize) options.before_finalize(out);
   const MobilizedBody root = out.root;
   const std::vector<UrdfBody::Joint> joints = out.joints;
   const bool floating = !options.fixed_root;
   const double root_height = options.root_height;
+  const Rotation root_attitude(options.root_pitch, ZAxis);
   const std::map<std::string, double> posture = options.posture;
-  m.finalize([&m, root, joints, floating, root_height, posture](State& s) {
+  m.finalize([&m, root, joints, floating, root_height, root_attitude, posture](State& s) {
     for (const UrdfBody::Joint& j : joints) {
       const auto given = posture.find(j.urdf.name);
       if (given != posture.end()) j.mobod.setOneQ(s, 0, given->second);
@@ -188,13 +211,13 @@ UrdfBody buildUrdfBody(const UrdfRobot& robot, const UrdfBodyOptions& options) {
     double height = root_height;
     if (std::isnan(height)) {
       // The lowest foot on the ground: the root's height that puts it there.
-      root.setQToFitTranslation(s, Vec3(0));
+      root.setQToFitTransform(s, Transform(root_attitude, Vec3(0)));
       m.system.realize(s, Stage::Position);
       double lowest = Infinity;
       for (const Foot& foot : m.feet) lowest = std::min(lowest, foot.heightAboveGround(s));
       height = m.feet.empty() ? 0.0 : -lowest;
     }
-    root.setQToFitTranslation(s, Vec3(0, height, 0));
+    root.setQToFitTransform(s, Transform(root_attitude, Vec3(0, height, 0)));
   });
   return out;
 }

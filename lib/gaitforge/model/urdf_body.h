@@ -16,6 +16,8 @@
 // The feet are the links `feet` names, each on its sphere collision, touching the ground with
 // `material`. Every other collision shape (box, cylinder, sphere) is a Shape the ground-touch
 // monitor watches: its touching the ground is a fall, as a torso's is.
+#include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -34,6 +36,8 @@ namespace gaitforge {
 // The rotation from URDF's z-up frame to the program's y-up one (see the top).
 const SimTK::Rotation& urdfToProgram();
 
+struct UrdfBody;
+
 struct UrdfBodyOptions {
   std::vector<std::string> feet;      // links, each with a sphere collision
   // Joints driven by a prescribed speed (sim/prescribed_speed.h); the others are passive.
@@ -42,8 +46,12 @@ struct UrdfBodyOptions {
   // The root's origin above the ground at the start, m; with feet and a floating root, NaN
   // (the default) puts the lowest foot on the ground instead.
   double root_height = std::numeric_limits<double>::quiet_NaN();
+  double root_pitch = 0.0;            // rad, the floating root's nose up at the start (about z)
   std::map<std::string, double> posture;  // joint -> its coordinate at the start (rad or m)
   ContactSpec contact;                // the feet's ground contact
+  // Called with the body built, before its mechanism is finalized: to add to it (a legged
+  // body's limb clocks, model/legged_body_urdf.h).
+  std::function<void(UrdfBody&)> before_finalize;
 };
 
 struct UrdfBody {

@@ -53,8 +53,11 @@ std::string urdfOf(const Mechanism& m, const std::string& robot_name) {
   for (const Shape& shape : m.shapes)
     link_name.emplace(shape.body.getMobilizedBodyIndex(), shape.name);
   for (const Foot& foot : m.feet) link_name.emplace(foot.body.getMobilizedBodyIndex(), foot.name);
-  for (const DrivenJoint& joint : m.joints)
+  std::map<MobilizedBodyIndex, std::vector<std::string>> axis_names;  // a gimbal's, x y z
+  for (const DrivenJoint& joint : m.joints) {
     joint_name.emplace(joint.mobod.getMobilizedBodyIndex(), joint.name);
+    if (joint.axes.size() == 3) axis_names[joint.mobod.getMobilizedBodyIndex()] = joint.axes;
+  }
   for (const Suspension& spring : m.springs)
     joint_name.emplace(spring.slider.getMobilizedBodyIndex(), spring.name);
   std::map<MobilizedBodyIndex, const Suspension*> springs;
@@ -118,22 +121,28 @@ std::string urdfOf(const Mechanism& m, const std::string& robot_name) {
       if (springs.count(i)) {
         const Suspension& s = *springs[i];
         extra += "    <dynamics damping=\"" + number(s.damping) + "\"/>\n";
-        extra += "    <!-- gaitforge suspension: a spring of " +
-                 number(s.spring.getDefaultStiffness()) + " N/m about q = " +
-                 number(s.spring.getDefaultQZero()) + " (rest length " +
-                 number(s.rest_length) + " m), which URDF cannot state -->\n";
+        extra += "    <gaitforge_spring stiffness=\"" + number(s.spring.getDefaultStiffness()) +
+                 "\" reference=\"" + number(s.spring.getDefaultQZero()) + "\" rest_length=\"" +
+                 number(s.rest_length) + "\" stop_stiffness=\"" +
+                 number(s.stop.getDefaultStiffness()) + "\" stop_dissipation=\"" +
+                 number(s.stop.getDefaultDissipation()) + "\"/>\n";
       }
       out << jointOf(joint, "prismatic", parent, name, origin, "1 0 0", extra);
     } else if (MobilizedBody::Gimbal::isInstanceOf(body)) {
-      // Body-fixed x, then y, then z: two light links carry the first two turns.
-      const std::string roll = name + "_roll_link", pitch = name + "_pitch_link";
+      // Body-fixed x, then y, then z, each joint named by its axis (the driven joint's: a
+      // limb's roll, yaw, pitch): two light links carry the first two turns.
+      const std::vector<std::string> axes = axis_names.count(i)
+                                                ? axis_names[i]
+                                                : std::vector<std::string>{"x", "y", "z"};
+      const std::string first = name + "_" + axes[0] + "_link";
+      const std::string second = name + "_" + axes[1] + "_link";
       const Mat33 light(kLightLinkInertia, 0, 0, 0, kLightLinkInertia, 0, 0, 0, kLightLinkInertia);
-      for (const std::string& l : {roll, pitch})
+      for (const std::string& l : {first, second})
         out << "  <link name=\"" << l << "\">\n"
             << inertialOf(kLightLinkMass, Vec3(0), light) << "  </link>\n";
-      out << jointOf(joint + "_roll", "continuous", parent, roll, origin, "1 0 0")
-          << jointOf(joint + "_pitch", "continuous", roll, pitch, Transform(), "0 1 0")
-          << jointOf(joint + "_yaw", "continuous", pitch, name, Transform(), "0 0 1");
+      out << jointOf(joint + "_" + axes[0], "continuous", parent, first, origin, "1 0 0")
+          << jointOf(joint + "_" + axes[1], "continuous", first, second, Transform(), "0 1 0")
+          << jointOf(joint + "_" + axes[2], "continuous", second, name, Transform(), "0 0 1");
     } else {
       throw Error("export-urdf: body '" + name +
                   "' hangs on a joint URDF export does not write (pins, sliders and gimbals only)");

@@ -1,6 +1,7 @@
 #include "gaitforge/model/urdf_robot.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <set>
@@ -41,6 +42,13 @@ std::vector<const UrdfJoint*> UrdfRobot::movingJoints() const {
   return out;
 }
 
+std::vector<const UrdfJoint*> UrdfRobot::drivableJoints() const {
+  std::vector<const UrdfJoint*> out;
+  for (const UrdfJoint* j : movingJoints())
+    if (!j->spring) out.push_back(j);
+  return out;
+}
+
 namespace {
 
 // What urdfdom says while it reads (it reports through console_bridge, not its return value),
@@ -76,7 +84,39 @@ std::string attribute(const TiXmlElement& e, const char* name) {
 struct Outline {
   // name, line, in the file's order
   std::vector<std::pair<std::string, int>> links, joints;
+  std::map<std::string, UrdfSpring> springs;  // joint -> its <gaitforge_spring>
 };
+
+// A joint's <gaitforge_spring> (urdf_robot.h), each attribute a finite number in its range.
+UrdfSpring springOf(const TiXmlElement& e, const std::string& joint, const std::string& file) {
+  UrdfSpring out;
+  enum class Range { Positive, NotNegative, Any };
+  const struct {
+    const char* name;
+    double* value;
+    Range range;
+  } fields[] = {{"stiffness", &out.stiffness, Range::Positive},
+                {"reference", &out.reference, Range::Any},
+                {"rest_length", &out.rest_length, Range::NotNegative},
+                {"stop_stiffness", &out.stop_stiffness, Range::Positive},
+                {"stop_dissipation", &out.stop_dissipation, Range::NotNegative}};
+  for (const auto& f : fields) {
+    const std::string text = attribute(e, f.name);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    const bool number = !text.empty() && *end == '\0' && std::isfinite(v);
+    const bool in_range = f.range == Range::Any || (f.range == Range::Positive ? v > 0 : v >= 0);
+    if (!number || !in_range)
+      throw InputError(file, e.Row(), 0,
+                       "joint '" + joint + "': <gaitforge_spring> " + f.name + " must be " +
+                           (f.range == Range::Any        ? "a number"
+                            : f.range == Range::Positive ? "a positive number"
+                                                         : "a number not below 0") +
+                           ", got '" + text + "'");
+    *f.value = v;
+  }
+  return out;
+}
 
 // The name of `e`, a <kind>, refused when it has none or an earlier <kind> had it (`seen`: the
 // names so far and their lines).
@@ -136,6 +176,13 @@ Outline outlineOf(const std::string& text, const std::string& file) {
                        "link '" + child + "' has two parents: joints '" + parent_joint[child] +
                            "' and '" + name + "'");
     parent_joint[child] = name;
+    if (const TiXmlElement* spring = e->FirstChildElement("gaitforge_spring")) {
+      if (type != "prismatic")
+        throw InputError(file, spring->Row(), 0,
+                         "joint '" + name + "' is " + type +
+                             ": a <gaitforge_spring> goes on a prismatic joint only");
+      out.springs[name] = springOf(*spring, name, file);
+    }
     if (child == attribute(*e->FirstChildElement("parent"), "link"))
       throw InputError(file, e->Row(), 0, "joint '" + name + "' joins link '" + child +
                                               "' to itself");
@@ -291,6 +338,15 @@ UrdfRobot parseUrdfText(const std::string& text, const std::string& file) {
         throw InputError(file, line, 0,
                          "joint '" + name + "': its effort and velocity limits must not be "
                                             "negative");
+    }
+    if (source->dynamics) j.damping = source->dynamics->damping;
+    if (!(j.damping >= 0) || !std::isfinite(j.damping))
+      throw InputError(file, line, 0, "joint '" + name + "': its damping must not be negative");
+    if (outline.springs.count(name)) {
+      if (!j.has_position_limits)
+        throw InputError(file, line, 0, "joint '" + name + "': a sprung joint needs <limit> "
+                                        "lower and upper, its bump stops");
+      j.spring = outline.springs.at(name);
     }
     robot.joints.push_back(std::move(j));
   }

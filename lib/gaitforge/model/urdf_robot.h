@@ -42,6 +42,23 @@ struct UrdfLink {
   std::vector<UrdfCollision> collisions;
 };
 
+// A spring on a prismatic joint, which URDF itself cannot state: this program's own element
+// <gaitforge_spring> inside the <joint> (other readers ignore it), written by export-urdf for a
+// suspension (model/urdf_export.h):
+//   <gaitforge_spring stiffness="5000" reference="0" rest_length="0.02"
+//                     stop_stiffness="500000" stop_dissipation="1"/>
+// A force -stiffness (q - reference), N/m; the joint's limits are bump stops of
+// stop_stiffness (N/m) and Hunt-Crossley dissipation (s/m); rest_length, m, is the spring's
+// length at q = 0 (what the recorder reports as its length). The joint is passive: a study
+// cannot drive it. Its <dynamics damping> is the damper beside the spring.
+struct UrdfSpring {
+  double stiffness = 0.0;
+  double reference = 0.0;
+  double rest_length = 0.0;
+  double stop_stiffness = 0.0;
+  double stop_dissipation = 0.0;
+};
+
 struct UrdfJoint {
   enum class Kind { Revolute, Continuous, Prismatic, Fixed };
   std::string name;
@@ -56,6 +73,10 @@ struct UrdfJoint {
   double lower = 0, upper = 0;     // rad or m
   double effort = 0;               // N·m or N
   double velocity = 0;             // rad/s or m/s
+  // <dynamics damping>, N·s/m or N·m·s/rad: a damper on the joint while it is passive (a
+  // driven joint's motor takes it up).
+  double damping = 0;
+  std::optional<UrdfSpring> spring;  // <gaitforge_spring>: prismatic joints with limits only
 };
 
 struct UrdfRobot {
@@ -71,6 +92,8 @@ struct UrdfRobot {
   const UrdfJoint* parentJoint(const std::string& link) const;
   // The joints that move (every one but the fixed), in the file's order.
   std::vector<const UrdfJoint*> movingJoints() const;
+  // Those a study may drive: the moving joints without a spring.
+  std::vector<const UrdfJoint*> drivableJoints() const;
 };
 
 // `text` as the URDF robot of `file_name` (used in messages). Throws InputError.

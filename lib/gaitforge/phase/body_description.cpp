@@ -4,6 +4,7 @@
 
 #include "gaitforge/core/error.h"
 #include "gaitforge/model/legged_body_settings.h"
+#include "gaitforge/model/legged_body_urdf.h"
 
 namespace gaitforge {
 
@@ -14,6 +15,8 @@ LeggedBodySpec bodySpecOf(const study::BodyDescription& body) {
     leg.name = description.name;
     spec.legs.push_back(std::move(leg));
   }
+  spec.urdf_file = body.urdf_file;
+  spec.urdf_text = body.urdf_text;
   return spec;
 }
 
@@ -59,7 +62,8 @@ LeggedBodySpec bodySpecOf(const study::PhaseSpec& phase, const LeggedBodySpec& f
 }
 
 bool sameBody(const LeggedBodySpec& a, const LeggedBodySpec& b) {
-  if (bodyTorsoTable().write(a) != bodyTorsoTable().write(b) || a.legs.size() != b.legs.size())
+  if (bodyTorsoTable().write(a) != bodyTorsoTable().write(b) || a.legs.size() != b.legs.size() ||
+      a.urdf_text != b.urdf_text)
     return false;
   for (std::size_t i = 0; i < a.legs.size(); ++i)
     if (a.legs[i].name != b.legs[i].name ||
@@ -79,6 +83,8 @@ std::optional<std::pair<std::string, std::string>> bodyProblem(const LeggedBodyS
   }
   try {
     spec.validate();
+    // A URDF that lacks what the legs need, built once here so that it is refused at reading.
+    if (!spec.urdf_text.empty()) buildLeggedBodyFromUrdf(spec);
   } catch (const Error& e) {
     return std::pair{std::string(), std::string(e.what())};
   }

@@ -51,6 +51,8 @@ json phaseJson(const study::PhaseSpec& p) {
     for (const auto& leg : p.body->legs)
       legs.push_back({{"name", leg.name}, {"settings", settingValuesJson(leg.settings)}});
     phase["body"] = {{"torso", settingValuesJson(p.body->torso)}, {"legs", legs}};
+    if (!p.body->urdf_text.empty())
+      phase["body"]["urdf"] = {{"file", p.body->urdf_file}, {"text", p.body->urdf_text}};
     if (!p.body->design.empty()) {
       json design = json::array();
       for (const auto& g : p.body->design)
@@ -358,7 +360,7 @@ class HandoverReader {
   study::BodyDescription body(const json& j, const Place& at, const study::ModelInfo& model) const {
     if (!model.body) fail(at, at.name + ": model '" + model.name + "' takes no body");
     object(j, at, "a body");
-    checkKeys(j, at, "a body", {"torso", "legs", "design"});
+    checkKeys(j, at, "a body", {"torso", "legs", "design", "urdf"});
     study::BodyDescription b;
     b.file = "(recorded)";
     b.torso = filledSettings(member(j, at, "torso"), at.key("torso"), model.body_torso, "[torso]");
@@ -384,6 +386,15 @@ class HandoverReader {
       b.legs.push_back(std::move(leg));
     }
     if (j.contains("design")) b.design = design(j["design"], at.key("design"), model, b);
+    if (j.contains("urdf")) {
+      const Place urdf_at = at.key("urdf");
+      object(j["urdf"], urdf_at, "a body's URDF");
+      checkKeys(j["urdf"], urdf_at, "a body's URDF", {"file", "text"});
+      b.urdf_file = string(member(j["urdf"], urdf_at, "file"), urdf_at.key("file"));
+      b.urdf_text = string(member(j["urdf"], urdf_at, "text"), urdf_at.key("text"));
+      if (b.urdf_text.empty() || b.urdf_text.size() > study::kMaxUrdfBytes)
+        fail(urdf_at.key("text"), urdf_at.key("text").name + " must hold 1 byte to 16 MiB");
+    }
     if (model.body_problem)
       if (const auto problem = model.body_problem(b))
         fail(at, at.name + (problem->first.empty() ? "" : " (leg " + problem->first + ")") +

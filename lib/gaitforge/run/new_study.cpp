@@ -116,7 +116,7 @@ std::string starterStudyText(const NewStudyRequest& request) {
   const UrdfRobot robot = parseUrdfText(use.text, use.file);
   // The start posture: the URDF's zero pose clamped into the limits, then --posture.
   std::vector<std::string> joints;
-  for (const UrdfJoint* j : robot.movingJoints()) {
+  for (const UrdfJoint* j : robot.drivableJoints()) {
     joints.push_back(j->name);
     use.posture[j->name] = j->has_position_limits ? std::clamp(0.0, j->lower, j->upper) : 0.0;
   }
@@ -156,7 +156,7 @@ std::string starterStudyText(const NewStudyRequest& request) {
   std::ostringstream s;
   s << "# A starter study for the URDF robot '" << robot.name << "' (" << request.urdf
     << "),\n# written by `gaitforge new-study` (doc/urdf.md \"A starter study\"): "
-    << robot.movingJoints().size() << " driven joints,\n# " << request.feet.size()
+    << robot.drivableJoints().size() << " driven joints,\n# " << request.feet.size()
     << " feet, total mass " << fmt::format("{:.3f}", model.body.total_mass) << " kg.\n"
     << "# Phase 1 stands from the start posture (one speed pulse per joint); phase 2 walks an\n"
     << "# open-loop " << pattern << " from where it stood, each joint at one sine speed in its "

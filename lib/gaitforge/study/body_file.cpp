@@ -1,5 +1,6 @@
 #include "gaitforge/study/body_file.h"
 
+#include <filesystem>
 #include <map>
 
 #include <toml++/toml.h>
@@ -16,11 +17,13 @@ namespace {
 class BodyFileReader : private CheckedToml {
  public:
   BodyFileReader(const std::string& file, const ModelInfo& model)
-      : CheckedToml(file), settings_(file), model_(model) {}
+      : CheckedToml(file), file_(file), settings_(file), model_(model) {}
 
   BodyDescription read(const toml::table& root) const {
-    checkKeys(root, "", "at the top level of a body file", {"torso", "limb", "group", "leg"});
+    checkKeys(root, "", "at the top level of a body file",
+              {"urdf", "torso", "limb", "group", "leg"});
     BodyDescription body;
+    if (const toml::node* urdf = root.get("urdf")) readUrdf(*urdf, body);
     const toml::node* torso = root.get("torso");
     const toml::table* torso_table = torso ? &asTable(*torso, "torso") : nullptr;
     if (torso_table) checkKeys(*torso_table, "torso", "in [torso]", model_.body_torso.keys());
@@ -102,6 +105,9 @@ class BodyFileReader : private CheckedToml {
       }
       body.legs.push_back(std::move(leg));
     }
+    if (!body.urdf_file.empty() && !body.design.empty())
+      fail(*root.get("urdf"), "urdf: the body's dimensions come from its URDF, so its design "
+                              "gene " + body.design.front().name + " could not change them");
     if (model_.body_problem) {
       if (const auto problem = model_.body_problem(body)) {
         const auto& [leg, why] = *problem;
@@ -140,6 +146,21 @@ class BodyFileReader : private CheckedToml {
                                   "; it cannot also be set here");
   }
 
+  // A relative path is relative to the body file's folder, as a study's are to the study's.
+  void readUrdf(const toml::node& node, BodyDescription& body) const {
+    const std::string written = asString(node, "urdf");
+    if (written.empty()) fail(node, "urdf must not be empty");
+    const std::filesystem::path resolved =
+        (std::filesystem::path(file_).parent_path() / written).lexically_normal();
+    body.urdf_file = resolved.string();
+    try {
+      body.urdf_text = readTextFile(body.urdf_file, "URDF file", kMaxUrdfBytes);
+    } catch (const Error& e) {
+      fail(node, std::string("urdf: ") + e.what());
+    }
+  }
+
+  std::string file_;
   SettingsReader settings_;
   const ModelInfo& model_;
 };

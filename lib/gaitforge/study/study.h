@@ -41,6 +41,10 @@ struct BodyDescription {
   SettingValues torso;
   std::vector<LegDescription> legs;
   std::vector<DesignGene> design;
+  // `urdf`: the mechanism built from this URDF of the body (model/legged_body_urdf.h), its
+  // text read with the body so that a hand-over replays without it. Empty = none.
+  std::string urdf_file;    // resolved from the body file's folder
+  std::string urdf_text;
 };
 
 // A phase's URDF robot, [phase.robot] (doc/urdf.md, issue 41): the file and what the study

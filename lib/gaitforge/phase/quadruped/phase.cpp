@@ -290,6 +290,17 @@ MiddleGenes middleGenesOf(const study::PhaseSpec& spec) {
   return {true, std::nullopt};
 }
 
+// A body built from its URDF weighs what the URDF says: a foot mass set over it would not
+// reach the feet.
+std::optional<std::string> footOverrideProblem(const study::PhaseSpec& spec) {
+  if (!spec.body || spec.body->urdf_text.empty()) return std::nullopt;
+  const auto mass = spec.options.numbers.find("foot_mass");
+  if (mass == spec.options.numbers.end() || mass->second == 0.0) return std::nullopt;
+  return fmt::format("phase '{}': foot_mass {} cannot reach the feet of a body built from its "
+                     "URDF ({}), which weighs them itself; leave foot_mass at 0",
+                     spec.name, mass->second, spec.body->urdf_file);
+}
+
 QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   QuadrupedPhaseSettings settings = quadrupedSettingsTable().read(spec.options);
   settings.task = taskOfCost(quadrupedCosts(), spec);
@@ -297,6 +308,8 @@ QuadrupedPhaseSettings settingsOf(const study::PhaseSpec& spec) {
   settings.integrator = integratorOf(spec);
   settings.model.body = bodySpecOf(spec, thesisQuadrupedBody());
   if (spec.body && !spec.body->design.empty()) settings.designed_body = *spec.body;
+  const auto foot_problem = footOverrideProblem(spec);
+  GF_CHECK(!foot_problem, *foot_problem);
   const MiddleGenes middle = middleGenesOf(spec);
   GF_CHECK(!middle.problem, *middle.problem);
   settings.middle_genes = middle.named;
@@ -347,7 +360,10 @@ PhaseDescriptor quadrupedDescriptor() {
     const auto problem = bodyProblem(spec.body);
     return problem ? problem : spec.problem();  // then what the quadruped's phases need
   };
-  d.info.genes_problem = [](const study::PhaseSpec& spec) { return middleGenesOf(spec).problem; };
+  d.info.genes_problem = [](const study::PhaseSpec& spec) -> std::optional<std::string> {
+    if (const auto problem = footOverrideProblem(spec)) return problem;
+    return middleGenesOf(spec).problem;
+  };
   // The chain is re-simulated on the continuing phase's body (phase/quadruped/rig.h). A body
   // with design genes is built per evaluation, so only the run can tell (d.phases below).
   d.info.continues_problem = [](const study::PhaseSpec& spec,

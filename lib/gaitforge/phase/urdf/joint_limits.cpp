@@ -32,11 +32,13 @@ void JointLimitMonitor::onStep(const SimTK::State& s) {
   for (const Watched& w : watched_) {
     const UrdfJoint& u = w.joint->urdf;
     const double q = w.joint->mobod.getOneQ(s, 0), v = w.joint->mobod.getOneU(s, 0);
+    // A sprung joint's limits are its bump stops (model/urdf_robot.h), reached by design.
+    const bool limited = u.has_position_limits && !u.spring;
     if (positions_ && what.empty()) {
-      if (u.has_position_limits && q < u.lower - kLimitTolerance)
+      if (limited && q < u.lower - kLimitTolerance)
         what = fmt::format("joint '{}' passed its lower limit {:.4g} (at {:.4g})", u.name,
                            u.lower, q);
-      else if (u.has_position_limits && q > u.upper + kLimitTolerance)
+      else if (limited && q > u.upper + kLimitTolerance)
         what = fmt::format("joint '{}' passed its upper limit {:.4g} (at {:.4g})", u.name,
                            u.upper, q);
       else if (u.velocity > 0 && std::abs(v) > u.velocity * (1 + kLimitTolerance))

@@ -1,6 +1,7 @@
 #pragma once
 // A URDF robot's joint limits watched over a run (doc/urdf.md "Limits"): every moving joint's
-// position (revolute, prismatic) and velocity limit, and each driven joint's effort, the
+// position (revolute, prismatic; not a sprung joint's, whose limits are its bump stops) and
+// velocity limit, and each driven joint's effort, the
 // torque its motor applies (sim/prescribed_speed.h). The first instant one is passed is kept,
 // with what was passed; the largest effort as a fraction of its limit is measured throughout.
 #include <optional>
