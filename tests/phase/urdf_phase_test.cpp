@@ -2,6 +2,7 @@
 // them: a held arm's motor carries m g l, the URDF's effort and position limits end a run as
 // the study says, the gait pattern places the feet of the 12-joint quadruped, and what the
 // robot lacks is refused at the study's line naming the URDF.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -172,7 +173,8 @@ study::StudySpec quadruped12Study(const std::string& cost, double duration,
                                   const std::vector<std::string>& legs,
                                   const std::vector<std::string>& parts, double min, double max,
                                   const std::string& robot_keys, const std::string& options,
-                                  const std::string& optimizer = "name = \"ga\"\n") {
+                                  const std::string& optimizer = "name = \"ga\"\n",
+                                  const std::string& more_genes = "") {
   std::string genes;
   for (const std::string& leg : legs)
     for (const char* joint : {"_hip_roll", "_hip_pitch", "_knee"})
@@ -184,7 +186,7 @@ study::StudySpec quadruped12Study(const std::string& cost, double duration,
       "[[phase]]\nname = \"p\"\nmodel = \"urdf\"\ncost = \"" + cost + "\"\n"
       "duration = " + std::to_string(duration) + "\n[phase.robot]\nfile = \"" + quadruped12() +
       "\"\nfeet = [\"FL_foot\", \"FR_foot\", \"HL_foot\", \"HR_foot\"]\n" + robot_keys +
-      "[phase.options]\n" + options + genes + "[[optimizer]]\n" + optimizer;
+      "[phase.options]\n" + options + genes + more_genes + "[[optimizer]]\n" + optimizer;
   return study::parseStudyText(text, "q.toml", catalog());
 }
 
@@ -243,6 +245,70 @@ TEST(UrdfPhase, MirroredRightLegsRunTheLeftsGenesHalfACycleLaterAsTheirMirrorIma
             << row << " " << joint << " at " << time;  // within the integrator's accuracy
     }
   }
+}
+
+// The closed loop (cost closed_loop_gait, phase/urdf/robot.h): the 12-joint quadruped's hip
+// roll joints (axes along the root's x) take the roll correction and it has no yaw joint, so
+// its genes are the gait's and four gains; with them all 0 its clocks are time and the run is
+// the open-loop gait's; with the load feedback on, the loads move the clocks off time.
+TEST(UrdfPhase, TheClosedLoopAtZeroGainsIsTheOpenLoopGaitAndTheLoadsMoveItsClocks) {
+  const UrdfRobotModel model = buildUrdfRobotModel(quadruped12Use(), "trot");
+  const std::vector<DrivenJoint>& joints = model.body.mechanism->joints;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const bool roll = joints[j].name.find("hip_roll") != std::string::npos;
+    EXPECT_EQ(model.feedback[j], roll ? CpgFeedback::Roll : CpgFeedback::None) << joints[j].name;
+    if (roll) EXPECT_EQ(std::abs(model.feedback_side[j]), 1.0) << joints[j].name;
+  }
+  EXPECT_FALSE(model.takes(CpgFeedback::Heading));
+
+  // A fixed step: the clocks' extra states leave the steps as they are.
+  const std::string options =
+      "frequency = 2.0\n[phase.simulation]\nintegrator = \"RungeKutta3\"\nfixed_step = 2e-4\n";
+  std::string gains;
+  for (const char* gain : {"contact_gain", "contact_phase", "coupling_gain", "roll_gain"})
+    gains += std::string("[[phase.gene]]\nname = \"") + gain + "\"\nmin = -10.0\nmax = 10.0\n";
+  const study::StudySpec open = quadruped12Study("periodic_gait", 1.2, kAllLegs,
+                                                 {"_amplitude", "_phase"}, -3.0, 3.0,
+                                                 kStandingPosture, options);
+  const study::StudySpec closed = quadruped12Study("closed_loop_gait", 1.2, kAllLegs,
+                                                   {"_amplitude", "_phase"}, -3.0, 3.0,
+                                                   kStandingPosture, options, "name = \"ga\"\n",
+                                                   gains);
+  ASSERT_EQ(closed.phases[0].genes.size(), 28u);
+  std::vector<double> g;
+  for (int leg = 0; leg < 4; ++leg)
+    for (double value : {0.5, 0.0, 1.0, 0.0, 1.0, 1.5}) g.push_back(value);
+  // Recorded runs: they keep their final states.
+  auto recorded = [](const study::PhaseSpec& spec, const std::vector<double>& genes) {
+    const std::unique_ptr<Phase> phase = phaseDescriptor("urdf").phases(spec, {})();
+    Recorder recorder(phase->mechanism());
+    return phase->run(genes, &recorder);
+  };
+  const PhaseOutcome a = recorded(open.phases[0], g);
+  std::vector<double> zero_gains = g;
+  zero_gains.insert(zero_gains.end(), {0.0, 0.0, 0.0, 0.0});
+  const PhaseOutcome b = recorded(closed.phases[0], zero_gains);
+  ASSERT_FALSE(a.evaluation.failed) << a.note;
+  ASSERT_FALSE(b.evaluation.failed) << b.note;
+  EXPECT_NEAR(b.evaluation.fitness, a.evaluation.fitness, 1e-9);
+  ASSERT_TRUE(a.final_state && b.final_state);
+  for (int i = 0; i < a.final_state->getNQ(); ++i)
+    EXPECT_NEAR(b.final_state->getQ()[i], a.final_state->getQ()[i], 1e-9) << i;
+
+  std::vector<double> fed_back = g;
+  fed_back.insert(fed_back.end(), {4.0, 0.5, 2.0, 1.0});
+  const std::unique_ptr<Phase> phase = phaseDescriptor("urdf").phases(closed.phases[0], {})();
+  Recorder recorder(phase->mechanism());
+  const PhaseOutcome c = phase->run(fed_back, &recorder);
+  ASSERT_FALSE(c.evaluation.failed) << c.note;
+  ASSERT_TRUE(c.final_state);
+  const LimbClocks& clocks = *static_cast<const UrdfPhase&>(*phase).model().clocks;
+  double off_time = 0.0;
+  for (int foot = 0; foot < 4; ++foot)
+    off_time = std::max(off_time, std::abs(clocks.clock(*c.final_state, foot) -
+                                           c.final_state->getTime()));
+  EXPECT_GT(off_time, 0.01);
+  EXPECT_NE(c.evaluation.fitness, b.evaluation.fitness);
 }
 
 TEST(UrdfPhase, TrialsPushTheStandingRobotAndAShoveItCannotTakeIsAFall) {

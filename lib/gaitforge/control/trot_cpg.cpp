@@ -58,6 +58,7 @@ class LimbClocks::Impl : public Force::Custom::Implementation {
     }
     return 1.0 + std::tanh(x / w);
   }
+  void setOffsets(std::vector<double> offsets) { offsets_ = std::move(offsets); }
 
  private:
   const GeneralForceSubsystem& forces_;
@@ -85,6 +86,11 @@ void LimbClocks::setGains(const TrotCpgGains& gains) {
                std::isfinite(gains.heading) && std::isfinite(gains.roll),
            "limb clocks: gains must be finite");
   impl_->gains = gains;
+}
+void LimbClocks::setOffsets(std::vector<double> offsets) {
+  GF_CHECK(static_cast<int>(offsets.size()) == impl_->count(),
+           "limb clocks: " << offsets.size() << " offsets for " << impl_->count() << " limbs");
+  impl_->setOffsets(std::move(offsets));
 }
 const TrotCpgGains& LimbClocks::gains() const { return impl_->gains; }
 int LimbClocks::limbs() const { return impl_->count(); }

@@ -60,6 +60,9 @@ class LimbClocks {
              std::vector<std::size_t> spheres, std::vector<double> offsets, double weight_share);
 
   void setGains(const TrotCpgGains& gains);
+  // The o_i, when they are known only once the body is built (a URDF robot's, from where its
+  // feet stand: phase/urdf/robot.h).
+  void setOffsets(std::vector<double> offsets);
   const TrotCpgGains& gains() const;
   int limbs() const;
   double clock(const SimTK::State& s, int limb) const;  // s

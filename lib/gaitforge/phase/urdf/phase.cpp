@@ -29,8 +29,24 @@ constexpr double kTwoPi = 6.283185307179586;
 const std::vector<std::pair<std::string, UrdfPhaseSettings::Task>>& urdfCosts() {
   static const std::vector<std::pair<std::string, UrdfPhaseSettings::Task>> costs = {
       {"stand", UrdfPhaseSettings::Task::Stand},
-      {"periodic_gait", UrdfPhaseSettings::Task::Gait}};
+      {"periodic_gait", UrdfPhaseSettings::Task::Gait},
+      {"closed_loop_gait", UrdfPhaseSettings::Task::GaitClosedLoop}};
   return costs;
+}
+
+// The closed loop's gains from the genes after the joints' (phase.h), 0 where the robot takes
+// no such correction.
+TrotCpgGains cpgGains(const UrdfRobotModel& model, const UrdfPhaseSettings& settings,
+                      const std::vector<double>& p, std::size_t first) {
+  TrotCpgGains gains;
+  gains.omega = kTwoPi * settings.frequency_hz;
+  std::size_t next = first;
+  gains.contact = p.at(next++);
+  gains.contact_phase = p.at(next++);
+  gains.coupling = p.at(next++);
+  if (model.takes(CpgFeedback::Heading)) gains.heading = p.at(next++);
+  if (model.takes(CpgFeedback::Roll)) gains.roll = p.at(next++);
+  return gains;
 }
 
 // The mechanism's start turned for a trial's slopes (trialStart) while it lives, then put back.
@@ -76,11 +92,24 @@ void setJointFunctions(UrdfRobotModel& model, const UrdfPhaseSettings& settings,
     }
     joints[j].motion->setFunction(0, std::move(speed));
   }
+  if (model.clocks) model.clocks->setGains({});
+  if (settings.task != UrdfPhaseSettings::Task::GaitClosedLoop) return;
+  // Each foot's joints on its clock, with their corrections (phase/urdf/robot.h).
+  GF_CHECK(model.clocks, "urdf: the closed loop needs a robot built with limb clocks");
+  model.clocks->setGains(cpgGains(model, settings, p, 2 * model.geneJointNames().size()));
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const int foot = model.joint_foot[j];
+    if (foot < 0) continue;  // a joint of no one foot keeps its function of time
+    PrescribedSpeed& motion = *joints[j].motion;
+    motion.setStateSpeed(0, cpgJointSpeed(*model.clocks, foot, motion.releaseFunction(0),
+                                          model.feedback[j], model.feedback_side[j],
+                                          model.body.root));
+  }
 }
 
 // The pattern the feet are placed by: a gait's; a stand places none.
 std::string patternOf(const UrdfPhaseSettings& settings) {
-  return settings.task == UrdfPhaseSettings::Task::Gait ? settings.gait_pattern : "";
+  return isGait(settings) ? settings.gait_pattern : "";
 }
 
 
@@ -107,14 +136,22 @@ Fall earliestFall(const GroundTouchMonitor& touch, const TiltMonitor& tilt,
 
 }  // namespace
 
-std::vector<std::string> urdfGeneNames(UrdfPhaseSettings::Task task,
-                                       const std::vector<std::string>& joints) {
+bool isGait(const UrdfPhaseSettings& settings) {
+  return settings.task != UrdfPhaseSettings::Task::Stand;
+}
+
+std::vector<std::string> urdfGeneNames(UrdfPhaseSettings::Task task, const UrdfRobotModel& model) {
   std::vector<std::string> names;
-  for (const std::string& j : joints) {
+  for (const std::string& j : model.geneJointNames()) {
     if (task == UrdfPhaseSettings::Task::Stand)
       for (const char* part : {"_a", "_t1", "_t2"}) names.push_back(j + part);
     else
       for (const char* part : {"_amplitude", "_phase"}) names.push_back(j + part);
+  }
+  if (task == UrdfPhaseSettings::Task::GaitClosedLoop) {
+    for (const char* gain : {"contact_gain", "contact_phase", "coupling_gain"}) names.push_back(gain);
+    if (model.takes(CpgFeedback::Heading)) names.push_back("heading_gain");
+    if (model.takes(CpgFeedback::Roll)) names.push_back("roll_gain");
   }
   return names;
 }
@@ -122,8 +159,9 @@ std::vector<std::string> urdfGeneNames(UrdfPhaseSettings::Task task,
 UrdfPhase::UrdfPhase(UrdfPhaseSettings settings, const std::vector<std::string>& gene_order,
                      const std::vector<UrdfPrelude>& prelude)
     : settings_(std::move(settings)),
-      model_(buildUrdfRobotModel(settings_.robot, patternOf(settings_), settings_.mirrored)),
-      slots_(urdfGeneNames(settings_.task, model_.geneJointNames()), gene_order, "urdf") {
+      model_(buildUrdfRobotModel(settings_.robot, patternOf(settings_), settings_.mirrored,
+                                 settings_.task == UrdfPhaseSettings::Task::GaitClosedLoop)),
+      slots_(urdfGeneNames(settings_.task, model_), gene_order, "urdf") {
   Mechanism& m = *model_.body.mechanism;
   // The chain before this phase, once: its end is every evaluation's start.
   for (std::size_t i = 0; i < prelude.size(); ++i) {
@@ -134,6 +172,11 @@ UrdfPhase::UrdfPhase(UrdfPhaseSettings settings, const std::vector<std::string>&
     GF_CHECK(!status.failed(), "urdf: hand-over step " << i + 1 << " failed to simulate: "
                                                        << status.failure);
     m.setInitialState(end);
+  }
+  if (model_.clocks) {  // every run starts its clocks at 0, whatever the stand left in them
+    SimTK::State start = m.initialState();
+    model_.clocks->reset(start);
+    m.setInitialState(start);
   }
   m.system.realize(m.initialState(), SimTK::Stage::Position);
   start_height_ = model_.body.root.getBodyOriginLocation(m.initialState())[1];
@@ -160,7 +203,7 @@ PhaseOutcome UrdfPhase::runScored(Recorder* recorder, const TrialSpec* trial) {
     Mechanism& m = *model_.body.mechanism;
     const SimTK::MobilizedBody& root = model_.body.root;
     const bool optimizing = recorder == nullptr;
-    const bool gait = settings_.task == UrdfPhaseSettings::Task::Gait;
+    const bool gait = isGait(settings_);
     using Limit = UrdfPhaseSettings::Limit;
 
     GroundTouchMonitor touch(m, optimizing);
@@ -375,7 +418,7 @@ UrdfPhaseSettings settingsOf(const study::PhaseSpec& spec) {
 std::vector<std::string> canonicalGenes(const UrdfPhaseSettings& settings) {
   const UrdfRobotModel model =
       buildUrdfRobotModel(settings.robot, patternOf(settings), settings.mirrored);
-  return urdfGeneNames(settings.task, model.geneJointNames());
+  return urdfGeneNames(settings.task, model);
 }
 
 // The robots of two phases are one: the same file's text used the same way.

@@ -6,7 +6,10 @@
 //
 // Genes, per driven joint <j> (the robot's joint names):
 // - stand: <j>_a (rad/s or m/s), <j>_t1 and <j>_t2 (s), the pulse of functions/smooth_pulse.h;
-// - periodic_gait: <j>_amplitude (rad/s or m/s) and <j>_phase (rad).
+// - periodic_gait: <j>_amplitude (rad/s or m/s) and <j>_phase (rad);
+// - closed_loop_gait: those, then the limb clocks' gains contact_gain (rad/s per unit load),
+//   contact_phase (rad), coupling_gain (rad/s), and heading_gain and roll_gain (rad/s per rad)
+//   where the robot has joints that take those corrections (phase/urdf/robot.h).
 #include <string>
 #include <vector>
 
@@ -20,9 +23,8 @@ namespace gaitforge {
 
 using UrdfPrelude = PreludeStep<UrdfPhaseSettings>;
 
-// The genes of `task` on a robot driving `joints`, in canonical order.
-std::vector<std::string> urdfGeneNames(UrdfPhaseSettings::Task task,
-                                       const std::vector<std::string>& joints);
+// The genes of `task` on `model`'s robot, in canonical order.
+std::vector<std::string> urdfGeneNames(UrdfPhaseSettings::Task task, const UrdfRobotModel& model);
 
 class UrdfPhase : public Phase {
  public:

@@ -1,6 +1,7 @@
 #include "gaitforge/phase/urdf/robot.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <optional>
 
@@ -30,7 +31,7 @@ std::vector<int> UrdfRobotModel::geneSlots() const {
 std::vector<std::string> drivenJointNames(const UrdfRobot& robot, const study::RobotUse& use) {
   if (!use.driven.empty()) return use.driven;
   std::vector<std::string> names;
-  for (const UrdfJoint* j : robot.movingJoints()) names.push_back(j->name);
+  for (const UrdfJoint* j : robot.drivableJoints()) names.push_back(j->name);
   return names;
 }
 
@@ -133,8 +134,12 @@ void mirrorRightOnLeft(UrdfRobotModel& model, const study::RobotUse& use) {
 
 }  // namespace
 
+bool UrdfRobotModel::takes(CpgFeedback kind) const {
+  return std::find(feedback.begin(), feedback.end(), kind) != feedback.end();
+}
+
 UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string& pattern,
-                                   bool mirrored) {
+                                   bool mirrored, bool clocks) {
   UrdfRobotModel out;
   out.robot = parseUrdfText(use.text, use.file);
   UrdfBodyOptions options;
@@ -150,6 +155,20 @@ UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string
                        "joint '" + name + "': the start posture's " + std::to_string(q) +
                            " lies outside its limits [" + std::to_string(j->lower) + ", " +
                            std::to_string(j->upper) + "]");
+  }
+  if (clocks) {
+    if (options.contact.model != ContactModel::FrictionSpring)
+      throw InputError(use.file, 0, 0, "the closed loop's limb clocks read the feet's loads from "
+                                       "the friction-spring contact");
+    // The offsets wait for the feet's places (below); the weight is shared by every foot.
+    options.before_finalize = [&out, &use](UrdfBody& body) {
+      Mechanism& m = *body.mechanism;
+      std::vector<std::size_t> spheres;
+      for (std::size_t f = 0; f < use.feet.size(); ++f) spheres.push_back(f);
+      const double g = m.gravity.getDefaultMagnitude();
+      out.clocks.emplace(m.forces, m.ground, spheres, std::vector<double>(use.feet.size(), 0.0),
+                         body.total_mass * g / static_cast<double>(use.feet.size()));
+    };
   }
   out.body = buildUrdfBody(out.robot, options);
 
@@ -191,6 +210,30 @@ UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string
     for (std::size_t f = 0; f < use.feet.size(); ++f)
       if (out.foot_offsets[f] < 0)
         throw InputError(use.file, 0, 0, "foot '" + use.feet[f] + "' is in no group");
+  }
+  if (out.clocks) {
+    // The clocks' o_i as the joints' functions place their feet: a lag of offset cycles.
+    std::vector<double> offsets;
+    for (const double f : out.foot_offsets) offsets.push_back(-2 * SimTK::Pi * f);
+    out.clocks->setOffsets(offsets);
+  }
+
+  // Each joint's correction from its axis in the root's frame at the start (see the top).
+  const SimTK::State& s = out.body.mechanism->initialState();
+  const SimTK::Rotation R_GR = out.body.root.getBodyRotation(s);
+  const double within = std::cos(30 * SimTK::Pi / 180);
+  for (std::size_t j = 0; j < n; ++j) {
+    const DrivenJoint& driven = out.body.mechanism->joints[j];
+    const UrdfBody::Joint& joint = out.body.joint(driven.name);
+    CpgFeedback kind = CpgFeedback::None;
+    double side = 0.0;
+    if (joint.urdf.kind != UrdfJoint::Kind::Prismatic && out.joint_foot[j] >= 0) {
+      const SimTK::Vec3 a = ~R_GR * axisInGround(joint, s);
+      if (std::abs(a[0]) >= within) kind = CpgFeedback::Roll, side = a[0] > 0 ? 1.0 : -1.0;
+      if (std::abs(a[1]) >= within) kind = CpgFeedback::Heading, side = a[1] > 0 ? 1.0 : -1.0;
+    }
+    out.feedback.push_back(kind);
+    out.feedback_side.push_back(side);
   }
   return out;
 }

@@ -16,9 +16,18 @@
 // and right share their amplitudes. The sign makes the motion the mirror image: +1 where the
 // left joint's axis mirrored across the body's middle plane points along the right one's
 // (a pitch axis), -1 where against it (a roll axis both sides give as +x).
+//
+// The closed loop (cost closed_loop_gait; control/trot_cpg.h): one limb clock per foot, its
+// offset the foot's place in the cycle, each joint of a foot's chain run on that foot's clock.
+// A pin whose axis lies within 30 degrees of the root's forward axis at the start is a roll
+// joint and takes the roll correction, one within 30 degrees of the vertical a yaw joint and
+// takes the heading correction, each turning the same way about the root's axis on every leg
+// (the sign of its axis along it); a robot without either takes that correction nowhere.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "gaitforge/control/trot_cpg.h"
 #include "gaitforge/model/urdf_body.h"
 #include "gaitforge/model/urdf_robot.h"
 #include "gaitforge/study/study.h"
@@ -36,6 +45,13 @@ struct UrdfRobotModel {
   // partner) and the sign it runs them with.
   std::vector<int> gene_joint;
   std::vector<double> gene_sign;
+  // Per driven joint, the correction it takes in the closed loop and its sign (see the top).
+  std::vector<CpgFeedback> feedback;
+  std::vector<double> feedback_side;
+  std::optional<LimbClocks> clocks;  // with `clocks` (the closed loop): one per foot
+
+  // Whether any driven joint takes `kind` of correction.
+  bool takes(CpgFeedback kind) const;
 
   // The driven joints that own genes, in order: their names name the genes.
   std::vector<std::string> geneJointNames() const;
@@ -44,10 +60,11 @@ struct UrdfRobotModel {
 };
 
 // Builds `use`'s robot; `pattern` gives the offsets without groups ("" = no gait, every
-// offset 0); `mirrored`, the right legs on the left's genes. Throws InputError naming
-// the URDF file and the element, or `use`'s missing names and feet that need groups.
+// offset 0); `mirrored`, the right legs on the left's genes; `clocks`, the limb clocks of the
+// closed loop (on the friction-spring contact, whose loads they read). Throws InputError
+// naming the URDF file and the element, or `use`'s missing names and feet that need groups.
 UrdfRobotModel buildUrdfRobotModel(const study::RobotUse& use, const std::string& pattern,
-                                   bool mirrored = false);
+                                   bool mirrored = false, bool clocks = false);
 
 // The joints `use` drives: its list, or every moving joint in the file's order.
 std::vector<std::string> drivenJointNames(const UrdfRobot& robot, const study::RobotUse& use);

@@ -13,6 +13,9 @@
 //   the speed term, the pattern's rule on touchdowns and the heading; with cot_weight, the
 //   energy term (as the quadruped's, sim/work_meter.h), and with objectives =
 //   gait_and_energy the gait and the energy term as two objectives (NSGA-II).
+// - closed_loop_gait: the periodic gait's functions, each run on its foot's limb clock with
+//   the load feedback, the clocks' coupling and the roll and heading corrections of
+//   control/trot_cpg.h (phase/urdf/robot.h says which joints take them); scored as the gait.
 // Limits (URDF <limit>): a joint past its position or velocity limit, or a driven joint's motor
 // past its effort, ends the run as a fall where it happens (halved and scaled by the time it
 // lasted, as a touch of the ground is), or fails the evaluation, or is ignored.
@@ -27,8 +30,11 @@
 
 namespace gaitforge {
 
+struct UrdfPhaseSettings;
+bool isGait(const UrdfPhaseSettings& settings);  // either periodic gait
+
 struct UrdfPhaseSettings {
-  enum class Task { Stand, Gait };
+  enum class Task { Stand, Gait, GaitClosedLoop };
   enum class Limit { Fall, Failed, Ignored };
   Task task = Task::Stand;
   study::RobotUse robot;
