@@ -186,7 +186,14 @@ INSTANTIATE_TEST_SUITE_P(ThesisStudies, Regression,
                                            // at 0.400 m/s keeping the trot rule on
                                            // touchdowns within its efforts (doc/results.md,
                                            // issue 41)
-                                           Stored{"quadruped12_trot", 0.99, 0.39}),
+                                           Stored{"quadruped12_trot", 0.99, 0.39},
+                                           // The flagship 20 s closed-loop trot at 1.6 Hz,
+                                           // seed 3 (each of its five seeds a trot by
+                                           // touchdowns over 20 s; this one holds at the
+                                           // reference integration, seeds 4 and 5 do not;
+                                           // doc/results.md, issue 40): the results page's
+                                           // full-budget reference
+                                           Stored{"flagship_trot", 0.7, 0.17}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
