@@ -6,6 +6,17 @@ file(GLOB_RECURSE base_sources CONFIGURE_DEPENDS
   gaitforge/study/*.cpp gaitforge/report/*.cpp)
 add_library(gaitforge_base STATIC ${base_sources})
 target_include_directories(gaitforge_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The results page's own script, style and markup (report/page/), compiled in as raw strings so
+# that `gaitforge report` needs no file beside the program (report/results_page.h).
+set(page_dir ${CMAKE_CURRENT_SOURCE_DIR}/gaitforge/report/page)
+file(READ ${page_dir}/results_page.js RESULTS_PAGE_JS)
+file(READ ${page_dir}/results_page.css RESULTS_PAGE_CSS)
+file(READ ${page_dir}/results_page_body.html RESULTS_PAGE_BODY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${page_dir}/results_page.js
+  ${page_dir}/results_page.css ${page_dir}/results_page_body.html)
+configure_file(${page_dir}/results_page_assets.h.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/gaitforge/report/results_page_assets.h @ONLY)
+target_include_directories(gaitforge_base PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(gaitforge_base PRIVATE -Wall -Wextra)
 # nlohmann_json is public: best.json's reader (report/best_run.h) speaks JSON in its header.
 target_link_libraries(gaitforge_base PUBLIC Threads::Threads fmt::fmt

@@ -11,3 +11,7 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build --target gaitforge
 build/bin/gaitforge compare studies/compare/quadruped_trot.toml \
   --out results/compare_quadruped_trot --budget quick "$@"
+# The page of the comparison (doc/results-page.md), with the stored flagship trot beside it as
+# the full-budget reference: its path is printed last.
+build/bin/gaitforge report results/compare_quadruped_trot \
+  --reference tests/data/reference/flagship_trot

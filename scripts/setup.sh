@@ -17,6 +17,8 @@ packages=(
   libgtest-dev googletest # tests
   gnuplot-nox fonts-dejavu-core libpng-dev  # gaitforge plot; the plot tests decode its PNGs
   xvfb libgl1-mesa-dri    # the replay test runs Simbody's visualizer on a virtual display
+  libjs-three             # gaitforge report embeds three.js in its page (report/results_page.h)
+  chromium                # the results page's tests open it headless
   libopenmpi-dev openmpi-bin  # optional MPI build: mpirun -np N gaitforge run|compare
   liblapack-dev libblas-dev dpkg-dev xz-utils  # scripts/build-simbody.sh (Release Simbody)
 )

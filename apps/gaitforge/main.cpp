@@ -17,6 +17,7 @@
 #include "gaitforge/core/results_root.h"
 #include "gaitforge/report/contrast.h"
 #include "gaitforge/report/plots.h"
+#include "gaitforge/report/results_page.h"
 #include "gaitforge/report/time_series_export.h"
 #include "gaitforge/report/animation.h"
 #include "gaitforge/run/body_export.h"
@@ -165,6 +166,18 @@ int main(int argc, char** argv) {
                          "degrees)")
       ->check(CLI::IsMember({"csv", "sto"}));
 
+  std::string report_dir, report_out;
+  CLI::App* report_cmd = app.add_subcommand(
+      "report", "write one self-contained HTML page of a results folder: its tables, plots and "
+                "a 3D replay of the best run (doc/results-page.md)");
+  report_cmd->add_option("results", report_dir, "results folder of a run or comparison")
+      ->required();
+  report_cmd->add_option("--out", report_out, "the page (default RESULTS/report.html)");
+  std::string report_reference;
+  report_cmd->add_option("--reference", report_reference,
+                         "a run folder shown beside the results, labelled as the full-budget "
+                         "reference (tests/data/reference/flagship_trot: the flagship trot)");
+
   std::string plot_dir;
   CLI::App* plot_cmd = app.add_subcommand(
       "plot", "draw the figures of a results folder (PNG beside their data, via gnuplot)");
@@ -296,6 +309,11 @@ int main(int argc, char** argv) {
     if (*animate_cmd) root.emplace(animate_dir, /*create=*/false);
     if (*plot_cmd) root.emplace(plot_dir, /*create=*/false);
     if (*export_cmd) root.emplace(export_dir, /*create=*/false);
+    if (*report_cmd && report_out.empty()) root.emplace(report_dir, /*create=*/false);
+    if (*report_cmd) {
+      std::cout << gaitforge::writeResultsPage(report_dir, report_out, report_reference) << "\n";
+      return 0;
+    }
     if (*animate_cmd) {
       for (const auto& path : gaitforge::animateResults(animate_dir, animation, &g_stop))
         std::cout << path << "\n";
