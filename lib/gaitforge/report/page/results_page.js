@@ -428,10 +428,12 @@
   if (location.hash === '#selftest') {
     const result = { errors: window.gfErrors, frames, segments: segments.length,
                      replayable: replayable.map((r) => r.name) };
+    // Pixels of neither the background nor the ground plane: the body, its path, the grid.
     const background = (pixels) => {
+      const far = (k, c) => Math.abs(pixels[k] - c) + Math.abs(pixels[k + 1] - c) + Math.abs(pixels[k + 2] - c) > 30;
       let n = 0;
       for (let k = 0; k < pixels.length; k += 4)
-        if (Math.abs(pixels[k] - 0xf4) + Math.abs(pixels[k + 1] - 0xf4) + Math.abs(pixels[k + 2] - 0xf4) > 30) ++n;
+        if (far(k, 0xf4) && far(k, 0xde)) ++n;
       return n;
     };
     const grab = () => {
