@@ -77,7 +77,7 @@ TEST(UrdfRoundTrip, TheLegsComeBackWithTheirJointsPointsAndSprings) {
                                  {la.forearmEnd(sa), lb.forearmEnd(sb)},
                                  {la.footCentre(sa), lb.footCentre(sb)}})
       EXPECT_LT((pa - pb).norm(), 1e-12) << la.name;
-    EXPECT_EQ(lb.scapula_roll.exists() && lb.scapula_yaw.exists(), true) << lb.name;
+    EXPECT_TRUE(lb.scapula_roll.exists() && lb.scapula_yaw.exists()) << lb.name;
   }
   // Each suspension with its spring, damper and stops.
   ASSERT_EQ(mb.springs.size(), ma.springs.size());

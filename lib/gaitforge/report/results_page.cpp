@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
-#include <string_view>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +14,7 @@
 #include "gaitforge/core/text_file.h"
 #include "gaitforge/report/best_run.h"
 #include "gaitforge/report/csv_table.h"
+#include "gaitforge/report/gnuplot.h"  // endsWith
 #include "gaitforge/report/result_folders.h"
 #include "gaitforge/report/results_page_assets.h"
 #include "gaitforge/report/time_series_reader.h"
@@ -27,10 +28,6 @@ namespace {
 
 constexpr std::size_t kMaxTextBytes = std::size_t(1) << 20;  // a study file or summary.md
 constexpr std::size_t kMaxHistoryPoints = 300;
-
-bool endsWith(std::string_view s, std::string_view tail) {
-  return s.size() >= tail.size() && s.substr(s.size() - tail.size()) == tail;
-}
 
 // Four significant digits: what the eye needs, a third of the text of a double.
 double rounded(double x) {
@@ -93,35 +90,28 @@ json historyOf(const fs::path& path) {
 // summary.md's tables, each with the heading above it, as their cells.
 json summaryTablesOf(const std::string& markdown) {
   json tables = json::array();
-  std::string heading;
-  json current;
-  std::size_t start = 0;
+  std::string heading, line;
+  json current;  // the table being read, null between tables
   auto flush = [&] {
     if (!current.is_null()) tables.push_back(current);
     current = json();
   };
-  while (start <= markdown.size()) {
-    std::size_t end = markdown.find('\n', start);
-    if (end == std::string::npos) end = markdown.size();
-    const std::string line = markdown.substr(start, end - start);
-    start = end + 1;
-    if (line.rfind("## ", 0) == 0) {
+  std::istringstream in(markdown);
+  while (std::getline(in, line)) {
+    if (line.rfind("|", 0) != 0) {
       flush();
-      heading = line.substr(3);
-    } else if (line.rfind("|", 0) == 0) {
-      std::vector<std::string> cells;
-      for (std::string cell : splitCells(line.substr(1, line.size() - 2), '|')) {
-        const auto first = cell.find_first_not_of(' ');
-        const auto last = cell.find_last_not_of(' ');
-        cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
-      }
-      if (!cells.empty() && cells[0].rfind("---", 0) == 0) continue;  // the separator row
-      if (current.is_null()) current = {{"heading", heading}, {"header", cells}, {"rows", json::array()}};
-      else current["rows"].push_back(cells);
-    } else {
-      flush();
+      if (line.rfind("## ", 0) == 0) heading = line.substr(3);
+      continue;
     }
-    if (end == markdown.size()) break;
+    std::vector<std::string> cells;
+    for (const std::string& cell : splitCells(line.substr(1, line.size() - 2), '|')) {
+      const auto first = cell.find_first_not_of(' ');
+      const auto last = cell.find_last_not_of(' ');
+      cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+    }
+    if (!cells.empty() && cells[0].rfind("---", 0) == 0) continue;  // the separator row
+    if (current.is_null()) current = {{"heading", heading}, {"header", cells}, {"rows", json::array()}};
+    else current["rows"].push_back(cells);
   }
   flush();
   return tables;
